@@ -1,0 +1,72 @@
+# texfilter: a Vulkan renderer for studying texture filters (see README.md).
+cmake_minimum_required(VERSION 3.25)
+project(texfilter LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(TEXFILTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TEXFILTER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# --- Shaders: every GLSL entry point is compiled at build time so a broken shader fails the
+# build. The program itself compiles the same sources at run time (for hot reload).
+set(TEXFILTER_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+file(GLOB_RECURSE SHADER_ENTRY_POINTS CONFIGURE_DEPENDS
+  ${TEXFILTER_SHADER_DIR}/*.vert ${TEXFILTER_SHADER_DIR}/*.frag ${TEXFILTER_SHADER_DIR}/*.comp)
+file(GLOB_RECURSE SHADER_INCLUDES CONFIGURE_DEPENDS
+  ${TEXFILTER_SHADER_DIR}/*.glsl ${TEXFILTER_SHADER_DIR}/*.h)
+set(SHADER_OUTPUTS)
+foreach(shader ${SHADER_ENTRY_POINTS})
+  file(RELATIVE_PATH rel ${TEXFILTER_SHADER_DIR} ${shader})
+  set(spv ${CMAKE_CURRENT_BINARY_DIR}/spirv/${rel}.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/spirv
+    COMMAND glslang::glslangValidator --quiet --target-env vulkan1.3 -I${TEXFILTER_SHADER_DIR}/include
+            -o ${spv} ${shader}
+    DEPENDS ${shader} ${SHADER_INCLUDES}
+    COMMENT "glslang ${rel}"
+    VERBATIM)
+  list(APPEND SHADER_OUTPUTS ${spv})
+endforeach()
+add_custom_target(shaders ALL DEPENDS ${SHADER_OUTPUTS})
+
+# --- The library: everything but main(), shared by the CLI and the tests.
+file(GLOB_RECURSE TEXFILTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER TEXFILTER_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$")
+add_library(texfilter_core STATIC ${TEXFILTER_SOURCES})
+add_dependencies(texfilter_core shaders)
+target_include_directories(texfilter_core PUBLIC src shaders/include)
+target_compile_definitions(texfilter_core PUBLIC
+  TEXFILTER_SHADER_DIR="${TEXFILTER_SHADER_DIR}"
+  TEXFILTER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+target_compile_options(texfilter_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+target_link_libraries(texfilter_core PUBLIC
+  Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  glm::glm nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::OIIO Threads::Threads)
+
+add_executable(texfilter src/cli/main.cpp)
+target_link_libraries(texfilter PRIVATE texfilter_core)
+
+# --- Tests
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

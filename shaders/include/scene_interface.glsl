@@ -1,0 +1,15 @@
+// The resources and specialization constants every scene pipeline shares (see shared_types.h).
+#ifndef TEXFILTER_SCENE_INTERFACE_GLSL
+#define TEXFILTER_SCENE_INTERFACE_GLSL
+
+#include "shared_types.h"
+
+layout(constant_id = SPEC_TEXTURE_DIM) const int TEXTURE_DIM = 2;
+layout(constant_id = SPEC_AFFINE) const bool AFFINE = false;
+layout(constant_id = SPEC_LAMBERT) const bool LAMBERT = false;
+
+layout(std140, set = 0, binding = BINDING_SCENE) uniform SceneBlock { SceneUniforms scene; };
+layout(std430, set = 0, binding = BINDING_OBJECTS) readonly buffer ObjectBlock { ObjectData objects[]; };
+layout(push_constant) uniform PushBlock { DrawPush draw; };
+
+#endif

@@ -1,0 +1,85 @@
+// Types and constants shared by C++ and GLSL, so the two never drift apart. Only mat4, vec4,
+// uvec4 and scalar members in 16-byte groups: std140, std430 and C++ layouts are then identical.
+#ifndef TEXFILTER_SHARED_TYPES_H
+#define TEXFILTER_SHARED_TYPES_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace tf::gpu {
+using mat4 = glm::mat4;
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using uint = uint32_t;
+#endif
+
+// Specialization constant ids of the scene pipelines.
+#define SPEC_TEXTURE_DIM 0
+#define SPEC_AFFINE 1
+#define SPEC_LAMBERT 2
+
+// Descriptor bindings of the scene pipelines (set 0, push descriptors).
+#define BINDING_SCENE 0
+#define BINDING_OBJECTS 1
+#define BINDING_TEXTURE_1D 2
+#define BINDING_TEXTURE_2D 3
+#define BINDING_TEXTURE_3D 4
+
+struct SceneUniforms {
+  mat4 view_proj;
+  vec4 light_direction;      // xyz: direction the light travels (normalized)
+  vec4 light_color_ambient;  // rgb: light colour, a: ambient term
+  vec4 lod;                  // x: bias, y: min, z: max
+  vec4 viewport;             // x: width, y: height
+};
+
+struct ObjectData {
+  mat4 model;
+  mat4 normal_matrix;
+  vec4 uv_scale;   // xyz
+  vec4 uv_offset;  // xyz
+};
+
+struct DrawPush {
+  uint object_index;
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+
+// Procedural texture generation (shaders/texture/procedural.comp).
+#define PATTERN_CHECKERBOARD 0
+#define PATTERN_GRID 1
+#define PATTERN_ZONE_PLATE 2
+#define PATTERN_NOISE 3
+#define PATTERN_RAMP 4
+
+// Texel encodings written by compute shaders into a buffer copied to the image.
+#define TEXEL_RGBA8_UNORM 0
+#define TEXEL_RGBA8_SRGB 1
+#define TEXEL_RGBA16_UNORM 2
+#define TEXEL_RGBA16F 3
+#define TEXEL_RGBA32F 4
+
+#define PROCEDURAL_MAX_STOPS 16
+#define PROCEDURAL_GROUP_SIZE 8
+
+struct ProceduralPush {
+  uvec4 size;      // x, y, z texels; w: dimension (1, 2 or 3)
+  uvec4 pattern;   // x: pattern, y: cells, z: octaves, w: seed
+  uvec4 encoding;  // x: texel encoding, y: number of ramp stops
+  vec4 params;     // x: line width, y: zone-plate frequency
+  vec4 color_a;
+  vec4 color_b;
+};
+
+struct RampStopGpu {
+  vec4 color;
+  vec4 position;  // x
+};
+
+#ifdef __cplusplus
+}  // namespace tf::gpu
+#endif
+
+#endif

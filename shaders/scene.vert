@@ -1,0 +1,24 @@
+#version 460
+// Transforms a scene object's vertices and passes its texture coordinate twice: with
+// perspective-correct interpolation and screen-linear (affine, `noperspective`), so one
+// pipeline shows the lecture's comparison. 3D textures use object-space position.
+#extension GL_GOOGLE_include_directive : require
+#include "scene_interface.glsl"
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec2 in_uv;
+
+layout(location = 0) out vec3 v_coord;
+layout(location = 1) noperspective out vec3 v_coord_affine;
+layout(location = 2) out vec3 v_normal;
+
+void main() {
+  ObjectData object = objects[draw.object_index];
+  vec3 coord = TEXTURE_DIM == 3 ? in_position : vec3(in_uv, 0.0);
+  coord = coord * object.uv_scale.xyz + object.uv_offset.xyz;
+  v_coord = coord;
+  v_coord_affine = coord;
+  v_normal = mat3(object.normal_matrix) * in_normal;
+  gl_Position = scene.view_proj * (object.model * vec4(in_position, 1.0));
+}

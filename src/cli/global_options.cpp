@@ -1,0 +1,26 @@
+// The options shared by all commands.
+#include "cli/global_options.h"
+
+#include "core/errors.h"
+
+namespace tf {
+
+void addGlobalOptions(CLI::App& app, GlobalOptions& options) {
+  app.add_option("--device", options.device,
+                 "Vulkan device: an index or part of its name (default: lavapipe when present; "
+                 "'texfilter devices' lists them)");
+  app.add_flag("-v,--verbose", options.verbose, "Print the chosen device and what was built, with sizes and times");
+  app.add_flag("--validate", options.validate,
+               "Enable the Khronos validation layer; any message makes the run fail (exit 3). "
+               "TEXFILTER_VALIDATE=1 does the same");
+  app.add_option("--shader-dir", options.shader_dir, "Folder of GLSL shaders (default: the source tree's shaders/)")
+      ->check(CLI::ExistingDirectory);
+}
+
+void checkValidationClean(const Device& device) {
+  if (device.validationEnabled() && device.validationMessageCount() > 0)
+    throw DeviceError("the validation layer reported " + std::to_string(device.validationMessageCount()) +
+                      " message(s) (printed above)");
+}
+
+}  // namespace tf

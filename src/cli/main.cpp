@@ -1,0 +1,48 @@
+// texfilter's command-line front end: parses the command and maps errors to exit codes
+// (0 ok, 1 outside tolerance, 2 bad input or usage, 3 Vulkan or device failure).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli/global_options.h"
+#include "cli/render_command.h"
+#include "core/errors.h"
+
+int main(int argc, char** argv) {
+  using namespace tf;
+  CLI::App app{"texfilter: render, build and compare texture filters on Vulkan (lavapipe by default)"};
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 success, 1 a comparison fell outside its tolerance, 2 bad input or usage, "
+             "3 Vulkan or device failure.");
+  GlobalOptions global;
+  addGlobalOptions(app, global);
+  std::function<int()> selected;
+  auto render = addRenderCommand(app, global);
+  CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices the loader sees");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  try {
+    if (devices->parsed()) {
+      for (const auto& line : Device::listDevices()) std::cout << line << "\n";
+      return kExitOk;
+    }
+    return render();
+  } catch (const InputError& e) {
+    std::cerr << "texfilter: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const DeviceError& e) {
+    std::cerr << "texfilter: " << e.what() << "\n";
+    return kExitDeviceFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "texfilter: internal error: " << e.what() << "\n";
+    return kExitDeviceFailure;
+  }
+}

@@ -1,0 +1,72 @@
+// The render command.
+#include "cli/render_command.h"
+
+#include <iostream>
+#include <memory>
+
+#include "cli/scene_overrides.h"
+#include "core/errors.h"
+#include "eval/image_writer.h"
+#include "render/scene_renderer.h"
+#include "scene/scene_parser.h"
+#include "vk/shader_library.h"
+
+namespace tf {
+
+namespace {
+
+struct RenderArgs {
+  std::vector<std::string> scenes;
+  std::string output_dir = "out";
+  SceneOverrides overrides;
+  bool exr = false;
+};
+
+void printBuildRecords(const std::vector<BuildRecord>& records, const SceneDesc& scene) {
+  if (records.empty()) std::cerr << scene.name << ": built nothing\n";
+  for (const auto& r : records)
+    std::cerr << scene.name << ": built " << r.what << " for '" << r.texture << "': " << r.bytes << " bytes in "
+              << r.milliseconds << " ms\n";
+}
+
+int run(const RenderArgs& args, const GlobalOptions& global) {
+  std::vector<SceneDesc> scenes;
+  for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
+  ensureWritableDirectory(args.output_dir);
+  Device device(global.deviceOptions());
+  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
+  for (const auto& scene : scenes) {
+    std::vector<FilterMode> modes = filterModesOf(scene);
+    SceneRenderer renderer(device, shaders, scene, modes);
+    if (global.verbose) printBuildRecords(renderer.buildRecords(), scene);
+    for (const auto& mode : modes) {
+      RenderedImage image = renderer.render(mode);
+      std::filesystem::path base = std::filesystem::path(args.output_dir) / (scene.name + "-" + mode.name);
+      writePngSrgb(base.string() + ".png", image.width, image.height, image.rgba);
+      std::cout << base.string() << ".png\n";
+      if (args.exr) {
+        writeExrLinear(base.string() + ".exr", image.width, image.height, image.rgba);
+        std::cout << base.string() << ".exr\n";
+      }
+      if (global.verbose)
+        std::cerr << scene.name << ": " << mode.name << " drawn in " << image.gpu_ms << " ms (GPU), "
+                  << image.wall_ms << " ms (submit to fence)\n";
+    }
+  }
+  checkValidationClean(device);
+  return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> addRenderCommand(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "Render scenes with each of their filter modes into DIR/<scene>-<filter>.png");
+  cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
+  cmd->add_option("-o,--output", args->output_dir, "Output folder (created if missing)")->capture_default_str();
+  addOverrideOptions(*cmd, args->overrides);
+  cmd->add_flag("--exr", args->exr, "Also write a linear float EXR of each image");
+  return [args, &global]() { return run(*args, global); };
+}
+
+}  // namespace tf

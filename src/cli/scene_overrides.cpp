@@ -1,0 +1,61 @@
+// --filter, --size and --interp.
+#include "cli/scene_overrides.h"
+
+#include <charconv>
+
+#include "core/errors.h"
+
+namespace tf {
+
+namespace {
+
+uint32_t parseDimension(const std::string& text, const std::string& whole) {
+  uint32_t value = 0;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || ptr != text.data() + text.size() || value == 0 || value > kMaxImageSize)
+    throw InputError("--size: expected WxH with W and H in 1.." + std::to_string(kMaxImageSize) + ", got '" + whole + "'");
+  return value;
+}
+
+}  // namespace
+
+void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides) {
+  cmd.add_option("--filter", overrides.filters, "Filter modes to render instead of the scene's list: " + describeFilterModes())
+      ->delimiter(',');
+  cmd.add_option("--size", overrides.size, "Image size WxH instead of the scene's image size");
+  cmd.add_option("--interp", overrides.interpolation, "Texture-coordinate interpolation instead of the scene's")
+      ->check(CLI::IsMember({"perspective", "affine"}));
+}
+
+SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides) {
+  if (!overrides.filters.empty()) {
+    scene.filters.clear();
+    for (const auto& name : overrides.filters) {
+      auto mode = parseFilterMode(name);
+      if (!mode || !isFilterModeAvailable(*mode))
+        throw InputError("--filter: unknown filter mode '" + name + "'; expected one of " + describeFilterModes());
+      scene.filters.push_back(mode->name);
+    }
+  }
+  if (!overrides.size.empty()) {
+    auto x = overrides.size.find('x');
+    if (x == std::string::npos) throw InputError("--size: expected WxH, got '" + overrides.size + "'");
+    scene.width = parseDimension(overrides.size.substr(0, x), overrides.size);
+    scene.height = parseDimension(overrides.size.substr(x + 1), overrides.size);
+  }
+  if (!overrides.interpolation.empty())
+    scene.interpolation = overrides.interpolation == "affine" ? Interpolation::Affine : Interpolation::Perspective;
+  return scene;
+}
+
+std::vector<FilterMode> filterModesOf(const SceneDesc& scene) {
+  std::vector<FilterMode> modes;
+  for (const auto& name : scene.filters) {
+    auto mode = parseFilterMode(name);
+    if (!mode) throw InputError(scene.file.string() + ": filters: unknown filter mode '" + name + "'");
+    modes.push_back(*mode);
+  }
+  return modes;
+}
+
+}  // namespace tf

@@ -1,0 +1,29 @@
+// Command-line overrides of a scene (--filter, --size, --interp) and the filter list they yield.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/filter_modes.h"
+#include "scene/scene.h"
+
+namespace tf {
+
+struct SceneOverrides {
+  std::vector<std::string> filters;  // empty: the scene's own list
+  std::string size;                  // "WxH"
+  std::string interpolation;         // "perspective" | "affine"
+};
+
+void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides);
+
+// Applies the overrides; throws InputError naming the option on a bad value.
+SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides);
+
+// The scene's filter modes, parsed (the parser has validated the names).
+std::vector<FilterMode> filterModesOf(const SceneDesc& scene);
+
+}  // namespace tf

@@ -1,0 +1,67 @@
+// OpenImageIO-based image output with write-then-rename.
+#include "eval/image_writer.h"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "core/color.h"
+#include "core/errors.h"
+
+namespace tf {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void writeAtomically(const fs::path& path, uint32_t width, uint32_t height, OIIO::TypeDesc file_type,
+                     OIIO::TypeDesc data_type, const void* data) {
+  fs::path temp = path.parent_path() / ("." + path.stem().string() + ".partial-" + std::to_string(::getpid()) +
+                                        path.extension().string());
+  auto out = OIIO::ImageOutput::create(temp.string());
+  if (!out) throw InputError(path.string() + ": cannot write this image type: " + OIIO::geterror());
+  OIIO::ImageSpec spec(int(width), int(height), 4, file_type);
+  if (!out->open(temp.string(), spec) || !out->write_image(data_type, data) || !out->close()) {
+    std::string message = out->geterror();
+    std::error_code ec;
+    fs::remove(temp, ec);
+    throw InputError(path.string() + ": cannot write image: " + message);
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw InputError(path.string() + ": cannot move the finished image into place: " + ec.message());
+  }
+}
+
+}  // namespace
+
+void writePngSrgb(const fs::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba) {
+  std::vector<uint8_t> bytes(rgba.size());
+  for (size_t i = 0; i < rgba.size(); ++i) {
+    float v = rgba[i];
+    if (!std::isfinite(v)) v = 0.0f;
+    float encoded = (i % 4 == 3) ? std::clamp(v, 0.0f, 1.0f) : linearToSrgb(v);
+    bytes[i] = static_cast<uint8_t>(std::lround(encoded * 255.0f));
+  }
+  writeAtomically(path, width, height, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, bytes.data());
+}
+
+void writeExrLinear(const fs::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba) {
+  writeAtomically(path, width, height, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT, rgba.data());
+}
+
+void ensureWritableDirectory(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(dir.string() + ": output path exists and is not a directory");
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create output directory: " + ec.message());
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw InputError(dir.string() + ": output directory is not writable");
+}
+
+}  // namespace tf

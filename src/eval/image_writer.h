@@ -1,0 +1,20 @@
+// Writes rendered images: 8-bit sRGB PNG for people, linear float EXR for tools. Each file is
+// written under a temporary name in the same folder and renamed, so no half-written file stays.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace tf {
+
+struct RenderedImage;
+
+// rgba: linear float RGBA, row 0 at the top.
+void writePngSrgb(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
+void writeExrLinear(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
+
+// Creates `dir` if needed and checks it can be written to; throws InputError otherwise.
+void ensureWritableDirectory(const std::filesystem::path& dir);
+
+}  // namespace tf

@@ -1,0 +1,78 @@
+// Filter mode names and the resources each mode needs.
+#include "render/filter_modes.h"
+
+#include <charconv>
+
+namespace tf {
+
+bool FilterMode::needsMipChain() const {
+  switch (kind) {
+    case FilterKind::Nearest:
+    case FilterKind::Bilinear:
+    case FilterKind::Sat:
+      return false;
+    default:
+      return true;
+  }
+}
+
+bool FilterMode::needsSat() const { return kind == FilterKind::Sat; }
+
+static std::optional<int> parseAnisotropy(const std::string& digits) {
+  int n = 0;
+  auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+  if (ec != std::errc() || ptr != digits.data() + digits.size() || n < 2 || n > 16) return {};
+  return n;
+}
+
+std::optional<FilterMode> parseFilterMode(const std::string& name) {
+  FilterMode mode;
+  mode.name = name;
+  std::string rest = name;
+  if (rest.rfind("hw-", 0) == 0) {
+    mode.family = FilterFamily::Hardware;
+    rest = rest.substr(3);
+  } else {
+    mode.family = FilterFamily::Custom;
+  }
+  static const std::pair<const char*, FilterKind> kSimple[] = {
+      {"nearest", FilterKind::Nearest},
+      {"bilinear", FilterKind::Bilinear},
+      {"nearest-mip-nearest", FilterKind::NearestMipNearest},
+      {"linear-mip-nearest", FilterKind::LinearMipNearest},
+      {"trilinear", FilterKind::Trilinear},
+      {"sat", FilterKind::Sat},
+      {"line", FilterKind::Line},
+      {"ewa", FilterKind::Ewa},
+  };
+  for (const auto& [text, kind] : kSimple) {
+    if (rest == text) {
+      mode.kind = kind;
+      bool hwOnlyForbidden = kind == FilterKind::Sat || kind == FilterKind::Line || kind == FilterKind::Ewa;
+      if (mode.family == FilterFamily::Hardware && hwOnlyForbidden) return {};
+      return mode;
+    }
+  }
+  if (rest == "aniso") {
+    mode.kind = FilterKind::Aniso;
+    mode.max_anisotropy = 0;
+    return mode;
+  }
+  if (rest.rfind("aniso-", 0) == 0) {
+    auto n = parseAnisotropy(rest.substr(6));
+    if (!n) return {};
+    mode.kind = FilterKind::Aniso;
+    mode.max_anisotropy = *n;
+    return mode;
+  }
+  return {};
+}
+
+std::string describeFilterModes() {
+  return "hw-nearest, hw-bilinear, hw-nearest-mip-nearest, hw-linear-mip-nearest, hw-trilinear, "
+         "hw-aniso, hw-aniso-N (N in 2..16)";
+}
+
+bool isFilterModeAvailable(const FilterMode& mode) { return mode.family == FilterFamily::Hardware; }
+
+}  // namespace tf

@@ -1,0 +1,44 @@
+// The filter modes a scene can be rendered with, parsed from their names ("hw-trilinear",
+// "hw-aniso-8", ...), and what each needs built (mip chain, summed-area table).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tf {
+
+enum class FilterFamily { Hardware, Custom };
+
+enum class FilterKind {
+  Nearest,
+  Bilinear,
+  NearestMipNearest,
+  LinearMipNearest,
+  Trilinear,
+  Aniso,
+  Sat,
+  Line,
+  Ewa,
+};
+
+struct FilterMode {
+  std::string name;  // canonical name, used in output file names
+  FilterFamily family = FilterFamily::Hardware;
+  FilterKind kind = FilterKind::Nearest;
+  int max_anisotropy = 1;  // Aniso: N; 0 means "the scene sampler's max_anisotropy"
+
+  bool needsMipChain() const;
+  bool needsSat() const;
+};
+
+// Parses a filter mode name; nullopt when the name is not a known mode.
+std::optional<FilterMode> parseFilterMode(const std::string& name);
+
+// The names accepted by parseFilterMode, for --help and error messages.
+std::string describeFilterModes();
+
+// Which modes are implemented in this build (hardware modes; custom modes as they land).
+bool isFilterModeAvailable(const FilterMode& mode);
+
+}  // namespace tf

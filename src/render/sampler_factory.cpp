@@ -1,0 +1,58 @@
+// Filter mode -> sampler state.
+#include "render/sampler_factory.h"
+
+#include <algorithm>
+
+namespace tf {
+
+VkSamplerAddressMode vulkanWrap(WrapMode wrap) {
+  switch (wrap) {
+    case WrapMode::Repeat: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    case WrapMode::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    case WrapMode::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case WrapMode::ClampToBorder: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+  }
+  return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+}
+
+static VkBorderColor vulkanBorder(BorderColor color) {
+  switch (color) {
+    case BorderColor::TransparentBlack: return VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+    case BorderColor::OpaqueBlack: return VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK;
+    case BorderColor::OpaqueWhite: return VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+  }
+  return VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK;
+}
+
+VkSamplerCreateInfo samplerInfoFor(const FilterMode& mode, const SamplerDesc& sampler) {
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.addressModeU = vulkanWrap(sampler.wrap[0]);
+  info.addressModeV = vulkanWrap(sampler.wrap[1]);
+  info.addressModeW = vulkanWrap(sampler.wrap[2]);
+  info.borderColor = vulkanBorder(sampler.border_color);
+  info.mipLodBias = sampler.lod_bias;
+  info.minLod = sampler.min_lod;
+  info.maxLod = sampler.max_lod;
+  info.magFilter = VK_FILTER_NEAREST;
+  info.minFilter = VK_FILTER_NEAREST;
+  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  if (mode.family == FilterFamily::Custom) {
+    info.minLod = info.maxLod = info.mipLodBias = 0.0f;
+    return info;
+  }
+  bool linear = mode.kind != FilterKind::Nearest && mode.kind != FilterKind::NearestMipNearest;
+  info.magFilter = info.minFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+  bool linear_mip = mode.kind == FilterKind::Trilinear || mode.kind == FilterKind::Aniso;
+  info.mipmapMode = linear_mip ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  if (!mode.needsMipChain()) {
+    // Level 0 only: the scene built no mip chain for these modes.
+    info.minLod = info.maxLod = 0.0f;
+  }
+  if (mode.kind == FilterKind::Aniso) {
+    info.anisotropyEnable = VK_TRUE;
+    info.maxAnisotropy = mode.max_anisotropy > 0 ? float(mode.max_anisotropy) : std::max(1.0f, sampler.max_anisotropy);
+  }
+  return info;
+}
+
+}  // namespace tf

@@ -1,0 +1,265 @@
+// Offscreen scene rendering with dynamic rendering into an RGBA32F target.
+#include "render/scene_renderer.h"
+
+#include <cstring>
+
+#include "core/errors.h"
+#include "render/camera.h"
+#include "render/sampler_factory.h"
+#include "shared_types.h"
+#include "vk/device.h"
+#include "vk/shader_library.h"
+#include "vk/vk_check.h"
+
+namespace tf {
+
+namespace {
+
+constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+std::string fragmentShaderFor(const FilterMode& mode) {
+  if (mode.family == FilterFamily::Hardware) return "filters/hardware.frag";
+  throw InputError("filter mode '" + mode.name + "' is not implemented in this build");
+}
+
+template <class T>
+Buffer uploadBuffer(const Device& device, const std::vector<T>& data, VkBufferUsageFlags usage) {
+  Buffer buffer(device, data.size() * sizeof(T), usage, true);
+  std::memcpy(buffer.mapped(), data.data(), data.size() * sizeof(T));
+  return buffer;
+}
+
+}  // namespace
+
+ResourcePlan planResources(const std::vector<FilterMode>& modes) {
+  ResourcePlan plan;
+  for (const auto& mode : modes) {
+    plan.mip_chain = plan.mip_chain || mode.needsMipChain();
+    plan.sat = plan.sat || mode.needsSat();
+  }
+  return plan;
+}
+
+SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const SceneDesc& scene,
+                             const std::vector<FilterMode>& modes)
+    : device_(device), shaders_(shaders), scene_(scene), plan_(planResources(modes)) {
+  for (const auto& mode : modes)
+    if (mode.kind == FilterKind::Aniso && !device.features().samplerAnisotropy)
+      throw DeviceError(device.name() + " does not support samplerAnisotropy, needed by " + mode.name +
+                        "; lavapipe (apt-get install mesa-vulkan-drivers) supports it");
+  // Only the textures an object uses are built.
+  TextureBuildOptions options;
+  options.mip_chain = plan_.mip_chain;
+  for (size_t i = 0; i < scene_.objects.size(); ++i) {
+    const std::string& name = scene_.objects[i].texture;
+    if (textures_.count(name)) continue;
+    const TextureDesc& desc = scene_.textures.at(name);
+    textures_.emplace(name, buildTexture(device, shaders, desc, options, "textures." + name, &build_records_));
+  }
+  createDummyTextures();
+
+  std::vector<gpu::ObjectData> object_data;
+  for (const auto& object : scene_.objects) {
+    Mesh mesh = buildShapeMesh(object);
+    ObjectBuffers buffers;
+    buffers.vertices = uploadBuffer(device, mesh.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    buffers.indices = uploadBuffer(device, mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    buffers.index_count = static_cast<uint32_t>(mesh.indices.size());
+    buffers.texture = &textures_.at(object.texture);
+    objects_.push_back(std::move(buffers));
+    gpu::ObjectData data{};
+    data.model = objectToWorld(object.transform);
+    data.normal_matrix = glm::mat4(normalToWorld(data.model));
+    data.uv_scale = glm::vec4(object.uv_scale, 0.0f);
+    data.uv_offset = glm::vec4(object.uv_offset, 0.0f);
+    object_data.push_back(data);
+  }
+  object_data_ = uploadBuffer(device, object_data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+
+  gpu::SceneUniforms uniforms{};
+  uniforms.view_proj = viewProjection(scene_.camera, scene_.width, scene_.height);
+  uniforms.light_direction = glm::vec4(glm::normalize(scene_.shading.light_direction), 0.0f);
+  uniforms.light_color_ambient = glm::vec4(scene_.shading.light_color, scene_.shading.ambient);
+  uniforms.lod = {scene_.sampler.lod_bias, scene_.sampler.min_lod, scene_.sampler.max_lod, 0.0f};
+  uniforms.viewport = {float(scene_.width), float(scene_.height), 0.0f, 0.0f};
+  scene_uniforms_ = uploadBuffer(device, std::vector<gpu::SceneUniforms>{uniforms}, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+
+  createTargets();
+  VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  query_info.queryCount = 2;
+  VK_CHECK(vkCreateQueryPool(device.device(), &query_info, nullptr, &queries_));
+}
+
+SceneRenderer::~SceneRenderer() {
+  if (queries_) vkDestroyQueryPool(device_.device(), queries_, nullptr);
+}
+
+void SceneRenderer::createDummyTextures() {
+  // 1x1 images bound to the texture slots a pipeline's dimension does not use.
+  const VkImageType types[3] = {VK_IMAGE_TYPE_1D, VK_IMAGE_TYPE_2D, VK_IMAGE_TYPE_3D};
+  for (int d = 0; d < 3; ++d) {
+    ImageDesc desc;
+    desc.type = types[d];
+    desc.format = VK_FORMAT_R8G8B8A8_UNORM;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    dummy_[d].dimension = d + 1;
+    dummy_[d].image = Image(device_, desc);
+  }
+  device_.submitAndWait([&](VkCommandBuffer cmd) {
+    for (auto& dummy : dummy_) {
+      imageBarrier(cmd, {dummy.image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
+      VkClearColorValue black{};
+      VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+      vkCmdClearColorImage(cmd, dummy.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
+      imageBarrier(cmd, {dummy.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    }
+  });
+}
+
+void SceneRenderer::createTargets() {
+  ImageDesc color;
+  color.format = kColorFormat;
+  color.extent = {scene_.width, scene_.height, 1};
+  color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  color_ = Image(device_, color);
+  ImageDesc depth;
+  depth.format = kDepthFormat;
+  depth.extent = color.extent;
+  depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+  depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
+  depth_ = Image(device_, depth);
+  readback_ = Buffer(device_, VkDeviceSize(scene_.width) * scene_.height * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+}
+
+const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, int dimension) {
+  bool affine = scene_.interpolation == Interpolation::Affine;
+  bool lambert = scene_.shading.model == ShadingModel::Lambert;
+  PipelineKey key{fragment_shader, dimension, affine, lambert};
+  auto it = pipelines_.find(key);
+  if (it != pipelines_.end()) return it->second;
+
+  GraphicsPipelineDesc desc;
+  desc.vertex_spirv = &shaders_.get("scene.vert").spirv;
+  desc.fragment_spirv = &shaders_.get(fragment_shader).spirv;
+  desc.spec_constants = {{SPEC_TEXTURE_DIM, uint32_t(dimension)}, {SPEC_AFFINE, affine}, {SPEC_LAMBERT, lambert}};
+  desc.vertex_input.stride = sizeof(Vertex);
+  desc.vertex_input.attributes = {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+                                  {VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+                                  {VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)}};
+  desc.color_format = kColorFormat;
+  desc.depth_format = kDepthFormat;
+  PipelineLayoutDesc layout;
+  const VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  layout.bindings = {{BINDING_SCENE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
+                     {BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, both},
+                     {BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                     {BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                     {BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+  layout.push_constant_size = sizeof(gpu::DrawPush);
+  return pipelines_.emplace(key, createGraphicsPipeline(device_, desc, layout)).first->second;
+}
+
+const Sampler& SceneRenderer::samplerFor(const FilterMode& mode) {
+  auto it = samplers_.find(mode.name);
+  if (it == samplers_.end()) it = samplers_.emplace(mode.name, Sampler(device_, samplerInfoFor(mode, scene_.sampler))).first;
+  return it->second;
+}
+
+RenderedImage SceneRenderer::render(const FilterMode& mode) {
+  if (mode.needsMipChain() && !plan_.mip_chain)
+    throw InputError("filter mode '" + mode.name + "' needs a mip chain that this renderer did not build");
+  const std::string fragment = fragmentShaderFor(mode);
+  const Sampler& sampler = samplerFor(mode);
+  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension);  // build outside the pass
+
+  RenderedImage result;
+  result.width = scene_.width;
+  result.height = scene_.height;
+  result.wall_ms = 1e3 * device_.submitAndWait([&](VkCommandBuffer cmd) {
+    vkCmdResetQueryPool(cmd, queries_, 0, 2);
+    imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    imageBarrier(cmd, {depth_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
+                       0, 1, VK_IMAGE_ASPECT_DEPTH_BIT});
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = color_.view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    std::memcpy(color.clearValue.color.float32, &scene_.background, sizeof(float) * 4);
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, {scene_.width, scene_.height}};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_, 0);
+    vkCmdBeginRendering(cmd, &rendering);
+    VkViewport viewport{0, float(scene_.height), float(scene_.width), -float(scene_.height), 0, 1};
+    VkRect2D scissor{{0, 0}, {scene_.width, scene_.height}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    VkDescriptorBufferInfo scene_info{scene_uniforms_.handle(), 0, VK_WHOLE_SIZE};
+    VkDescriptorBufferInfo object_info{object_data_.handle(), 0, VK_WHOLE_SIZE};
+    for (uint32_t i = 0; i < objects_.size(); ++i) {
+      const ObjectBuffers& object = objects_[i];
+      const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension);
+      pipeline.bind(cmd);
+      VkDescriptorImageInfo images[3];
+      for (int d = 0; d < 3; ++d) {
+        const GpuTexture& t = object.texture->dimension == d + 1 ? *object.texture : dummy_[d];
+        images[d] = {sampler.handle(), t.image.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+      }
+      pipeline.pushDescriptors(cmd, {writeBuffer(BINDING_SCENE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &scene_info),
+                                     writeBuffer(BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &object_info),
+                                     writeImage(BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[0]),
+                                     writeImage(BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[1]),
+                                     writeImage(BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[2])});
+      gpu::DrawPush push{i, 0, 0, 0};
+      pipeline.pushConstants(cmd, &push, sizeof(push));
+      VkDeviceSize offset = 0;
+      VkBuffer vertex_buffer = object.vertices.handle();
+      vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
+      vkCmdBindIndexBuffer(cmd, object.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cmd, object.index_count, 1, 0, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, queries_, 1);
+
+    imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {scene_.width, scene_.height, 1};
+    vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
+    bufferBarrier(cmd, readback_.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  });
+  uint64_t stamps[2] = {0, 0};
+  VK_CHECK(vkGetQueryPoolResults(device_.device(), queries_, 0, 2, sizeof(stamps), stamps, sizeof(uint64_t),
+                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+  result.gpu_ms = double(stamps[1] - stamps[0]) * device_.properties().limits.timestampPeriod * 1e-6;
+  result.rgba.resize(size_t(scene_.width) * scene_.height * 4);
+  std::memcpy(result.rgba.data(), readback_.mapped(), result.rgba.size() * sizeof(float));
+  return result;
+}
+
+}  // namespace tf

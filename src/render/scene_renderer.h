@@ -1,0 +1,91 @@
+// Renders a scene offscreen on the device with one filter mode at a time: builds only the
+// textures (and mip chains) the scene's modes need, draws every object, reads the linear float
+// image back, and times the draw with GPU timestamps.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "render/filter_modes.h"
+#include "render/mesh.h"
+#include "scene/scene.h"
+#include "texture/gpu_texture.h"
+#include "vk/pipelines.h"
+#include "vk/resources.h"
+
+namespace tf {
+
+class Device;
+class ShaderLibrary;
+
+struct RenderedImage {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<float> rgba;  // linear, row 0 at the top
+  double gpu_ms = 0;        // timestamps around the draw
+  double wall_ms = 0;       // submit to fence
+
+  glm::vec4 pixel(uint32_t x, uint32_t y) const {
+    const float* p = &rgba[(size_t(y) * width + x) * 4];
+    return {p[0], p[1], p[2], p[3]};
+  }
+};
+
+// What a set of filter modes needs built for the scene's textures.
+struct ResourcePlan {
+  bool mip_chain = false;
+  bool sat = false;
+};
+ResourcePlan planResources(const std::vector<FilterMode>& modes);
+
+class SceneRenderer {
+ public:
+  // `modes` are all the modes this renderer will be asked for; resources are built for them.
+  SceneRenderer(const Device& device, ShaderLibrary& shaders, const SceneDesc& scene,
+                const std::vector<FilterMode>& modes);
+  ~SceneRenderer();
+
+  RenderedImage render(const FilterMode& mode);
+
+  const std::vector<BuildRecord>& buildRecords() const { return build_records_; }
+  const SceneDesc& scene() const { return scene_; }
+
+  // Drops pipelines built from shaders that changed (hot reload); they are rebuilt on next use.
+  void dropPipelines() { pipelines_.clear(); }
+
+ private:
+  struct ObjectBuffers {
+    Buffer vertices;
+    Buffer indices;
+    uint32_t index_count = 0;
+    const GpuTexture* texture = nullptr;
+  };
+  using PipelineKey = std::tuple<std::string, int, bool, bool>;  // fragment shader, dim, affine, lambert
+
+  const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension);
+  const Sampler& samplerFor(const FilterMode& mode);
+  void createTargets();
+  void createDummyTextures();
+
+  const Device& device_;
+  ShaderLibrary& shaders_;
+  SceneDesc scene_;
+  ResourcePlan plan_;
+  std::map<std::string, GpuTexture> textures_;
+  GpuTexture dummy_[3];
+  std::vector<ObjectBuffers> objects_;
+  Buffer scene_uniforms_;
+  Buffer object_data_;
+  Image color_;
+  Image depth_;
+  Buffer readback_;
+  VkQueryPool queries_ = VK_NULL_HANDLE;
+  std::map<PipelineKey, Pipeline> pipelines_;
+  std::map<std::string, Sampler> samplers_;
+  std::vector<BuildRecord> build_records_;
+};
+
+}  // namespace tf

@@ -1,0 +1,790 @@
+// Scene file reading and validation (format: scenes/README.md). Every check reports, on one line,
+// the file, the JSON path of the value at fault and what was expected there.
+#include "scene/scene_parser.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <set>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/errors.h"
+#include "render/filter_modes.h"
+
+namespace tf {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{64} << 20;
+constexpr size_t kMaxJsonDepth = 64;
+constexpr size_t kMaxRampStops = 256;
+constexpr size_t kMaxTextureNameLength = 64;
+constexpr uint64_t kMaxPixels = uint64_t{16384} * 16384;               // image width * height
+constexpr uint64_t kMaxTexels = uint64_t{kMaxImageSize} * kMaxImageSize;  // one procedural texture
+constexpr int64_t kMaxCells = 65536;
+constexpr size_t kMaxQuotedChars = 80;
+
+// ---------------------------------------------------------------------------------------------
+// Message formatting
+
+// JSON-escaped and quoted, so user text (a key, a path) keeps a message on one line.
+std::string quote(const std::string& text) {
+  std::string shown = text.size() > kMaxQuotedChars ? text.substr(0, kMaxQuotedChars) + "..." : text;
+  return json(shown).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+// Control characters (a newline in a file name, say) would break the one-line promise.
+std::string oneLine(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return text;
+}
+
+std::string formatNumber(double value) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "infinity" : "-infinity";
+  return json(value).dump();
+}
+
+// A short description of a JSON value, for "expected X, got Y".
+std::string describe(const json& value) {
+  switch (value.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return value.get<bool>() ? "true" : "false";
+    case json::value_t::string: return "string " + quote(value.get_ref<const std::string&>());
+    case json::value_t::number_float: return formatNumber(value.get<double>());
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned: return value.dump();
+    case json::value_t::array: return "an array of " + std::to_string(value.size()) + " element(s)";
+    case json::value_t::object: return "an object";
+    default: return value.type_name();
+  }
+}
+
+template <typename Range>
+std::string join(const Range& names) {
+  std::string out;
+  for (const auto& name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+std::string countPhrase(size_t min, size_t max) {
+  if (min == max) return std::to_string(min);
+  if (max == min + 1) return std::to_string(min) + " or " + std::to_string(max);
+  return std::to_string(min) + " to " + std::to_string(max);
+}
+
+// ---------------------------------------------------------------------------------------------
+// JSON paths: `objects[2].transform.scale[1]`; keys that are not plain identifiers are quoted.
+
+bool isPlainKey(const std::string& key) {
+  auto plain = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  };
+  return !key.empty() && std::all_of(key.begin(), key.end(), plain);
+}
+
+std::string childPath(const std::string& parent, const std::string& key) {
+  if (!isPlainKey(key)) return parent + "[" + quote(key) + "]";
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string indexPath(const std::string& parent, size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+[[noreturn]] void throwAt(const fs::path& file, const std::string& path, const std::string& what) {
+  throw InputError(oneLine(file.string() + ": " + (path.empty() ? "<root>" : path) + ": " + what));
+}
+
+[[noreturn]] void throwFile(const fs::path& file, const std::string& what) {
+  throw InputError(oneLine(file.string() + ": " + what));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cursors: a JSON value with its path, and an object whose keys were checked.
+
+class Node {
+ public:
+  Node(const json& value, std::string path, const fs::path& file)
+      : value_(&value), path_(std::move(path)), file_(&file) {}
+
+  const json& value() const { return *value_; }
+  const std::string& path() const { return path_; }
+  const fs::path& file() const { return *file_; }
+
+  Node child(const std::string& key, const json& value) const {
+    return Node(value, childPath(path_, key), *file_);
+  }
+  Node element(size_t index) const { return Node((*value_)[index], indexPath(path_, index), *file_); }
+
+  [[noreturn]] void fail(const std::string& what) const { throwAt(*file_, path_, what); }
+  [[noreturn]] void expected(const std::string& what) const {
+    fail("expected " + what + ", got " + describe(*value_));
+  }
+
+ private:
+  const json* value_;
+  std::string path_;
+  const fs::path* file_;
+};
+
+using KeyList = std::vector<std::string_view>;
+
+class ObjectNode {
+ public:
+  // Fails unless `node` is an object whose keys are all in `allowed` (typo protection).
+  ObjectNode(const Node& node, const KeyList& allowed, const std::string& unknownWhat = "unknown key")
+      : node_(node) {
+    if (!node.value().is_object()) node.expected("an object");
+    for (const auto& item : node.value().items()) {
+      if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
+        node.child(item.key(), item.value()).fail(unknownWhat + "; allowed here: " + join(allowed));
+    }
+  }
+
+  std::optional<Node> get(const std::string& key) const {
+    auto it = node_.value().find(key);
+    if (it == node_.value().end()) return std::nullopt;
+    return node_.child(key, *it);
+  }
+
+  Node require(const std::string& key, const std::string& hint = "") const {
+    if (auto found = get(key)) return *found;
+    failAt(key, "required field is missing" + hint);
+  }
+
+  [[noreturn]] void failAt(const std::string& key, const std::string& what) const {
+    throwAt(node_.file(), childPath(node_.path(), key), what);
+  }
+
+  const Node& node() const { return node_; }
+
+ private:
+  Node node_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Scalars
+
+// A finite number that fits a float and satisfies `ok`, else "expected <expectation>, got ...".
+template <typename Pred>
+float readFloatWhere(const Node& n, Pred ok, const std::string& expectation) {
+  const json& v = n.value();
+  double d = v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  if (std::isfinite(d) && std::fabs(d) > FLT_MAX)
+    n.fail("number " + formatNumber(d) + " is out of range for a 32-bit float");
+  if (!std::isfinite(d) || !ok(static_cast<float>(d))) n.expected(expectation);
+  return static_cast<float>(d);
+}
+
+float readFloat(const Node& n) {
+  return readFloatWhere(n, [](float) { return true; }, "a finite number");
+}
+float readPositive(const Node& n) {
+  return readFloatWhere(n, [](float x) { return x > 0.0f; }, "a positive finite number");
+}
+float readNonNegative(const Node& n) {
+  return readFloatWhere(n, [](float x) { return x >= 0.0f; }, "a non-negative finite number");
+}
+float readNonZero(const Node& n) {
+  return readFloatWhere(n, [](float x) { return x != 0.0f; }, "a non-zero finite number");
+}
+float readUnit(const Node& n) {
+  return readFloatWhere(n, [](float x) { return x >= 0.0f && x <= 1.0f; }, "a number from 0 to 1");
+}
+
+// An integral number (512 and 512.0 both count) in [lo, hi].
+int64_t readInteger(const Node& n, int64_t lo, int64_t hi) {
+  const json& v = n.value();
+  auto bad = [&]() {
+    n.expected("an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+  };
+  if (!v.is_number()) bad();
+  if (v.is_number_unsigned()) {
+    uint64_t u = v.get<uint64_t>();
+    if (u > static_cast<uint64_t>(hi) || static_cast<int64_t>(u) < lo) bad();
+    return static_cast<int64_t>(u);
+  }
+  if (v.is_number_integer()) {
+    int64_t i = v.get<int64_t>();
+    if (i < lo || i > hi) bad();
+    return i;
+  }
+  double d = v.get<double>();
+  if (!std::isfinite(d) || std::floor(d) != d || d < static_cast<double>(lo) ||
+      d > static_cast<double>(hi))
+    bad();
+  return static_cast<int64_t>(d);
+}
+
+const std::string& readString(const Node& n) {
+  if (!n.value().is_string()) n.expected("a string");
+  return n.value().get_ref<const std::string&>();
+}
+
+template <typename T>
+struct Named {
+  std::string_view name;
+  T value;
+};
+
+template <typename T, size_t N>
+T readEnum(const Node& n, const Named<T> (&table)[N]) {
+  if (n.value().is_string()) {
+    const std::string& text = n.value().get_ref<const std::string&>();
+    for (const auto& entry : table)
+      if (entry.name == text) return entry.value;
+  }
+  std::vector<std::string_view> names;
+  for (const auto& entry : table) names.push_back(entry.name);
+  n.expected("one of " + join(names));
+}
+
+constexpr Named<ColorSpace> kColorSpaces[] = {{"srgb", ColorSpace::Srgb},
+                                              {"linear", ColorSpace::Linear}};
+constexpr Named<TextureSource> kTextureSources[] = {{"procedural", TextureSource::Procedural},
+                                                    {"file", TextureSource::File}};
+constexpr Named<ProceduralPattern> kPatterns[] = {{"checkerboard", ProceduralPattern::Checkerboard},
+                                                  {"grid", ProceduralPattern::GridLines},
+                                                  {"zone_plate", ProceduralPattern::ZonePlate},
+                                                  {"noise", ProceduralPattern::ValueNoise},
+                                                  {"ramp", ProceduralPattern::Ramp}};
+constexpr Named<TexelFormat> kFormats[] = {{"rgba8", TexelFormat::Rgba8},
+                                           {"rgba16", TexelFormat::Rgba16},
+                                           {"rgba16f", TexelFormat::Rgba16F},
+                                           {"rgba32f", TexelFormat::Rgba32F}};
+constexpr Named<WrapMode> kWrapModes[] = {{"repeat", WrapMode::Repeat},
+                                          {"mirrored_repeat", WrapMode::MirroredRepeat},
+                                          {"clamp_to_edge", WrapMode::ClampToEdge},
+                                          {"clamp_to_border", WrapMode::ClampToBorder}};
+constexpr Named<BorderColor> kBorderColors[] = {
+    {"transparent_black", BorderColor::TransparentBlack},
+    {"opaque_black", BorderColor::OpaqueBlack},
+    {"opaque_white", BorderColor::OpaqueWhite}};
+constexpr Named<ShapeType> kShapes[] = {{"plane", ShapeType::Plane},
+                                        {"quad", ShapeType::Quad},
+                                        {"cube", ShapeType::Cube},
+                                        {"sphere", ShapeType::Sphere},
+                                        {"cylinder", ShapeType::Cylinder}};
+constexpr Named<ShadingModel> kShadingModels[] = {{"unlit", ShadingModel::Unlit},
+                                                  {"lambert", ShadingModel::Lambert}};
+constexpr Named<Interpolation> kInterpolations[] = {{"perspective", Interpolation::Perspective},
+                                                    {"affine", Interpolation::Affine}};
+
+// ---------------------------------------------------------------------------------------------
+// Arrays, vectors, colours
+
+// An array of min..max elements, each read by `reader` (with its own `[i]` path).
+template <typename Reader>
+auto readArray(const Node& n, size_t min, size_t max, const std::string& what, Reader reader) {
+  const json& v = n.value();
+  if (!v.is_array() || v.size() < min || v.size() > max)
+    n.expected("an array of " + countPhrase(min, max) + " " + what);
+  std::vector<decltype(reader(n))> out;
+  out.reserve(v.size());
+  for (size_t i = 0; i < v.size(); ++i) out.push_back(reader(n.element(i)));
+  return out;
+}
+
+glm::vec3 readVec3(const Node& n) {
+  auto c = readArray(n, 3, 3, "numbers", readFloat);
+  return {c[0], c[1], c[2]};
+}
+
+// [r,g,b] or (with alpha) [r,g,b,a]; linear, non-negative, alpha at most 1; 3 components: alpha 1.
+glm::vec4 readColor(const Node& n, bool allowAlpha) {
+  auto c = readArray(n, 3, allowAlpha ? 4 : 3, "non-negative numbers", readNonNegative);
+  glm::vec4 color(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0f);
+  if (color.a > 1.0f) n.element(3).expected("an alpha from 0 to 1");
+  return color;
+}
+
+double length(const glm::dvec3& v) { return std::sqrt(glm::dot(v, v)); }
+
+// ---------------------------------------------------------------------------------------------
+// Top-level sections
+
+void parseImage(const Node& n, SceneDesc& scene) {
+  ObjectNode obj(n, {"width", "height"});
+  if (auto v = obj.get("width")) scene.width = static_cast<uint32_t>(readInteger(*v, 1, kMaxImageSize));
+  if (auto v = obj.get("height")) scene.height = static_cast<uint32_t>(readInteger(*v, 1, kMaxImageSize));
+  if (uint64_t{scene.width} * scene.height > kMaxPixels)
+    n.fail("image is " + std::to_string(scene.width) + " x " + std::to_string(scene.height) +
+           " pixels; the limit is 16384 x 16384 pixels in all");
+}
+
+void checkCameraFrame(const ObjectNode& obj, const CameraDesc& camera) {
+  glm::dvec3 position(camera.position), target(camera.target), up(camera.up);
+  glm::dvec3 view = target - position;
+  double extent = std::max({1.0, length(position), length(target)});
+  if (length(view) <= 1e-6 * extent)
+    obj.failAt("target", "camera position and target are the same point");
+  if (length(up) == 0.0) obj.failAt("up", "up vector has zero length");
+  if (length(glm::cross(view, up)) <= 1e-4 * length(view) * length(up))
+    obj.failAt("up", "camera looks along its up vector (the view direction target - position is "
+                     "parallel to up)");
+}
+
+void parseCamera(const Node& n, CameraDesc& camera) {
+  ObjectNode obj(n, {"position", "target", "up", "fov_y", "near", "far"});
+  if (auto v = obj.get("position")) camera.position = readVec3(*v);
+  if (auto v = obj.get("target")) camera.target = readVec3(*v);
+  if (auto v = obj.get("up")) camera.up = readVec3(*v);
+  if (auto v = obj.get("fov_y"))
+    camera.fov_y_degrees = readFloatWhere(*v, [](float x) { return x > 0.0f && x < 180.0f; },
+                                          "a vertical field of view in degrees, above 0 and below 180");
+  if (auto v = obj.get("near")) camera.near_plane = readPositive(*v);
+  if (auto v = obj.get("far")) camera.far_plane = readFloat(*v);
+  if (!(camera.far_plane > camera.near_plane))
+    obj.failAt(obj.get("far") ? "far" : "near",
+               "far (" + formatNumber(camera.far_plane) + ") must be greater than near (" +
+                   formatNumber(camera.near_plane) + ")");
+  checkCameraFrame(obj, camera);
+}
+
+void parseShading(const Node& n, ShadingDesc& shading) {
+  ObjectNode obj(n, {"model", "light_direction", "light_color", "ambient"});
+  if (auto v = obj.get("model")) shading.model = readEnum(*v, kShadingModels);
+  if (auto v = obj.get("light_direction")) {
+    shading.light_direction = readVec3(*v);
+    if (length(glm::dvec3(shading.light_direction)) == 0.0) v->fail("light direction has zero length");
+  }
+  if (auto v = obj.get("light_color")) shading.light_color = glm::vec3(readColor(*v, false));
+  if (auto v = obj.get("ambient")) shading.ambient = readUnit(*v);
+}
+
+// "repeat" for all axes, or ["repeat", "clamp_to_edge"(, ...)]: axes not listed repeat the last.
+void parseWrap(const Node& n, std::array<WrapMode, 3>& wrap) {
+  if (n.value().is_string()) {
+    wrap.fill(readEnum(n, kWrapModes));
+    return;
+  }
+  if (!n.value().is_array()) n.expected("a wrap mode name or an array of 1 to 3 names (u, v, w)");
+  auto modes = readArray(n, 1, 3, "wrap mode names (u, v, w)",
+                         [](const Node& e) { return readEnum(e, kWrapModes); });
+  for (size_t axis = 0; axis < 3; ++axis) wrap[axis] = modes[std::min(axis, modes.size() - 1)];
+}
+
+void parseSampler(const Node& n, SamplerDesc& sampler) {
+  ObjectNode obj(n, {"wrap", "max_anisotropy", "lod_bias", "min_lod", "max_lod", "border_color"});
+  if (auto v = obj.get("wrap")) parseWrap(*v, sampler.wrap);
+  if (auto v = obj.get("max_anisotropy"))
+    sampler.max_anisotropy = readFloatWhere(*v, [](float x) { return x >= 1.0f && x <= 16.0f; },
+                                            "a number from 1 to 16");
+  if (auto v = obj.get("lod_bias")) sampler.lod_bias = readFloat(*v);
+  if (auto v = obj.get("min_lod")) sampler.min_lod = readNonNegative(*v);
+  if (auto v = obj.get("max_lod")) sampler.max_lod = readNonNegative(*v);
+  if (sampler.min_lod > sampler.max_lod)
+    obj.failAt(obj.get("min_lod") ? "min_lod" : "max_lod",
+               "min_lod (" + formatNumber(sampler.min_lod) + ") must not exceed max_lod (" +
+                   formatNumber(sampler.max_lod) + ")");
+  if (auto v = obj.get("border_color")) sampler.border_color = readEnum(*v, kBorderColors);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Textures
+
+const KeyList kProceduralKeys = {"type",   "pattern",    "size",      "dimension", "color_space",
+                                 "format", "cells",      "line_width", "frequency", "octaves",
+                                 "seed",   "color_a",    "color_b",   "stops"};
+const KeyList kFileKeys = {"type", "path", "color_space", "dimension", "format"};
+
+void checkTextureName(const Node& n, const std::string& name) {
+  auto allowed = [](char c) { return isPlainKey(std::string(1, c)) || c == '.'; };
+  if (name.empty() || name.size() > kMaxTextureNameLength ||
+      !std::all_of(name.begin(), name.end(), allowed))
+    n.fail("a texture name must be 1 to 64 letters, digits, '_', '-' or '.'");
+}
+
+// `size` (texels per axis) and `dimension`: [w], [w,h] or [w,h,d] gives the dimension; with an
+// explicit dimension, one size applies to every axis.
+void parseTextureSize(const ObjectNode& obj, TextureDesc& tex) {
+  Node sizeNode = obj.require("size", " (texels per axis, e.g. [256, 256])");
+  auto size = readArray(sizeNode, 1, 3, "positive integer sizes", [](const Node& e) {
+    return static_cast<uint32_t>(readInteger(e, 1, kMaxImageSize));
+  });
+  auto dimNode = obj.get("dimension");
+  size_t dimension = dimNode ? static_cast<size_t>(readInteger(*dimNode, 1, 3)) : size.size();
+  if (size.size() != 1 && size.size() != dimension)
+    sizeNode.fail("has " + std::to_string(size.size()) + " sizes but dimension is " +
+                  std::to_string(dimension) + "; give " + std::to_string(dimension) +
+                  " sizes, or one size for every axis");
+  uint64_t texels = 1;
+  for (size_t axis = 0; axis < dimension; ++axis) {
+    tex.size[axis] = size.size() == 1 ? size[0] : size[axis];
+    texels *= tex.size[axis];
+  }
+  if (texels > kMaxTexels)
+    sizeNode.fail("texture has " + std::to_string(texels) + " texels; the limit is " +
+                  std::to_string(kMaxTexels) + " (16384 x 16384)");
+  tex.dimension = static_cast<int>(dimension);
+}
+
+void checkPatternDimension(const ObjectNode& obj, const TextureDesc& tex) {
+  ProceduralPattern pattern = tex.procedural.pattern;
+  int needed = pattern == ProceduralPattern::Ramp ? 1
+               : (pattern == ProceduralPattern::GridLines || pattern == ProceduralPattern::ZonePlate)
+                   ? 2
+                   : 0;
+  if (needed != 0 && tex.dimension != needed)
+    obj.failAt("pattern", "the " + obj.require("pattern").value().get<std::string>() +
+                              " pattern needs a " + std::to_string(needed) + "D texture, but this texture is " +
+                              std::to_string(tex.dimension) + "D");
+}
+
+RampStop parseStop(const Node& n) {
+  ObjectNode obj(n, {"position", "color"});
+  RampStop stop;
+  stop.position = readUnit(obj.require("position"));
+  stop.color = readColor(obj.require("color"), true);
+  return stop;
+}
+
+std::vector<RampStop> parseStops(const Node& n) {
+  auto stops = readArray(n, 2, kMaxRampStops, "stops ({\"position\", \"color\"})", parseStop);
+  for (size_t i = 1; i < stops.size(); ++i)
+    if (stops[i].position < stops[i - 1].position)
+      n.element(i).fail("stop positions must not decrease: this stop is at " +
+                        formatNumber(stops[i].position) + ", the previous one at " +
+                        formatNumber(stops[i - 1].position));
+  return stops;
+}
+
+void parseProcedural(const ObjectNode& obj, TextureDesc& tex) {
+  ProceduralDesc& p = tex.procedural;
+  if (auto v = obj.get("pattern")) p.pattern = readEnum(*v, kPatterns);
+  parseTextureSize(obj, tex);
+  checkPatternDimension(obj, tex);
+  if (auto v = obj.get("cells")) p.cells = static_cast<int>(readInteger(*v, 1, kMaxCells));
+  if (auto v = obj.get("line_width"))
+    p.line_width = readFloatWhere(*v, [](float x) { return x > 0.0f && x <= 1.0f; },
+                                  "a fraction of a cell, above 0 and at most 1");
+  if (auto v = obj.get("frequency")) p.frequency = readPositive(*v);
+  if (auto v = obj.get("octaves")) p.octaves = static_cast<int>(readInteger(*v, 1, 16));
+  if (auto v = obj.get("seed"))
+    p.seed = static_cast<uint32_t>(readInteger(*v, 0, std::numeric_limits<uint32_t>::max()));
+  if (auto v = obj.get("color_a")) p.color_a = readColor(*v, true);
+  if (auto v = obj.get("color_b")) p.color_b = readColor(*v, true);
+  if (p.pattern == ProceduralPattern::Ramp)
+    p.stops = parseStops(obj.require("stops", " (the ramp pattern needs at least 2 stops)"));
+  else if (obj.get("stops"))
+    obj.failAt("stops", "only the ramp pattern uses stops");
+}
+
+void checkReadableFile(const Node& n, const fs::path& file) {
+  std::error_code ec;
+  fs::file_status status = fs::status(file, ec);
+  if (status.type() == fs::file_type::not_found) n.fail("file not found: " + quote(file.string()));
+  if (ec) n.fail("cannot access " + quote(file.string()) + ": " + ec.message());
+  if (fs::is_directory(status)) n.fail(quote(file.string()) + " is a directory, expected an image file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) n.fail("cannot open " + quote(file.string()) + " for reading: " + std::strerror(errno));
+}
+
+void parseFileTexture(const ObjectNode& obj, TextureDesc& tex) {
+  Node pathNode = obj.require("path", " (the image file, relative to the scene file's folder)");
+  const std::string& text = readString(pathNode);
+  if (text.empty()) pathNode.expected("a non-empty file path");
+  if (text.find('\0') != std::string::npos) pathNode.fail("file path contains a NUL character");
+  fs::path path(text);
+  if (path.is_relative()) path = (obj.node().file().parent_path() / path).lexically_normal();
+  checkReadableFile(pathNode, path);
+  tex.path = path;
+  if (auto v = obj.get("dimension")) tex.dimension = static_cast<int>(readInteger(*v, 1, 2));
+}
+
+TextureDesc parseTexture(const Node& n, const std::string& name) {
+  if (!n.value().is_object()) n.expected("a texture object");
+  TextureDesc tex;
+  tex.name = name;
+  auto type = n.value().find("type");
+  if (type != n.value().end()) tex.source = readEnum(n.child("type", *type), kTextureSources);
+  bool file = tex.source == TextureSource::File;
+  ObjectNode obj(n, file ? kFileKeys : kProceduralKeys,
+                 file ? "unknown key for a file texture"
+                      : "unknown key for a procedural texture (the default \"type\"; image files "
+                        "need \"type\": \"file\")");
+  if (auto v = obj.get("color_space")) tex.color_space = readEnum(*v, kColorSpaces);
+  if (auto v = obj.get("format")) {
+    tex.format = readEnum(*v, kFormats);
+    tex.format_given = true;
+  }
+  if (file)
+    parseFileTexture(obj, tex);
+  else
+    parseProcedural(obj, tex);
+  return tex;
+}
+
+void parseTextures(const Node& n, SceneDesc& scene) {
+  if (!n.value().is_object()) n.expected("an object mapping texture names to textures");
+  if (n.value().empty()) n.fail("at least one texture is required");
+  if (n.value().size() > kMaxTextures)
+    n.fail("scene has " + std::to_string(n.value().size()) + " textures; the limit is " +
+           std::to_string(kMaxTextures));
+  for (const auto& item : n.value().items()) {
+    Node texNode = n.child(item.key(), item.value());
+    checkTextureName(texNode, item.key());
+    scene.textures.emplace(item.key(), parseTexture(texNode, item.key()));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Objects
+
+void parseTransform(const Node& n, TransformDesc& transform) {
+  ObjectNode obj(n, {"translate", "rotate", "scale"});
+  if (auto v = obj.get("translate")) transform.translate = readVec3(*v);
+  if (auto v = obj.get("rotate")) transform.rotate_degrees = readVec3(*v);
+  if (auto v = obj.get("scale")) {
+    if (v->value().is_number()) {
+      transform.scale = glm::vec3(readPositive(*v));
+    } else {
+      if (!v->value().is_array()) v->expected("a positive number or an array of 3 positive numbers");
+      auto s = readArray(*v, 3, 3, "positive numbers", readPositive);
+      transform.scale = {s[0], s[1], s[2]};
+    }
+  }
+}
+
+glm::vec3 readUvScale(const Node& n) {
+  if (n.value().is_number()) return glm::vec3(readNonZero(n));
+  if (!n.value().is_array()) n.expected("a non-zero number or an array of 2 or 3 non-zero numbers");
+  auto s = readArray(n, 2, 3, "non-zero numbers", readNonZero);
+  return {s[0], s[1], s.size() == 3 ? s[2] : 1.0f};
+}
+
+glm::vec3 readUvOffset(const Node& n) {
+  auto o = readArray(n, 2, 3, "numbers", readFloat);
+  return {o[0], o[1], o.size() == 3 ? o[2] : 0.0f};
+}
+
+void checkTextureDefined(const Node& n, const std::string& texture, const SceneDesc& scene) {
+  if (scene.textures.count(texture)) return;
+  std::vector<std::string> names;
+  for (const auto& entry : scene.textures) names.push_back(entry.first);
+  n.fail("no texture named " + quote(texture) + " is defined; defined textures: " + join(names));
+}
+
+ObjectDesc parseObject(const Node& n, const SceneDesc& scene) {
+  ObjectNode obj(n, {"shape", "texture", "transform", "uv_scale", "uv_offset", "segments", "rings"});
+  ObjectDesc object;
+  object.shape = readEnum(obj.require("shape"), kShapes);
+  Node texNode = obj.require("texture", " (the name of a texture in \"textures\")");
+  object.texture = readString(texNode);
+  checkTextureDefined(texNode, object.texture, scene);
+  if (auto v = obj.get("transform")) parseTransform(*v, object.transform);
+  if (auto v = obj.get("uv_scale")) object.uv_scale = readUvScale(*v);
+  if (auto v = obj.get("uv_offset")) object.uv_offset = readUvOffset(*v);
+  bool round = object.shape == ShapeType::Sphere || object.shape == ShapeType::Cylinder;
+  if (auto v = obj.get("segments")) {
+    if (!round) v->fail("only sphere and cylinder objects have segments");
+    object.segments = static_cast<int>(readInteger(*v, 3, kMaxSegments));
+  }
+  if (auto v = obj.get("rings")) {
+    if (object.shape != ShapeType::Sphere) v->fail("only sphere objects have rings");
+    object.rings = static_cast<int>(readInteger(*v, 2, kMaxSegments));
+  }
+  return object;
+}
+
+void parseObjects(const Node& n, SceneDesc& scene) {
+  if (!n.value().is_array()) n.expected("an array of objects");
+  // Before looking at any element, so a huge scene fails fast.
+  if (n.value().size() > kMaxObjects)
+    n.fail("scene has " + std::to_string(n.value().size()) + " objects; the limit is " +
+           std::to_string(kMaxObjects));
+  if (n.value().empty()) n.fail("at least one object is required");
+  scene.objects.reserve(n.value().size());
+  for (size_t i = 0; i < n.value().size(); ++i) scene.objects.push_back(parseObject(n.element(i), scene));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Filters
+
+void parseFilters(const Node& n, SceneDesc& scene) {
+  if (!n.value().is_array() || n.value().empty())
+    n.expected("a non-empty array of filter mode names (" + describeFilterModes() + ")");
+  for (size_t i = 0; i < n.value().size(); ++i) {
+    Node e = n.element(i);
+    const std::string& name = readString(e);
+    auto mode = parseFilterMode(name);
+    if (!mode) e.fail("unknown filter mode " + quote(name) + "; available: " + describeFilterModes());
+    if (!isFilterModeAvailable(*mode))
+      e.fail("filter mode " + quote(name) + " is not available in this build; available: " +
+             describeFilterModes());
+    if (std::find(scene.filters.begin(), scene.filters.end(), mode->name) != scene.filters.end())
+      e.fail("filter mode " + quote(name) + " is listed twice");
+    scene.filters.push_back(mode->name);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading the file
+
+// Follows the parser's position, for the path in parse errors, and rejects duplicate keys (which
+// nlohmann would silently collapse) and absurd nesting.
+class ParseTracker {
+ public:
+  explicit ParseTracker(const fs::path& file) : file_(file) {}
+
+  bool onEvent(json::parse_event_t event, const json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        if (frames_.size() >= kMaxJsonDepth)
+          throwAt(file_, path(), "JSON is nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+        frames_.push_back(Frame{event == json::parse_event_t::object_start});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        frames_.pop_back();
+        elementDone();
+        break;
+      case json::parse_event_t::key: {
+        Frame& frame = frames_.back();
+        frame.key = parsed.get<std::string>();
+        frame.pending = true;
+        if (!frame.keys.insert(frame.key).second) throwAt(file_, path(), "duplicate key " + quote(frame.key));
+        break;
+      }
+      case json::parse_event_t::value:
+        elementDone();
+        break;
+    }
+    return true;
+  }
+
+  // The path of the value being parsed (for an array: the element after the last complete one).
+  std::string path() const {
+    std::string out;
+    for (const Frame& frame : frames_) {
+      if (!frame.object)
+        out = indexPath(out, frame.count);
+      else if (frame.pending)
+        out = childPath(out, frame.key);
+      else
+        break;
+    }
+    return out;
+  }
+
+ private:
+  struct Frame {
+    bool object = false;
+    std::set<std::string> keys;
+    std::string key;
+    bool pending = false;  // object: `key` was read, its value is not complete
+    size_t count = 0;      // array: complete elements
+  };
+
+  void elementDone() {
+    if (frames_.empty()) return;
+    Frame& frame = frames_.back();
+    if (frame.object)
+      frame.pending = false;
+    else
+      ++frame.count;
+  }
+
+  const fs::path& file_;
+  std::vector<Frame> frames_;
+};
+
+// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ..."
+std::string withoutExceptionTag(const std::string& what) {
+  if (what.rfind("[json.exception.", 0) == 0) {
+    size_t end = what.find("] ");
+    if (end != std::string::npos) return what.substr(end + 2);
+  }
+  return what;
+}
+
+json parseJsonText(const std::string& text, const fs::path& file) {
+  ParseTracker tracker(file);
+  try {
+    return json::parse(text, [&tracker](int, json::parse_event_t event, json& parsed) {
+      return tracker.onEvent(event, parsed);
+    });
+  } catch (const json::parse_error& e) {
+    throwAt(file, tracker.path(), "malformed JSON: " + withoutExceptionTag(e.what()) + " (byte " +
+                                      std::to_string(e.byte) + ")");
+  } catch (const json::exception& e) {
+    // out_of_range 406: a number such as 1e999 that overflows a double.
+    throwAt(file, tracker.path(), "invalid JSON: " + withoutExceptionTag(e.what()));
+  }
+}
+
+std::string readSceneText(const fs::path& file) {
+  std::error_code ec;
+  fs::file_status status = fs::status(file, ec);
+  if (status.type() == fs::file_type::not_found) throwFile(file, "no such scene file");
+  if (ec) throwFile(file, "cannot access the scene file: " + ec.message());
+  if (fs::is_directory(status)) throwFile(file, "is a directory, expected a scene file (JSON)");
+  if (!fs::is_regular_file(status)) throwFile(file, "is not a regular file, expected a scene file (JSON)");
+  std::uintmax_t size = fs::file_size(file, ec);
+  if (ec) throwFile(file, "cannot read the scene file's size: " + ec.message());
+  if (size == 0) throwFile(file, "the scene file is empty (0 bytes), expected a JSON object");
+  if (size > kMaxSceneFileBytes)
+    throwFile(file, "the scene file is " + std::to_string(size) + " bytes; the limit is " +
+                        std::to_string(kMaxSceneFileBytes));
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throwFile(file, std::string("cannot open the scene file for reading: ") + std::strerror(errno));
+  std::string text(static_cast<size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (in.bad()) throwFile(file, "error while reading the scene file");
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.empty()) throwFile(file, "the scene file is empty (0 bytes), expected a JSON object");
+  return text;
+}
+
+const KeyList kRootKeys = {"description", "image",   "camera",   "background", "interpolation",
+                           "shading",     "sampler", "textures", "objects",    "filters"};
+
+SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
+  ObjectNode obj(Node(root, "", file), kRootKeys);
+  SceneDesc scene;
+  scene.name = file.stem().string();
+  scene.file = file;
+  if (auto v = obj.get("description")) scene.description = readString(*v);
+  if (auto v = obj.get("image")) parseImage(*v, scene);
+  if (auto v = obj.get("camera")) parseCamera(*v, scene.camera);
+  if (auto v = obj.get("background")) scene.background = readColor(*v, true);
+  if (auto v = obj.get("interpolation")) scene.interpolation = readEnum(*v, kInterpolations);
+  if (auto v = obj.get("shading")) parseShading(*v, scene.shading);
+  if (auto v = obj.get("sampler")) parseSampler(*v, scene.sampler);
+  parseTextures(obj.require("textures", " (an object mapping texture names to textures)"), scene);
+  parseObjects(obj.require("objects", " (an array of objects)"), scene);
+  parseFilters(obj.require("filters", " (an array of filter mode names)"), scene);
+  return scene;
+}
+
+}  // namespace
+
+SceneDesc parseScene(const nlohmann::json& root, const std::filesystem::path& file) {
+  try {
+    return parseSceneRoot(root, file);
+  } catch (const json::exception& e) {  // a check missed above; still bad input, still one line
+    throwFile(file, "invalid scene: " + withoutExceptionTag(e.what()));
+  }
+}
+
+SceneDesc loadSceneFile(const std::filesystem::path& file) {
+  return parseScene(parseJsonText(readSceneText(file), file), file);
+}
+
+}  // namespace tf

@@ -1,0 +1,101 @@
+// OpenImageIO-based image loading, expanded to RGBA.
+#include "texture/image_file.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cstring>
+
+#include "core/errors.h"
+#include "texture/texel_format.h"
+
+namespace tf {
+
+namespace {
+
+TexelFormat formatFor(OIIO::TypeDesc type) {
+  switch (type.basetype) {
+    case OIIO::TypeDesc::UINT8:
+    case OIIO::TypeDesc::INT8: return TexelFormat::Rgba8;
+    case OIIO::TypeDesc::UINT16:
+    case OIIO::TypeDesc::INT16: return TexelFormat::Rgba16;
+    case OIIO::TypeDesc::HALF: return TexelFormat::Rgba16F;
+    default: return TexelFormat::Rgba32F;
+  }
+}
+
+OIIO::TypeDesc typeFor(TexelFormat format) {
+  switch (format) {
+    case TexelFormat::Rgba8: return OIIO::TypeDesc::UINT8;
+    case TexelFormat::Rgba16: return OIIO::TypeDesc::UINT16;
+    case TexelFormat::Rgba16F: return OIIO::TypeDesc::HALF;
+    case TexelFormat::Rgba32F: return OIIO::TypeDesc::FLOAT;
+  }
+  return OIIO::TypeDesc::FLOAT;
+}
+
+// The bit pattern of "1.0" (opaque alpha) in each format.
+void writeOne(uint8_t* dst, TexelFormat format) {
+  switch (format) {
+    case TexelFormat::Rgba8: *dst = 255; break;
+    case TexelFormat::Rgba16: { uint16_t v = 65535; std::memcpy(dst, &v, 2); break; }
+    case TexelFormat::Rgba16F: { uint16_t v = 0x3c00; std::memcpy(dst, &v, 2); break; }
+    case TexelFormat::Rgba32F: { float v = 1.0f; std::memcpy(dst, &v, 4); break; }
+  }
+}
+
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s.empty() ? "unknown error" : s;
+}
+
+}  // namespace
+
+TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimension, const std::string& field,
+                         std::optional<TexelFormat> format) {
+  std::string where = path.string() + ": " + field + ": ";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where + "not a readable file");
+  if (std::filesystem::file_size(path, ec) == 0) throw InputError(where + "the file is empty");
+  auto input = OIIO::ImageInput::open(path.string());
+  if (!input) throw InputError(where + "cannot read image: " + oneLine(OIIO::geterror()));
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    throw InputError(where + "the image header has no pixels");
+  if (spec.depth > 1) throw InputError(where + "volume images are not supported (depth " + std::to_string(spec.depth) + ")");
+  if (static_cast<uint64_t>(spec.width) > max_dimension || static_cast<uint64_t>(spec.height) > max_dimension)
+    throw InputError(where + "image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                     ", larger than the device limit of " + std::to_string(max_dimension) + " per axis");
+
+  TexelImage image;
+  image.width = static_cast<uint32_t>(spec.width);
+  image.height = static_cast<uint32_t>(spec.height);
+  image.format = format ? *format : formatFor(spec.format);
+  OIIO::TypeDesc type = typeFor(image.format);
+  const int channels = spec.nchannels;
+  const int used = std::min(channels, 4);
+  const size_t channel_bytes = type.size();
+  const size_t pixels = size_t(image.width) * image.height;
+  std::vector<uint8_t> raw(pixels * used * channel_bytes);
+  if (!input->read_image(0, 0, 0, used, type, raw.data()))
+    throw InputError(where + "cannot decode image (corrupt or truncated): " + oneLine(input->geterror()));
+  input->close();
+
+  // Expand to RGBA: grey -> (g,g,g,1), grey+alpha -> (g,g,g,a), RGB -> (r,g,b,1).
+  image.bytes.resize(pixels * 4 * channel_bytes);
+  for (size_t p = 0; p < pixels; ++p) {
+    const uint8_t* src = raw.data() + p * used * channel_bytes;
+    uint8_t* dst = image.bytes.data() + p * 4 * channel_bytes;
+    auto channel = [&](int c) { return src + c * channel_bytes; };
+    const uint8_t* rgb[3] = {channel(0), used >= 3 ? channel(1) : channel(0), used >= 3 ? channel(2) : channel(0)};
+    for (int c = 0; c < 3; ++c) std::memcpy(dst + c * channel_bytes, rgb[c], channel_bytes);
+    if (used == 4 || used == 2)
+      std::memcpy(dst + 3 * channel_bytes, channel(used - 1), channel_bytes);
+    else
+      writeOne(dst + 3 * channel_bytes, image.format);
+  }
+  return image;
+}
+
+}  // namespace tf

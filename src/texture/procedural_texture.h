@@ -1,0 +1,29 @@
+// Records the compute dispatch that generates a procedural texture into a texel buffer.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "scene/scene.h"
+#include "shared_types.h"
+#include "vk/pipelines.h"
+#include "vk/resources.h"
+
+namespace tf {
+
+class Device;
+class ShaderLibrary;
+
+// The push constants procedural.comp reads for `desc`.
+gpu::ProceduralPush proceduralPush(const TextureDesc& desc);
+
+// Owns what the dispatch needs until the command buffer has run.
+struct ProceduralJob {
+  Pipeline pipeline;
+  Buffer stops;
+};
+
+// Records the dispatch that fills `texels` (size >= texel count * bytes per texel).
+ProceduralJob recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
+                                      const TextureDesc& desc, const Buffer& texels);
+
+}  // namespace tf

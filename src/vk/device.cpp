@@ -1,0 +1,311 @@
+// Instance, validation layer, device choice and the logical device.
+#include "vk/device.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+#include "core/errors.h"
+#include "vk/vk_check.h"
+
+namespace tf {
+
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+constexpr const char* kInstallHint =
+    "install lavapipe and the Vulkan loader: apt-get install mesa-vulkan-drivers libvulkan1";
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+const char* deviceTypeName(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+  }
+}
+
+bool layerAvailable(const char* name) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+  std::vector<VkLayerProperties> layers(count);
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+  return std::any_of(layers.begin(), layers.end(),
+                     [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+}
+
+VkInstance createBareInstance(const std::vector<const char*>& layers,
+                              const std::vector<const char*>& extensions, const void* next) {
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "texfilter";
+  app.apiVersion = VK_API_VERSION_1_3;
+  VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  info.pNext = next;
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = static_cast<uint32_t>(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  VkInstance instance = VK_NULL_HANDLE;
+  VkResult result = vkCreateInstance(&info, nullptr, &instance);
+  if (result == VK_ERROR_INCOMPATIBLE_DRIVER || result == VK_ERROR_INITIALIZATION_FAILED)
+    throw DeviceError(std::string("no Vulkan 1.3 driver could be loaded (") + vkResultName(result) +
+                      "); " + kInstallHint);
+  VK_CHECK(result);
+  return instance;
+}
+
+std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
+  std::vector<VkPhysicalDevice> devices(count);
+  VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
+  return devices;
+}
+
+}  // namespace
+
+bool validationRequestedByEnvironment() {
+  const char* value = std::getenv("TEXFILTER_VALIDATE");
+  return value && std::strcmp(value, "0") != 0 && *value != '\0';
+}
+
+Device::Device(const DeviceOptions& options) {
+  createInstance(options);
+  choosePhysicalDevice(options.device_selector);
+  createDevice(options);
+  if (options.verbose) {
+    std::cerr << "device: " << properties_.deviceName << " (" << deviceTypeName(properties_.deviceType)
+              << ", Vulkan " << VK_API_VERSION_MAJOR(properties_.apiVersion) << "."
+              << VK_API_VERSION_MINOR(properties_.apiVersion) << "."
+              << VK_API_VERSION_PATCH(properties_.apiVersion) << ")"
+              << (validationEnabled() ? ", validation on" : "") << "\n";
+  }
+}
+
+Device::~Device() {
+  if (device_) {
+    vkDeviceWaitIdle(device_);
+    vkDestroyFence(device_, fence_, nullptr);
+    vkDestroyCommandPool(device_, command_pool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+  }
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+VKAPI_ATTR VkBool32 VKAPI_CALL Device::debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                     VkDebugUtilsMessageTypeFlagsEXT,
+                                                     const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                     void* user) {
+  auto* self = static_cast<Device*>(user);
+  if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+    self->validation_messages_.fetch_add(1);
+    std::cerr << "validation: " << (data && data->pMessage ? data->pMessage : "(no message)") << "\n";
+  }
+  return VK_FALSE;
+}
+
+void Device::createInstance(const DeviceOptions& options) {
+  std::vector<const char*> layers;
+  std::vector<const char*> extensions = options.instance_extensions;
+  bool validation = options.validation || validationRequestedByEnvironment();
+  if (validation) {
+    if (!layerAvailable(kValidationLayer))
+      throw DeviceError(std::string("validation requested but ") + kValidationLayer +
+                        " is not installed: apt-get install vulkan-validationlayers");
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                   VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  messenger_info.pfnUserCallback = &Device::debugCallback;
+  messenger_info.pUserData = this;
+  instance_ = createBareInstance(layers, extensions, validation ? &messenger_info : nullptr);
+  if (validation) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) throw DeviceError("vkCreateDebugUtilsMessengerEXT is missing although validation is on");
+    VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
+  }
+}
+
+void Device::choosePhysicalDevice(const std::string& selector) {
+  auto devices = physicalDevices(instance_);
+  if (devices.empty()) throw DeviceError(std::string("no Vulkan device found; ") + kInstallHint);
+  auto driverId = [](VkPhysicalDevice d) {
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    vkGetPhysicalDeviceProperties2(d, &props);
+    return driver.driverID;
+  };
+  auto nameOf = [](VkPhysicalDevice d) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(d, &p);
+    return std::string(p.deviceName);
+  };
+  if (selector.empty()) {
+    physical_ = devices.front();
+    for (auto d : devices)
+      if (driverId(d) == VK_DRIVER_ID_MESA_LLVMPIPE) { physical_ = d; break; }
+  } else if (std::all_of(selector.begin(), selector.end(), ::isdigit)) {
+    size_t index = std::stoul(selector);
+    if (index >= devices.size())
+      throw InputError("--device: index " + selector + " out of range; " + std::to_string(devices.size()) +
+                       " device(s) found (texfilter devices lists them)");
+    physical_ = devices[index];
+  } else {
+    for (auto d : devices)
+      if (lower(nameOf(d)).find(lower(selector)) != std::string::npos) { physical_ = d; break; }
+    if (!physical_)
+      throw InputError("--device: no device name contains '" + selector + "' (texfilter devices lists them)");
+  }
+  vkGetPhysicalDeviceProperties(physical_, &properties_);
+  vkGetPhysicalDeviceFeatures(physical_, &features_);
+  is_lavapipe_ = driverId(physical_) == VK_DRIVER_ID_MESA_LLVMPIPE;
+  if (properties_.apiVersion < VK_API_VERSION_1_3)
+    throw DeviceError(std::string(properties_.deviceName) + " supports only Vulkan " +
+                      std::to_string(VK_API_VERSION_MAJOR(properties_.apiVersion)) + "." +
+                      std::to_string(VK_API_VERSION_MINOR(properties_.apiVersion)) +
+                      "; texfilter needs 1.3; " + kInstallHint);
+}
+
+void Device::createDevice(const DeviceOptions& options) {
+  uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, families.data());
+  bool found = false;
+  for (uint32_t i = 0; i < count; ++i) {
+    VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+    if ((families[i].queueFlags & need) == need && families[i].timestampValidBits > 0) {
+      queue_family_ = i;
+      found = true;
+      break;
+    }
+  }
+  if (!found) throw DeviceError(name() + " has no graphics+compute queue with timestamps");
+
+  VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &features13};
+  VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features12};
+  vkGetPhysicalDeviceFeatures2(physical_, &supported);
+  if (!features13.dynamicRendering || !features13.synchronization2)
+    throw DeviceError(name() + " lacks dynamicRendering or synchronization2; " + kInstallHint);
+
+  VkPhysicalDeviceVulkan13Features enable13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  enable13.dynamicRendering = VK_TRUE;
+  enable13.synchronization2 = VK_TRUE;
+  enable13.maintenance4 = features13.maintenance4;
+  VkPhysicalDeviceVulkan12Features enable12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &enable13};
+  enable12.hostQueryReset = features12.hostQueryReset;
+  enable12.scalarBlockLayout = features12.scalarBlockLayout;
+  enable12.shaderFloat16 = features12.shaderFloat16;
+  VkPhysicalDeviceFeatures2 enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enable12};
+  enable.features.samplerAnisotropy = features_.samplerAnisotropy;
+  enable.features.shaderFloat64 = features_.shaderFloat64;
+  enable.features.shaderInt64 = features_.shaderInt64;
+  enable.features.fragmentStoresAndAtomics = features_.fragmentStoresAndAtomics;
+  enable.features.shaderStorageImageWriteWithoutFormat = features_.shaderStorageImageWriteWithoutFormat;
+
+  std::vector<const char*> extensions;
+  extensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
+  if (options.swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+
+  float priority = 1.0f;
+  VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queue_info.queueFamilyIndex = queue_family_;
+  queue_info.queueCount = 1;
+  queue_info.pQueuePriorities = &priority;
+  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &enable};
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queue_info;
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+
+  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pool_info.queueFamilyIndex = queue_family_;
+  VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_));
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VK_CHECK(vkCreateFence(device_, &fence_info, nullptr, &fence_));
+}
+
+double Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record) const {
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = command_pool_;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+  struct Free {
+    VkDevice d; VkCommandPool p; VkCommandBuffer c;
+    ~Free() { vkFreeCommandBuffers(d, p, 1, &c); }
+  } free_guard{device_, command_pool_, cmd};
+
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+  record(cmd);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+
+  VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  cmd_info.commandBuffer = cmd;
+  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &cmd_info;
+  VK_CHECK(vkResetFences(device_, 1, &fence_));
+  auto start = std::chrono::steady_clock::now();
+  VK_CHECK(vkQueueSubmit2(queue_, 1, &submit, fence_));
+  VK_CHECK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX));
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+uint32_t Device::findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags flags) const {
+  VkPhysicalDeviceMemoryProperties memory;
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memory);
+  for (uint32_t i = 0; i < memory.memoryTypeCount; ++i)
+    if ((type_bits & (1u << i)) && (memory.memoryTypes[i].propertyFlags & flags) == flags) return i;
+  throw DeviceError(name() + " has no memory type with the required properties");
+}
+
+bool Device::formatSupports(VkFormat format, VkFormatFeatureFlags2 features, bool optimal_tiling) const {
+  VkFormatProperties3 props3{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3};
+  VkFormatProperties2 props{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_2, &props3};
+  vkGetPhysicalDeviceFormatProperties2(physical_, format, &props);
+  VkFormatFeatureFlags2 have = optimal_tiling ? props3.optimalTilingFeatures : props3.linearTilingFeatures;
+  return (have & features) == features;
+}
+
+std::vector<std::string> Device::listDevices() {
+  VkInstance instance = createBareInstance({}, {}, nullptr);
+  std::vector<std::string> lines;
+  auto devices = physicalDevices(instance);
+  for (size_t i = 0; i < devices.size(); ++i) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(devices[i], &p);
+    lines.push_back(std::to_string(i) + ": " + p.deviceName + " (" + deviceTypeName(p.deviceType) + ")");
+  }
+  vkDestroyInstance(instance, nullptr);
+  return lines;
+}
+
+}  // namespace tf

@@ -1,0 +1,79 @@
+// The Vulkan instance, the optional Khronos validation layer with a message counter, the choice
+// of physical device (lavapipe by default), the logical device and its one queue.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tf {
+
+struct DeviceOptions {
+  std::string device_selector;           // "" = lavapipe if present, else an index or a name part
+  bool validation = false;               // enable VK_LAYER_KHRONOS_validation
+  bool verbose = false;                  // print the chosen device
+  std::vector<const char*> instance_extensions;  // e.g. the ones GLFW needs for a window
+  bool swapchain = false;                // enable VK_KHR_swapchain on the device
+};
+
+// Reads TEXFILTER_VALIDATE=1 from the environment (the tests set it).
+bool validationRequestedByEnvironment();
+
+class Device {
+ public:
+  explicit Device(const DeviceOptions& options);
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physical() const { return physical_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  uint32_t queueFamily() const { return queue_family_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  const VkPhysicalDeviceFeatures& features() const { return features_; }
+  bool isLavapipe() const { return is_lavapipe_; }
+  std::string name() const { return properties_.deviceName; }
+
+  // Records commands with `record`, submits them and waits for completion. Returns the wall-clock
+  // seconds from submit to fence signal.
+  double submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
+
+  uint32_t findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+  bool formatSupports(VkFormat format, VkFormatFeatureFlags2 features, bool optimal_tiling = true) const;
+
+  // Validation messages (warnings and errors) seen so far; tests assert it stays 0.
+  uint64_t validationMessageCount() const { return validation_messages_.load(); }
+  bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+
+  // Lists the devices the loader sees, one "index: name (type)" line each.
+  static std::vector<std::string> listDevices();
+
+ private:
+  static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                      VkDebugUtilsMessageTypeFlagsEXT types,
+                                                      const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                      void* user);
+  void createInstance(const DeviceOptions& options);
+  void choosePhysicalDevice(const std::string& selector);
+  void createDevice(const DeviceOptions& options);
+
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queue_family_ = 0;
+  VkCommandPool command_pool_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceFeatures features_{};
+  bool is_lavapipe_ = false;
+  std::atomic<uint64_t> validation_messages_{0};
+};
+
+}  // namespace tf
