@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   using namespace tf;
   CLI::App app{"texfilter: render, build and compare texture filters on Vulkan (lavapipe by default)"};
   app.require_subcommand(1);
+  app.fallthrough();  // global options may also follow the command
   app.footer("Exit codes: 0 success, 1 a comparison fell outside its tolerance, 2 bad input or usage, "
              "3 Vulkan or device failure.");
   GlobalOptions global;

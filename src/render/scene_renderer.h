@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -29,6 +30,7 @@ struct RenderedImage {
   double wall_ms = 0;       // submit to fence
 
   glm::vec4 pixel(uint32_t x, uint32_t y) const {
+    if (x >= width || y >= height) throw std::out_of_range("pixel outside the image");
     const float* p = &rgba[(size_t(y) * width + x) * 4];
     return {p[0], p[1], p[2], p[3]};
   }

@@ -1,0 +1,190 @@
+// The command line as a user runs it: exit codes (0 ok, 2 bad input, 3 device), one-line
+// messages that name the file and field, and no output left behind when a run fails.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "test_util.h"
+
+namespace tf::test {
+namespace {
+
+const char* kScene = R"({
+  "image": {"width": 64, "height": 48},
+  "camera": {"position": [0, 1, 3], "target": [0, 0, 0]},
+  "textures": {"checker": {"type": "procedural", "pattern": "checkerboard", "size": [64, 64]}},
+  "objects": [{"shape": "plane", "texture": "checker"}],
+  "filters": ["hw-nearest", "hw-trilinear"]
+})";
+
+class CliTest : public ::testing::Test {
+ protected:
+  std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+  std::vector<std::string> outputFiles() {
+    std::vector<std::string> names;
+    if (!std::filesystem::exists(dir_ / "out")) return names;
+    for (const auto& e : std::filesystem::directory_iterator(dir_ / "out")) names.push_back(e.path().filename());
+    return names;
+  }
+  CommandResult renderScene(const std::string& json, const std::string& extra = "") {
+    auto scene = dir_.write("scene.json", json);
+    return runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " " + extra);
+  }
+  void writePng(const std::string& name, int w, int h) {
+    std::vector<uint8_t> pixels(size_t(w) * h * 4, 128);
+    auto out = OIIO::ImageOutput::create((dir_ / name).string());
+    ASSERT_TRUE(out && out->open((dir_ / name).string(), OIIO::ImageSpec(w, h, 4, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) && out->close());
+  }
+  std::string fileTextureScene(const std::string& path) {
+    return std::string(R"({"textures": {"photo": {"type": "file", "path": ")") + path +
+           R"("}}, "objects": [{"shape": "quad", "texture": "photo"}], "filters": ["hw-bilinear"]})";
+  }
+  TempDir dir_;
+};
+
+TEST_F(CliTest, HelpExplainsCommandsAndExitCodes) {
+  auto r = runCli("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("render"), std::string::npos);
+  EXPECT_NE(r.output.find("Exit codes"), std::string::npos);
+  auto render = runCli("render --help");
+  EXPECT_EQ(render.exit_code, 0);
+  for (const char* option : {"--filter", "--size", "--interp", "--exr", "--output"})
+    EXPECT_NE(render.output.find(option), std::string::npos) << option;
+}
+
+TEST_F(CliTest, RenderWritesOneImagePerFilterAndPrintsThePaths) {
+  auto r = renderScene(kScene, "--exr --size 32x24");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"scene-hw-nearest.png", "scene-hw-trilinear.png", "scene-hw-nearest.exr"}) {
+    auto path = dir_ / "out" / name;
+    EXPECT_NE(r.output.find(path.string()), std::string::npos) << name;
+    auto in = OIIO::ImageInput::open(path.string());
+    ASSERT_TRUE(in) << name;
+    EXPECT_EQ(in->spec().width, 32);
+    EXPECT_EQ(in->spec().height, 24);
+  }
+  EXPECT_EQ(outputFiles().size(), 4u) << "no temporary files are left";
+}
+
+TEST_F(CliTest, FilterOptionReplacesTheScenesList) {
+  auto r = renderScene(kScene, "--filter hw-bilinear,hw-aniso-4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto files = outputFiles();
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"scene-hw-aniso-4.png", "scene-hw-bilinear.png"}));
+}
+
+TEST_F(CliTest, VerboseNamesTheDeviceAndWhatWasBuilt) {
+  auto r = renderScene(kScene, "--verbose --filter hw-bilinear");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("llvmpipe"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("texture (procedural"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("mip chain"), std::string::npos) << "hw-bilinear needs no mip chain:\n" << r.output;
+  auto t = renderScene(kScene, "--verbose --filter hw-trilinear");
+  EXPECT_NE(t.output.find("mip chain"), std::string::npos) << t.output;
+}
+
+struct BadInput {
+  const char* name;
+  std::string args_or_json;  // a scene text, or (when starting with '!') extra command-line args
+  std::string expected;      // a part of the message
+};
+
+class CliBadInputTest : public CliTest, public ::testing::WithParamInterface<BadInput> {};
+
+TEST_P(CliBadInputTest, ExitsTwoWithOneLineNamingTheField) {
+  const BadInput& c = GetParam();
+  CommandResult r = c.args_or_json.rfind("!", 0) == 0 ? renderScene(kScene, c.args_or_json.substr(1))
+                                                      : renderScene(c.args_or_json);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(c.expected), std::string::npos) << "message: " << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  EXPECT_TRUE(outputFiles().empty()) << "nothing is written on bad input";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInputTest,
+    ::testing::Values(
+        BadInput{"MalformedJson", R"({"image": {"width": 64,})", "scene.json"},
+        BadInput{"UnknownKey", R"({"imagee": {}, "textures": {}, "objects": [], "filters": []})", "imagee"},
+        BadInput{"WrongType", std::string(kScene).replace(std::string(kScene).find("64, \"height\""), 2, "\"64\""),
+                 "image.width"},
+        BadInput{"ZeroSize", std::string(kScene).replace(std::string(kScene).find("[64, 64]"), 8, "[0, 64]"),
+                 "textures.checker.size"},
+        BadInput{"NegativeHeight", std::string(kScene).replace(std::string(kScene).find("48"), 2, "-48"),
+                 "image.height"},
+        BadInput{"InfiniteNumber", std::string(kScene).replace(std::string(kScene).find("[0, 1, 3]"), 9, "[0, 1e999, 3]"),
+                 "camera.position"},
+        BadInput{"CameraAlongUp", std::string(kScene).replace(std::string(kScene).find("[0, 1, 3]"), 9, "[0, 5, 0]"),
+                 "up vector"},
+        BadInput{"UnknownFilter", std::string(kScene).replace(std::string(kScene).find("hw-nearest"), 10, "hw-bogus"),
+                 "filters"},
+        BadInput{"UnknownFilterOption", "!--filter hw-nope", "--filter"},
+        BadInput{"BadSizeOption", "!--size 0x10", "--size"},
+        BadInput{"MissingTextureFile", R"({"textures": {"photo": {"type": "file", "path": "missing.png"}},
+                   "objects": [{"shape": "quad", "texture": "photo"}], "filters": ["hw-bilinear"]})",
+                 "missing.png"}),
+    [](const testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+
+TEST_F(CliTest, TruncatedPngIsABadInputNamingTheFile) {
+  writePng("photo.png", 64, 64);
+  auto full = std::filesystem::file_size(dir_ / "photo.png");
+  std::filesystem::resize_file(dir_ / "photo.png", full / 2);
+  auto r = renderScene(fileTextureScene("photo.png"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("photo.png"), std::string::npos) << r.output;
+  EXPECT_TRUE(outputFiles().empty());
+}
+
+TEST_F(CliTest, ZeroByteImageIsABadInput) {
+  dir_.write("empty.png", "");
+  auto r = renderScene(fileTextureScene("empty.png"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("empty.png"), std::string::npos) << r.output;
+}
+
+TEST_F(CliTest, TextureLargerThanTheDeviceLimitIsABadInput) {
+  // lavapipe's maxImageDimension3D is far below 8192.
+  auto r = renderScene(R"({"textures": {"vol": {"type": "procedural", "pattern": "noise", "size": [8192, 4, 4]}},
+                           "objects": [{"shape": "cube", "texture": "vol"}], "filters": ["hw-bilinear"]})");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("textures.vol.size[0]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("device limit"), std::string::npos) << r.output;
+}
+
+TEST_F(CliTest, SceneThatIsADirectoryIsABadInput) {
+  std::filesystem::create_directories(dir_ / "adir.json");
+  auto r = runCli("render " + quoted(dir_ / "adir.json") + " -o " + quoted(dir_ / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("adir.json"), std::string::npos) << r.output;
+}
+
+TEST_F(CliTest, UnknownDeviceIsABadInput) {
+  // Global options work before and after the command.
+  auto r = renderScene(kScene, "--device no-such-gpu");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  auto scene = dir_.write("s.json", kScene);
+  auto g = runCli("--device no-such-gpu render " + quoted(scene) + " -o " + quoted(dir_ / "out"));
+  EXPECT_EQ(g.exit_code, 2) << g.output;
+  EXPECT_NE(g.output.find("no-such-gpu"), std::string::npos) << g.output;
+}
+
+TEST_F(CliTest, NoVulkanDriverExitsThreeWithAnInstallHint) {
+  auto scene = dir_.write("s.json", kScene);
+  std::string command = "env VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json TEXFILTER_VALIDATE=0 " +
+                        std::string(TEXFILTER_CLI) + " render " + quoted(scene) + " -o " + quoted(dir_ / "out2") + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::string output;
+  char buffer[1024];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) output.append(buffer, n);
+  int status = ::pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 3) << output;
+  EXPECT_NE(output.find("mesa-vulkan-drivers"), std::string::npos) << output;
+}
+
+}  // namespace
+}  // namespace tf::test
