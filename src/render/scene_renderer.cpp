@@ -77,13 +77,8 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
   }
   object_data_ = uploadBuffer(device, object_data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
-  gpu::SceneUniforms uniforms{};
-  uniforms.view_proj = viewProjection(scene_.camera, scene_.width, scene_.height);
-  uniforms.light_direction = glm::vec4(glm::normalize(scene_.shading.light_direction), 0.0f);
-  uniforms.light_color_ambient = glm::vec4(scene_.shading.light_color, scene_.shading.ambient);
-  uniforms.lod = {scene_.sampler.lod_bias, scene_.sampler.min_lod, scene_.sampler.max_lod, 0.0f};
-  uniforms.viewport = {float(scene_.width), float(scene_.height), 0.0f, 0.0f};
-  scene_uniforms_ = uploadBuffer(device, std::vector<gpu::SceneUniforms>{uniforms}, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+  scene_uniforms_ = Buffer(device, sizeof(gpu::SceneUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+  updateSceneUniforms();
 
   createTargets();
   VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -94,6 +89,27 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
 
 SceneRenderer::~SceneRenderer() {
   if (queries_) vkDestroyQueryPool(device_.device(), queries_, nullptr);
+}
+
+void SceneRenderer::updateSceneUniforms() {
+  gpu::SceneUniforms uniforms{};
+  uniforms.view_proj = viewProjection(scene_.camera, scene_.width, scene_.height);
+  uniforms.light_direction = glm::vec4(glm::normalize(scene_.shading.light_direction), 0.0f);
+  uniforms.light_color_ambient = glm::vec4(scene_.shading.light_color, scene_.shading.ambient);
+  uniforms.lod = {scene_.sampler.lod_bias, scene_.sampler.min_lod, scene_.sampler.max_lod, 0.0f};
+  uniforms.viewport = {float(scene_.width), float(scene_.height), 0.0f, 0.0f};
+  std::memcpy(scene_uniforms_.mapped(), &uniforms, sizeof(uniforms));
+}
+
+void SceneRenderer::setCamera(const CameraDesc& camera) {
+  scene_.camera = camera;
+  updateSceneUniforms();
+}
+
+void SceneRenderer::setLodBias(float bias) {
+  scene_.sampler.lod_bias = bias;
+  samplers_.clear();
+  updateSceneUniforms();
 }
 
 void SceneRenderer::createDummyTextures() {
@@ -171,81 +187,89 @@ const Sampler& SceneRenderer::samplerFor(const FilterMode& mode) {
   return it->second;
 }
 
-RenderedImage SceneRenderer::render(const FilterMode& mode) {
+void SceneRenderer::prepare(const FilterMode& mode) {
   if (mode.needsMipChain() && !plan_.mip_chain)
     throw InputError("filter mode '" + mode.name + "' needs a mip chain that this renderer did not build");
   const std::string fragment = fragmentShaderFor(mode);
-  const Sampler& sampler = samplerFor(mode);
-  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension);  // build outside the pass
+  samplerFor(mode);
+  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension);
+}
 
+void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
+  const std::string fragment = fragmentShaderFor(mode);
+  const Sampler& sampler = samplerFor(mode);
+  imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+  imageBarrier(cmd, {depth_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
+                     0, 1, VK_IMAGE_ASPECT_DEPTH_BIT});
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = color_.view();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  std::memcpy(color.clearValue.color.float32, &scene_.background, sizeof(float) * 4);
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = depth_.view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, {scene_.width, scene_.height}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &color;
+  rendering.pDepthAttachment = &depth;
+
+  vkCmdBeginRendering(cmd, &rendering);
+  VkViewport viewport{0, float(scene_.height), float(scene_.width), -float(scene_.height), 0, 1};
+  VkRect2D scissor{{0, 0}, {scene_.width, scene_.height}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  VkDescriptorBufferInfo scene_info{scene_uniforms_.handle(), 0, VK_WHOLE_SIZE};
+  VkDescriptorBufferInfo object_info{object_data_.handle(), 0, VK_WHOLE_SIZE};
+  for (uint32_t i = 0; i < objects_.size(); ++i) {
+    const ObjectBuffers& object = objects_[i];
+    const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension);
+    pipeline.bind(cmd);
+    VkDescriptorImageInfo images[3];
+    for (int d = 0; d < 3; ++d) {
+      const GpuTexture& t = object.texture->dimension == d + 1 ? *object.texture : dummy_[d];
+      images[d] = {sampler.handle(), t.image.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    }
+    pipeline.pushDescriptors(cmd, {writeBuffer(BINDING_SCENE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &scene_info),
+                                   writeBuffer(BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &object_info),
+                                   writeImage(BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[0]),
+                                   writeImage(BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[1]),
+                                   writeImage(BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[2])});
+    gpu::DrawPush push{i, 0, 0, 0};
+    pipeline.pushConstants(cmd, &push, sizeof(push));
+    VkDeviceSize offset = 0;
+    VkBuffer vertex_buffer = object.vertices.handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
+    vkCmdBindIndexBuffer(cmd, object.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, object.index_count, 1, 0, 0, 0);
+  }
+  vkCmdEndRendering(cmd);
+  imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+}
+
+RenderedImage SceneRenderer::render(const FilterMode& mode) {
+  prepare(mode);
   RenderedImage result;
   result.width = scene_.width;
   result.height = scene_.height;
   result.wall_ms = 1e3 * device_.submitAndWait([&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, queries_, 0, 2);
-    imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
-    imageBarrier(cmd, {depth_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
-                       0, 1, VK_IMAGE_ASPECT_DEPTH_BIT});
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = color_.view();
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    std::memcpy(color.clearValue.color.float32, &scene_.background, sizeof(float) * 4);
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = depth_.view();
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, {scene_.width, scene_.height}};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    rendering.pDepthAttachment = &depth;
-
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_, 0);
-    vkCmdBeginRendering(cmd, &rendering);
-    VkViewport viewport{0, float(scene_.height), float(scene_.width), -float(scene_.height), 0, 1};
-    VkRect2D scissor{{0, 0}, {scene_.width, scene_.height}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    VkDescriptorBufferInfo scene_info{scene_uniforms_.handle(), 0, VK_WHOLE_SIZE};
-    VkDescriptorBufferInfo object_info{object_data_.handle(), 0, VK_WHOLE_SIZE};
-    for (uint32_t i = 0; i < objects_.size(); ++i) {
-      const ObjectBuffers& object = objects_[i];
-      const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension);
-      pipeline.bind(cmd);
-      VkDescriptorImageInfo images[3];
-      for (int d = 0; d < 3; ++d) {
-        const GpuTexture& t = object.texture->dimension == d + 1 ? *object.texture : dummy_[d];
-        images[d] = {sampler.handle(), t.image.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-      }
-      pipeline.pushDescriptors(cmd, {writeBuffer(BINDING_SCENE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &scene_info),
-                                     writeBuffer(BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &object_info),
-                                     writeImage(BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[0]),
-                                     writeImage(BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[1]),
-                                     writeImage(BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[2])});
-      gpu::DrawPush push{i, 0, 0, 0};
-      pipeline.pushConstants(cmd, &push, sizeof(push));
-      VkDeviceSize offset = 0;
-      VkBuffer vertex_buffer = object.vertices.handle();
-      vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
-      vkCmdBindIndexBuffer(cmd, object.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-      vkCmdDrawIndexed(cmd, object.index_count, 1, 0, 0, 0);
-    }
-    vkCmdEndRendering(cmd);
+    recordDraw(cmd, mode);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, queries_, 1);
-
-    imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {scene_.width, scene_.height, 1};

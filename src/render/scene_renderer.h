@@ -50,7 +50,20 @@ class SceneRenderer {
                 const std::vector<FilterMode>& modes);
   ~SceneRenderer();
 
+  // Renders, waits, reads the image back; times the draw with GPU timestamps.
   RenderedImage render(const FilterMode& mode);
+
+  // Builds what `mode` needs (pipelines, sampler) ahead of recordDraw, outside any pass.
+  void prepare(const FilterMode& mode);
+  // Records the draw of every object into the renderer's colour target; afterwards the target
+  // is in TRANSFER_SRC_OPTIMAL (for readback or a blit to a window). Call prepare() first.
+  void recordDraw(VkCommandBuffer cmd, const FilterMode& mode);
+  const Image& colorTarget() const { return color_; }
+
+  // Interactive changes (viewer): camera, interpolation, LOD bias. Not while a draw is in flight.
+  void setCamera(const CameraDesc& camera);
+  void setInterpolation(Interpolation interpolation) { scene_.interpolation = interpolation; }
+  void setLodBias(float bias);
 
   const std::vector<BuildRecord>& buildRecords() const { return build_records_; }
   const SceneDesc& scene() const { return scene_; }
@@ -70,6 +83,7 @@ class SceneRenderer {
   const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension);
   const Sampler& samplerFor(const FilterMode& mode);
   void createTargets();
+  void updateSceneUniforms();
   void createDummyTextures();
 
   const Device& device_;
