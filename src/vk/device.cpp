@@ -217,6 +217,7 @@ void Device::createDevice(const DeviceOptions& options) {
   enable12.hostQueryReset = features12.hostQueryReset;
   enable12.scalarBlockLayout = features12.scalarBlockLayout;
   enable12.shaderFloat16 = features12.shaderFloat16;
+  enable12.bufferDeviceAddress = features12.bufferDeviceAddress;  // SAT tables beyond maxStorageBufferRange
   VkPhysicalDeviceFeatures2 enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enable12};
   enable.features.samplerAnisotropy = features_.samplerAnisotropy;
   enable.features.shaderFloat64 = features_.shaderFloat64;
