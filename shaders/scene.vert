@@ -12,6 +12,7 @@ layout(location = 2) in vec2 in_uv;
 layout(location = 0) out vec3 v_coord;
 layout(location = 1) noperspective out vec3 v_coord_affine;
 layout(location = 2) out vec3 v_normal;
+layout(location = 3) noperspective out vec4 v_coord_over_w;  // (coord / w, 1 / w): exact derivatives
 
 void main() {
   ObjectData object = objects[draw.object_index];
@@ -21,4 +22,5 @@ void main() {
   v_coord_affine = coord;
   v_normal = mat3(object.normal_matrix) * in_normal;
   gl_Position = scene.view_proj * (object.model * vec4(in_position, 1.0));
+  v_coord_over_w = vec4(coord, 1.0) / gl_Position.w;
 }

@@ -9,6 +9,7 @@
 layout(location = 0) in vec3 v_coord;
 layout(location = 1) noperspective in vec3 v_coord_affine;
 layout(location = 2) in vec3 v_normal;
+layout(location = 3) noperspective in vec4 v_coord_over_w;
 
 layout(location = 0) out vec4 out_color;
 

@@ -25,6 +25,10 @@ void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides) {
   cmd.add_option("--size", overrides.size, "Image size WxH instead of the scene's image size");
   cmd.add_option("--interp", overrides.interpolation, "Texture-coordinate interpolation instead of the scene's")
       ->check(CLI::IsMember({"perspective", "affine"}));
+  cmd.add_option("--derivatives", overrides.derivatives,
+                 "Derivatives for the custom modes: screen (dFdx/dFdy, per 2x2 quad on lavapipe, like the "
+                 "hardware) or analytic (the exact per-pixel Jacobian)")
+      ->check(CLI::IsMember({"screen", "analytic"}));
 }
 
 SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides) {
@@ -43,6 +47,8 @@ SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides) {
     scene.width = parseDimension(overrides.size.substr(0, x), overrides.size);
     scene.height = parseDimension(overrides.size.substr(x + 1), overrides.size);
   }
+  if (!overrides.derivatives.empty())
+    scene.derivatives = overrides.derivatives == "analytic" ? DerivativeSource::Analytic : DerivativeSource::Screen;
   if (!overrides.interpolation.empty())
     scene.interpolation = overrides.interpolation == "affine" ? Interpolation::Affine : Interpolation::Perspective;
   return scene;

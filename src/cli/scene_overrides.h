@@ -16,6 +16,7 @@ struct SceneOverrides {
   std::vector<std::string> filters;  // empty: the scene's own list
   std::string size;                  // "WxH"
   std::string interpolation;         // "perspective" | "affine"
+  std::string derivatives;           // "screen" | "analytic"
 };
 
 void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides);

@@ -70,9 +70,24 @@ std::optional<FilterMode> parseFilterMode(const std::string& name) {
 
 std::string describeFilterModes() {
   return "hw-nearest, hw-bilinear, hw-nearest-mip-nearest, hw-linear-mip-nearest, hw-trilinear, "
-         "hw-aniso, hw-aniso-N (N in 2..16)";
+         "hw-aniso, hw-aniso-N (N in 2..16); custom: nearest, bilinear, nearest-mip-nearest, "
+         "linear-mip-nearest, trilinear, aniso, aniso-N, line, ewa";
 }
 
-bool isFilterModeAvailable(const FilterMode& mode) { return mode.family == FilterFamily::Hardware; }
+bool isFilterModeAvailable(const FilterMode& mode) {
+  return mode.family == FilterFamily::Hardware || mode.kind != FilterKind::Sat;
+}
+
+bool needsTwoDimensionalTexture(const FilterMode& mode) {
+  if (mode.family == FilterFamily::Hardware) return false;
+  return mode.kind == FilterKind::Aniso || mode.kind == FilterKind::Sat || mode.kind == FilterKind::Line ||
+         mode.kind == FilterKind::Ewa;
+}
+
+std::optional<std::string> hardwareTwin(const FilterMode& mode) {
+  if (mode.family != FilterFamily::Custom) return {};
+  if (mode.kind == FilterKind::Sat || mode.kind == FilterKind::Line || mode.kind == FilterKind::Ewa) return {};
+  return "hw-" + mode.name;
+}
 
 }  // namespace tf

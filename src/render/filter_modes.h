@@ -38,7 +38,14 @@ std::optional<FilterMode> parseFilterMode(const std::string& name);
 // The names accepted by parseFilterMode, for --help and error messages.
 std::string describeFilterModes();
 
-// Which modes are implemented in this build (hardware modes; custom modes as they land).
+// Which modes are implemented in this build.
 bool isFilterModeAvailable(const FilterMode& mode);
+
+// Custom modes that filter 2D footprints only (aniso, sat, line, ewa).
+bool needsTwoDimensionalTexture(const FilterMode& mode);
+
+// The hardware mode a custom mode is compared with ("trilinear" -> "hw-trilinear"); none for
+// sat, line and ewa, which the sampler does not offer.
+std::optional<std::string> hardwareTwin(const FilterMode& mode);
 
 }  // namespace tf

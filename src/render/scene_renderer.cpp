@@ -1,6 +1,7 @@
 // Offscreen scene rendering with dynamic rendering into an RGBA32F target.
 #include "render/scene_renderer.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "core/errors.h"
@@ -17,10 +18,62 @@ namespace {
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr const char* kVertexShader = "scene.vert";
 
 std::string fragmentShaderFor(const FilterMode& mode) {
   if (mode.family == FilterFamily::Hardware) return "filters/hardware.frag";
+  switch (mode.kind) {
+    case FilterKind::Nearest: return "filters/nearest.frag";
+    case FilterKind::Bilinear: return "filters/bilinear.frag";
+    case FilterKind::NearestMipNearest: return "filters/nearest_mip_nearest.frag";
+    case FilterKind::LinearMipNearest: return "filters/linear_mip_nearest.frag";
+    case FilterKind::Trilinear: return "filters/trilinear.frag";
+    case FilterKind::Aniso: return "filters/aniso.frag";
+    case FilterKind::Line: return "filters/line.frag";
+    case FilterKind::Ewa: return "filters/ewa.frag";
+    case FilterKind::Sat: return "filters/sat.frag";
+  }
   throw InputError("filter mode '" + mode.name + "' is not implemented in this build");
+}
+
+// The aniso-N / ewa parameter (SPEC_MAX_ANISO).
+uint32_t maxAnisotropyOf(const FilterMode& mode, const SamplerDesc& sampler) {
+  if (mode.kind == FilterKind::Aniso)
+    return mode.max_anisotropy > 0 ? uint32_t(mode.max_anisotropy) : uint32_t(std::max(1.0f, sampler.max_anisotropy));
+  return 16;
+}
+
+uint32_t wrapId(WrapMode wrap) {
+  switch (wrap) {
+    case WrapMode::Repeat: return WRAP_REPEAT;
+    case WrapMode::MirroredRepeat: return WRAP_MIRRORED_REPEAT;
+    case WrapMode::ClampToEdge: return WRAP_CLAMP_TO_EDGE;
+    case WrapMode::ClampToBorder: return WRAP_CLAMP_TO_BORDER;
+  }
+  return WRAP_REPEAT;
+}
+
+glm::vec4 borderColor(BorderColor color) {
+  switch (color) {
+    case BorderColor::TransparentBlack: return {0, 0, 0, 0};
+    case BorderColor::OpaqueBlack: return {0, 0, 0, 1};
+    case BorderColor::OpaqueWhite: return {1, 1, 1, 1};
+  }
+  return {0, 0, 0, 1};
+}
+
+// Keeps texture coordinates near the origin before wrapping: an offset of 1e5 periods would
+// leave fp32 coordinates with a few bits of fraction. Periodic wraps lose nothing by reducing
+// the offset by whole periods (1 for repeat, 2 for mirrored repeat), done here in double.
+glm::vec3 reducedOffset(glm::vec3 offset, const SamplerDesc& sampler) {
+  for (int axis = 0; axis < 3; ++axis) {
+    double period = sampler.wrap[axis] == WrapMode::Repeat ? 1.0 : sampler.wrap[axis] == WrapMode::MirroredRepeat ? 2.0 : 0.0;
+    if (period > 0) {
+      double o = offset[axis];
+      offset[axis] = float(o - std::floor(o / period) * period);
+    }
+  }
+  return offset;
 }
 
 template <class T>
@@ -42,21 +95,29 @@ ResourcePlan planResources(const std::vector<FilterMode>& modes) {
 }
 
 SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const SceneDesc& scene,
-                             const std::vector<FilterMode>& modes)
+                             const std::vector<FilterMode>& modes, bool rebuild_mips)
     : device_(device), shaders_(shaders), scene_(scene), plan_(planResources(modes)) {
   for (const auto& mode : modes)
-    if (mode.kind == FilterKind::Aniso && !device.features().samplerAnisotropy)
+    if (needsTwoDimensionalTexture(mode))
+      for (const auto& object : scene_.objects)
+        if (scene_.textures.at(object.texture).dimension != 2)
+          throw InputError(scene_.file.string() + ": filters: '" + mode.name + "' filters 2D textures only, but texture '" +
+                           object.texture + "' is " + std::to_string(scene_.textures.at(object.texture).dimension) + "D");
+  for (const auto& mode : modes)
+    if (mode.family == FilterFamily::Hardware && mode.kind == FilterKind::Aniso && !device.features().samplerAnisotropy)
       throw DeviceError(device.name() + " does not support samplerAnisotropy, needed by " + mode.name +
                         "; lavapipe (apt-get install mesa-vulkan-drivers) supports it");
   // Only the textures an object uses are built.
   TextureBuildOptions options;
   options.mip_chain = plan_.mip_chain;
+  options.rebuild_mips = rebuild_mips;
   for (size_t i = 0; i < scene_.objects.size(); ++i) {
     const std::string& name = scene_.objects[i].texture;
     if (textures_.count(name)) continue;
     const TextureDesc& desc = scene_.textures.at(name);
     textures_.emplace(name, buildTexture(device, shaders, desc, options, "textures." + name, &build_records_));
   }
+  if (plan_.sat) buildSummedAreaTables();
   createDummyTextures();
 
   std::vector<gpu::ObjectData> object_data;
@@ -72,7 +133,7 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
     data.model = objectToWorld(object.transform);
     data.normal_matrix = glm::mat4(normalToWorld(data.model));
     data.uv_scale = glm::vec4(object.uv_scale, 0.0f);
-    data.uv_offset = glm::vec4(object.uv_offset, 0.0f);
+    data.uv_offset = glm::vec4(reducedOffset(object.uv_offset, scene_.sampler), 0.0f);
     object_data.push_back(data);
   }
   object_data_ = uploadBuffer(device, object_data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
@@ -98,6 +159,8 @@ void SceneRenderer::updateSceneUniforms() {
   uniforms.light_color_ambient = glm::vec4(scene_.shading.light_color, scene_.shading.ambient);
   uniforms.lod = {scene_.sampler.lod_bias, scene_.sampler.min_lod, scene_.sampler.max_lod, 0.0f};
   uniforms.viewport = {float(scene_.width), float(scene_.height), 0.0f, 0.0f};
+  uniforms.wrap = {wrapId(scene_.sampler.wrap[0]), wrapId(scene_.sampler.wrap[1]), wrapId(scene_.sampler.wrap[2]), 0};
+  uniforms.border_color = borderColor(scene_.sampler.border_color);
   std::memcpy(scene_uniforms_.mapped(), &uniforms, sizeof(uniforms));
 }
 
@@ -110,6 +173,18 @@ void SceneRenderer::setLodBias(float bias) {
   scene_.sampler.lod_bias = bias;
   samplers_.clear();
   updateSceneUniforms();
+}
+
+// One table per texture an object uses; buildSat rejects a 1D/3D texture, naming it.
+void SceneRenderer::buildSummedAreaTables() {
+  sat_pipelines_ = std::make_unique<SatPipelines>(device_, shaders_);
+  for (const auto& [name, texture] : textures_)
+    sats_.emplace(name, buildSat(*sat_pipelines_, texture, SatBuildOptions{}, &build_records_));
+}
+
+const SatTable* SceneRenderer::satFor(const std::string& texture) const {
+  auto it = sats_.find(texture);
+  return it == sats_.end() ? nullptr : &it->second;
 }
 
 void SceneRenderer::createDummyTextures() {
@@ -153,17 +228,19 @@ void SceneRenderer::createTargets() {
   readback_ = Buffer(device_, VkDeviceSize(scene_.width) * scene_.height * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
 }
 
-const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, int dimension) {
+const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param) {
   bool affine = scene_.interpolation == Interpolation::Affine;
   bool lambert = scene_.shading.model == ShadingModel::Lambert;
-  PipelineKey key{fragment_shader, dimension, affine, lambert};
+  uint32_t derivatives = scene_.derivatives == DerivativeSource::Analytic ? DERIVATIVES_ANALYTIC : DERIVATIVES_SCREEN;
+  PipelineKey key{fragment_shader, dimension, affine, lambert, derivatives, param};
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second;
 
   GraphicsPipelineDesc desc;
-  desc.vertex_spirv = &shaders_.get("scene.vert").spirv;
+  desc.vertex_spirv = &shaders_.get(kVertexShader).spirv;
   desc.fragment_spirv = &shaders_.get(fragment_shader).spirv;
-  desc.spec_constants = {{SPEC_TEXTURE_DIM, uint32_t(dimension)}, {SPEC_AFFINE, affine}, {SPEC_LAMBERT, lambert}};
+  desc.spec_constants = {{SPEC_TEXTURE_DIM, uint32_t(dimension)}, {SPEC_AFFINE, affine}, {SPEC_LAMBERT, lambert},
+                         {SPEC_DERIVATIVES, derivatives},     {SPEC_MAX_ANISO, param},  {SPEC_GBUFFER_PART, param}};
   desc.vertex_input.stride = sizeof(Vertex);
   desc.vertex_input.attributes = {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
                                   {VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
@@ -192,7 +269,7 @@ void SceneRenderer::prepare(const FilterMode& mode) {
     throw InputError("filter mode '" + mode.name + "' needs a mip chain that this renderer did not build");
   const std::string fragment = fragmentShaderFor(mode);
   samplerFor(mode);
-  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension);
+  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension, maxAnisotropyOf(mode, scene_.sampler));
 }
 
 void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
@@ -234,7 +311,7 @@ void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
   VkDescriptorBufferInfo object_info{object_data_.handle(), 0, VK_WHOLE_SIZE};
   for (uint32_t i = 0; i < objects_.size(); ++i) {
     const ObjectBuffers& object = objects_[i];
-    const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension);
+    const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension, maxAnisotropyOf(mode, scene_.sampler));
     pipeline.bind(cmd);
     VkDescriptorImageInfo images[3];
     for (int d = 0; d < 3; ++d) {
@@ -283,6 +360,27 @@ RenderedImage SceneRenderer::render(const FilterMode& mode) {
   result.gpu_ms = double(stamps[1] - stamps[0]) * device_.properties().limits.timestampPeriod * 1e-6;
   result.rgba.resize(size_t(scene_.width) * scene_.height * 4);
   std::memcpy(result.rgba.data(), readback_.mapped(), result.rgba.size() * sizeof(float));
+  return result;
+}
+
+size_t SceneRenderer::dropPipelinesUsing(const std::set<std::string>& shaders) {
+  size_t dropped = 0;
+  bool vertex_changed = shaders.count(kVertexShader) != 0;
+  for (auto it = pipelines_.begin(); it != pipelines_.end();) {
+    if (vertex_changed || shaders.count(std::get<0>(it->first))) {
+      it = pipelines_.erase(it);
+      ++dropped;
+    } else {
+      ++it;
+    }
+  }
+  return dropped;
+}
+
+std::set<std::string> SceneRenderer::pipelineShaders() const {
+  std::set<std::string> result;
+  for (const auto& [key, pipeline] : pipelines_) result.insert(std::get<0>(key));
+  if (!result.empty()) result.insert(kVertexShader);
   return result;
 }
 

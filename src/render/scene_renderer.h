@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -14,6 +15,7 @@
 #include "render/mesh.h"
 #include "scene/scene.h"
 #include "texture/gpu_texture.h"
+#include "texture/sat_builder.h"
 #include "vk/pipelines.h"
 #include "vk/resources.h"
 
@@ -46,8 +48,9 @@ ResourcePlan planResources(const std::vector<FilterMode>& modes);
 class SceneRenderer {
  public:
   // `modes` are all the modes this renderer will be asked for; resources are built for them.
+  // rebuild_mips: build mip chains on the device even for files that store their own levels.
   SceneRenderer(const Device& device, ShaderLibrary& shaders, const SceneDesc& scene,
-                const std::vector<FilterMode>& modes);
+                const std::vector<FilterMode>& modes, bool rebuild_mips = false);
   ~SceneRenderer();
 
   // Renders, waits, reads the image back; times the draw with GPU timestamps.
@@ -66,10 +69,16 @@ class SceneRenderer {
   void setLodBias(float bias);
 
   const std::vector<BuildRecord>& buildRecords() const { return build_records_; }
+  // The summed-area table of `texture` (a scene texture name); nullptr unless a mode needs SATs.
+  const SatTable* satFor(const std::string& texture) const;
   const SceneDesc& scene() const { return scene_; }
 
   // Drops pipelines built from shaders that changed (hot reload); they are rebuilt on next use.
   void dropPipelines() { pipelines_.clear(); }
+  // Drops only the pipelines built from any of `shaders` (ShaderLibrary paths); returns how many.
+  size_t dropPipelinesUsing(const std::set<std::string>& shaders);
+  // The shaders of the pipelines built so far.
+  std::set<std::string> pipelineShaders() const;
 
  private:
   struct ObjectBuffers {
@@ -78,19 +87,23 @@ class SceneRenderer {
     uint32_t index_count = 0;
     const GpuTexture* texture = nullptr;
   };
-  using PipelineKey = std::tuple<std::string, int, bool, bool>;  // fragment shader, dim, affine, lambert
+  // fragment shader, texture dimension, affine, lambert, derivative source, mode parameter
+  using PipelineKey = std::tuple<std::string, int, bool, bool, uint32_t, uint32_t>;
 
-  const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension);
+  const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param);
   const Sampler& samplerFor(const FilterMode& mode);
   void createTargets();
   void updateSceneUniforms();
   void createDummyTextures();
+  void buildSummedAreaTables();
 
   const Device& device_;
   ShaderLibrary& shaders_;
   SceneDesc scene_;
   ResourcePlan plan_;
   std::map<std::string, GpuTexture> textures_;
+  std::unique_ptr<SatPipelines> sat_pipelines_;
+  std::map<std::string, SatTable> sats_;  // plan_.sat: one per texture in textures_
   GpuTexture dummy_[3];
   std::vector<ObjectBuffers> objects_;
   Buffer scene_uniforms_;

@@ -99,6 +99,8 @@ struct ObjectDesc {
 
 enum class ShadingModel { Unlit, Lambert };
 enum class Interpolation { Perspective, Affine };
+// Where the custom filter modes take texture-coordinate derivatives from.
+enum class DerivativeSource { Screen, Analytic };
 
 struct ShadingDesc {
   ShadingModel model = ShadingModel::Unlit;
@@ -117,6 +119,7 @@ struct SceneDesc {
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};  // linear RGBA
   ShadingDesc shading;
   Interpolation interpolation = Interpolation::Perspective;
+  DerivativeSource derivatives = DerivativeSource::Screen;
   SamplerDesc sampler;
   std::map<std::string, TextureDesc> textures;
   std::vector<ObjectDesc> objects;

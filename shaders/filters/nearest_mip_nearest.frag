@@ -1,0 +1,11 @@
+#version 460
+// Custom `nearest-mip-nearest`: one mip level chosen by rounding d = log2 D (D = the longer
+// derivative in texels), the nearest texel in it. CPU twin: src/filters/basic_filters.cpp.
+#extension GL_GOOGLE_include_directive : require
+#include "footprint.glsl"
+
+void main() {
+  Footprint f = pixelFootprint();
+  int level = nearestLevel(clampLod(lodFromLongerEdge(f)));
+  out_color = shade(nearestTexel(f.coord, level));
+}

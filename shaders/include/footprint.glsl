@@ -1,0 +1,104 @@
+// The pixel's footprint in texture space, shared by every custom filter mode: the coordinate,
+// its screen derivatives (like the hardware, or exact), the Vulkan/lecture level of detail, and
+// the footprint's axes. The CPU twin is src/filters/footprint.cpp.
+#ifndef TEXFILTER_FOOTPRINT_GLSL
+#define TEXFILTER_FOOTPRINT_GLSL
+
+#include "texel_access.glsl"
+
+layout(constant_id = SPEC_DERIVATIVES) const int DERIVATIVES = DERIVATIVES_SCREEN;
+
+struct Footprint {
+  vec3 coord;  // normalized texture coordinate
+  vec3 dx;     // d coord / d x_screen, in texels of level 0
+  vec3 dy;     // d coord / d y_screen, in texels of level 0
+};
+
+Footprint pixelFootprint() {
+  Footprint f;
+  f.coord = textureCoord();
+  vec3 dcx, dcy;
+  if (DERIVATIVES == DERIVATIVES_ANALYTIC && !AFFINE) {
+    // coord = q / r with q = coord/w and r = 1/w linear in screen space: exact per pixel.
+    vec3 q = v_coord_over_w.xyz;
+    float r = v_coord_over_w.w;
+    vec3 dq_x = dFdx(q), dq_y = dFdy(q);
+    float dr_x = dFdx(r), dr_y = dFdy(r);
+    dcx = (dq_x * r - q * dr_x) / (r * r);
+    dcy = (dq_y * r - q * dr_y) / (r * r);
+  } else {
+    // Like the hardware on lavapipe: one set of derivatives per 2x2 quad, the differences
+    // from the quad's top-left pixel (ddx = TR - TL, ddy = BL - TL). dFdxCoarse is per row on
+    // lavapipe, so the top row's ddx and the left column's ddy are recovered with fine second
+    // differences (portable: derivatives only). This also keeps the level uniform across the
+    // quad, which lavapipe's texelFetch needs: it takes the explicit level once per quad.
+    vec3 ddx = dFdxFine(f.coord), ddy = dFdyFine(f.coord);
+    bool bottom = (int(gl_FragCoord.y) & 1) == 1;
+    bool right = (int(gl_FragCoord.x) & 1) == 1;
+    dcx = bottom ? ddx - dFdyFine(ddx) : ddx;
+    dcy = right ? ddy - dFdxFine(ddy) : ddy;
+  }
+  // The quad's viewport is flipped (negative height): screen y grows downwards either way.
+  vec3 size = vec3(levelSize(0));
+  f.dx = dcx * size;
+  f.dy = dcy * size;
+  if (TEXTURE_DIM < 3) { f.dx.z = 0.0; f.dy.z = 0.0; }
+  if (TEXTURE_DIM < 2) { f.dx.y = 0.0; f.dy.y = 0.0; }
+  return f;
+}
+
+// The sampler's bias and clamps, then the level range of the texture (Vulkan's lambda').
+float clampLod(float lambda) {
+  lambda = clamp(lambda + scene.lod.x, scene.lod.y, scene.lod.z);
+  return clamp(lambda, 0.0, float(levelCount() - 1));
+}
+
+// log2 that stays finite: a zero-size footprint is magnification, an infinite one the last level.
+float safeLog2(float x) { return log2(clamp(x, 1e-30, 1e30)); }
+
+// The lecture's level selection D = max(|d/dx|, |d/dy|) in texels (Vulkan's rho), d = log2 D.
+float lodFromLongerEdge(Footprint f) { return safeLog2(max(length(f.dx), length(f.dy))); }
+// The lecture's "even more accurate" variant: the shorter edge of the pre-image.
+float lodFromShorterEdge(Footprint f) { return safeLog2(min(length(f.dx), length(f.dy))); }
+
+// Vulkan's nearest-mip level for lambda' (round half down: ceil(d + 0.5) - 1).
+int nearestLevel(float lambda) { return lambda <= 0.5 ? 0 : int(ceil(lambda + 0.5)) - 1; }
+
+// Linear interpolation between the two levels around lambda (trilinear when `bilinear`).
+vec4 mipLinear(vec3 coord, float lambda) {
+  int lo = int(floor(lambda));
+  int hi = min(lo + 1, levelCount() - 1);
+  float t = lambda - float(lo);
+  vec4 a = linearTexel(coord, lo);
+  if (t == 0.0 || hi == lo) return a;
+  return mix(a, linearTexel(coord, hi), t);
+}
+
+// The ellipse the pixel's footprint maps to (singular value decomposition of the 2x2 Jacobian
+// [dx dy]): the major semi-axis direction and the singular values, in texels of level 0. The
+// minor value comes from det/major so it stays accurate for needle-thin footprints.
+struct Ellipse {
+  vec2 major_dir;  // unit vector
+  float major;     // largest singular value
+  float minor;     // smallest singular value
+};
+
+Ellipse footprintEllipse(Footprint f) {
+  vec2 a = f.dx.xy, b = f.dy.xy;
+  float m00 = a.x * a.x + b.x * b.x;
+  float m01 = a.x * a.y + b.x * b.y;
+  float m11 = a.y * a.y + b.y * b.y;
+  float half_trace = 0.5 * (m00 + m11);
+  float disc = sqrt(max(0.25 * (m00 - m11) * (m00 - m11) + m01 * m01, 0.0));
+  float l1 = half_trace + disc;
+  float det = abs(a.x * b.y - a.y * b.x);
+  Ellipse e;
+  e.major = sqrt(max(l1, 0.0));
+  e.minor = e.major > 0.0 ? det / e.major : 0.0;
+  vec2 v1 = vec2(m01, l1 - m00), v2 = vec2(l1 - m11, m01);
+  vec2 v = dot(v1, v1) >= dot(v2, v2) ? v1 : v2;
+  e.major_dir = dot(v, v) > 0.0 ? normalize(v) : vec2(1.0, 0.0);
+  return e;
+}
+
+#endif
