@@ -17,6 +17,23 @@ using uint = uint32_t;
 #define SPEC_TEXTURE_DIM 0
 #define SPEC_AFFINE 1
 #define SPEC_LAMBERT 2
+#define SPEC_DERIVATIVES 3   // custom modes: DERIVATIVES_SCREEN or DERIVATIVES_ANALYTIC
+#define SPEC_MAX_ANISO 4     // aniso-N: N; ewa: the eccentricity clamp
+#define SPEC_GBUFFER_PART 5  // gbuffer.frag: 0 = (u, v, du/dx, dv/dx), 1 = (du/dy, dv/dy, lod, 1)
+
+// Where custom modes take the texture-coordinate derivatives from.
+#define DERIVATIVES_SCREEN 0    // dFdx/dFdy of the interpolated coordinate, like the hardware
+#define DERIVATIVES_ANALYTIC 1  // the exact per-pixel Jacobian of the perspective mapping
+
+// Wrap modes as the custom filters see them (SceneUniforms::wrap).
+#define WRAP_REPEAT 0
+#define WRAP_MIRRORED_REPEAT 1
+#define WRAP_CLAMP_TO_EDGE 2
+#define WRAP_CLAMP_TO_BORDER 3
+
+// Caps of the custom modes (documented in shaders/filters/*.frag and README).
+#define LINE_MAX_PROBES 32
+#define EWA_MAX_TEXELS 1024
 
 // Descriptor bindings of the scene pipelines (set 0, push descriptors).
 #define BINDING_SCENE 0
@@ -31,6 +48,8 @@ struct SceneUniforms {
   vec4 light_color_ambient;  // rgb: light colour, a: ambient term
   vec4 lod;                  // x: bias, y: min, z: max
   vec4 viewport;             // x: width, y: height
+  uvec4 wrap;                // x, y, z: WRAP_* per axis
+  vec4 border_color;         // linear RGBA for WRAP_CLAMP_TO_BORDER
 };
 
 struct ObjectData {
