@@ -6,6 +6,7 @@
 
 #include "cli/global_options.h"
 #include "cli/render_command.h"
+#include "cli/watch_command.h"
 #include "core/errors.h"
 
 int main(int argc, char** argv) {
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   addGlobalOptions(app, global);
   std::function<int()> selected;
   auto render = addRenderCommand(app, global);
+  auto watch = addWatchCommand(app, global);
   CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices the loader sees");
   try {
     app.parse(argc, argv);
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
       for (const auto& line : Device::listDevices()) std::cout << line << "\n";
       return kExitOk;
     }
+    if (app.got_subcommand("watch")) return watch();
     return render();
   } catch (const InputError& e) {
     std::cerr << "texfilter: " << e.what() << "\n";

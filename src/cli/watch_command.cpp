@@ -1,0 +1,121 @@
+// The watch command.
+#include "cli/watch_command.h"
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "cli/scene_overrides.h"
+#include "cli/stop_signal.h"
+#include "core/errors.h"
+#include "eval/image_writer.h"
+#include "reload/reload_controller.h"
+#include "scene/scene_parser.h"
+#include "vk/shader_library.h"
+
+namespace tf {
+
+namespace {
+
+struct WatchArgs {
+  std::string scene;
+  std::string output_dir = "out";
+  SceneOverrides overrides;
+  bool rebuild_mips = false;
+  uint64_t max_reloads = 0;  // 0: no limit
+  double timeout_s = 0;      // 0: no limit
+};
+
+// Renders every mode of the current scene into DIR/<scene>-<mode>.png; returns the count.
+size_t renderAll(ReloadController& controller, const std::string& output_dir) {
+  const SceneDesc& scene = controller.scene();
+  size_t count = 0;
+  for (const auto& mode : filterModesOf(scene)) {
+    RenderedImage image = controller.renderer().render(mode);
+    writePngSrgb(std::filesystem::path(output_dir) / (scene.name + "-" + mode.name + ".png"), image.width,
+                 image.height, image.rgba);
+    ++count;
+  }
+  return count;
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+int run(const WatchArgs& args, const GlobalOptions& global) {
+  using clock = std::chrono::steady_clock;
+  ensureWritableDirectory(args.output_dir);
+  Device device(global.deviceOptions());
+  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
+  ReloadOptions options;
+  options.scene_file = args.scene;
+  SceneOverrides overrides = args.overrides;
+  options.load_scene = [overrides](const std::filesystem::path& file) {
+    return applyOverrides(loadSceneFile(file), overrides);
+  };
+  options.rebuild_mips = args.rebuild_mips;
+  auto start = clock::now();
+  ReloadController controller(device, shaders, options);
+  size_t images = renderAll(controller, args.output_dir);
+  std::cout << std::fixed << std::setprecision(1) << "watch: wrote " << images << " images of "
+            << controller.scene().name << " into " << args.output_dir << " in " << millisecondsSince(start)
+            << " ms; watching " << shaders.shaderDir().string() << " and " << args.scene << std::endl;
+
+  installStopSignalHandlers();
+  const auto watch_start = clock::now();
+  const auto limit = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(args.timeout_s));
+  uint64_t reloads = 0;
+  while (!stopRequested() && (args.max_reloads == 0 || reloads < args.max_reloads)) {
+    auto wait = std::chrono::milliseconds(250);
+    if (args.timeout_s > 0) {
+      auto left = watch_start + limit - clock::now();
+      if (left <= clock::duration::zero()) break;
+      wait = std::min(wait, std::chrono::duration_cast<std::chrono::milliseconds>(left) + std::chrono::milliseconds(1));
+    }
+    auto report = controller.poll(wait);
+    if (!report) continue;
+    ++reloads;
+    if (report->ok) {
+      auto render_start = clock::now();
+      try {
+        images = renderAll(controller, args.output_dir);
+        report->note = std::to_string(images) + " images written";
+      } catch (const InputError& e) {
+        report->ok = false;
+        report->error = std::string(e.what()) + "\n";
+      }
+      report->milliseconds += millisecondsSince(render_start);
+    }
+    std::cout << formatReloadReport(*report, reloads) << std::flush;
+  }
+  std::cout << "watch: stopped after " << reloads << " reloads" << std::endl;
+  checkValidationClean(device);
+  return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> addWatchCommand(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<WatchArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "watch",
+      "Render a scene's images into DIR, then watch the shader folder (--shader-dir) and the scene file and "
+      "re-render on every change, printing one line per reload: 'reload N: ok in T ms; ...' or "
+      "'reload N: error ...: file:line: message' (the last good shaders, scene and images stay)");
+  cmd->add_option("scene", args->scene, "Scene file (JSON, see scenes/README.md)")->required();
+  cmd->add_option("-o,--output", args->output_dir, "Output folder (created if missing)")->capture_default_str();
+  addOverrideOptions(*cmd, args->overrides);
+  cmd->add_flag("--rebuild-mips", args->rebuild_mips,
+                "Build mip chains on the device even for texture files that store their own MIP levels");
+  cmd->add_option("--max-reloads", args->max_reloads,
+                  "Exit (0) after N reloads, successful or not (default: no limit)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", args->timeout_s,
+                  "Exit (0) after watching for S seconds (default: until Ctrl-C or SIGTERM)")
+      ->check(CLI::PositiveNumber);
+  return [args, &global]() { return run(*args, global); };
+}
+
+}  // namespace tf

@@ -1,0 +1,56 @@
+// Change notification for hot reload, with inotify on directories (not files): an editor that
+// saves by writing a temporary file and renaming it over the original replaces the inode, which
+// a watch on the file itself would lose, while the directory sees IN_MOVED_TO with the name.
+// Bursts of events (one save is often several) are coalesced until the folder has been quiet
+// for a settle time.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace tf {
+
+class FileWatcher {
+ public:
+  explicit FileWatcher(std::chrono::milliseconds settle = std::chrono::milliseconds(50));
+  ~FileWatcher();
+  FileWatcher(const FileWatcher&) = delete;
+  FileWatcher& operator=(const FileWatcher&) = delete;
+
+  // Watches `dir` and every folder below it, including folders created later. Throws InputError
+  // if `dir` is not a directory.
+  void watchTree(const std::filesystem::path& dir);
+  // Watches one file (through its folder, so rename-saves are seen). The file need not exist yet.
+  void watchFile(const std::filesystem::path& file);
+
+  // Waits up to `timeout` for changes and returns the files (canonical absolute paths, sorted)
+  // that were written, created, renamed into place or deleted, once no event has come for the
+  // settle time. Returns an empty list when nothing settled within the timeout.
+  std::vector<std::filesystem::path> poll(std::chrono::milliseconds timeout);
+
+  // The inotify descriptor (to wait on it together with other descriptors).
+  int fd() const { return fd_; }
+  size_t watchCount() const { return dirs_.size(); }
+
+ private:
+  struct WatchedDir {
+    std::filesystem::path path;
+    bool recursive = false;
+    std::set<std::string> files;  // for a non-recursive watch: the only names of interest
+  };
+  void addWatch(const std::filesystem::path& dir, bool recursive, const std::string& file);
+  void addTree(const std::filesystem::path& dir);
+  bool readEvents();  // false when nothing was there to read
+
+  int fd_ = -1;
+  std::chrono::milliseconds settle_;
+  std::map<int, WatchedDir> dirs_;  // by inotify watch descriptor
+  std::set<std::filesystem::path> pending_;
+  std::chrono::steady_clock::time_point last_event_{};
+};
+
+}  // namespace tf

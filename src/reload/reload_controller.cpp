@@ -1,0 +1,246 @@
+// Maps changed files to shader recompiles, pipeline drops and scene reloads, keeping the last
+// good state on any failure.
+#include "reload/reload_controller.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "core/errors.h"
+#include "scene/scene_parser.h"
+#include "vk/device.h"
+#include "vk/shader_library.h"
+#include "vk/vk_check.h"
+
+namespace tf {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool isShaderSourceName(const fs::path& path) {
+  static const char* kExtensions[] = {".vert", ".frag", ".comp", ".glsl", ".h"};
+  std::string ext = path.extension().string();
+  return std::any_of(std::begin(kExtensions), std::end(kExtensions), [&](const char* e) { return ext == e; });
+}
+
+bool isUnder(const fs::path& path, const fs::path& dir) {
+  auto rel = path.lexically_relative(dir);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
+fs::path canonicalOrAbsolute(const fs::path& path) {
+  std::error_code ec;
+  fs::path result = fs::weakly_canonical(fs::absolute(path), ec);
+  return ec ? fs::absolute(path) : result;
+}
+
+// glslang ends a failed compile with "ERROR: N compilation errors.  No code generated.", which
+// names no file; the lines before it carry `file:line: message`.
+std::string withoutSummaryLines(const std::string& log) {
+  std::istringstream in(log);
+  std::string result;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("compilation errors.  No code generated.") != std::string::npos) continue;
+    if (line.empty()) continue;
+    result += line + "\n";
+  }
+  return result.empty() ? log : result;
+}
+
+std::vector<FilterMode> sceneModes(const SceneDesc& scene) {
+  std::vector<FilterMode> modes;
+  for (const auto& name : scene.filters) {
+    auto mode = parseFilterMode(name);
+    if (!mode) throw InputError(scene.file.string() + ": filters: unknown filter mode '" + name + "'");
+    modes.push_back(*mode);
+  }
+  return modes;
+}
+
+}  // namespace
+
+ReloadController::ReloadController(const Device& device, ShaderLibrary& shaders, ReloadOptions options)
+    : device_(device),
+      shaders_(shaders),
+      options_(std::move(options)),
+      shader_dir_(canonicalOrAbsolute(shaders.shaderDir())),
+      watcher_(options_.settle) {
+  if (!options_.load_scene) options_.load_scene = [](const fs::path& file) { return loadSceneFile(file); };
+  if (!options_.modes_for) options_.modes_for = sceneModes;
+  options_.scene_file = canonicalOrAbsolute(options_.scene_file);
+  buildRenderer(options_.load_scene(options_.scene_file));
+  watcher_.watchTree(shader_dir_);
+  watchSceneInputs();
+}
+
+ReloadController::~ReloadController() {
+  if (device_.device()) vkDeviceWaitIdle(device_.device());
+}
+
+void ReloadController::buildRenderer(const SceneDesc& scene) {
+  // Built beside the old one: if anything fails the old renderer is untouched.
+  auto renderer = std::make_unique<SceneRenderer>(device_, shaders_, scene, options_.modes_for(scene),
+                                                  options_.rebuild_mips);
+  for (const auto& mode : sceneModes(scene)) renderer->prepare(mode);
+  VK_CHECK(vkDeviceWaitIdle(device_.device()));
+  renderer_ = std::move(renderer);
+  scene_ = scene;
+  ++renderer_generation_;
+}
+
+void ReloadController::watchSceneInputs() {
+  watcher_.watchFile(options_.scene_file);
+  for (const auto& [name, texture] : scene_.textures) {
+    std::error_code ec;
+    if (texture.source == TextureSource::File && fs::is_directory(fs::absolute(texture.path).parent_path(), ec))
+      watcher_.watchFile(texture.path);
+  }
+}
+
+bool ReloadController::isSceneInput(const fs::path& path) const {
+  if (path == options_.scene_file) return true;
+  for (const auto& [name, texture] : scene_.textures)
+    if (texture.source == TextureSource::File && canonicalOrAbsolute(texture.path) == path) return true;
+  return false;
+}
+
+std::string ReloadController::relative(const fs::path& path) const {
+  return isUnder(path, shader_dir_) ? path.lexically_relative(shader_dir_).string() : path.string();
+}
+
+std::string ReloadController::errorState() const {
+  if (!shader_error_.empty() && !scene_error_.empty()) return shader_error_ + scene_error_;
+  return shader_error_.empty() ? scene_error_ : shader_error_;
+}
+
+std::optional<ReloadReport> ReloadController::poll(std::chrono::milliseconds timeout) {
+  auto changed = watcher_.poll(timeout);
+  if (changed.empty()) return std::nullopt;
+  return apply(changed);
+}
+
+std::optional<ReloadReport> ReloadController::apply(const std::vector<fs::path>& changed) {
+  auto start = std::chrono::steady_clock::now();
+  ReloadReport report;
+  bool scene_changed = false;
+  std::vector<fs::path> shader_files;
+  for (const auto& raw : changed) {
+    fs::path path = canonicalOrAbsolute(raw);
+    if (isSceneInput(path)) {
+      scene_changed = true;
+      report.changed.push_back(relative(path));
+    } else if (isUnder(path, shader_dir_) && isShaderSourceName(path)) {
+      shader_files.push_back(path);
+    }
+  }
+  size_t before = report.changed.size();
+  if (!shader_files.empty()) reloadShaders(shader_files, report);
+  bool shaders_reloaded = report.changed.size() > before || !report.ok;
+  if (scene_changed) reloadScene(report);
+  if (!scene_changed && !shaders_reloaded) return std::nullopt;
+  report.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+void ReloadController::reloadShaders(const std::vector<fs::path>& changed, ReloadReport& report) {
+  std::set<std::string> batch = failed_batch_;
+  std::vector<std::string> changed_names;
+  for (const auto& path : changed) {
+    auto dependants = shaders_.dependants(path);
+    if (!dependants.empty() || !failed_batch_.empty()) changed_names.push_back(relative(path));
+    batch.insert(dependants.begin(), dependants.end());
+  }
+  // A deleted entry point keeps its last good SPIR-V (nothing can be compiled from it).
+  for (auto it = batch.begin(); it != batch.end();) {
+    std::error_code ec;
+    it = fs::exists(shader_dir_ / *it, ec) ? std::next(it) : batch.erase(it);
+  }
+  if (batch.empty()) return;
+  report.changed.insert(report.changed.end(), changed_names.begin(), changed_names.end());
+
+  RecompileResult result = shaders_.recompile({batch.begin(), batch.end()});
+  if (!result.ok) {
+    failed_batch_ = batch;
+    shader_error_ = withoutSummaryLines(result.log);
+    report.ok = false;
+    report.error += shader_error_;
+    return;
+  }
+  failed_batch_.clear();
+  shader_error_.clear();
+  report.rebuilt_shaders = result.rebuilt;
+
+  // Pipelines are only dropped with nothing in flight that could still use them.
+  VK_CHECK(vkDeviceWaitIdle(device_.device()));
+  std::set<std::string> in_pipelines = renderer_->pipelineShaders();
+  std::set<std::string> drop;
+  bool textures_changed = false;
+  for (const auto& name : result.rebuilt) {
+    if (options_.caller_shaders.count(name)) continue;
+    if (in_pipelines.count(name))
+      drop.insert(name);
+    else
+      textures_changed = true;  // compiled for something else the renderer built: its textures
+  }
+  if (textures_changed) {
+    try {
+      buildRenderer(scene_);
+      report.renderer_rebuilt = true;
+    } catch (const InputError& e) {
+      shader_error_ = std::string(e.what()) + "\n";
+      report.ok = false;
+      report.error += shader_error_;
+    }
+  } else {
+    report.pipelines_dropped = renderer_->dropPipelinesUsing(drop);
+  }
+}
+
+void ReloadController::reloadScene(ReloadReport& report) {
+  try {
+    buildRenderer(options_.load_scene(options_.scene_file));
+    scene_error_.clear();
+    report.scene_reloaded = true;
+    report.renderer_rebuilt = true;
+    watchSceneInputs();
+  } catch (const InputError& e) {
+    scene_error_ = std::string(e.what()) + "\n";
+    report.ok = false;
+    report.error += scene_error_;
+  }
+}
+
+std::string formatReloadReport(const ReloadReport& report, uint64_t index) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(1);
+  out << "reload " << index << ": ";
+  if (report.ok) {
+    out << "ok in " << report.milliseconds << " ms";
+    auto list = [&](const char* what, const std::vector<std::string>& names) {
+      if (names.empty()) return;
+      out << "; " << what;
+      for (size_t i = 0; i < names.size(); ++i) out << (i ? ", " : " ") << names[i];
+    };
+    list("changed", report.changed);
+    list("rebuilt", report.rebuilt_shaders);
+    if (report.scene_reloaded) out << "; scene reloaded";
+    else if (report.renderer_rebuilt) out << "; renderer rebuilt";
+    else if (!report.rebuilt_shaders.empty()) out << " (" << report.pipelines_dropped << (report.pipelines_dropped == 1 ? " pipeline" : " pipelines") << " dropped)";
+    if (!report.note.empty()) out << "; " << report.note;
+    out << "\n";
+    return out.str();
+  }
+  out << "error in " << report.milliseconds << " ms, keeping the last good state: ";
+  std::istringstream lines(report.error);
+  bool first = true;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty()) continue;
+    out << (first ? "" : "  ") << line << "\n";
+    first = false;
+  }
+  if (first) out << "\n";
+  return out.str();
+}
+
+}  // namespace tf
