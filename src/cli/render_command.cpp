@@ -1,6 +1,7 @@
 // The render command.
 #include "cli/render_command.h"
 
+#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -20,13 +21,19 @@ struct RenderArgs {
   std::string output_dir = "out";
   SceneOverrides overrides;
   bool exr = false;
+  bool rebuild_mips = false;
 };
 
 void printBuildRecords(const std::vector<BuildRecord>& records, const SceneDesc& scene) {
   if (records.empty()) std::cerr << scene.name << ": built nothing\n";
-  for (const auto& r : records)
+  for (const auto& r : records) {
     std::cerr << scene.name << ": built " << r.what << " for '" << r.texture << "': " << r.bytes << " bytes in "
-              << r.milliseconds << " ms\n";
+              << r.milliseconds << " ms";
+    if (r.chain_bytes)
+      std::cerr << "; the whole chain is " << r.chain_bytes << " bytes, " << std::fixed << std::setprecision(1)
+                << 100.0 * r.chain_overhead << std::defaultfloat << std::setprecision(6) << "% over level 0";
+    std::cerr << "\n";
+  }
 }
 
 int run(const RenderArgs& args, const GlobalOptions& global) {
@@ -37,7 +44,7 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
   for (const auto& scene : scenes) {
     std::vector<FilterMode> modes = filterModesOf(scene);
-    SceneRenderer renderer(device, shaders, scene, modes);
+    SceneRenderer renderer(device, shaders, scene, modes, args.rebuild_mips);
     if (global.verbose) printBuildRecords(renderer.buildRecords(), scene);
     for (const auto& mode : modes) {
       RenderedImage image = renderer.render(mode);
@@ -66,6 +73,9 @@ std::function<int()> addRenderCommand(CLI::App& app, const GlobalOptions& global
   cmd->add_option("-o,--output", args->output_dir, "Output folder (created if missing)")->capture_default_str();
   addOverrideOptions(*cmd, args->overrides);
   cmd->add_flag("--exr", args->exr, "Also write a linear float EXR of each image");
+  cmd->add_flag("--rebuild-mips", args->rebuild_mips,
+                "Build mip chains on the device even for texture files that store their own MIP levels "
+                "(by default those levels are used as they are)");
   return [args, &global]() { return run(*args, global); };
 }
 

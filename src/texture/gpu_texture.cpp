@@ -1,11 +1,14 @@
-// Texture creation: upload or generate level 0, then build the mip chain if the scene needs it.
+// Texture creation: upload or generate level 0 (and upload a file's own MIP levels), then build
+// the rest of the mip chain with compute shaders if the scene needs one.
 #include "texture/gpu_texture.h"
 
-#include <chrono>
+#include <algorithm>
 #include <cstring>
+#include <functional>
+#include <optional>
 
 #include "core/errors.h"
-#include "texture/blit_mip_chain.h"
+#include "texture/mip_chain.h"
 #include "texture/procedural_texture.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
@@ -19,13 +22,96 @@ VkImageType imageType(int dimension) {
   return dimension == 1 ? VK_IMAGE_TYPE_1D : dimension == 3 ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
 }
 
-uint64_t levelBytes(VkExtent3D extent, uint32_t levels, TexelFormat format) {
-  uint64_t total = 0;
-  for (uint32_t l = 0; l < levels; ++l) {
-    VkExtent3D e = mipExtent(extent, l);
-    total += uint64_t(e.width) * e.height * e.depth * bytesPerTexel(format);
+uint64_t texelCount(VkExtent3D e) { return uint64_t(e.width) * e.height * e.depth; }
+
+// Creates the image of `texture` (name, dimension, format, colour space and extent set), uploads
+// `stored_levels` levels packed one after the other in `staging` (filled by `fill_staging` on
+// the device when given), and builds the levels below them.
+void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& texture, const Buffer& staging,
+                   uint32_t stored_levels, const std::function<void(VkCommandBuffer)>& fill_staging,
+                   const TextureBuildOptions& options, const std::string& source, std::vector<BuildRecord>* records) {
+  texture.levels = options.mip_chain ? fullMipLevelCount(texture.extent) : 1;
+  stored_levels = std::min(stored_levels, texture.levels);
+  const bool build_on_device = stored_levels < texture.levels;
+  const uint32_t encoding = texelEncoding(texture.format, texture.color_space);
+
+  VkFormat format = vulkanFormat(texture.format, texture.color_space);
+  VkFormatFeatureFlags2 needed = VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT |
+                                 VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  if (!device.formatSupports(format, needed))
+    throw DeviceError(device.name() + " cannot sample texture '" + texture.name + "' in format " +
+                      texelFormatName(texture.format));
+  if (build_on_device &&
+      !device.formatSupports(mipViewFormat(encoding), VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT |
+                                                          VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT |
+                                                          VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT))
+    throw DeviceError(device.name() + " cannot build mips for texture '" + texture.name + "' in format " +
+                      texelFormatName(texture.format) + " (no storage image writes of its UINT view)");
+
+  ImageDesc image_desc;
+  image_desc.type = imageType(texture.dimension);
+  image_desc.format = format;
+  image_desc.extent = texture.extent;
+  image_desc.mip_levels = texture.levels;
+  image_desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  if (build_on_device) {
+    image_desc.flags = kMipChainImageFlags;
+    image_desc.usage |= kMipChainImageUsage;
   }
-  return total;
+  texture.image = Image(device, image_desc);
+
+  double upload_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
+    if (fill_staging) {
+      fill_staging(cmd);
+      bufferBarrier(cmd, staging.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    }
+    imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, 0,
+                       stored_levels});
+    std::vector<VkBufferImageCopy> regions;
+    VkDeviceSize offset = 0;
+    for (uint32_t level = 0; level < stored_levels; ++level) {
+      VkBufferImageCopy region{};
+      region.bufferOffset = offset;
+      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+      region.imageExtent = mipExtent(texture.extent, level);
+      regions.push_back(region);
+      offset += texelCount(region.imageExtent) * bytesPerTexel(texture.format);
+    }
+    vkCmdCopyBufferToImage(cmd, staging.handle(), texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           uint32_t(regions.size()), regions.data());
+    if (!build_on_device)
+      imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, texture.levels});
+  });
+
+  double mips_ms = 0;
+  if (build_on_device) {
+    MipChainBuilder builder(device, shaders);
+    MipChainJob job;
+    mips_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
+      job = builder.record(cmd, texture.image, encoding, stored_levels - 1);
+    });
+  }
+
+  if (!records) return;
+  const MipChainMemory memory = mipChainMemory(texture.extent, texture.levels, texture.format);
+  const uint64_t stored_bytes = mipChainMemory(texture.extent, stored_levels, texture.format).chain_bytes;
+  records->push_back({texture.name, source, stored_levels > 1 ? stored_bytes : memory.level0_bytes, upload_ms});
+  if (!options.mip_chain) return;
+  std::string what = "mip chain (";
+  if (stored_levels > 1) what += std::to_string(stored_levels) + " levels from the file";
+  if (stored_levels > 1 && build_on_device) what += ", ";
+  if (build_on_device) what += "compute shaders: levels " + std::to_string(stored_levels) + ".." + std::to_string(texture.levels - 1);
+  what += ", " + std::to_string(texture.levels) + " levels)";
+  BuildRecord chain{texture.name, what, memory.chain_bytes - memory.level0_bytes, mips_ms};
+  chain.chain_bytes = memory.chain_bytes;
+  chain.chain_overhead = memory.overhead();
+  records->push_back(chain);
 }
 
 }  // namespace
@@ -37,99 +123,78 @@ uint32_t maxTextureDimension(const Device& device, int dimension) {
   return limits.maxImageDimension2D;
 }
 
+GpuTexture uploadTexture(const Device& device, ShaderLibrary& shaders, const HostTexture& host,
+                         const TextureBuildOptions& options, std::vector<BuildRecord>* records) {
+  if (host.levels.empty()) throw InputError(host.name + ": a texture needs level 0");
+  GpuTexture texture;
+  texture.name = host.name;
+  texture.dimension = host.dimension;
+  texture.color_space = host.color_space;
+  texture.format = host.levels.front().format;
+  texture.extent = {host.levels.front().width, host.levels.front().height, host.levels.front().depth};
+
+  const uint32_t full = fullMipLevelCount(texture.extent);
+  uint32_t stored = options.mip_chain && !options.rebuild_mips ? uint32_t(host.levels.size()) : 1;
+  if (stored > full) throw InputError(host.name + ": " + std::to_string(stored) + " levels given, a full chain has " +
+                                      std::to_string(full));
+  uint64_t bytes = 0;
+  for (uint32_t level = 0; level < stored; ++level) {
+    const TexelImage& image = host.levels[level];
+    VkExtent3D e = mipExtent(texture.extent, level);
+    if (image.width != e.width || image.height != e.height || image.depth != e.depth || image.format != texture.format ||
+        image.bytes.size() != texelCount(e) * bytesPerTexel(texture.format))
+      throw InputError(host.name + ": level " + std::to_string(level) + " is not the size or format of a mip level");
+    bytes += image.bytes.size();
+  }
+  Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  uint8_t* dst = staging.as<uint8_t>();
+  for (uint32_t level = 0; level < stored; ++level) {
+    std::memcpy(dst, host.levels[level].bytes.data(), host.levels[level].bytes.size());
+    dst += host.levels[level].bytes.size();
+  }
+  createAndFill(device, shaders, texture, staging, stored, nullptr, options, "texture (file upload)", records);
+  return texture;
+}
+
 GpuTexture buildTexture(const Device& device, ShaderLibrary& shaders, const TextureDesc& desc,
                         const TextureBuildOptions& options, const std::string& field,
                         std::vector<BuildRecord>* records) {
+  const uint32_t limit = maxTextureDimension(device, desc.dimension);
+  if (desc.source == TextureSource::File) {
+    HostTexture host;
+    host.name = desc.name;
+    host.dimension = desc.dimension;
+    host.color_space = desc.color_space;
+    auto format = desc.format_given ? std::optional<TexelFormat>(desc.format) : std::nullopt;
+    // Only a scene that needs a mip chain reads a file's stored levels.
+    if (options.mip_chain && !options.rebuild_mips)
+      host.levels = loadImageFileLevels(desc.path, limit, field + ".path", format);
+    else
+      host.levels.push_back(loadImageFile(desc.path, limit, field + ".path", format));
+    if (desc.dimension == 1 && host.levels.front().height != 1)
+      throw InputError(desc.path.string() + ": " + field + ".dimension: a 1D texture file must be one row high, got " +
+                       std::to_string(host.levels.front().height) + " rows");
+    return uploadTexture(device, shaders, host, options, records);
+  }
+
   GpuTexture texture;
   texture.name = desc.name;
   texture.dimension = desc.dimension;
   texture.color_space = desc.color_space;
-  const uint32_t limit = maxTextureDimension(device, desc.dimension);
-
-  TexelImage file_texels;
-  if (desc.source == TextureSource::File) {
-    file_texels = loadImageFile(desc.path, limit, field + ".path",
-                                desc.format_given ? std::optional<TexelFormat>(desc.format) : std::nullopt);
-    if (desc.dimension == 1 && file_texels.height != 1)
-      throw InputError(desc.path.string() + ": " + field + ".dimension: a 1D texture file must be one row high, got " +
-                       std::to_string(file_texels.height) + " rows");
-    texture.format = file_texels.format;
-    texture.extent = {file_texels.width, file_texels.height, 1};
-  } else {
-    texture.format = desc.format;
-    texture.extent = {desc.size[0], desc.size[1], desc.size[2]};
-    for (int axis = 0; axis < desc.dimension; ++axis)
-      if (desc.size[axis] > limit)
-        throw InputError(field + ".size[" + std::to_string(axis) + "]: " + std::to_string(desc.size[axis]) +
-                         " texels is larger than the device limit of " + std::to_string(limit) + " for a " +
-                         std::to_string(desc.dimension) + "D texture");
-  }
-
-  VkFormat format = vulkanFormat(texture.format, texture.color_space);
-  VkFormatFeatureFlags2 needed = VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT |
-                                 VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-  if (options.mip_chain) needed |= VK_FORMAT_FEATURE_2_BLIT_SRC_BIT | VK_FORMAT_FEATURE_2_BLIT_DST_BIT;
-  if (!device.formatSupports(format, needed))
-    throw DeviceError(device.name() + " cannot sample or build mips for texture '" + desc.name + "' in format " +
-                      texelFormatName(texture.format));
-
-  texture.levels = options.mip_chain ? fullMipLevelCount(texture.extent) : 1;
-  ImageDesc image_desc;
-  image_desc.type = imageType(desc.dimension);
-  image_desc.format = format;
-  image_desc.extent = texture.extent;
-  image_desc.mip_levels = texture.levels;
-  image_desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  texture.image = Image(device, image_desc);
-
-  const uint64_t base_bytes = levelBytes(texture.extent, 1, texture.format);
-  Buffer texels(device, base_bytes,
-                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                desc.source == TextureSource::File);
-  if (desc.source == TextureSource::File) std::memcpy(texels.mapped(), file_texels.bytes.data(), base_bytes);
-
+  texture.format = desc.format;
+  texture.extent = {desc.size[0], desc.size[1], desc.size[2]};
+  for (int axis = 0; axis < desc.dimension; ++axis)
+    if (desc.size[axis] > limit)
+      throw InputError(field + ".size[" + std::to_string(axis) + "]: " + std::to_string(desc.size[axis]) +
+                       " texels is larger than the device limit of " + std::to_string(limit) + " for a " +
+                       std::to_string(desc.dimension) + "D texture");
+  Buffer texels(device, texelCount(texture.extent) * bytesPerTexel(texture.format),
+                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false);
   ProceduralJob job;
-  double level0_ms = 0, mips_ms = 0;
-  auto record_level0 = [&](VkCommandBuffer cmd) {
-    if (desc.source == TextureSource::Procedural) {
-      job = recordProceduralTexture(cmd, device, shaders, desc, texels);
-      bufferBarrier(cmd, texels.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    }
-    imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, 0, 1});
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = texture.extent;
-    vkCmdCopyBufferToImage(cmd, texels.handle(), texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                           &region);
-  };
-  if (!options.mip_chain) {
-    level0_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
-      record_level0(cmd);
-      imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, 1});
-    });
-  } else {
-    level0_ms = 1e3 * device.submitAndWait(record_level0);
-    mips_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
-      imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                         VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT, 0, 1});
-      recordBlitMipChain(cmd, texture.image);
-    });
-  }
-  if (records) {
-    records->push_back({desc.name,
-                        desc.source == TextureSource::File ? "texture (file upload)" : "texture (procedural, compute)",
-                        base_bytes, level0_ms});
-    if (options.mip_chain)
-      records->push_back({desc.name, "mip chain (vkCmdBlitImage, " + std::to_string(texture.levels) + " levels)",
-                          levelBytes(texture.extent, texture.levels, texture.format) - base_bytes, mips_ms});
-  }
+  createAndFill(
+      device, shaders, texture, texels, 1,
+      [&](VkCommandBuffer cmd) { job = recordProceduralTexture(cmd, device, shaders, desc, texels); }, options,
+      "texture (procedural, compute)", records);
   return texture;
 }
 

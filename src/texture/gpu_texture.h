@@ -28,20 +28,37 @@ struct GpuTexture {
 // One thing the texture builder made, for `--verbose` and the tests.
 struct BuildRecord {
   std::string texture;
-  std::string what;      // "texture (procedural)", "texture (file)", "mip chain (blit)", ...
-  uint64_t bytes = 0;    // device memory of what was built
+  std::string what;      // "texture (procedural)", "texture (file)", "mip chain (compute, 12 levels)", ...
+  uint64_t bytes = 0;    // device memory of what was built (a mip chain: the levels below 0)
   double milliseconds = 0;
+  uint64_t chain_bytes = 0;   // mip chains: every level, level 0 included
+  double chain_overhead = 0;  // mip chains: memory beyond level 0 over level 0 (1/3 in 2D, 1/7 in 3D)
 };
 
 struct TextureBuildOptions {
-  bool mip_chain = false;
+  bool mip_chain = false;     // build every level down to 1x1 (compute shaders on the device)
+  bool rebuild_mips = false;  // ignore MIP levels stored in a texture file and build them instead
 };
 
 // Builds the texture described by `desc`; throws InputError naming the scene field when the
-// texture is unusable (size beyond the device limit, unreadable file, ...).
+// texture is unusable (size beyond the device limit, unreadable file, ...). A file's own MIP
+// levels are used as they are when a chain is needed, unless options.rebuild_mips.
 GpuTexture buildTexture(const Device& device, ShaderLibrary& shaders, const TextureDesc& desc,
                         const TextureBuildOptions& options, const std::string& field,
                         std::vector<BuildRecord>* records);
+
+// Texels made on the host: level 0 and any pre-made levels below it, all in one format.
+struct HostTexture {
+  std::string name;
+  int dimension = 2;
+  ColorSpace color_space = ColorSpace::Srgb;
+  std::vector<TexelImage> levels;  // level 0 first; TexelImage::depth > 1 for 3D
+};
+
+// Uploads `texture` (the levels it has, when a chain is needed) and builds the missing levels
+// (all of them when options.rebuild_mips) with compute shaders.
+GpuTexture uploadTexture(const Device& device, ShaderLibrary& shaders, const HostTexture& texture,
+                         const TextureBuildOptions& options, std::vector<BuildRecord>* records);
 
 // Per-axis device limit for a texture of `dimension`.
 uint32_t maxTextureDimension(const Device& device, int dimension);

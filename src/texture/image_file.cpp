@@ -3,7 +3,9 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cstring>
+#include <memory>
 
 #include "core/errors.h"
 #include "texture/texel_format.h"
@@ -50,17 +52,20 @@ std::string oneLine(std::string s) {
   return s.empty() ? "unknown error" : s;
 }
 
-}  // namespace
-
-TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimension, const std::string& field,
-                         std::optional<TexelFormat> format) {
-  std::string where = path.string() + ": " + field + ": ";
+// Opens `path` after checking it is a non-empty file; throws InputError with `where`.
+std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path, const std::string& where) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where + "not a readable file");
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(where + "the file is empty");
   auto input = OIIO::ImageInput::open(path.string());
   if (!input) throw InputError(where + "cannot read image: " + oneLine(OIIO::geterror()));
-  const OIIO::ImageSpec& spec = input->spec();
+  return input;
+}
+
+// Reads the current subimage and MIP level of `input` (seek_subimage chose it), expanded to RGBA.
+TexelImage readCurrentLevel(OIIO::ImageInput& input, uint32_t max_dimension, const std::string& where,
+                            std::optional<TexelFormat> format) {
+  const OIIO::ImageSpec& spec = input.spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw InputError(where + "the image header has no pixels");
   if (spec.depth > 1) throw InputError(where + "volume images are not supported (depth " + std::to_string(spec.depth) + ")");
@@ -78,9 +83,8 @@ TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimensi
   const size_t channel_bytes = type.size();
   const size_t pixels = size_t(image.width) * image.height;
   std::vector<uint8_t> raw(pixels * used * channel_bytes);
-  if (!input->read_image(0, 0, 0, used, type, raw.data()))
-    throw InputError(where + "cannot decode image (corrupt or truncated): " + oneLine(input->geterror()));
-  input->close();
+  if (!input.read_image(input.current_subimage(), input.current_miplevel(), 0, used, type, raw.data()))
+    throw InputError(where + "cannot decode image (corrupt or truncated): " + oneLine(input.geterror()));
 
   // Expand to RGBA: grey -> (g,g,g,1), grey+alpha -> (g,g,g,a), RGB -> (r,g,b,1).
   image.bytes.resize(pixels * 4 * channel_bytes);
@@ -96,6 +100,47 @@ TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimensi
       writeOne(dst + 3 * channel_bytes, image.format);
   }
   return image;
+}
+
+}  // namespace
+
+TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimension, const std::string& field,
+                         std::optional<TexelFormat> format) {
+  std::string where = path.string() + ": " + field + ": ";
+  auto input = openImage(path, where);
+  TexelImage image = readCurrentLevel(*input, max_dimension, where, format);
+  input->close();
+  return image;
+}
+
+std::vector<TexelImage> loadImageFileLevels(const std::filesystem::path& path, uint32_t max_dimension,
+                                            const std::string& field, std::optional<TexelFormat> format) {
+  std::string where = path.string() + ": " + field + ": ";
+  auto input = openImage(path, where);
+  std::vector<TexelImage> levels;
+  levels.push_back(readCurrentLevel(*input, max_dimension, where, format));
+  // Every level takes level 0's format, so the levels fit one image.
+  const TexelFormat chain_format = levels.front().format;
+  const uint32_t width = levels.front().width, height = levels.front().height;
+  uint32_t full = 1;
+  for (uint32_t largest = std::max(width, height); largest > 1; largest >>= 1) ++full;
+  for (int miplevel = 1; input->seek_subimage(0, miplevel); ++miplevel) {
+    const uint32_t expect_w = std::max(1u, width >> std::min(miplevel, 31));
+    const uint32_t expect_h = std::max(1u, height >> std::min(miplevel, 31));
+    const OIIO::ImageSpec& spec = input->spec();
+    if (uint32_t(miplevel) >= full)
+      throw InputError(where + "the file has more MIP levels than the " + std::to_string(full) + " of a full chain for " +
+                       std::to_string(width) + "x" + std::to_string(height));
+    if (spec.width != int(expect_w) || spec.height != int(expect_h) || spec.depth > 1)
+      throw InputError(where + "MIP level " + std::to_string(miplevel) + " is " + std::to_string(spec.width) + "x" +
+                       std::to_string(spec.height) + ", but a chain from " + std::to_string(width) + "x" +
+                       std::to_string(height) + " needs " + std::to_string(expect_w) + "x" + std::to_string(expect_h) +
+                       " (each level max(1, floor(size/2)) of the one above)");
+    levels.push_back(readCurrentLevel(*input, max_dimension, where + "MIP level " + std::to_string(miplevel) + ": ",
+                                      chain_format));
+  }
+  input->close();
+  return levels;
 }
 
 }  // namespace tf
