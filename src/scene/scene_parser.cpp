@@ -24,7 +24,7 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{64} << 20;
+constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{16} << 20;  // 16 MiB
 constexpr size_t kMaxJsonDepth = 64;
 constexpr size_t kMaxRampStops = 256;
 constexpr size_t kMaxTextureNameLength = 64;
@@ -38,8 +38,7 @@ constexpr size_t kMaxQuotedChars = 80;
 
 // JSON-escaped and quoted, so user text (a key, a path) keeps a message on one line.
 std::string quote(const std::string& text) {
-  std::string shown = text.size() > kMaxQuotedChars ? text.substr(0, kMaxQuotedChars) + "..." : text;
-  return json(shown).dump(-1, ' ', false, json::error_handler_t::replace);
+  return json(text).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 // Control characters (a newline in a file name, say) would break the one-line promise.
@@ -60,7 +59,10 @@ std::string describe(const json& value) {
   switch (value.type()) {
     case json::value_t::null: return "null";
     case json::value_t::boolean: return value.get<bool>() ? "true" : "false";
-    case json::value_t::string: return "string " + quote(value.get_ref<const std::string&>());
+    case json::value_t::string: {
+      const std::string& text = value.get_ref<const std::string&>();
+      return "string " + quote(text.size() > kMaxQuotedChars ? text.substr(0, kMaxQuotedChars) + "..." : text);
+    }
     case json::value_t::number_float: return formatNumber(value.get<double>());
     case json::value_t::number_integer:
     case json::value_t::number_unsigned: return value.dump();
@@ -636,40 +638,85 @@ void parseFilters(const Node& n, SceneDesc& scene) {
 // ---------------------------------------------------------------------------------------------
 // Reading the file
 
-// Follows the parser's position, for the path in parse errors, and rejects duplicate keys (which
-// nlohmann would silently collapse) and absurd nesting.
-class ParseTracker {
- public:
-  explicit ParseTracker(const fs::path& file) : file_(file) {}
+// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ..."
+std::string withoutExceptionTag(const std::string& what) {
+  if (what.rfind("[json.exception.", 0) == 0) {
+    size_t end = what.find("] ");
+    if (end != std::string::npos) return what.substr(end + 2);
+  }
+  return what;
+}
 
-  bool onEvent(json::parse_event_t event, const json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        if (frames_.size() >= kMaxJsonDepth)
-          throwAt(file_, path(), "JSON is nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
-        frames_.push_back(Frame{event == json::parse_event_t::object_start});
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        frames_.pop_back();
-        elementDone();
-        break;
-      case json::parse_event_t::key: {
-        Frame& frame = frames_.back();
-        frame.key = parsed.get<std::string>();
-        frame.pending = true;
-        if (!frame.keys.insert(frame.key).second) throwAt(file_, path(), "duplicate key " + quote(frame.key));
-        break;
-      }
-      case json::parse_event_t::value:
-        elementDone();
-        break;
-    }
+// A first, DOM-less pass over the text (nlohmann's SAX interface) that follows the parser's
+// position, so syntax errors name a JSON path, and rejects duplicate keys (which nlohmann would
+// silently collapse) and absurd nesting. (nlohmann's parser callbacks could do this in one pass,
+// but they take quadratic time on long arrays of objects.)
+class JsonChecker {
+ public:
+  explicit JsonChecker(const fs::path& file) : file_(file) {}
+
+  bool null() { return elementDone(); }
+  bool boolean(bool) { return elementDone(); }
+  bool number_integer(json::number_integer_t) { return elementDone(); }
+  bool number_unsigned(json::number_unsigned_t) { return elementDone(); }
+  bool number_float(json::number_float_t, const json::string_t&) { return elementDone(); }
+  bool string(json::string_t&) { return elementDone(); }
+  bool binary(json::binary_t&) { return elementDone(); }
+  bool start_object(std::size_t) { return open(true); }
+  bool start_array(std::size_t) { return open(false); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool key(json::string_t& key) {
+    Frame& frame = frames_.back();
+    frame.key = key;
+    frame.pending = true;
+    if (!frame.keys.insert(key).second) throwAt(file_, path(), "duplicate key " + quote(key));
     return true;
   }
 
-  // The path of the value being parsed (for an array: the element after the last complete one).
+  // Syntax errors, and numbers such as 1e999 that overflow a double (out_of_range 406).
+  bool parse_error(std::size_t position, const std::string&, const json::exception& e) {
+    bool syntax = dynamic_cast<const json::parse_error*>(&e) != nullptr;
+    throwAt(file_, path(),
+            std::string(syntax ? "malformed JSON: " : "invalid JSON: ") + withoutExceptionTag(e.what()) +
+                " (byte " + std::to_string(position) + ")");
+  }
+
+ private:
+  struct Frame {
+    bool object = false;
+    std::set<std::string> keys;
+    std::string key;
+    bool pending = false;  // object: `key` was read, its value is not complete
+    size_t count = 0;      // array: complete elements
+  };
+
+  bool open(bool object) {
+    if (frames_.size() >= kMaxJsonDepth)
+      throwAt(file_, path(), "JSON is nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+    Frame frame;
+    frame.object = object;
+    frames_.push_back(std::move(frame));
+    return true;
+  }
+
+  bool close() {
+    frames_.pop_back();
+    return elementDone();
+  }
+
+  bool elementDone() {
+    if (frames_.empty()) return true;
+    Frame& frame = frames_.back();
+    if (frame.object)
+      frame.pending = false;
+    else
+      ++frame.count;
+    return true;
+  }
+
+  // The path of the value being parsed (in an array: the element after the last complete one).
   std::string path() const {
     std::string out;
     for (const Frame& frame : frames_) {
@@ -683,49 +730,17 @@ class ParseTracker {
     return out;
   }
 
- private:
-  struct Frame {
-    bool object = false;
-    std::set<std::string> keys;
-    std::string key;
-    bool pending = false;  // object: `key` was read, its value is not complete
-    size_t count = 0;      // array: complete elements
-  };
-
-  void elementDone() {
-    if (frames_.empty()) return;
-    Frame& frame = frames_.back();
-    if (frame.object)
-      frame.pending = false;
-    else
-      ++frame.count;
-  }
-
   const fs::path& file_;
   std::vector<Frame> frames_;
 };
 
-// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ..."
-std::string withoutExceptionTag(const std::string& what) {
-  if (what.rfind("[json.exception.", 0) == 0) {
-    size_t end = what.find("] ");
-    if (end != std::string::npos) return what.substr(end + 2);
-  }
-  return what;
-}
-
 json parseJsonText(const std::string& text, const fs::path& file) {
-  ParseTracker tracker(file);
+  JsonChecker checker(file);
+  json::sax_parse(text, &checker);  // throws InputError on any problem
   try {
-    return json::parse(text, [&tracker](int, json::parse_event_t event, json& parsed) {
-      return tracker.onEvent(event, parsed);
-    });
-  } catch (const json::parse_error& e) {
-    throwAt(file, tracker.path(), "malformed JSON: " + withoutExceptionTag(e.what()) + " (byte " +
-                                      std::to_string(e.byte) + ")");
-  } catch (const json::exception& e) {
-    // out_of_range 406: a number such as 1e999 that overflows a double.
-    throwAt(file, tracker.path(), "invalid JSON: " + withoutExceptionTag(e.what()));
+    return json::parse(text);
+  } catch (const json::exception& e) {  // not expected after the first pass
+    throwFile(file, "malformed JSON: " + withoutExceptionTag(e.what()));
   }
 }
 
