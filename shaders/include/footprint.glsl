@@ -53,8 +53,12 @@ float clampLod(float lambda) {
   return clamp(lambda, 0.0, float(levelCount() - 1));
 }
 
-// log2 that stays finite: a zero-size footprint is magnification, an infinite one the last level.
-float safeLog2(float x) { return log2(clamp(x, 1e-30, 1e30)); }
+// log2 that stays finite: a zero-size footprint is magnification, an infinite one the last
+// level, and a NaN one (a degenerate triangle) magnification too.
+float safeLog2(float x) {
+  if (isnan(x) || x <= 1e-30) return log2(1e-30);
+  return log2(min(x, 1e30));
+}
 
 // The lecture's level selection D = max(|d/dx|, |d/dy|) in texels (Vulkan's rho), d = log2 D.
 float lodFromLongerEdge(Footprint f) { return safeLog2(max(length(f.dx), length(f.dy))); }

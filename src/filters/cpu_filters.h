@@ -1,0 +1,27 @@
+// The CPU twins of the custom filter modes (one file per mode family, the same formulas as
+// shaders/filters/*.frag), used by the tests to check the fragment shaders pixel by pixel.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "filters/cpu_texture.h"
+#include "filters/footprint.h"
+#include "render/filter_modes.h"
+
+namespace tf {
+
+// `max_aniso`: N of aniso-N (or the scene's max_anisotropy for plain `aniso`); ewa's
+// eccentricity clamp is 16.
+glm::dvec4 cpuFilter(const FilterMode& mode, const CpuTexture& texture, const CpuFootprint& footprint,
+                     const LodParams& lod, int max_aniso);
+
+glm::dvec4 cpuNearest(const CpuTexture& t, const CpuFootprint& f);
+glm::dvec4 cpuBilinear(const CpuTexture& t, const CpuFootprint& f);
+glm::dvec4 cpuNearestMipNearest(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod);
+glm::dvec4 cpuLinearMipNearest(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod);
+glm::dvec4 cpuTrilinear(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod);
+glm::dvec4 cpuAniso(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod, int max_aniso);
+glm::dvec4 cpuLine(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod);
+glm::dvec4 cpuEwa(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod, int max_eccentricity);
+
+}  // namespace tf

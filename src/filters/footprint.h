@@ -1,0 +1,37 @@
+// CPU twin of shaders/include/footprint.glsl: level of detail, nearest level, the two-level
+// blend, and the footprint's ellipse, in double precision.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "filters/cpu_texture.h"
+
+namespace tf {
+
+struct CpuFootprint {
+  glm::dvec3 coord{0};  // normalized texture coordinate
+  glm::dvec3 dx{0};     // d coord / d x_screen, in texels of level 0
+  glm::dvec3 dy{0};
+};
+
+struct LodParams {
+  double bias = 0;
+  double min = 0;
+  double max = 1000;
+};
+
+double safeLog2(double x);
+double clampLod(double lambda, const LodParams& lod, int level_count);
+double lodFromLongerEdge(const CpuFootprint& f);
+double lodFromShorterEdge(const CpuFootprint& f);
+int nearestLevel(double lambda);
+glm::dvec4 mipLinear(const CpuTexture& texture, glm::dvec3 coord, double lambda);
+
+struct Ellipse {
+  glm::dvec2 major_dir{1, 0};
+  double major = 0;
+  double minor = 0;
+};
+Ellipse footprintEllipse(const CpuFootprint& f);
+
+}  // namespace tf
