@@ -273,8 +273,11 @@ void SceneRenderer::prepare(const FilterMode& mode) {
 }
 
 void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
-  const std::string fragment = fragmentShaderFor(mode);
-  const Sampler& sampler = samplerFor(mode);
+  recordPass(cmd, fragmentShaderFor(mode), maxAnisotropyOf(mode, scene_.sampler), samplerFor(mode));
+}
+
+void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param,
+                               const Sampler& sampler) {
   imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
@@ -311,7 +314,7 @@ void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
   VkDescriptorBufferInfo object_info{object_data_.handle(), 0, VK_WHOLE_SIZE};
   for (uint32_t i = 0; i < objects_.size(); ++i) {
     const ObjectBuffers& object = objects_[i];
-    const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension, maxAnisotropyOf(mode, scene_.sampler));
+    const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension, param);
     pipeline.bind(cmd);
     VkDescriptorImageInfo images[3];
     for (int d = 0; d < 3; ++d) {
@@ -339,13 +342,17 @@ void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
 
 RenderedImage SceneRenderer::render(const FilterMode& mode) {
   prepare(mode);
+  return renderPass([&](VkCommandBuffer cmd) { recordDraw(cmd, mode); });
+}
+
+RenderedImage SceneRenderer::renderPass(const std::function<void(VkCommandBuffer)>& record) {
   RenderedImage result;
   result.width = scene_.width;
   result.height = scene_.height;
   result.wall_ms = 1e3 * device_.submitAndWait([&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, queries_, 0, 2);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_, 0);
-    recordDraw(cmd, mode);
+    record(cmd);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, queries_, 1);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
@@ -361,6 +368,26 @@ RenderedImage SceneRenderer::render(const FilterMode& mode) {
   result.rgba.resize(size_t(scene_.width) * scene_.height * 4);
   std::memcpy(result.rgba.data(), readback_.mapped(), result.rgba.size() * sizeof(float));
   return result;
+}
+
+GBuffer SceneRenderer::renderGBuffer() {
+  constexpr const char* kGBufferShader = "eval/gbuffer.frag";
+  FilterMode nearest = *parseFilterMode("nearest");
+  const Sampler& sampler = samplerFor(nearest);
+  GBuffer gbuffer;
+  gbuffer.width = scene_.width;
+  gbuffer.height = scene_.height;
+  std::vector<float>* parts[3] = {&gbuffer.coord, &gbuffer.dx, &gbuffer.dy};
+  SceneDesc saved = scene_;
+  scene_.background = glm::vec4(0.0f);  // w = 0 marks the background
+  updateSceneUniforms();
+  for (uint32_t part = 0; part < 3; ++part) {
+    for (const auto& object : objects_) pipelineFor(kGBufferShader, object.texture->dimension, part);
+    *parts[part] = renderPass([&](VkCommandBuffer cmd) { recordPass(cmd, kGBufferShader, part, sampler); }).rgba;
+  }
+  scene_ = saved;
+  updateSceneUniforms();
+  return gbuffer;
 }
 
 size_t SceneRenderer::dropPipelinesUsing(const std::set<std::string>& shaders) {

@@ -3,6 +3,7 @@
 // image back, and times the draw with GPU timestamps.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -38,6 +39,21 @@ struct RenderedImage {
   }
 };
 
+// Per pixel: the texture coordinate and its derivatives (in texels of level 0) exactly as the
+// custom modes see them, and which object covers the pixel; RGBA float each, row 0 at the top.
+struct GBuffer {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<float> coord;  // xyz, w = object index + 1 (0: background)
+  std::vector<float> dx;     // xyz
+  std::vector<float> dy;     // xyz
+  int object(uint32_t x, uint32_t y) const { return int(coord[(size_t(y) * width + x) * 4 + 3]) - 1; }
+  glm::vec3 at(const std::vector<float>& v, uint32_t x, uint32_t y) const {
+    const float* p = &v[(size_t(y) * width + x) * 4];
+    return {p[0], p[1], p[2]};
+  }
+};
+
 // What a set of filter modes needs built for the scene's textures.
 struct ResourcePlan {
   bool mip_chain = false;
@@ -63,12 +79,17 @@ class SceneRenderer {
   void recordDraw(VkCommandBuffer cmd, const FilterMode& mode);
   const Image& colorTarget() const { return color_; }
 
+  // The G-buffer pass (shaders/eval/gbuffer.frag), for CPU twins and CPU peers.
+  GBuffer renderGBuffer();
+
   // Interactive changes (viewer): camera, interpolation, LOD bias. Not while a draw is in flight.
   void setCamera(const CameraDesc& camera);
   void setInterpolation(Interpolation interpolation) { scene_.interpolation = interpolation; }
   void setLodBias(float bias);
 
   const std::vector<BuildRecord>& buildRecords() const { return build_records_; }
+  // The texture object `index` is drawn with.
+  const GpuTexture& objectTexture(size_t index) const { return *objects_.at(index).texture; }
   // The summed-area table of `texture` (a scene texture name); nullptr unless a mode needs SATs.
   const SatTable* satFor(const std::string& texture) const;
   const SceneDesc& scene() const { return scene_; }
@@ -92,6 +113,8 @@ class SceneRenderer {
 
   const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param);
   const Sampler& samplerFor(const FilterMode& mode);
+  void recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param, const Sampler& sampler);
+  RenderedImage renderPass(const std::function<void(VkCommandBuffer)>& record);
   void createTargets();
   void updateSceneUniforms();
   void createDummyTextures();
