@@ -87,6 +87,8 @@ TEST_P(CustomFilterTwinTest, ShaderMatchesCpuTwin) {
     // level boundary within float rounding of the coordinate flips a few pixels: allow 0.2%.
     TwinComparison r = compareWithTwin(device(), shaders(), scene, mode, 2e-3);
     EXPECT_GT(r.pixels, 500);
+    EXPECT_EQ(r.non_finite, 0) << "NaN/Inf where the coordinate was finite";
+    EXPECT_LE(r.unbounded, r.pixels / 20) << "pixels without a finite coordinate";
     EXPECT_LE(r.outside, std::max(1, r.pixels / 500)) << "worst difference " << r.worst;
     EXPECT_LT(r.max_error, 2e-3);
   }

@@ -14,7 +14,11 @@ struct TwinComparison {
   int outside = 0;        // pixels whose max channel difference exceeds the tolerance
   double max_error = 0;   // over the pixels within the tolerance
   double worst = 0;       // over all pixels
+  int non_finite = 0;     // device pixels that are NaN/Inf where the G-buffer coordinate is finite
+  int unbounded = 0;      // pixels whose G-buffer coordinate is not finite (skipped)
 };
+
+inline bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 inline TwinComparison compareWithTwin(const Device& device, ShaderLibrary& shaders, const SceneDesc& scene,
                                       const std::string& mode_name, double tolerance) {
@@ -32,9 +36,17 @@ inline TwinComparison compareWithTwin(const Device& device, ShaderLibrary& shade
     for (uint32_t x = 0; x < g.width; ++x) {
       int object = g.object(x, y);
       if (object < 0) continue;
+      if (!finite(g.at(g.coord, x, y))) {
+        ++result.unbounded;
+        continue;
+      }
       CpuFootprint f{glm::dvec3(g.at(g.coord, x, y)), glm::dvec3(g.at(g.dx, x, y)), glm::dvec3(g.at(g.dy, x, y))};
       glm::dvec4 want = cpuFilter(mode, textures[object], f, lod, max_aniso);
       glm::vec4 got = gpu.pixel(x, y);
+      if (!finite(glm::vec3(got)) || !std::isfinite(got.w)) {
+        ++result.non_finite;
+        continue;
+      }
       double diff = 0;
       for (int c = 0; c < 4; ++c) diff = std::max(diff, std::abs(double(got[c]) - want[c]));
       ++result.pixels;

@@ -203,6 +203,25 @@ TEST_F(InterpolationTest, PerspectiveAndAffineAgreeAtTheVertices) {
   }
 }
 
+TEST_F(RenderTest, AffineGroundPlaneCrossingTheNearPlaneStaysFinite) {
+  // The plane's near corners lie behind the camera, so its triangles are clipped at the near
+  // plane; lavapipe's `noperspective` attributes come out NaN there, ours must not.
+  SceneDesc scene = load(R"({
+    "image": {"width": 96, "height": 72},
+    "camera": {"position": [0, 0.5, 4], "target": [0, 0, -4], "near": 0.05},
+    "interpolation": "affine",
+    "textures": {"c": {"pattern": "checkerboard", "size": [64, 64]}},
+    "objects": [{"shape": "plane", "texture": "c", "transform": {"scale": [20, 1, 20]}, "uv_scale": [20, 20]}],
+    "filters": ["hw-trilinear"]
+  })");
+  for (const char* mode : {"hw-trilinear", "trilinear", "ewa"}) {
+    RenderedImage image = render(scene, mode);
+    size_t bad = 0;
+    for (float v : image.rgba) bad += !std::isfinite(v);
+    EXPECT_EQ(bad, 0u) << mode;
+  }
+}
+
 TEST_F(RenderTest, OneDimensionalRampIsIndexedByU) {
   RenderedImage image = render(load(fullScreenQuadScene(
                                    R"({"type": "procedural", "pattern": "ramp", "size": [256], "color_space": "linear",

@@ -19,9 +19,10 @@ Footprint pixelFootprint() {
   f.coord = textureCoord();
   vec3 dcx, dcy;
   if (DERIVATIVES == DERIVATIVES_ANALYTIC && !AFFINE) {
-    // coord = q / r with q = coord/w and r = 1/w linear in screen space: exact per pixel.
-    vec3 q = v_coord_over_w.xyz;
-    float r = v_coord_over_w.w;
+    // coord = q / r with q = coord/w and r = 1/w linear in screen space (r is gl_FragCoord.w),
+    // so their screen derivatives are exact and so is the quotient rule: exact per pixel.
+    float r = gl_FragCoord.w;
+    vec3 q = f.coord * r;
     vec3 dq_x = dFdx(q), dq_y = dFdy(q);
     float dr_x = dFdx(r), dr_y = dFdy(r);
     dcx = (dq_x * r - q * dr_x) / (r * r);

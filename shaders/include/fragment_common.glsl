@@ -7,9 +7,8 @@
 #include "scene_interface.glsl"
 
 layout(location = 0) in vec3 v_coord;
-layout(location = 1) noperspective in vec3 v_coord_affine;
+layout(location = 1) in vec4 v_coord_times_w;
 layout(location = 2) in vec3 v_normal;
-layout(location = 3) noperspective in vec4 v_coord_over_w;
 
 layout(location = 0) out vec4 out_color;
 
@@ -17,7 +16,7 @@ layout(set = 0, binding = BINDING_TEXTURE_1D) uniform sampler1D texture_1d;
 layout(set = 0, binding = BINDING_TEXTURE_2D) uniform sampler2D texture_2d;
 layout(set = 0, binding = BINDING_TEXTURE_3D) uniform sampler3D texture_3d;
 
-vec3 textureCoord() { return AFFINE ? v_coord_affine : v_coord; }
+vec3 textureCoord() { return AFFINE ? v_coord_times_w.xyz / v_coord_times_w.w : v_coord; }
 
 // unlit: the filtered value is the pixel. lambert: it is the diffuse reflection coefficient
 // under one directional light plus ambient.

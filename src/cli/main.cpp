@@ -4,8 +4,13 @@
 
 #include <iostream>
 
+#include "cli/bench_build_command.h"
+#include "cli/compare_command.h"
 #include "cli/global_options.h"
+#include "cli/mips_command.h"
 #include "cli/render_command.h"
+#include "cli/view_command.h"
+#include "cli/sat_command.h"
 #include "cli/watch_command.h"
 #include "core/errors.h"
 
@@ -20,7 +25,12 @@ int main(int argc, char** argv) {
   addGlobalOptions(app, global);
   std::function<int()> selected;
   auto render = addRenderCommand(app, global);
+  auto compare = addCompareCommand(app, global);
   auto watch = addWatchCommand(app, global);
+  auto view = addViewCommand(app, global);
+  auto mips = addMipsCommand(app, global);
+  auto bench_build = addBenchBuildCommand(app, global);
+  auto sat = addSatCommands(app, global);
   CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices the loader sees");
   try {
     app.parse(argc, argv);
@@ -37,7 +47,12 @@ int main(int argc, char** argv) {
       for (const auto& line : Device::listDevices()) std::cout << line << "\n";
       return kExitOk;
     }
+    if (app.got_subcommand("compare")) return compare();
+    if (app.got_subcommand("mips")) return mips();
+    if (app.got_subcommand("bench-build")) return bench_build();
+    if (app.got_subcommand("sat") || app.got_subcommand("sat-accuracy")) return sat();
     if (app.got_subcommand("watch")) return watch();
+    if (app.got_subcommand("view")) return view();
     return render();
   } catch (const InputError& e) {
     std::cerr << "texfilter: " << e.what() << "\n";

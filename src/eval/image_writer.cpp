@@ -54,6 +54,25 @@ void writeExrLinear(const fs::path& path, uint32_t width, uint32_t height, const
   writeAtomically(path, width, height, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT, rgba.data());
 }
 
+void writeTextAtomically(const fs::path& path, const std::string& text) {
+  fs::path temp = path.parent_path() / ("." + path.filename().string() + ".partial-" + std::to_string(::getpid()));
+  {
+    std::ofstream out(temp, std::ios::binary);
+    out << text;
+    if (!out.flush()) {
+      std::error_code ec;
+      fs::remove(temp, ec);
+      throw InputError(path.string() + ": cannot write file");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw InputError(path.string() + ": cannot move the finished file into place: " + ec.message());
+  }
+}
+
 void ensureWritableDirectory(const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace tf {
@@ -13,6 +14,9 @@ struct RenderedImage;
 // rgba: linear float RGBA, row 0 at the top.
 void writePngSrgb(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
 void writeExrLinear(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
+
+// Writes a text file (JSON, Markdown) the same way: temporary name, then rename.
+void writeTextAtomically(const std::filesystem::path& path, const std::string& text);
 
 // Creates `dir` if needed and checks it can be written to; throws InputError otherwise.
 void ensureWritableDirectory(const std::filesystem::path& dir);

@@ -1,0 +1,39 @@
+// Image error metrics.
+#include "eval/image_metrics.h"
+
+#include <cmath>
+#include <limits>
+
+namespace tf {
+
+ImageMetrics compareImages(const std::vector<float>& a, const std::vector<float>& b, const std::vector<bool>* mask) {
+  ImageMetrics m;
+  double sum_sq = 0;
+  const size_t pixels = a.size() / 4;
+  for (size_t p = 0; p < pixels; ++p) {
+    if (mask && !(*mask)[p]) continue;
+    bool finite = true;
+    for (int c = 0; c < 3; ++c) finite = finite && std::isfinite(a[p * 4 + c]);
+    if (!finite) {
+      ++m.non_finite;
+      continue;
+    }
+    ++m.pixels;
+    for (int c = 0; c < 3; ++c) {
+      double d = double(a[p * 4 + c]) - double(b[p * 4 + c]);
+      sum_sq += d * d;
+      m.max_abs = std::max(m.max_abs, std::abs(d));
+    }
+  }
+  m.rmse = m.pixels ? std::sqrt(sum_sq / (3.0 * m.pixels)) : 0;
+  m.psnr = m.rmse > 0 ? 20.0 * std::log10(1.0 / m.rmse) : std::numeric_limits<double>::infinity();
+  return m;
+}
+
+std::vector<float> differenceImage(const std::vector<float>& a, const std::vector<float>& b, float gain) {
+  std::vector<float> d(a.size());
+  for (size_t i = 0; i < a.size(); ++i) d[i] = (i % 4 == 3) ? 1.0f : std::abs(a[i] - b[i]) * gain;
+  return d;
+}
+
+}  // namespace tf
