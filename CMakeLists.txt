@@ -21,6 +21,7 @@ find_package(glslang CONFIG REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
@@ -60,7 +61,7 @@ target_compile_definitions(texfilter_core PUBLIC
 target_compile_options(texfilter_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(texfilter_core PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-  glm::glm nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::OIIO Threads::Threads)
+  glm::glm nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::OIIO Threads::Threads glfw)
 
 add_executable(texfilter src/cli/main.cpp)
 target_link_libraries(texfilter PRIVATE texfilter_core)

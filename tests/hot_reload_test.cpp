@@ -287,6 +287,13 @@ TEST_F(WatchTest, EditErrorFixAndHeaderEdit) {
   line = waitReload(*child, 7);
   EXPECT_NE(line.find(": ok in"), std::string::npos) << line;
   EXPECT_EQ(readPixels(image_), original);
+
+  // A shader that built the textures, not a pipeline: the renderer (and its textures) is rebuilt.
+  fs::path procedural = dir_ / "shaders/texture/procedural.comp";
+  writeByRename(procedural, readText(procedural) + "// touched\n");
+  line = waitReload(*child, 8);
+  EXPECT_NE(line.find("rebuilt texture/procedural.comp; renderer rebuilt"), std::string::npos) << line;
+  EXPECT_EQ(readPixels(image_), original);
   expectCleanExit(*child);
 }
 

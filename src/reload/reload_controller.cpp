@@ -226,7 +226,9 @@ std::string formatReloadReport(const ReloadReport& report, uint64_t index) {
     list("rebuilt", report.rebuilt_shaders);
     if (report.scene_reloaded) out << "; scene reloaded";
     else if (report.renderer_rebuilt) out << "; renderer rebuilt";
-    else if (!report.rebuilt_shaders.empty()) out << " (" << report.pipelines_dropped << (report.pipelines_dropped == 1 ? " pipeline" : " pipelines") << " dropped)";
+    else if (report.pipelines_dropped > 0)
+      out << " (" << report.pipelines_dropped << (report.pipelines_dropped == 1 ? " pipeline" : " pipelines")
+          << " dropped)";
     if (!report.note.empty()) out << "; " << report.note;
     out << "\n";
     return out.str();
