@@ -286,6 +286,8 @@ constexpr Named<ShadingModel> kShadingModels[] = {{"unlit", ShadingModel::Unlit}
                                                   {"lambert", ShadingModel::Lambert}};
 constexpr Named<Interpolation> kInterpolations[] = {{"perspective", Interpolation::Perspective},
                                                     {"affine", Interpolation::Affine}};
+constexpr Named<DerivativeSource> kDerivativeSources[] = {{"screen", DerivativeSource::Screen},
+                                                          {"analytic", DerivativeSource::Analytic}};
 
 // ---------------------------------------------------------------------------------------------
 // Arrays, vectors, colours
@@ -767,7 +769,7 @@ std::string readSceneText(const fs::path& file) {
   return text;
 }
 
-const KeyList kRootKeys = {"description", "image",   "camera",   "background", "interpolation",
+const KeyList kRootKeys = {"description", "image",   "camera",   "background", "interpolation", "derivatives",
                            "shading",     "sampler", "textures", "objects",    "filters"};
 
 SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
@@ -780,6 +782,7 @@ SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
   if (auto v = obj.get("camera")) parseCamera(*v, scene.camera);
   if (auto v = obj.get("background")) scene.background = readColor(*v, true);
   if (auto v = obj.get("interpolation")) scene.interpolation = readEnum(*v, kInterpolations);
+  if (auto v = obj.get("derivatives")) scene.derivatives = readEnum(*v, kDerivativeSources);
   if (auto v = obj.get("shading")) parseShading(*v, scene.shading);
   if (auto v = obj.get("sampler")) parseSampler(*v, scene.sampler);
   parseTextures(obj.require("textures", " (an object mapping texture names to textures)"), scene);
