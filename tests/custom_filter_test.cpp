@@ -62,6 +62,7 @@ std::vector<TwinCase> cases() {
       {"LodBiasAndClamp",
        sceneJson(kChecker, kPlane, kHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
        k2dModes},
+      {"AnalyticDerivatives", sceneJson(kChecker, kPlane, kHorizonCamera, R"("derivatives": "analytic",)"), k2dModes},
       {"AffineInterpolation", sceneJson(kChecker, kPlane, kHorizonCamera, R"("interpolation": "affine",)"), k2dModes},
       {"OneDimensionalRamp",
        sceneJson(R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",

@@ -31,8 +31,7 @@ Footprint pixelFootprint() {
     // Like the hardware on lavapipe: one set of derivatives per 2x2 quad, the differences
     // from the quad's top-left pixel (ddx = TR - TL, ddy = BL - TL). dFdxCoarse is per row on
     // lavapipe, so the top row's ddx and the left column's ddy are recovered with fine second
-    // differences (portable: derivatives only). This also keeps the level uniform across the
-    // quad, which lavapipe's texelFetch needs: it takes the explicit level once per quad.
+    // differences (portable: derivatives only).
     vec3 ddx = dFdxFine(f.coord), ddy = dFdyFine(f.coord);
     bool bottom = (int(gl_FragCoord.y) & 1) == 1;
     bool right = (int(gl_FragCoord.x) & 1) == 1;
