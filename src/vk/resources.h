@@ -14,7 +14,9 @@ class Device;
 class Buffer {
  public:
   Buffer() = default;
-  // host_visible buffers are mapped for their whole life (coherent memory).
+  // host_visible buffers are mapped for their whole life (coherent memory). With
+  // VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT in `usage` the buffer has a device address (shaders
+  // reach it through buffer references, beyond maxStorageBufferRange).
   Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible);
   ~Buffer();
   Buffer(Buffer&& other) noexcept;
@@ -25,6 +27,7 @@ class Buffer {
   VkBuffer handle() const { return buffer_; }
   VkDeviceSize size() const { return size_; }
   void* mapped() const { return mapped_; }
+  VkDeviceAddress deviceAddress() const { return address_; }  // 0 without SHADER_DEVICE_ADDRESS
   template <class T> T* as() const { return static_cast<T*>(mapped_); }
 
  private:
@@ -34,6 +37,7 @@ class Buffer {
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   VkDeviceSize size_ = 0;
   void* mapped_ = nullptr;
+  VkDeviceAddress address_ = 0;
 };
 
 struct ImageDesc {
