@@ -141,8 +141,8 @@ Rgb8Image readPng(const fs::path& path) {
 }
 
 // Xvfb -fbdir keeps the screen in an XWD file: a big-endian header, a colour map, then pixels.
-// Counts the pixels that are clearly the viewer's red error border.
-size_t countErrorRedPixels(const fs::path& xwd) {
+// Counts the screen's pixels for which `match(r, g, b)` holds.
+size_t countPixels(const fs::path& xwd, const std::function<bool(int, int, int)>& match) {
   std::ifstream in(xwd, std::ios::binary);
   std::vector<uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (data.size() < 100) return 0;
@@ -160,9 +160,26 @@ size_t countErrorRedPixels(const fs::path& xwd) {
       size_t at = offset + size_t(y) * bpl + size_t(x) * 4;
       if (at + 3 >= data.size()) return count;
       uint8_t b = data[at], g = data[at + 1], r = data[at + 2];  // little-endian BGRX
-      if (r > 150 && g < 40 && b < 40) ++count;
+      if (match(r, g, b)) ++count;
     }
   return count;
+}
+
+bool eventually(const std::function<bool()>& condition, std::chrono::milliseconds timeout) {
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(50ms);
+  }
+  return true;
+}
+
+// The viewer's border: red while something fails to load, dark grey (linear 0.02) otherwise.
+size_t countErrorRedPixels(const fs::path& xwd) {
+  return countPixels(xwd, [](int r, int g, int b) { return r > 150 && g < 40 && b < 40; });
+}
+size_t countGreyBorderPixels(const fs::path& xwd) {
+  return countPixels(xwd, [](int r, int g, int b) { return r == g && g == b && r > 30 && r < 50; });
 }
 
 class ViewerTest : public ::testing::Test {
@@ -269,8 +286,8 @@ TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
   std::ifstream in(frag);
   std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   fs::path screen = dir_ / "fb/Xvfb_screen0";
-  // Wait until the window shows the scene (some non-red border pixel is drawn).
-  std::this_thread::sleep_for(3s);
+  ASSERT_TRUE(eventually([&] { return countGreyBorderPixels(screen) > 100; }, 30s))
+      << "the window never showed its border: " << child->output();
   ASSERT_TRUE(child->running()) << child->output();
   EXPECT_EQ(countErrorRedPixels(screen), 0u);
 
@@ -279,9 +296,9 @@ TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
   auto error = child->waitForPrefix("reload 1:", 10s);
   ASSERT_TRUE(error) << child->output();
   EXPECT_NE(error->find("trilinear.frag:" + std::to_string(line) + ":"), std::string::npos) << *error;
-  std::this_thread::sleep_for(1s);
+  EXPECT_TRUE(eventually([&] { return countErrorRedPixels(screen) > 100; }, 10s))
+      << "the border turns red while the shader is broken";
   EXPECT_TRUE(child->running());
-  EXPECT_GT(countErrorRedPixels(screen), 100u) << "the border turns red while the shader is broken";
 
   fs::path temp = frag.parent_path() / ".trilinear.frag.tmp";
   std::ofstream(temp, std::ios::trunc) << original;
@@ -289,8 +306,7 @@ TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
   auto ok = child->waitForPrefix("reload 2:", 10s);
   ASSERT_TRUE(ok) << child->output();
   EXPECT_NE(ok->find(": ok in"), std::string::npos) << *ok;
-  std::this_thread::sleep_for(1s);
-  EXPECT_EQ(countErrorRedPixels(screen), 0u) << "recovered";
+  EXPECT_TRUE(eventually([&] { return countErrorRedPixels(screen) == 0; }, 10s)) << "recovered";
   EXPECT_EQ(child->terminate(), 0) << child->output();
   EXPECT_EQ(child->output().find("validation:"), std::string::npos) << child->output();
 }

@@ -25,7 +25,8 @@ Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface) : device_(devic
   const VkFormatFeatureFlags2 needed = VK_FORMAT_FEATURE_2_BLIT_DST_BIT | VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT;
   for (VkFormat wanted : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB}) {
     for (const auto& f : formats)
-      if (f.format == wanted && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR && device.formatSupports(wanted, needed)) {
+      if (f.format == wanted && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR &&
+          device.formatSupports(wanted, needed)) {
         format_ = f.format;
         color_space_ = f.colorSpace;
       }

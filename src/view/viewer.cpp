@@ -39,9 +39,15 @@ const VkClearColorValue kBorderError{{0.7f, 0.0f, 0.0f, 1.0f}};
 // The modes the viewer offers besides the scene's own, in cycling order: each custom mode next
 // to its hardware twin.
 const char* const kOfferedModes[] = {
-    "nearest",     "hw-nearest",     "bilinear",   "hw-bilinear",   "nearest-mip-nearest", "hw-nearest-mip-nearest",
-    "linear-mip-nearest", "hw-linear-mip-nearest", "trilinear", "hw-trilinear", "aniso-16", "hw-aniso-16",
-    "line",        "ewa",            "sat"};
+    "nearest",            "hw-nearest",
+    "bilinear",           "hw-bilinear",
+    "nearest-mip-nearest", "hw-nearest-mip-nearest",
+    "linear-mip-nearest", "hw-linear-mip-nearest",
+    "trilinear",          "hw-trilinear",
+    "aniso-16",           "hw-aniso-16",
+    "line",               "ewa",
+    "sat",
+};
 
 struct KeyName {
   const char* name;
@@ -165,7 +171,8 @@ std::optional<std::pair<size_t, size_t>> Viewer::twinPair(size_t index) const {
     return std::nullopt;
   }
   for (size_t i = 0; i < modes_.size(); ++i)
-    if (modes_[i].family == FilterFamily::Custom && hardwareTwin(modes_[i]) == mode.name) return std::make_pair(i, index);
+    if (modes_[i].family == FilterFamily::Custom && hardwareTwin(modes_[i]) == mode.name)
+      return std::make_pair(i, index);
   return std::nullopt;
 }
 

@@ -15,7 +15,8 @@ namespace {
 
 std::string g_glfw_error;
 void onGlfwError(int code, const char* description) {
-  g_glfw_error = std::string(description ? description : "unknown error") + " (GLFW error " + std::to_string(code) + ")";
+  g_glfw_error =
+      std::string(description ? description : "unknown error") + " (GLFW error " + std::to_string(code) + ")";
 }
 
 std::string noDisplayHint() {
