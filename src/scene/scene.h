@@ -24,6 +24,7 @@ enum class ProceduralPattern {
   ZonePlate,     // 2D: cos(k * r^2) rings, frequency rising to Nyquist at the edge
   ValueNoise,    // 1D, 2D or 3D: fractal value noise between color_a and color_b
   Ramp,          // 1D: piecewise-linear colour ramp through `stops`
+  ReactionDiffusion,  // 2D: Gray-Scott system stepped by a compute shader (`reaction_diffusion`)
 };
 
 // Texel storage format of a texture on the device.
@@ -32,6 +33,19 @@ enum class TexelFormat { Rgba8, Rgba16, Rgba16F, Rgba32F };
 struct RampStop {
   float position = 0.0f;  // in [0,1]
   glm::vec4 color{0.0f};
+};
+
+// Gray-Scott reaction-diffusion (texture/reaction_diffusion.h): u = 1, v = 0 everywhere but in
+// `spots` discs (placed from `seed`) where u = 0.5, v = 0.25, then `steps` explicit Euler steps.
+struct ReactionDiffusionDesc {
+  int steps = 2000;
+  float feed = 0.055f;
+  float kill = 0.062f;
+  float diffusion_u = 1.0f;
+  float diffusion_v = 0.5f;
+  float time_step = 1.0f;
+  int spots = 16;
+  float spot_radius = 0.05f;            // fraction of the texture width
 };
 
 struct ProceduralDesc {
@@ -44,6 +58,7 @@ struct ProceduralDesc {
   glm::vec4 color_a{1.0f};              // linear RGBA
   glm::vec4 color_b{0.0f, 0.0f, 0.0f, 1.0f};
   std::vector<RampStop> stops;          // ramp
+  ReactionDiffusionDesc reaction_diffusion;
 };
 
 struct TextureDesc {

@@ -264,7 +264,8 @@ constexpr Named<ProceduralPattern> kPatterns[] = {{"checkerboard", ProceduralPat
                                                   {"grid", ProceduralPattern::GridLines},
                                                   {"zone_plate", ProceduralPattern::ZonePlate},
                                                   {"noise", ProceduralPattern::ValueNoise},
-                                                  {"ramp", ProceduralPattern::Ramp}};
+                                                  {"ramp", ProceduralPattern::Ramp},
+                                                  {"reaction_diffusion", ProceduralPattern::ReactionDiffusion}};
 constexpr Named<TexelFormat> kFormats[] = {{"rgba8", TexelFormat::Rgba8},
                                            {"rgba16", TexelFormat::Rgba16},
                                            {"rgba16f", TexelFormat::Rgba16F},
@@ -404,7 +405,7 @@ void parseSampler(const Node& n, SamplerDesc& sampler) {
 
 const KeyList kProceduralKeys = {"type",   "pattern",    "size",      "dimension", "color_space",
                                  "format", "cells",      "line_width", "frequency", "octaves",
-                                 "seed",   "color_a",    "color_b",   "stops"};
+                                 "seed",   "color_a",    "color_b",   "stops",     "reaction_diffusion"};
 const KeyList kFileKeys = {"type", "path", "color_space", "dimension", "format"};
 
 void checkTextureName(const Node& n, const std::string& name) {
@@ -441,7 +442,8 @@ void parseTextureSize(const ObjectNode& obj, TextureDesc& tex) {
 void checkPatternDimension(const ObjectNode& obj, const TextureDesc& tex) {
   ProceduralPattern pattern = tex.procedural.pattern;
   int needed = pattern == ProceduralPattern::Ramp ? 1
-               : (pattern == ProceduralPattern::GridLines || pattern == ProceduralPattern::ZonePlate)
+               : (pattern == ProceduralPattern::GridLines || pattern == ProceduralPattern::ZonePlate ||
+                  pattern == ProceduralPattern::ReactionDiffusion)
                    ? 2
                    : 0;
   if (needed != 0 && tex.dimension != needed)
@@ -468,6 +470,40 @@ std::vector<RampStop> parseStops(const Node& n) {
   return stops;
 }
 
+// The simulation's state is two vec2 buffers (within lavapipe's 128 MiB maxStorageBufferRange at
+// 4096 x 4096) and its cost is steps * texels, bounded so a scene cannot ask for hours.
+constexpr uint32_t kMaxReactionDiffusionSize = 4096;
+constexpr uint64_t kMaxReactionDiffusionWork = uint64_t{1} << 32;  // steps * texels
+
+void parseReactionDiffusion(const Node& n, TextureDesc& tex) {
+  ObjectNode obj(n, {"steps", "feed", "kill", "diffusion", "time_step", "spots", "spot_radius"});
+  ReactionDiffusionDesc& rd = tex.procedural.reaction_diffusion;
+  if (auto v = obj.get("steps")) rd.steps = static_cast<int>(readInteger(*v, 0, 100000));
+  if (auto v = obj.get("feed")) rd.feed = readUnit(*v);
+  if (auto v = obj.get("kill")) rd.kill = readUnit(*v);
+  if (auto v = obj.get("diffusion")) {
+    auto d = readArray(*v, 2, 2, "numbers from 0 to 1 (u, v)", readUnit);
+    rd.diffusion_u = d[0];
+    rd.diffusion_v = d[1];
+  }
+  if (auto v = obj.get("time_step"))
+    rd.time_step = readFloatWhere(*v, [](float x) { return x > 0.0f && x <= 1.0f; }, "a number above 0 and at most 1");
+  if (auto v = obj.get("spots")) rd.spots = static_cast<int>(readInteger(*v, 1, 256));
+  if (auto v = obj.get("spot_radius"))
+    rd.spot_radius = readFloatWhere(*v, [](float x) { return x > 0.0f && x <= 0.5f; },
+                                    "a fraction of the texture width, above 0 and at most 0.5");
+}
+
+void checkReactionDiffusionSize(const ObjectNode& obj, const TextureDesc& tex) {
+  if (tex.size[0] > kMaxReactionDiffusionSize || tex.size[1] > kMaxReactionDiffusionSize)
+    obj.failAt("size", "a reaction_diffusion texture is at most " + std::to_string(kMaxReactionDiffusionSize) +
+                           " x " + std::to_string(kMaxReactionDiffusionSize) + " texels");
+  uint64_t work = uint64_t(tex.size[0]) * tex.size[1] * uint64_t(tex.procedural.reaction_diffusion.steps);
+  if (work > kMaxReactionDiffusionWork)
+    obj.failAt("reaction_diffusion", "steps * texels is " + std::to_string(work) + "; the limit is " +
+                                         std::to_string(kMaxReactionDiffusionWork) + " (fewer steps or a smaller size)");
+}
+
 void parseProcedural(const ObjectNode& obj, TextureDesc& tex) {
   ProceduralDesc& p = tex.procedural;
   if (auto v = obj.get("pattern")) p.pattern = readEnum(*v, kPatterns);
@@ -487,6 +523,12 @@ void parseProcedural(const ObjectNode& obj, TextureDesc& tex) {
     p.stops = parseStops(obj.require("stops", " (the ramp pattern needs at least 2 stops)"));
   else if (obj.get("stops"))
     obj.failAt("stops", "only the ramp pattern uses stops");
+  if (p.pattern == ProceduralPattern::ReactionDiffusion) {
+    if (auto v = obj.get("reaction_diffusion")) parseReactionDiffusion(*v, tex);
+    checkReactionDiffusionSize(obj, tex);
+  } else if (obj.get("reaction_diffusion")) {
+    obj.failAt("reaction_diffusion", "only the reaction_diffusion pattern takes simulation settings");
+  }
 }
 
 void checkReadableFile(const Node& n, const fs::path& file) {

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "texture/reaction_diffusion.h"
+
 namespace tf {
 
 namespace {
@@ -63,6 +65,7 @@ glm::dvec4 rampColor(const std::vector<RampStop>& stops, double x) {
 
 std::vector<glm::dvec4> proceduralReference(const TextureDesc& desc) {
   const ProceduralDesc& p = desc.procedural;
+  if (p.pattern == ProceduralPattern::ReactionDiffusion) return reactionDiffusionReference(desc);
   const glm::uvec3 size(desc.size[0], desc.size[1], desc.size[2]);
   const uint32_t cells = std::max(p.cells, 1);
   const glm::dvec4 a = p.color_a, b = p.color_b;
@@ -97,6 +100,8 @@ std::vector<glm::dvec4> proceduralReference(const TextureDesc& desc) {
             break;
           case ProceduralPattern::Ramp:
             color = rampColor(p.stops, pos.x);
+            break;
+          case ProceduralPattern::ReactionDiffusion:  // handled above
             break;
         }
         texels.push_back(color);

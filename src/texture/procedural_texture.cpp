@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "texture/reaction_diffusion.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
 #include "vk/shader_library.h"
@@ -18,6 +19,7 @@ uint32_t patternId(ProceduralPattern pattern) {
     case ProceduralPattern::ZonePlate: return PATTERN_ZONE_PLATE;
     case ProceduralPattern::ValueNoise: return PATTERN_NOISE;
     case ProceduralPattern::Ramp: return PATTERN_RAMP;
+    case ProceduralPattern::ReactionDiffusion: break;  // its own shaders
   }
   return PATTERN_CHECKERBOARD;
 }
@@ -40,6 +42,10 @@ gpu::ProceduralPush proceduralPush(const TextureDesc& desc) {
 ProceduralJob recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
                                       const TextureDesc& desc, const Buffer& texels) {
   ProceduralJob job;
+  if (desc.procedural.pattern == ProceduralPattern::ReactionDiffusion) {
+    recordReactionDiffusion(cmd, device, shaders, desc, texels, job);
+    return job;
+  }
   PipelineLayoutDesc layout;
   layout.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};

@@ -20,6 +20,8 @@ gpu::ProceduralPush proceduralPush(const TextureDesc& desc);
 struct ProceduralJob {
   Pipeline pipeline;
   Buffer stops;
+  Pipeline step_pipeline;  // reaction_diffusion: the simulation step and its two state buffers
+  Buffer state[2];
 };
 
 // Records the dispatch that fills `texels` (size >= texel count * bytes per texel).
