@@ -29,7 +29,7 @@ uint satWidth() { return pc.size.x; }
 uint satHeight() { return pc.size.y; }
 uint satStrips() { return pc.size.z; }
 SatTableOut satTable() { return SatTableOut(pc.table.xy); }
-SatScratch satStripSums() { return SatScratch(pc.table.zw); }  // (row, strip), row-major
+SatScratch satStripSums() { return SatScratch(pc.table.zw); }  // left carries: (row, strip), row-major
 SatScratch satRowTotals() { return SatScratch(pc.totals.xy); }
 
 // a + b in the table's arithmetic: fp64, or fp32 for the naive baseline.

@@ -44,7 +44,7 @@ struct SatHeader {
 // Push constants of the build passes; addresses are (low, high) word pairs.
 struct SatBuildPush {
   uvec4 size;       // x: width, y: height, z: strips per row (ceil(width / SAT_STRIP_WIDTH))
-  uvec4 table;      // xy: table buffer address, zw: strip sums (scratch) address
+  uvec4 table;      // xy: table buffer address, zw: left carries (scratch, per row and strip) address
   uvec4 totals;     // xy: row totals (scratch) address, zw: sRGB linear16 table (256 uints) address
 };
 

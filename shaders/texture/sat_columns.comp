@@ -1,7 +1,7 @@
 #version 460
-// Summed-area table build, pass 4 of 4: writes every entry. One invocation owns one strip of
+// Summed-area table build, pass 3 of 3: writes every entry. One invocation owns one strip of
 // SAT_STRIP_WIDTH columns and walks down the whole image, keeping each column's running sum in
-// registers; the carry from the left of its strip comes from pass 2, so no invocation ever waits
+// registers; the carry from the left of its strip comes from pass 1, so no invocation ever waits
 // for another (lavapipe runs workgroups to completion: no cross-workgroup spin-waits). The
 // texture is read once here and once in pass 1; each entry is written once.
 //   S(x0 + k + 1, y + 1) = sum_{j <= y} left(j)  +  sum_{k' <= k} column(x0 + k', y)
@@ -25,10 +25,7 @@ void main() {
   uint x0 = strip * SAT_STRIP_WIDTH;
   uint width = satWidth();
   dvec4 offset = dvec4(table.header.offset);
-  // Row 0 and column 0 of the table are zero.
-  for (uint k = 0u; k < SAT_STRIP_WIDTH; ++k)
-    if (x0 + k < width) satStore(table, uvec2(x0 + k + 1u, 0u), dvec4(0.0));
-  if (strip == 0u) satStore(table, uvec2(0u), dvec4(0.0));
+  // Row 0 and column 0 (zero) are pass 2's.
 
   dvec4 column[SAT_STRIP_WIDTH];
   for (uint k = 0u; k < SAT_STRIP_WIDTH; ++k) column[k] = dvec4(0.0);
@@ -37,7 +34,6 @@ void main() {
   for (uint y = 0u; y < satHeight(); ++y) {
     dvec4 left = lefts.v[y * satStrips() + strip] - double(x0) * offset;
     above_left = satAdd(above_left, left);
-    if (strip == 0u) satStore(table, uvec2(0u, y + 1u), dvec4(0.0));
     dvec4 run = above_left;
     for (uint k = 0u; k < SAT_STRIP_WIDTH; ++k) {
       if (x0 + k < width) {

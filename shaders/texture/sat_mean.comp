@@ -1,7 +1,8 @@
 #version 460
-// Summed-area table build, pass 3 of 4: one workgroup writes the table header and, for the
+// Summed-area table build, pass 2 of 3: one workgroup writes the table header with, for the
 // *_OFFSET encodings, the per-channel offset: the image mean, reduced in fp64 from the row
-// totals of pass 2. Pass 4 subtracts it from every texel before summing.
+// totals of pass 1 (pass 3 subtracts it from every texel before summing), and the table's zero
+// row 0 and column 0.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
@@ -25,6 +26,9 @@ void main() {
   if (OFFSET)
     for (uint y = i; y < satHeight(); y += MEAN_GROUP_SIZE) sum += satRowTotals().v[y];
   partial[i] = sum;
+  SatTableOut table = satTable();
+  for (uint x = i; x <= satWidth(); x += MEAN_GROUP_SIZE) satStore(table, uvec2(x, 0u), dvec4(0.0));
+  for (uint y = i + 1u; y <= satHeight(); y += MEAN_GROUP_SIZE) satStore(table, uvec2(0u, y), dvec4(0.0));
   barrier();
   for (uint n = MEAN_GROUP_SIZE / 2; n > 0u; n /= 2u) {
     if (i < n) partial[i] += partial[i + n];
@@ -36,5 +40,5 @@ void main() {
   h.offset = OFFSET ? vec4(partial[0] / (double(satWidth()) * double(satHeight()))) : vec4(0.0);
   h.range = valueRange();
   h.pitch = uvec4(satWidth() + 1u, satEntryWords(ENCODING), 0u, 0u);
-  satTable().header = h;
+  table.header = h;
 }

@@ -143,11 +143,13 @@ SatPipelines::SatPipelines(const Device& device, ShaderLibrary& shaders) : devic
 
 const Pipeline& SatPipelines::get(const std::string& shader, SatEncoding encoding, SatSource source) {
   // Passes that do not depend on (all of) the variant share one pipeline.
-  const bool reads_source = shader != "texture/sat_row_scan.comp" && shader != "texture/sat_mean.comp" &&
-                            shader != "texture/sat_query.comp";
-  if (shader == "texture/sat_query.comp") encoding = SatEncoding::U32;
-  if (shader == "texture/sat_row_scan.comp" && encoding != SatEncoding::F32) encoding = SatEncoding::U32;
-  if (shader == "texture/sat_row_scan.comp" || shader == "texture/sat_query.comp") source = SatSource::Unorm8;
+  const bool reads_source = shader != "texture/sat_mean.comp" && shader != "texture/sat_query.comp";
+  if (shader == "texture/sat_query.comp") {
+    encoding = SatEncoding::U32;
+    source = SatSource::Unorm8;
+  }
+  // Pass 1 differs between encodings only in the naive baseline's fp32 rounding.
+  if (shader == "texture/sat_rows.comp" && encoding != SatEncoding::F32) encoding = SatEncoding::U32;
   auto key = std::make_tuple(shader, encoding, source);
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second;
@@ -232,11 +234,8 @@ void recordSatBuild(VkCommandBuffer cmd, SatPipelines& pipelines, const SatTable
                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT |
                                                             VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
                                                             VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-  pass("texture/sat_row_strips.comp", true);
-  vkCmdDispatch(cmd, groupCount(strips, 8), groupCount(table.height, 8), 1);
-  computeToCompute(cmd);
-  pass("texture/sat_row_scan.comp", false);
-  vkCmdDispatch(cmd, groupCount(table.height, 64), 1, 1);
+  pass("texture/sat_rows.comp", true);
+  vkCmdDispatch(cmd, groupCount(table.height, 8), 1, 1);
   computeToCompute(cmd);
   pass("texture/sat_mean.comp", false);
   vkCmdDispatch(cmd, 1, 1, 1);

@@ -3,10 +3,11 @@
 // copy floor it is measured against, and the end-to-end build the scene renderer and
 // `texfilter sat` use. Layout and encodings: shaders/include/sat_lookup.glsl.
 //
-// The build is four compute passes (shaders/texture/sat_*.comp), all work-efficient and free of
-// cross-workgroup waits: (1) sums of 8-texel row strips, (2) per-row scan of those into left
-// carries and row totals, (3) header and per-channel mean, (4) one invocation per 8-column strip
-// walks down the image writing every entry. The texture is read twice, each entry written once.
+// The build is three compute passes (shaders/texture/sat_*.comp), all work-efficient and free of
+// cross-workgroup waits: (1) one invocation per row writes the carry from the left at every
+// 8-texel strip and the row total, (2) one workgroup writes the header and per-channel mean,
+// (3) one invocation per 8-column strip walks down the image writing every entry. The texture is
+// read twice, each entry written once.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -73,7 +74,7 @@ struct SatTable {
 
 // Scratch buffers one build needs until its commands have run.
 struct SatScratch {
-  Buffer strip_sums;  // dvec4 per (row, 8-texel strip)
+  Buffer strip_sums;  // dvec4 per (row, 8-texel strip): the row's sum left of the strip
   Buffer row_totals;  // dvec4 per row
 };
 
