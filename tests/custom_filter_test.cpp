@@ -29,7 +29,7 @@ const std::string kPlane = R"([{"shape": "plane", "texture": "t", "transform": {
 const std::string kHorizonCamera = R"({"position": [0, 0.4, 3], "target": [0, 0, -10], "fov_y": 60, "near": 0.05})";
 const std::string kQuadCamera = R"({"position": [0, 0, 2.2], "target": [0, 0, 0], "fov_y": 60})";
 const std::vector<std::string> k2dModes = {"nearest", "bilinear", "nearest-mip-nearest", "linear-mip-nearest",
-                                           "trilinear", "aniso-4", "aniso-16", "line", "ewa"};
+                                           "trilinear", "aniso-4", "aniso-16", "line", "ewa", "sat"};
 const std::vector<std::string> kAnyDimModes = {"nearest", "bilinear", "nearest-mip-nearest", "linear-mip-nearest",
                                                "trilinear"};
 

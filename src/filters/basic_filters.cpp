@@ -33,7 +33,9 @@ glm::dvec4 cpuFilter(const FilterMode& mode, const CpuTexture& texture, const Cp
     case FilterKind::Aniso: return cpuAniso(texture, f, lod, max_aniso);
     case FilterKind::Line: return cpuLine(texture, f, lod);
     case FilterKind::Ewa: return cpuEwa(texture, f, lod, 16);
-    case FilterKind::Sat: break;
+    case FilterKind::Sat:
+      if (!texture.sat) texture.sat = std::make_shared<const CpuSat>(buildCpuSat(texture));
+      return cpuSat(texture, *texture.sat, f);
   }
   throw std::invalid_argument("cpuFilter: no CPU twin for " + mode.name);
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -15,12 +16,15 @@ namespace tf {
 class Device;
 struct GpuTexture;
 
+struct CpuSat;
+
 struct CpuTexture {
   int dimension = 2;
   std::vector<glm::ivec3> sizes;                // per level
   std::vector<std::vector<glm::dvec4>> levels;  // x fastest, then y, then z
   std::array<WrapMode, 3> wrap{WrapMode::Repeat, WrapMode::Repeat, WrapMode::Repeat};
   glm::dvec4 border{0, 0, 0, 1};
+  mutable std::shared_ptr<const CpuSat> sat;  // built on first use by the `sat` twin
 
   int levelCount() const { return int(levels.size()); }
   glm::dvec4 fetch(glm::ivec3 texel, int level) const;

@@ -71,12 +71,10 @@ std::optional<FilterMode> parseFilterMode(const std::string& name) {
 std::string describeFilterModes() {
   return "hw-nearest, hw-bilinear, hw-nearest-mip-nearest, hw-linear-mip-nearest, hw-trilinear, "
          "hw-aniso, hw-aniso-N (N in 2..16); custom: nearest, bilinear, nearest-mip-nearest, "
-         "linear-mip-nearest, trilinear, aniso, aniso-N, line, ewa";
+         "linear-mip-nearest, trilinear, aniso, aniso-N, sat, line, ewa";
 }
 
-bool isFilterModeAvailable(const FilterMode& mode) {
-  return mode.family == FilterFamily::Hardware || mode.kind != FilterKind::Sat;
-}
+bool isFilterModeAvailable(const FilterMode&) { return true; }
 
 bool needsTwoDimensionalTexture(const FilterMode& mode) {
   if (mode.family == FilterFamily::Hardware) return false;
