@@ -61,9 +61,9 @@ struct ObjectData {
 
 struct DrawPush {
   uint object_index;
-  uint pad0;
-  uint pad1;
-  uint pad2;
+  uint param0;  // per-draw values of eval shaders (reference.frag); 0 for the filter modes
+  uint param1;
+  uint param2;
 };
 
 // Procedural texture generation (shaders/texture/procedural.comp).

@@ -20,6 +20,8 @@ constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr const char* kVertexShader = "scene.vert";
 
+constexpr const char* kSatShader = "filters/sat.frag";
+
 std::string fragmentShaderFor(const FilterMode& mode) {
   if (mode.family == FilterFamily::Hardware) return "filters/hardware.frag";
   switch (mode.kind) {
@@ -31,7 +33,7 @@ std::string fragmentShaderFor(const FilterMode& mode) {
     case FilterKind::Aniso: return "filters/aniso.frag";
     case FilterKind::Line: return "filters/line.frag";
     case FilterKind::Ewa: return "filters/ewa.frag";
-    case FilterKind::Sat: return "filters/sat.frag";
+    case FilterKind::Sat: return kSatShader;
   }
   throw InputError("filter mode '" + mode.name + "' is not implemented in this build");
 }
@@ -277,7 +279,7 @@ void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
 }
 
 void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param,
-                               const Sampler& sampler) {
+                               const Sampler& sampler, const std::array<uint32_t, 3>& draw_params) {
   imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
@@ -326,7 +328,14 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
                                    writeImage(BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[0]),
                                    writeImage(BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[1]),
                                    writeImage(BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[2])});
-    gpu::DrawPush push{i, 0, 0, 0};
+    gpu::DrawPush push{i, draw_params[0], draw_params[1], draw_params[2]};
+    if (fragment == kSatShader) {
+      // The `sat` mode reads this object's table by device address (param0, param1).
+      const SatTable* sat = satFor(object.texture->name);
+      if (!sat) throw InputError("texture '" + object.texture->name + "' has no summed-area table");
+      push.param0 = uint32_t(sat->address());
+      push.param1 = uint32_t(sat->address() >> 32);
+    }
     pipeline.pushConstants(cmd, &push, sizeof(push));
     VkDeviceSize offset = 0;
     VkBuffer vertex_buffer = object.vertices.handle();
@@ -388,6 +397,13 @@ GBuffer SceneRenderer::renderGBuffer() {
   scene_ = saved;
   updateSceneUniforms();
   return gbuffer;
+}
+
+RenderedImage SceneRenderer::renderShader(const std::string& fragment, uint32_t param,
+                                          const std::array<uint32_t, 3>& draw_params) {
+  const Sampler& sampler = samplerFor(*parseFilterMode("nearest"));  // the shader fetches texels itself
+  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension, param);
+  return renderPass([&](VkCommandBuffer cmd) { recordPass(cmd, fragment, param, sampler, draw_params); });
 }
 
 size_t SceneRenderer::dropPipelinesUsing(const std::set<std::string>& shaders) {

@@ -3,6 +3,7 @@
 // image back, and times the draw with GPU timestamps.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -82,6 +83,11 @@ class SceneRenderer {
   // The G-buffer pass (shaders/eval/gbuffer.frag), for CPU twins and CPU peers.
   GBuffer renderGBuffer();
 
+  // Draws every object with any scene fragment shader (a ShaderLibrary path such as
+  // "eval/reference.frag") and reads the image back, timed like render(). `param` is its
+  // SPEC_MAX_ANISO / SPEC_GBUFFER_PART constant, `draw_params` fill DrawPush::param0..2.
+  RenderedImage renderShader(const std::string& fragment, uint32_t param, const std::array<uint32_t, 3>& draw_params);
+
   // Interactive changes (viewer): camera, interpolation, LOD bias. Not while a draw is in flight.
   void setCamera(const CameraDesc& camera);
   void setInterpolation(Interpolation interpolation) { scene_.interpolation = interpolation; }
@@ -113,7 +119,8 @@ class SceneRenderer {
 
   const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param);
   const Sampler& samplerFor(const FilterMode& mode);
-  void recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param, const Sampler& sampler);
+  void recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param, const Sampler& sampler,
+                  const std::array<uint32_t, 3>& draw_params = {});
   RenderedImage renderPass(const std::function<void(VkCommandBuffer)>& record);
   void createTargets();
   void updateSceneUniforms();
