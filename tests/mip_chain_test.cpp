@@ -1,6 +1,7 @@
-// The compute-shader mip chain against its fp64 CPU twin (texture/mip_reference), level by level:
-// odd and non-power-of-two sizes in 1D, 2D and 3D, sRGB and linear 8-bit, 16-bit, half and float;
-// energy conservation, saturated texels, a file's own MIP levels, and `texfilter mips`.
+// The compute-shader mip chain (texture/mip_chain) against its fp64 CPU twin
+// (texture/mip_reference), level by level: odd and non-power-of-two sizes in 1D, 2D and 3D, sRGB
+// and linear 8-bit, 16-bit, half and float, levels split into bands; energy conservation,
+// saturated texels, a file's own MIP levels, and `texfilter mips`.
 //
 // Bounds met (measured on lavapipe, Mesa 22.3.6, and asserted below): 8- and 16-bit levels within
 // 1 code unit of the reference after encoding; RGBA16F within 1 ulp (of half); RGBA32F within
@@ -190,6 +191,14 @@ TEST_F(MipChainTest, Rgba8OddAndNonPowerOfTwoSizesMatchTheReference) {
 TEST_F(MipChainTest, Rgba8Srgb4096x4096MatchesTheReference) {
   int64_t worst = checkChain(randomImage(4096, 4096, 1, TexelFormat::Rgba8, 4096), ColorSpace::Srgb, 2);
   std::cout << "RGBA8 sRGB 4096x4096: largest difference " << worst << " code unit(s)\n";
+}
+
+// Level 0 here is 4099 x 2051 x 16 bytes = 134.5 MB, more than lavapipe's maxStorageBufferRange
+// (128 MiB): the first levels are built in bands of rows, each with bindings of its own.
+TEST_F(MipChainTest, LevelsLargerThanOneBufferBindingAreBuiltInBands) {
+  ASSERT_GT(4099ull * 2051 * 16, uint64_t(device().properties().limits.maxStorageBufferRange));
+  int64_t worst = checkChain(randomImage(4099, 2051, 1, TexelFormat::Rgba32F, 99), ColorSpace::Linear, 2);
+  std::cout << "RGBA32F 4099x2051 in bands: largest difference " << worst << " ulp\n";
 }
 
 TEST_F(MipChainTest, OneDimensionalTexturesMatchTheReference) {

@@ -24,29 +24,21 @@ VkImageType imageType(int dimension) {
 
 uint64_t texelCount(VkExtent3D e) { return uint64_t(e.width) * e.height * e.depth; }
 
-// Creates the image of `texture` (name, dimension, format, colour space and extent set), uploads
-// `stored_levels` levels packed one after the other in `staging` (filled by `fill_staging` on
-// the device when given), and builds the levels below them.
-void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& texture, const Buffer& staging,
-                   uint32_t stored_levels, const std::function<void(VkCommandBuffer)>& fill_staging,
-                   const TextureBuildOptions& options, const std::string& source, std::vector<BuildRecord>* records) {
-  texture.levels = options.mip_chain ? fullMipLevelCount(texture.extent) : 1;
-  stored_levels = std::min(stored_levels, texture.levels);
+// Creates the image of `texture` (name, dimension, format, colour space, extent and levels set)
+// and fills it from `chain`, laid out as `layout` for texture.levels levels, whose first
+// `stored_levels` levels are written (by the host, or by `fill` on the device): builds the
+// levels below them with compute shaders, then copies every level into the image.
+void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& texture, const Buffer& chain,
+                   const MipBufferLayout& layout, uint32_t stored_levels,
+                   const std::function<void(VkCommandBuffer)>& fill, const TextureBuildOptions& options,
+                   const std::string& source, std::vector<BuildRecord>* records) {
   const bool build_on_device = stored_levels < texture.levels;
-  const uint32_t encoding = texelEncoding(texture.format, texture.color_space);
-
   VkFormat format = vulkanFormat(texture.format, texture.color_space);
   VkFormatFeatureFlags2 needed = VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT |
                                  VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   if (!device.formatSupports(format, needed))
     throw DeviceError(device.name() + " cannot sample texture '" + texture.name + "' in format " +
                       texelFormatName(texture.format));
-  if (build_on_device &&
-      !device.formatSupports(mipViewFormat(encoding), VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT |
-                                                          VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT |
-                                                          VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT))
-    throw DeviceError(device.name() + " cannot build mips for texture '" + texture.name + "' in format " +
-                      texelFormatName(texture.format) + " (no storage image writes of its UINT view)");
 
   ImageDesc image_desc;
   image_desc.type = imageType(texture.dimension);
@@ -54,64 +46,54 @@ void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& tex
   image_desc.extent = texture.extent;
   image_desc.mip_levels = texture.levels;
   image_desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  if (build_on_device) {
-    image_desc.flags = kMipChainImageFlags;
-    image_desc.usage |= kMipChainImageUsage;
-  }
   texture.image = Image(device, image_desc);
 
-  double upload_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
-    if (fill_staging) {
-      fill_staging(cmd);
-      bufferBarrier(cmd, staging.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    }
-    imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, 0,
-                       stored_levels});
-    std::vector<VkBufferImageCopy> regions;
-    VkDeviceSize offset = 0;
-    for (uint32_t level = 0; level < stored_levels; ++level) {
-      VkBufferImageCopy region{};
-      region.bufferOffset = offset;
-      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-      region.imageExtent = mipExtent(texture.extent, level);
-      regions.push_back(region);
-      offset += texelCount(region.imageExtent) * bytesPerTexel(texture.format);
-    }
-    vkCmdCopyBufferToImage(cmd, staging.handle(), texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                           uint32_t(regions.size()), regions.data());
-    if (!build_on_device)
-      imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, texture.levels});
-  });
-
-  double mips_ms = 0;
+  double fill_ms = 0, mips_ms = 0;
+  if (fill)
+    fill_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
+      fill(cmd);
+      bufferBarrier(cmd, chain.handle(), VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+    });
   if (build_on_device) {
     MipChainBuilder builder(device, shaders);
-    MipChainJob job;
     mips_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
-      job = builder.record(cmd, texture.image, encoding, stored_levels - 1);
+      builder.recordDispatches(cmd, chain, layout, texelEncoding(texture.format, texture.color_space),
+                               stored_levels - 1);
     });
   }
+  const double copy_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
+    imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, 0,
+                       texture.levels});
+    recordCopyChainToImage(cmd, chain, layout, texture.image, 0, texture.levels);
+    imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                       VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, texture.levels});
+  });
 
   if (!records) return;
   const MipChainMemory memory = mipChainMemory(texture.extent, texture.levels, texture.format);
   const uint64_t stored_bytes = mipChainMemory(texture.extent, stored_levels, texture.format).chain_bytes;
-  records->push_back({texture.name, source, stored_levels > 1 ? stored_bytes : memory.level0_bytes, upload_ms});
+  records->push_back({texture.name, source, stored_bytes, fill_ms + copy_ms});
   if (!options.mip_chain) return;
   std::string what = "mip chain (";
   if (stored_levels > 1) what += std::to_string(stored_levels) + " levels from the file";
   if (stored_levels > 1 && build_on_device) what += ", ";
-  if (build_on_device) what += "compute shaders: levels " + std::to_string(stored_levels) + ".." + std::to_string(texture.levels - 1);
+  if (build_on_device)
+    what += "compute shaders: levels " + std::to_string(stored_levels) + ".." + std::to_string(texture.levels - 1);
   what += ", " + std::to_string(texture.levels) + " levels)";
-  BuildRecord chain{texture.name, what, memory.chain_bytes - memory.level0_bytes, mips_ms};
-  chain.chain_bytes = memory.chain_bytes;
-  chain.chain_overhead = memory.overhead();
-  records->push_back(chain);
+  BuildRecord chain_record{texture.name, what, memory.chain_bytes - memory.level0_bytes, mips_ms};
+  chain_record.chain_bytes = memory.chain_bytes;
+  chain_record.chain_overhead = memory.overhead();
+  records->push_back(chain_record);
+}
+
+VkBufferUsageFlags chainBufferUsage() {
+  return VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 }
 
 }  // namespace
@@ -137,22 +119,21 @@ GpuTexture uploadTexture(const Device& device, ShaderLibrary& shaders, const Hos
   uint32_t stored = options.mip_chain && !options.rebuild_mips ? uint32_t(host.levels.size()) : 1;
   if (stored > full) throw InputError(host.name + ": " + std::to_string(stored) + " levels given, a full chain has " +
                                       std::to_string(full));
-  uint64_t bytes = 0;
   for (uint32_t level = 0; level < stored; ++level) {
     const TexelImage& image = host.levels[level];
     VkExtent3D e = mipExtent(texture.extent, level);
     if (image.width != e.width || image.height != e.height || image.depth != e.depth || image.format != texture.format ||
         image.bytes.size() != texelCount(e) * bytesPerTexel(texture.format))
       throw InputError(host.name + ": level " + std::to_string(level) + " is not the size or format of a mip level");
-    bytes += image.bytes.size();
   }
-  Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-  uint8_t* dst = staging.as<uint8_t>();
-  for (uint32_t level = 0; level < stored; ++level) {
-    std::memcpy(dst, host.levels[level].bytes.data(), host.levels[level].bytes.size());
-    dst += host.levels[level].bytes.size();
-  }
-  createAndFill(device, shaders, texture, staging, stored, nullptr, options, "texture (file upload)", records);
+  texture.levels = options.mip_chain ? full : 1;
+  // The staging buffer is the chain buffer: the host writes the stored levels into it, the
+  // device builds the rest in place (lavapipe's memory is all host memory).
+  const MipBufferLayout layout = mipBufferLayout(texture.extent, texture.levels, texture.format,
+                                                 device.properties().limits.minStorageBufferOffsetAlignment);
+  Buffer chain(device, layout.bytes, chainBufferUsage(), true);
+  for (uint32_t level = 0; level < stored; ++level) writeMipLevel(chain.mapped(), layout, level, host.levels[level].bytes.data());
+  createAndFill(device, shaders, texture, chain, layout, stored, nullptr, options, "texture (file upload)", records);
   return texture;
 }
 
@@ -188,13 +169,35 @@ GpuTexture buildTexture(const Device& device, ShaderLibrary& shaders, const Text
       throw InputError(field + ".size[" + std::to_string(axis) + "]: " + std::to_string(desc.size[axis]) +
                        " texels is larger than the device limit of " + std::to_string(limit) + " for a " +
                        std::to_string(desc.dimension) + "D texture");
-  Buffer texels(device, texelCount(texture.extent) * bytesPerTexel(texture.format),
-                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false);
+  texture.levels = options.mip_chain ? fullMipLevelCount(texture.extent) : 1;
+  const MipBufferLayout layout = mipBufferLayout(texture.extent, texture.levels, texture.format,
+                                                 device.properties().limits.minStorageBufferOffsetAlignment);
+  Buffer chain(device, layout.bytes, chainBufferUsage(), false);
+  // procedural.comp writes tightly packed rows into one binding: straight into the chain buffer
+  // when its rows need no padding and it fits a binding, else into a buffer of its own whose rows
+  // are then copied into place.
+  const uint64_t row_bytes = uint64_t(texture.extent.width) * bytesPerTexel(texture.format);
+  const uint64_t pitch = uint64_t(layout.levels[0].row_vecs) * 16;
+  const bool padded = row_bytes != pitch || layout.bytes > device.properties().limits.maxStorageBufferRange;
+  Buffer texels;
+  if (padded)
+    texels = Buffer(device, texelCount(texture.extent) * bytesPerTexel(texture.format),
+                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false);
   ProceduralJob job;
-  createAndFill(
-      device, shaders, texture, texels, 1,
-      [&](VkCommandBuffer cmd) { job = recordProceduralTexture(cmd, device, shaders, desc, texels); }, options,
-      "texture (procedural, compute)", records);
+  auto fill = [&](VkCommandBuffer cmd) {
+    job = recordProceduralTexture(cmd, device, shaders, desc, padded ? texels : chain);
+    if (!padded) return;
+    bufferBarrier(cmd, texels.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    std::vector<VkBufferCopy> rows;
+    const uint64_t row_count = uint64_t(texture.extent.height) * texture.extent.depth;
+    if (row_bytes == pitch)
+      rows.push_back({0, 0, row_count * row_bytes});
+    else
+      for (uint64_t r = 0; r < row_count; ++r) rows.push_back({r * row_bytes, r * pitch, row_bytes});
+    vkCmdCopyBuffer(cmd, texels.handle(), chain.handle(), uint32_t(rows.size()), rows.data());
+  };
+  createAndFill(device, shaders, texture, chain, layout, 1, fill, options, "texture (procedural, compute)", records);
   return texture;
 }
 

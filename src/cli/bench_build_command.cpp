@@ -1,0 +1,80 @@
+// The bench-build command.
+#include "cli/bench_build_command.h"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "core/errors.h"
+#include "eval/bench_build.h"
+#include "eval/image_writer.h"
+#include "vk/shader_library.h"
+
+namespace tf {
+
+namespace {
+
+struct BenchBuildArgs {
+  BenchBuildOptions options;
+  std::string output_dir = "out";
+};
+
+// Writes `text` to `path` through a temporary file in the same folder and a rename.
+void writeTextAtomically(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::path temp = path.parent_path() / ("." + path.filename().string() + ".partial-" + std::to_string(::getpid()));
+  {
+    std::ofstream out(temp, std::ios::binary);
+    out << text;
+    if (!out.flush()) {
+      std::error_code ec;
+      std::filesystem::remove(temp, ec);
+      throw InputError(path.string() + ": cannot write the file");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw InputError(path.string() + ": cannot move the finished file into place: " + ec.message());
+  }
+}
+
+int run(const BenchBuildArgs& args, const GlobalOptions& global) {
+  ensureWritableDirectory(args.output_dir);
+  Device device(global.deviceOptions());
+  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
+  auto rows = runBuildBenchmark(device, shaders, args.options, &std::cerr);
+  checkValidationClean(device);
+  const std::string markdown = benchBuildMarkdown(rows, device.name(), args.options.runs);
+  std::cout << markdown;
+  const std::filesystem::path dir(args.output_dir);
+  writeTextAtomically(dir / "bench_build.md", markdown);
+  writeTextAtomically(dir / "bench_build.json", benchBuildJson(rows, device.name(), args.options.runs).dump(2) + "\n");
+  std::cerr << "bench-build: wrote " << (dir / "bench_build.md").string() << " and " << (dir / "bench_build.json").string()
+            << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> addBenchBuildCommand(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<BenchBuildArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench-build", "Time the compute mip chain against the vkCmdBlitImage chain, the CPU reference and the copy "
+                     "floor (and the summed-area table against its floor), RGBA8 sRGB and RGBA16F");
+  cmd->add_option("--sizes", args->options.sizes, "Square texture sizes")
+      ->delimiter(',')
+      ->check(CLI::Range(1u, 16384u))
+      ->capture_default_str();
+  cmd->add_option("--runs", args->options.runs, "Timed runs after one warm-up (the median is reported)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_flag("!--no-sat", args->options.sat, "Leave out the summed-area table columns");
+  cmd->add_option("-o,--output", args->output_dir, "Folder for bench_build.md and bench_build.json")
+      ->capture_default_str();
+  return [args, &global]() { return run(*args, global); };
+}
+
+}  // namespace tf
