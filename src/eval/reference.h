@@ -1,0 +1,49 @@
+// The benchmark's ground truth: each pixel the box-filtered integral of the texture (level 0,
+// bilinear) over the pixel's pre-image, by stratified jittered supersampling on the device
+// (shaders/eval/reference.frag). Four nested passes: pass 0 alone is the K-sample estimate, all
+// four the 4K one; their difference is the convergence check. The sample count follows each
+// pixel's footprint, so extreme minification gets thousands of samples and magnification few.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+#include "eval/image_metrics.h"
+#include "render/scene_renderer.h"
+
+namespace tf {
+
+struct ReferenceOptions {
+  uint32_t min_samples = 64;     // K per pixel at least (rounded up to a square grid)
+  float density = 1.0f;          // K strata per texel along each edge of the pre-image
+  uint32_t max_axis = 256;       // K strata per axis at most (4095 at most)
+  double samples_per_draw = 8e6;  // splits the work into draws (progress, no long stalls)
+  std::ostream* progress = nullptr;  // a progress bar goes here (when it is a terminal)
+  std::string label;                 // shown before the bar
+};
+
+struct ReferenceImage {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<float> rgba;        // 4K samples: all passes (linear, row 0 at the top; alpha 1)
+  std::vector<float> first_pass;  // K samples: pass 0 alone
+  uint32_t min_axis = 0;          // strata per axis at least
+  uint64_t covered_pixels = 0;    // pixels an object covers (G-buffer)
+  double mean_samples = 0;        // K per covered pixel, mean over them (valid samples)
+  double max_samples = 0;         // K of the pixel with the most
+  uint64_t total_samples = 0;     // all passes, all pixels
+  uint32_t draws = 0;
+  double seconds = 0;             // wall clock of all draws
+  uint64_t non_finite = 0;        // covered pixels of the 4K image with a NaN/Inf channel
+  ImageMetrics k_vs_4k;           // first_pass against rgba over the covered pixels
+};
+
+// `gbuffer` (of the same renderer) gives the coverage mask and the footprints the work is planned
+// from; the shader computes its own exact footprint.
+ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& gbuffer, const ReferenceOptions& options);
+
+// Covered pixels of the G-buffer (object >= 0).
+std::vector<bool> coverageMask(const GBuffer& gbuffer);
+
+}  // namespace tf

@@ -1,0 +1,178 @@
+// The ground truth (shaders/eval/reference.frag, eval/reference): a constant texture gives the
+// constant; a magnified checker gives the texel colours at their centres (exactly the box
+// integral of the bilinear reconstruction); a tilted quad matches a CPU integral through the
+// camera's exact inverse projection; K and 4K samples agree far better than a filter does; and an
+// offset of whole wrap periods changes nothing.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "cli/scene_overrides.h"
+#include "eval/reference.h"
+#include "filters/cpu_texture.h"
+#include "render/camera.h"
+#include "render/mesh.h"
+#include "render/scene_renderer.h"
+#include "scene/scene_parser.h"
+#include "vulkan_fixture.h"
+
+namespace tf::test {
+namespace {
+
+SceneDesc sceneFrom(const std::string& text) { return parseScene(nlohmann::json::parse(text), "test.json"); }
+
+class ReferenceTest : public VulkanTest {
+ protected:
+  static ReferenceImage reference(SceneRenderer& renderer, uint32_t min_samples = 64) {
+    GBuffer g = renderer.renderGBuffer();
+    ReferenceOptions options;
+    options.min_samples = min_samples;
+    return renderReference(renderer, g, options);
+  }
+  static glm::dvec3 rgb(const std::vector<float>& image, uint32_t width, uint32_t x, uint32_t y) {
+    const float* p = &image[(size_t(y) * width + x) * 4];
+    return {p[0], p[1], p[2]};
+  }
+};
+
+TEST_F(ReferenceTest, ConstantTextureGivesTheConstant) {
+  // Minification to the horizon, magnification up close, and a clamped border that is the same colour.
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 80, "height": 60},
+    "camera": {"position": [0, 0.3, 2], "target": [0, 0, -10], "fov_y": 70, "near": 0.05},
+    "textures": {"c": {"pattern": "checkerboard", "size": [37, 19], "format": "rgba32f", "color_space": "linear",
+                       "color_a": [0.25, 0.5, 0.75], "color_b": [0.25, 0.5, 0.75]}},
+    "objects": [{"shape": "plane", "texture": "c", "transform": {"scale": [30, 1, 30]}, "uv_scale": [40, 40]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+  ReferenceImage ref = reference(renderer);
+  ASSERT_GT(ref.covered_pixels, 1000u);
+  EXPECT_EQ(ref.non_finite, 0u);
+  GBuffer g = renderer.renderGBuffer();
+  double worst = 0;
+  for (uint32_t y = 0; y < ref.height; ++y)
+    for (uint32_t x = 0; x < ref.width; ++x)
+      if (g.object(x, y) >= 0) {
+        glm::dvec3 d = rgb(ref.rgba, ref.width, x, y) - glm::dvec3(0.25, 0.5, 0.75);
+        worst = std::max({worst, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+      }
+  EXPECT_LT(worst, 1e-5);
+}
+
+// A 4x4 one-texel checker filling a 68x68 image: each texel is 17 pixels, so pixel 17k+8 is
+// centred on texel k. The box integral of the bilinear reconstruction over that pixel (half-width
+// h = 1/34 texel) is c0 + (c1 - c0)(h - h^2/2): the texel colour up to the blur of one pixel.
+TEST_F(ReferenceTest, MagnifiedCheckerGivesTheTexelColoursAtTheirCentres) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 68, "height": 68},
+    "camera": {"position": [0, 0, 1], "target": [0, 0, 0], "fov_y": 90, "near": 0.05},
+    "sampler": {"wrap": "clamp_to_edge"},
+    "textures": {"c": {"pattern": "checkerboard", "size": [4, 4], "cells": 4, "format": "rgba32f",
+                       "color_space": "linear", "color_a": [1, 1, 1], "color_b": [0, 0, 0]}},
+    "objects": [{"shape": "quad", "texture": "c"}],
+    "filters": ["hw-nearest"]})");
+  SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+  ReferenceImage ref = reference(renderer);
+  EXPECT_EQ(ref.covered_pixels, 68u * 68u);
+  CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
+  const double h = 0.5 * 4.0 / 68.0;
+  for (int k = 0; k < 4; ++k)
+    for (int m = 0; m < 4; ++m) {
+      SCOPED_TRACE("texel " + std::to_string(k) + ", " + std::to_string(m));
+      double c0 = texture.fetch({k, m, 0}, 0).r;
+      glm::dvec3 got = rgb(ref.rgba, ref.width, uint32_t(17 * k + 8), uint32_t(17 * m + 8));
+      EXPECT_NEAR(got.r, c0, h + 1e-4);
+      EXPECT_EQ(got.r, got.g);
+      if (k == 0 || k == 3 || m == 0 || m == 3) continue;  // clamped neighbours on one side
+      double c1 = 1.0 - c0;
+      EXPECT_NEAR(got.r, c0 + (c1 - c0) * (h - 0.5 * h * h), 2e-4);
+    }
+}
+
+// The camera's exact inverse projection: window position -> ray -> the quad's plane -> (u, v).
+glm::dvec3 quadCoordAt(const SceneDesc& scene, const ObjectDesc& object, double wx, double wy) {
+  glm::dmat4 inverse_vp = glm::inverse(glm::dmat4(viewProjection(scene.camera, scene.width, scene.height)));
+  glm::dvec2 ndc(2.0 * wx / scene.width - 1.0, 1.0 - 2.0 * wy / scene.height);
+  glm::dvec4 a = inverse_vp * glm::dvec4(ndc, 0.0, 1.0), b = inverse_vp * glm::dvec4(ndc, 1.0, 1.0);
+  glm::dvec3 origin = glm::dvec3(a) / a.w, dir = glm::dvec3(b) / b.w - origin;
+  glm::dmat4 model(objectToWorld(object.transform));
+  glm::dvec3 p0(model * glm::dvec4(0, 0, 0, 1));
+  glm::dvec3 n = glm::normalize(glm::dvec3(glm::transpose(glm::inverse(glm::dmat3(model))) * glm::dvec3(0, 0, 1)));
+  double t = glm::dot(p0 - origin, n) / glm::dot(dir, n);
+  glm::dvec4 o = glm::inverse(model) * glm::dvec4(origin + t * dir, 1.0);
+  glm::dvec3 uv((o.x + 1.0) / 2.0, (1.0 - o.y) / 2.0, 0.0);
+  return uv * glm::dvec3(object.uv_scale) + glm::dvec3(object.uv_offset);
+}
+
+TEST_F(ReferenceTest, TiltedQuadMatchesTheCpuIntegralThroughTheInverseProjection) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 48, "height": 36},
+    "camera": {"position": [0.2, 0.1, 2.0], "target": [0, 0, 0], "fov_y": 60, "near": 0.05},
+    "textures": {"n": {"pattern": "noise", "size": [32, 32], "cells": 8, "format": "rgba32f", "color_space": "linear"}},
+    "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-60, 25, 0]}, "uv_scale": [3, 2],
+                 "uv_offset": [0.3, 0.1]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+  GBuffer g = renderer.renderGBuffer();
+  ReferenceImage ref = reference(renderer, 256);
+  CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
+  int checked = 0;
+  double worst = 0;
+  for (uint32_t y = 1; y + 1 < scene.height; y += 3)
+    for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
+      // Interior pixels only: the reference extends the pixel's own triangle plane past edges.
+      bool interior = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) interior = interior && g.object(x + dx, y + dy) == 0;
+      if (!interior) continue;
+      constexpr int kGrid = 48;
+      glm::dvec4 sum(0.0);
+      for (int j = 0; j < kGrid; ++j)
+        for (int i = 0; i < kGrid; ++i)
+          sum += texture.linear(quadCoordAt(scene, scene.objects[0], x + (i + 0.5) / kGrid, y + (j + 0.5) / kGrid), 0);
+      glm::dvec3 expected = glm::dvec3(sum) / double(kGrid * kGrid);
+      glm::dvec3 d = rgb(ref.rgba, ref.width, x, y) - expected;
+      worst = std::max({worst, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+      ++checked;
+    }
+  EXPECT_GT(checked, 20);
+  EXPECT_LT(worst, 2e-3);  // measured 4e-4 with K >= 256
+}
+
+TEST_F(ReferenceTest, KAndFourKAgreeFarBetterThanTrilinear) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 96, "height": 72},
+    "camera": {"position": [0, 0.4, 3], "target": [0, 0, -10], "fov_y": 60, "near": 0.05},
+    "textures": {"c": {"pattern": "checkerboard", "size": [128, 128], "cells": 8}},
+    "objects": [{"shape": "plane", "texture": "c", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+  GBuffer g = renderer.renderGBuffer();
+  ReferenceImage ref = reference(renderer);
+  std::vector<bool> mask = coverageMask(g);
+  ImageMetrics trilinear = compareImages(renderer.render(*parseFilterMode("hw-trilinear")).rgba, ref.rgba, &mask);
+  EXPECT_EQ(ref.non_finite, 0u);
+  EXPECT_GT(ref.max_samples, 4.0 * ref.min_axis * ref.min_axis) << "minified pixels take more samples";
+  EXPECT_LT(ref.k_vs_4k.rmse, 0.1 * trilinear.rmse) << "K vs 4K " << ref.k_vs_4k.rmse << ", trilinear " << trilinear.rmse;
+}
+
+TEST_F(ReferenceTest, OffsetByWholePeriodsChangesNothing) {
+  auto scene = [](const std::string& offset) {
+    return sceneFrom(R"({
+      "image": {"width": 64, "height": 48},
+      "camera": {"position": [0, 0.4, 3], "target": [0, 0, -10], "fov_y": 60, "near": 0.05},
+      "sampler": {"wrap": ["repeat", "mirrored_repeat"]},
+      "textures": {"c": {"pattern": "noise", "size": [64, 64], "cells": 8}},
+      "objects": [{"shape": "plane", "texture": "c", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8],
+                   "uv_offset": )" + offset + R"(}],
+      "filters": ["hw-trilinear", "aniso-16"]})");
+  };
+  SceneDesc near_origin = scene("[0.25, 0.25]"), far = scene("[100000.25, 100000.25]");
+  SceneRenderer a(device(), shaders(), near_origin, filterModesOf(near_origin));
+  SceneRenderer b(device(), shaders(), far, filterModesOf(far));
+  EXPECT_EQ(reference(a).rgba, reference(b).rgba);
+  for (const auto& mode : filterModesOf(far)) EXPECT_EQ(a.render(mode).rgba, b.render(mode).rgba) << mode.name;
+}
+
+}  // namespace
+}  // namespace tf::test
