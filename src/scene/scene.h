@@ -124,6 +124,15 @@ struct ShadingDesc {
   float ambient = 0.1f;
 };
 
+// What `texfilter bench` checks a scene against and how it builds the ground truth
+// (scenes/README.md, "bench").
+struct BenchDesc {
+  std::optional<double> max_rmse;                  // the bound of every mode without its own
+  std::map<std::string, double> max_rmse_by_mode;  // mode name (or CPU peer) -> bound
+  uint32_t reference_samples = 64;                 // K: at least this many samples per pixel
+  float reference_density = 1.0f;                  // samples per texel along each pre-image edge
+};
+
 struct SceneDesc {
   std::string name;                // file stem, used in output file names
   std::filesystem::path file;      // the scene file, for messages
@@ -139,6 +148,7 @@ struct SceneDesc {
   std::map<std::string, TextureDesc> textures;
   std::vector<ObjectDesc> objects;
   std::vector<std::string> filters;  // filter mode names, validated against filter_modes
+  BenchDesc bench;
 };
 
 // Limits a scene may not exceed (a clear error instead of an out-of-memory kill).

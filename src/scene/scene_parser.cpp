@@ -592,6 +592,13 @@ void parseTextures(const Node& n, SceneDesc& scene) {
 // ---------------------------------------------------------------------------------------------
 // Objects
 
+// A positive scale, or 0, which flattens the object on that axis (degenerate, zero-area
+// triangles, for the stress scenes); only per axis, so a uniform scale stays positive.
+float readAxisScale(const Node& n) {
+  if (n.value().is_number() && n.value().get<double>() == 0.0) return 0.0f;
+  return readPositive(n);
+}
+
 void parseTransform(const Node& n, TransformDesc& transform) {
   ObjectNode obj(n, {"translate", "rotate", "scale"});
   if (auto v = obj.get("translate")) transform.translate = readVec3(*v);
@@ -601,7 +608,7 @@ void parseTransform(const Node& n, TransformDesc& transform) {
       transform.scale = glm::vec3(readPositive(*v));
     } else {
       if (!v->value().is_array()) v->expected("a positive number or an array of 3 positive numbers");
-      auto s = readArray(*v, 3, 3, "positive numbers", readPositive);
+      auto s = readArray(*v, 3, 3, "positive numbers", readAxisScale);
       transform.scale = {s[0], s[1], s[2]};
     }
   }
@@ -677,6 +684,43 @@ void parseFilters(const Node& n, SceneDesc& scene) {
       e.fail("filter mode " + quote(name) + " is listed twice");
     scene.filters.push_back(mode->name);
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Benchmark settings
+
+// The CPU peers `texfilter bench` adds to every 2D scene (src/eval/oiio_peer.h); a bound may name them.
+const KeyList kCpuPeerModes = {"oiio-trilinear", "oiio-aniso-16"};
+
+void parseMaxRmse(const Node& n, BenchDesc& bench) {
+  if (n.value().is_number()) {
+    bench.max_rmse = readPositive(n);
+    return;
+  }
+  if (!n.value().is_object()) n.expected("a positive number or an object mapping mode names (and \"default\") to bounds");
+  for (const auto& item : n.value().items()) {
+    Node e = n.child(item.key(), item.value());
+    double bound = readPositive(e);
+    if (item.key() == "default") {
+      bench.max_rmse = bound;
+      continue;
+    }
+    auto mode = parseFilterMode(item.key());
+    bool peer = std::find(kCpuPeerModes.begin(), kCpuPeerModes.end(), item.key()) != kCpuPeerModes.end();
+    if (!peer && (!mode || mode->name != item.key()))
+      e.fail("unknown filter mode " + quote(item.key()) + "; expected \"default\", a filter mode (" +
+             describeFilterModes() + ") or a CPU peer (" + join(kCpuPeerModes) + ")");
+    bench.max_rmse_by_mode[item.key()] = bound;
+  }
+}
+
+void parseBench(const Node& n, BenchDesc& bench) {
+  ObjectNode obj(n, {"max_rmse", "reference_samples", "reference_density"});
+  if (auto v = obj.get("max_rmse")) parseMaxRmse(*v, bench);
+  if (auto v = obj.get("reference_samples")) bench.reference_samples = static_cast<uint32_t>(readInteger(*v, 1, 65025));
+  if (auto v = obj.get("reference_density"))
+    bench.reference_density = readFloatWhere(*v, [](float x) { return x >= 0.0625f && x <= 64.0f; },
+                                             "a number from 0.0625 to 64 (samples per texel)");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -812,7 +856,7 @@ std::string readSceneText(const fs::path& file) {
 }
 
 const KeyList kRootKeys = {"description", "image",   "camera",   "background", "interpolation", "derivatives",
-                           "shading",     "sampler", "textures", "objects",    "filters"};
+                           "shading",     "sampler", "textures", "objects",    "filters",       "bench"};
 
 SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
   ObjectNode obj(Node(root, "", file), kRootKeys);
@@ -830,6 +874,7 @@ SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
   parseTextures(obj.require("textures", " (an object mapping texture names to textures)"), scene);
   parseObjects(obj.require("objects", " (an array of objects)"), scene);
   parseFilters(obj.require("filters", " (an array of filter mode names)"), scene);
+  if (auto v = obj.get("bench")) parseBench(*v, scene.bench);
   return scene;
 }
 
