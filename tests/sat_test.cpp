@@ -2,6 +2,7 @@
 // (texture/sat_query), against the exact CPU twin (texture/sat_reference): exactness of the
 // integer encodings, the float strategies against the naive fp32 baseline on the stability
 // cases, box means of known rectangles, and which scenes build a table at all.
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "texture/sat_query.h"
 #include "texture/sat_reference.h"
 #include "texture/texel_format.h"
+#include "test_util.h"
 #include "vulkan_fixture.h"
 
 namespace tf {
@@ -265,6 +267,53 @@ TEST_F(SatTest, SatOfA3dTextureIsAnInputErrorNamingIt) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("checker"), std::string::npos) << e.what();
   }
+}
+
+// `texfilter sat IMAGE -o OUT.exr`: a (W+1) x (H+1) float EXR of the table in value units.
+TEST(SatCommand, WritesTheTableAsExr) {
+  test::TempDir dir;
+  const std::string png = (dir / "in.png").string(), exr = (dir / "sat.exr").string();
+  {
+    std::vector<uint8_t> texels(5 * 3 * 4);
+    // Opaque: OpenImageIO would (un)premultiply the colours of a PNG with alpha.
+    for (size_t i = 0; i < texels.size(); ++i) texels[i] = i % 4 == 3 ? 255 : uint8_t(i * 13 % 256);
+    auto out = OIIO::ImageOutput::create(png);
+    ASSERT_TRUE(out && out->open(png, OIIO::ImageSpec(5, 3, 4, OIIO::TypeDesc::UINT8)) &&
+                out->write_image(OIIO::TypeDesc::UINT8, texels.data()) && out->close());
+  }
+  auto result = test::runCli("sat " + png + " --linear -o " + exr);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("u32"), std::string::npos) << result.output;
+  auto in = OIIO::ImageInput::open(exr);
+  ASSERT_TRUE(in);
+  const OIIO::ImageSpec& spec = in->spec();
+  ASSERT_EQ(spec.width, 6);
+  ASSERT_EQ(spec.height, 4);
+  ASSERT_EQ(spec.nchannels, 4);
+  EXPECT_EQ(spec.get_string_attribute("texfilter:sat_encoding"), "u32");
+  std::vector<float> pixels(6 * 4 * 4);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, pixels.data()));
+  // Pixel (i, j) channel c = sum over texels x < i, y < j of code / 255.
+  for (int j = 0; j <= 3; ++j)
+    for (int i = 0; i <= 5; ++i)
+      for (int c = 0; c < 4; ++c) {
+        double sum = 0;
+        for (int y = 0; y < j; ++y)
+          for (int x = 0; x < i; ++x) sum += c == 3 ? 1.0 : double(((y * 5 + x) * 4 + c) * 13 % 256) / 255.0;
+        EXPECT_NEAR(pixels[(j * 6 + i) * 4 + c], sum, 1e-5) << i << "," << j << "," << c;
+      }
+  // Bad input: an integer encoding for a texture whose sum does not fit, a non-EXR output.
+  EXPECT_EQ(test::runCli("sat " + png + " --encoding u128 -o " + exr).exit_code, 2);
+  EXPECT_EQ(test::runCli("sat " + png + " -o " + (dir / "sat.png").string()).exit_code, 2);
+  EXPECT_EQ(test::runCli("sat " + (dir / "missing.png").string() + " -o " + exr).exit_code, 2);
+}
+
+TEST(SatCommand, AccuracyPrintsTablesAndPasses) {
+  auto result = test::runCli("sat-accuracy --case strip-rows-u8 --case strip-columns-hdr --boxes 16 --time 0");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("| strip-rows-u8 | 16384x16 | u32 |"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("| strip-columns-hdr | 16x16384 | f64 offset |"), std::string::npos) << result.output;
+  EXPECT_EQ(test::runCli("sat-accuracy --case no-such-case").exit_code, 2);
 }
 
 }  // namespace
