@@ -3,5 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
+tools/gallery_textures.sh
 ./build/texfilter render scenes/default.json -o out
 echo "texfilter: images of scenes/default.json are in $(pwd)/out/"

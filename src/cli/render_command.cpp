@@ -7,6 +7,7 @@
 
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
+#include "eval/contact_sheet.h"
 #include "eval/image_writer.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
@@ -22,7 +23,16 @@ struct RenderArgs {
   SceneOverrides overrides;
   bool exr = false;
   bool rebuild_mips = false;
+  std::string contact_sheet;  // empty: DIR/contact-sheet.png when there are several scenes
+  bool no_contact_sheet = false;
 };
+
+std::filesystem::path contactSheetPath(const RenderArgs& args) {
+  if (args.no_contact_sheet) return {};
+  if (!args.contact_sheet.empty()) return args.contact_sheet;
+  if (args.scenes.size() < 2) return {};
+  return std::filesystem::path(args.output_dir) / "contact-sheet.png";
+}
 
 void printBuildRecords(const std::vector<BuildRecord>& records, const SceneDesc& scene) {
   if (records.empty()) std::cerr << scene.name << ": built nothing\n";
@@ -40,6 +50,9 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
   std::vector<SceneDesc> scenes;
   for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
   ensureWritableDirectory(args.output_dir);
+  const std::filesystem::path sheet_path = contactSheetPath(args);
+  if (!sheet_path.empty() && sheet_path.has_parent_path()) ensureWritableDirectory(sheet_path.parent_path());
+  ContactSheet sheet;
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
   for (const auto& scene : scenes) {
@@ -51,6 +64,7 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
       std::filesystem::path base = std::filesystem::path(args.output_dir) / (scene.name + "-" + mode.name);
       writePngSrgb(base.string() + ".png", image.width, image.height, image.rgba);
       std::cout << base.string() << ".png\n";
+      if (!sheet_path.empty()) sheet.add(scene.name, scene.description, mode.name, image);
       if (args.exr) {
         writeExrLinear(base.string() + ".exr", image.width, image.height, image.rgba);
         std::cout << base.string() << ".exr\n";
@@ -59,6 +73,11 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
         std::cerr << scene.name << ": " << mode.name << " drawn in " << image.gpu_ms << " ms (GPU), "
                   << image.wall_ms << " ms (submit to fence)\n";
     }
+  }
+  if (!sheet_path.empty()) {
+    std::string warning;
+    if (!sheet.write(sheet_path, &warning)) std::cerr << "texfilter: contact sheet: " << warning << "\n";
+    std::cout << sheet_path.string() << "\n";
   }
   checkValidationClean(device);
   return kExitOk;
@@ -76,6 +95,10 @@ std::function<int()> addRenderCommand(CLI::App& app, const GlobalOptions& global
   cmd->add_flag("--rebuild-mips", args->rebuild_mips,
                 "Build mip chains on the device even for texture files that store their own MIP levels "
                 "(by default those levels are used as they are)");
+  cmd->add_option("--contact-sheet", args->contact_sheet,
+                  "Also write one PNG of labelled thumbnails of every image here (default with several scenes: "
+                  "DIR/contact-sheet.png)");
+  cmd->add_flag("--no-contact-sheet", args->no_contact_sheet, "Write no contact sheet");
   return [args, &global]() { return run(*args, global); };
 }
 
