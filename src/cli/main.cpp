@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/bench_build_command.h"
+#include "cli/bench_command.h"
 #include "cli/compare_command.h"
 #include "cli/global_options.h"
 #include "cli/mips_command.h"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   auto view = addViewCommand(app, global);
   auto mips = addMipsCommand(app, global);
   auto bench_build = addBenchBuildCommand(app, global);
+  auto bench = addBenchCommand(app, global);
   auto sat = addSatCommands(app, global);
   CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices the loader sees");
   try {
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("compare")) return compare();
     if (app.got_subcommand("mips")) return mips();
     if (app.got_subcommand("bench-build")) return bench_build();
+    if (app.got_subcommand("bench")) return bench();
     if (app.got_subcommand("sat") || app.got_subcommand("sat-accuracy")) return sat();
     if (app.got_subcommand("watch")) return watch();
     if (app.got_subcommand("view")) return view();

@@ -15,7 +15,7 @@
 namespace tf {
 
 struct ReferenceOptions {
-  uint32_t min_samples = 64;     // K per pixel at least (rounded up to a square grid)
+  uint32_t min_samples = 256;    // K per pixel at least (rounded up to a square grid)
   float density = 1.0f;          // K strata per texel along each edge of the pre-image
   uint32_t max_axis = 256;       // K strata per axis at most (4095 at most)
   double samples_per_draw = 8e6;  // splits the work into draws (progress, no long stalls)

@@ -129,7 +129,7 @@ struct ShadingDesc {
 struct BenchDesc {
   std::optional<double> max_rmse;                  // the bound of every mode without its own
   std::map<std::string, double> max_rmse_by_mode;  // mode name (or CPU peer) -> bound
-  uint32_t reference_samples = 64;                 // K: at least this many samples per pixel
+  uint32_t reference_samples = 256;                // K: at least this many samples per pixel
   float reference_density = 1.0f;                  // samples per texel along each pre-image edge
 };
 

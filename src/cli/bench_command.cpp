@@ -1,0 +1,145 @@
+// The bench command: runs each scene, prints a line per mode, writes report.md, report.json and
+// error_vs_time.png (and the images with --images).
+#include "cli/bench_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/scene_overrides.h"
+#include "core/errors.h"
+#include "core/progress_bar.h"
+#include "eval/bench_report.h"
+#include "eval/filter_bench.h"
+#include "eval/image_writer.h"
+#include "scene/scene_parser.h"
+#include "vk/shader_library.h"
+
+namespace tf {
+
+namespace {
+
+struct BenchArgs {
+  std::vector<std::string> scenes;
+  std::string output_dir = "out/bench";
+  int runs = 5;
+  bool no_peer = false;
+  int peer_threads = 2;
+  uint32_t reference_samples = 0;  // 0: the scene's
+  float reference_density = 0;     // 0: the scene's
+  uint32_t reference_max_axis = 256;
+  bool images = false;
+  SceneOverrides overrides;
+  std::string command_line;
+};
+
+std::string row(const SceneBench& s, const ModeResult& r) {
+  char line[512];
+  std::snprintf(line, sizeof(line), "%-22s %-20s %-8s %10.3f %10.3f %9.5f %7.2f %8.4f %7llu  %s", s.scene.c_str(),
+                r.name.c_str(), r.family.c_str(), r.time_ms(), r.wall_ms, r.metrics.rmse, r.metrics.psnr,
+                r.metrics.max_abs, static_cast<unsigned long long>(r.metrics.non_finite), r.pass ? "pass" : "FAIL");
+  return line;
+}
+
+int run(const BenchArgs& args, const GlobalOptions& global) {
+  if (args.runs < 1) throw InputError("--runs: expected at least 1");
+  std::vector<SceneDesc> scenes;
+  for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
+  const std::filesystem::path dir(args.output_dir);
+  ensureWritableDirectory(dir);
+  if (args.images) ensureWritableDirectory(dir / "images");
+  Device device(global.deviceOptions());
+  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
+
+  BenchOptions options;
+  options.runs = args.runs;
+  options.cpu_peer = !args.no_peer;
+  options.peer_threads = std::max(args.peer_threads, 1);
+  if (args.reference_samples) options.reference_samples = args.reference_samples;
+  if (args.reference_density > 0) options.reference_density = args.reference_density;
+  options.reference_max_axis = args.reference_max_axis;
+  options.work_dir = dir;
+  options.progress = progressStreamOrNull();
+  if (global.verbose) options.log = &std::cerr;
+
+  std::vector<SceneBench> results;
+  bool all_pass = true;
+  std::cout << "scene                  mode                 kind        time ms    wall ms      rmse    psnr      max "
+               "NaN/Inf  result\n";
+  for (const auto& scene : scenes) {
+    if (args.images)
+      options.on_image = [&](const std::string& name, uint32_t w, uint32_t h, const std::vector<float>& rgba) {
+        auto base = dir / "images" / (scene.name + "-" + name);
+        writePngSrgb(base.string() + ".png", w, h, rgba);
+        if (name.rfind("reference", 0) == 0) writeExrLinear(base.string() + ".exr", w, h, rgba);
+      };
+    SceneBench s = benchScene(device, shaders, scene, options);
+    for (const auto& r : s.modes) std::cout << row(s, r) << "\n";
+    std::printf("%-22s reference: K >= %u (mean %.0f, max %.0f), K vs 4K RMSE %.6f, best RMSE %.5f: %s\n",
+                s.scene.c_str(), s.reference.min_axis * s.reference.min_axis, s.reference.mean_samples,
+                s.reference.max_samples, s.reference.k_vs_4k.rmse, s.best_rmse,
+                s.converged ? "converged" : "NOT converged");
+    std::fflush(stdout);
+    if (!s.pass) {
+      all_pass = false;
+      std::cerr << "texfilter: " << s.scene << ": a mode is outside its bound, has NaN/Inf pixels, or the reference "
+                << "did not converge (see the report)\n";
+    }
+    results.push_back(std::move(s));
+  }
+  BenchRunInfo info{device.name(), args.runs, options.peer_threads, args.command_line};
+  writeTextAtomically(dir / "report.md", benchMarkdown(results, info));
+  writeTextAtomically(dir / "report.json", benchJson(results, info).dump(2) + "\n");
+  std::string skipped = plotErrorVsTime(dir / "report.json", dir / "error_vs_time.png");
+  std::cout << "wrote " << (dir / "report.md").string() << ", " << (dir / "report.json").string();
+  if (skipped.empty())
+    std::cout << ", " << (dir / "error_vs_time.png").string() << "\n";
+  else
+    std::cout << "\nplot skipped: " << skipped << "\n";
+  checkValidationClean(device);
+  return all_pass ? kExitOk : kExitToleranceFailed;
+}
+
+}  // namespace
+
+std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "Score every filter mode a scene lists, and OpenImageIO's TextureSystem (trilinear, anisotropic 16) as a CPU "
+      "peer, against a supersampled ground truth (RMSE, PSNR, max error, NaN/Inf pixels in linear light), next to "
+      "each mode's time (GPU timestamps and submit-to-fence wall clock, median of the runs after a warm-up) and the "
+      "memory it needs beyond the base texture. Writes DIR/report.md, DIR/report.json and DIR/error_vs_time.png. "
+      "Exit 1 when a mode is outside the bound its scene states (bench.max_rmse), has NaN/Inf pixels, or the "
+      "reference did not converge");
+  cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
+  cmd->add_option("-o,--output", args->output_dir, "Folder for the reports")->capture_default_str();
+  cmd->add_option("--runs", args->runs, "Timed runs per mode after one warm-up (the median is reported)")
+      ->capture_default_str();
+  cmd->add_flag("--no-peer", args->no_peer, "Leave the OpenImageIO CPU peer out");
+  cmd->add_option("--peer-threads", args->peer_threads, "Threads of the CPU peer")->capture_default_str();
+  cmd->add_option("--reference-samples", args->reference_samples,
+                  "K: samples per pixel at least for the ground truth (default: the scene's bench.reference_samples, "
+                  "else 256); the 4K estimate has four times as many")
+      ->check(CLI::Range(1u, 65025u));
+  cmd->add_option("--reference-density", args->reference_density,
+                  "Ground-truth strata per texel along each edge of a pixel's pre-image (default: the scene's "
+                  "bench.reference_density, else 1)")
+      ->check(CLI::Range(0.0625f, 64.0f));
+  cmd->add_option("--reference-max-axis", args->reference_max_axis,
+                  "Ground-truth strata per axis of a pixel at most (caps extreme minification)")
+      ->check(CLI::Range(1u, 4095u))
+      ->capture_default_str();
+  cmd->add_flag("--images", args->images, "Also write every image to DIR/images (PNG; the references also as EXR)");
+  addOverrideOptions(*cmd, args->overrides);
+  return [args, &global]() {
+    std::string line = "texfilter bench";
+    for (const auto& s : args->scenes) line += " " + s;
+    if (args->output_dir != "out/bench") line += " -o " + args->output_dir;
+    auto copy = *args;
+    copy.command_line = line;
+    return run(copy, global);
+  };
+}
+
+}  // namespace tf

@@ -1,0 +1,208 @@
+// The benchmark of one scene: G-buffer, ground truth, every mode timed and scored, the CPU peer.
+#include "eval/filter_bench.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+#include <set>
+
+#include "core/errors.h"
+#include "eval/oiio_peer.h"
+#include "filters/footprint.h"
+#include "render/filter_modes.h"
+#include "render/scene_renderer.h"
+#include "texture/mip_chain.h"
+#include "vk/device.h"
+
+namespace tf {
+
+namespace {
+
+std::optional<double> boundFor(const BenchDesc& bench, const std::string& mode) {
+  auto it = bench.max_rmse_by_mode.find(mode);
+  if (it != bench.max_rmse_by_mode.end()) return it->second;
+  return bench.max_rmse;
+}
+
+// Memory beyond level 0 that the renderer built, per kind, over the scene's textures.
+struct BuiltMemory {
+  uint64_t base = 0;
+  uint64_t mip_chain = 0;
+  uint64_t sat = 0;
+};
+
+BuiltMemory builtMemory(const SceneRenderer& renderer) {
+  BuiltMemory memory;
+  std::set<std::string> seen;
+  for (size_t i = 0; i < renderer.scene().objects.size(); ++i) {
+    const GpuTexture& texture = renderer.objectTexture(i);
+    if (seen.insert(texture.name).second)
+      memory.base += mipChainMemory(texture.extent, 1, texture.format).level0_bytes;
+  }
+  for (const auto& record : renderer.buildRecords()) {
+    if (record.what.rfind("mip chain", 0) == 0) memory.mip_chain += record.bytes;
+    if (record.what.rfind("summed-area table", 0) == 0) memory.sat += record.bytes;
+  }
+  return memory;
+}
+
+void footprintStats(const GBuffer& g, SceneBench& result) {
+  for (uint32_t y = 0; y < g.height; ++y)
+    for (uint32_t x = 0; x < g.width; ++x) {
+      if (g.object(x, y) < 0) continue;
+      CpuFootprint f{glm::dvec3(g.at(g.coord, x, y)), glm::dvec3(g.at(g.dx, x, y)), glm::dvec3(g.at(g.dy, x, y))};
+      Ellipse e = footprintEllipse(f);
+      if (!std::isfinite(e.major) || !std::isfinite(e.minor) || !(e.minor > 0)) {
+        ++result.degenerate_footprints;
+        continue;
+      }
+      result.max_major_texels = std::max(result.max_major_texels, e.major);
+      result.max_anisotropy = std::max(result.max_anisotropy, e.major / e.minor);
+    }
+}
+
+void logLine(const BenchOptions& options, const std::string& line) {
+  if (options.log) *options.log << line << "\n" << std::flush;
+}
+
+void finishMode(ModeResult& r, const std::optional<double>& bound) {
+  r.gpu_ms = median(r.gpu_ms_runs);
+  r.wall_ms = median(r.wall_ms_runs);
+  r.bound = bound;
+  r.pass = r.metrics.non_finite == 0 && (!bound || r.metrics.rmse <= *bound);
+}
+
+}  // namespace
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc scene, const BenchOptions& options) {
+  scene.shading.model = ShadingModel::Unlit;
+  const int runs = std::max(options.runs, 1);
+  std::vector<FilterMode> modes;
+  for (const auto& name : scene.filters) {
+    auto mode = parseFilterMode(name);
+    if (!mode || !isFilterModeAvailable(*mode))
+      throw InputError(scene.file.string() + ": filters: '" + name + "' is not available in this build");
+    modes.push_back(*mode);
+  }
+  std::optional<std::string> peer_unsupported = oiioPeerUnsupported(scene);
+  const bool peer = options.cpu_peer && !peer_unsupported;
+  // The peer reads the device's mip chain: make sure one is built.
+  std::vector<FilterMode> built = modes;
+  if (peer) built.push_back(*parseFilterMode("hw-trilinear"));
+
+  SceneBench result;
+  result.scene = scene.name;
+  result.file = scene.file.string();
+  result.description = scene.description;
+  result.width = scene.width;
+  result.height = scene.height;
+  result.device = device.name();
+
+  SceneRenderer renderer(device, shaders, scene, built);
+  const BuiltMemory memory = builtMemory(renderer);
+  result.base_bytes = memory.base;
+  GBuffer g = renderer.renderGBuffer();
+  const std::vector<bool> mask = coverageMask(g);
+  footprintStats(g, result);
+
+  ReferenceOptions ref_options;
+  ref_options.min_samples = options.reference_samples.value_or(scene.bench.reference_samples);
+  ref_options.density = options.reference_density.value_or(scene.bench.reference_density);
+  ref_options.max_axis = options.reference_max_axis;
+  ref_options.progress = options.progress;
+  ref_options.label = scene.name + ": reference";
+  result.reference = renderReference(renderer, g, ref_options);
+  const ReferenceImage& ref = result.reference;
+  logLine(options, scene.name + ": reference " + std::to_string(ref.draws) + " draws, " +
+                       std::to_string(ref.total_samples) + " samples in " + std::to_string(ref.seconds) + " s");
+  if (options.on_image) {
+    options.on_image("reference", ref.width, ref.height, ref.rgba);
+    options.on_image("reference-K", ref.width, ref.height, ref.first_pass);
+  }
+
+  for (const auto& mode : modes) {
+    ModeResult r;
+    r.name = mode.name;
+    r.family = mode.family == FilterFamily::Hardware ? "hardware" : "custom";
+    RenderedImage image = renderer.render(mode);  // warm-up: pipelines, caches
+    for (int run = 0; run < runs; ++run) {
+      image = renderer.render(mode);
+      r.gpu_ms_runs.push_back(image.gpu_ms);
+      r.wall_ms_runs.push_back(image.wall_ms);
+    }
+    r.metrics = compareImages(image.rgba, ref.rgba, &mask);
+    if (mode.needsMipChain()) {
+      r.extra_bytes += memory.mip_chain;
+      r.extra_what = "mip chain";
+    }
+    if (mode.needsSat()) {
+      r.extra_bytes += memory.sat;
+      r.extra_what = r.extra_what.empty() ? "summed-area table" : r.extra_what + " + summed-area table";
+    }
+    finishMode(r, boundFor(scene.bench, r.name));
+    logLine(options, scene.name + ": " + r.name + " rmse " + std::to_string(r.metrics.rmse) + ", " +
+                         std::to_string(r.gpu_ms) + " ms");
+    if (options.on_image) options.on_image(r.name, image.width, image.height, image.rgba);
+    result.modes.push_back(std::move(r));
+  }
+
+  if (peer) {
+    OiioPeer oiio(device, renderer, options.work_dir);
+    result.peer_note = oiio.describe() + "; " + std::to_string(options.peer_threads) +
+                       " threads; only the lookups are timed (the G-buffer is their input)";
+    for (const auto& peer_mode : kOiioPeerModes) {
+      ModeResult r;
+      r.name = peer_mode.name;
+      r.family = "cpu";
+      std::vector<float> image = oiio.filter(g, peer_mode.mode, options.peer_threads, scene.background, nullptr);
+      for (int run = 0; run < runs; ++run) {
+        double ms = 0;
+        image = oiio.filter(g, peer_mode.mode, options.peer_threads, scene.background, &ms);
+        r.wall_ms_runs.push_back(ms);
+      }
+      r.metrics = compareImages(image, ref.rgba, &mask);
+      r.extra_bytes = memory.mip_chain;
+      r.extra_what = "mip chain";
+      finishMode(r, boundFor(scene.bench, r.name));
+      logLine(options, scene.name + ": " + r.name + " rmse " + std::to_string(r.metrics.rmse) + ", " +
+                           std::to_string(r.wall_ms) + " ms");
+      if (options.on_image) options.on_image(r.name, g.width, g.height, image);
+      result.modes.push_back(std::move(r));
+    }
+  } else {
+    result.peer_note = options.cpu_peer ? "CPU peer left out: " + *peer_unsupported : "CPU peer left out (--no-peer)";
+  }
+
+  for (auto& r : result.modes) r.extra_ratio = memory.base ? double(r.extra_bytes) / double(memory.base) : 0.0;
+  std::stable_sort(result.modes.begin(), result.modes.end(),
+                   [](const ModeResult& a, const ModeResult& b) { return a.time_ms() < b.time_ms(); });
+  result.best_rmse = std::numeric_limits<double>::infinity();
+  bool all_pass = true;
+  for (const auto& r : result.modes) {
+    if (r.metrics.non_finite == 0) result.best_rmse = std::min(result.best_rmse, r.metrics.rmse);
+    all_pass = all_pass && r.pass;
+  }
+  if (!std::isfinite(result.best_rmse)) result.best_rmse = 0;
+  double sum_sq = 0;
+  for (size_t p = 0; p < mask.size(); ++p)
+    if (mask[p])
+      for (int c = 0; c < 3; ++c) sum_sq += double(ref.rgba[p * 4 + c]) * ref.rgba[p * 4 + c];
+  result.reference_rms = ref.covered_pixels ? std::sqrt(sum_sq / (3.0 * double(ref.covered_pixels))) : 0.0;
+  result.converged = ref.k_vs_4k.rmse <=
+                     std::max(kConvergenceFraction * result.best_rmse, kConvergenceFloor * result.reference_rms);
+  result.pass = all_pass && ref.non_finite == 0 && result.converged;
+  result.reference.rgba.clear();
+  result.reference.rgba.shrink_to_fit();
+  result.reference.first_pass.clear();
+  result.reference.first_pass.shrink_to_fit();
+  return result;
+}
+
+}  // namespace tf

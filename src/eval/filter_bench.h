@@ -1,0 +1,90 @@
+// `texfilter bench`: every filter mode a scene lists (hardware and custom) and the OpenImageIO CPU
+// peer, scored against the ground truth (eval/reference) in linear light — RMSE, PSNR, max error,
+// NaN/Inf pixels — next to its cost: GPU timestamps around the draw and the submit-to-fence wall
+// clock (one warm-up, then the median of the runs), and the memory beyond the base texture.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eval/image_metrics.h"
+#include "eval/reference.h"
+#include "scene/scene.h"
+
+namespace tf {
+
+class Device;
+class ShaderLibrary;
+
+// "far less than the best filter's error": the K vs 4K RMSE at most this fraction of it, or, where
+// every mode is nearly exact (extreme magnification), at most this fraction of the reference's RMS
+// value (a tenth of an 8-bit step for a mid-grey picture).
+inline constexpr double kConvergenceFraction = 0.1;
+inline constexpr double kConvergenceFloor = 1e-3;
+
+struct BenchOptions {
+  int runs = 5;                             // timed runs after one warm-up
+  bool cpu_peer = true;                     // the OpenImageIO modes
+  int peer_threads = 2;
+  std::optional<uint32_t> reference_samples;  // overrides the scene's bench.reference_samples
+  std::optional<float> reference_density;     // overrides bench.reference_density
+  uint32_t reference_max_axis = 256;
+  std::filesystem::path work_dir = std::filesystem::temp_directory_path();  // the peer's texture files
+  std::ostream* progress = nullptr;         // progress bar (a terminal)
+  std::ostream* log = nullptr;              // one line per step
+  // Receives every image (the reference as "reference", each mode by name), e.g. to write it.
+  std::function<void(const std::string& name, uint32_t width, uint32_t height, const std::vector<float>& rgba)> on_image;
+};
+
+struct ModeResult {
+  std::string name;
+  std::string family;  // "hardware", "custom" or "cpu"
+  ImageMetrics metrics;
+  std::vector<double> gpu_ms_runs;  // empty for the CPU peer
+  std::vector<double> wall_ms_runs;
+  double gpu_ms = 0;                // medians
+  double wall_ms = 0;
+  uint64_t extra_bytes = 0;         // memory beyond the base texture (mip chain, SAT)
+  double extra_ratio = 0;           // extra_bytes / base texture bytes
+  std::string extra_what;           // "mip chain", "summed-area table", "" ...
+  std::optional<double> bound;      // max RMSE the scene states for it
+  bool pass = false;                // no NaN/Inf and within the bound
+  // The time the table is sorted by: GPU timestamps for device modes, wall clock for the peer.
+  double time_ms() const { return family == "cpu" ? wall_ms : gpu_ms; }
+};
+
+struct SceneBench {
+  std::string scene;
+  std::string file;
+  std::string description;
+  uint32_t width = 0;
+  uint32_t height = 0;
+  uint64_t base_bytes = 0;  // level 0 of the scene's textures
+  std::string device;
+  ReferenceImage reference;  // images dropped after scoring; the numbers stay
+  std::vector<ModeResult> modes;  // sorted by time_ms()
+  std::string peer_note;          // how the CPU peer was fed, or why it was left out
+  // The footprints (G-buffer, texels of level 0) over the covered pixels: the longest pre-image
+  // axis, the largest major/minor ratio of the footprint ellipse, and how many pixels have a
+  // degenerate (zero-minor) or non-finite footprint.
+  double max_major_texels = 0;
+  double max_anisotropy = 0;
+  uint64_t degenerate_footprints = 0;
+  double best_rmse = 0;
+  double reference_rms = 0;  // RMS of the reference's RGB over the covered pixels
+  bool converged = false;    // K vs 4K RMSE <= max(kConvergenceFraction * best_rmse, kConvergenceFloor * RMS)
+  bool pass = false;       // every mode passes, the reference is finite and converged
+};
+
+// Runs the scene (rendered unlit, so a pixel is the filtered texel value the error is about).
+SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc scene, const BenchOptions& options);
+
+// The median of `values` (the mean of the two middle ones for an even count); 0 when empty.
+double median(std::vector<double> values);
+
+}  // namespace tf
