@@ -27,7 +27,7 @@ struct BenchArgs {
   int peer_threads = 2;
   uint32_t reference_samples = 0;  // 0: the scene's
   float reference_density = 0;     // 0: the scene's
-  uint32_t reference_max_axis = 256;
+  uint32_t reference_max_axis = 0;  // 0: the scene's
   bool images = false;
   SceneOverrides overrides;
   std::string command_line;
@@ -57,7 +57,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   options.peer_threads = std::max(args.peer_threads, 1);
   if (args.reference_samples) options.reference_samples = args.reference_samples;
   if (args.reference_density > 0) options.reference_density = args.reference_density;
-  options.reference_max_axis = args.reference_max_axis;
+  if (args.reference_max_axis) options.reference_max_axis = args.reference_max_axis;
   options.work_dir = dir;
   options.progress = progressStreamOrNull();
   if (global.verbose) options.log = &std::cerr;
@@ -127,9 +127,9 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
                   "bench.reference_density, else 1)")
       ->check(CLI::Range(0.0625f, 64.0f));
   cmd->add_option("--reference-max-axis", args->reference_max_axis,
-                  "Ground-truth strata per axis of a pixel at most (caps extreme minification)")
-      ->check(CLI::Range(1u, 4095u))
-      ->capture_default_str();
+                  "Ground-truth strata per axis of a pixel at most (default: the scene's bench.reference_max_axis, "
+                  "else 256; caps extreme minification)")
+      ->check(CLI::Range(1u, 4095u));
   cmd->add_flag("--images", args->images, "Also write every image to DIR/images (PNG; the references also as EXR)");
   addOverrideOptions(*cmd, args->overrides);
   return [args, &global]() {

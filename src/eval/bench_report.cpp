@@ -53,7 +53,8 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
      << "object covers; scenes rendered unlit. Times: one warm-up, then the median of " << info.runs
      << " runs; GPU = timestamps around the draw, wall = submit to fence (incl. the image copy); the CPU peer "
      << "(OpenImageIO) has wall clock only, on " << info.peer_threads << " threads. Tables are sorted by time (GPU for "
-     << "device modes, wall for the CPU peer). Extra memory: beyond the base texture (level 0).\n\n";
+     << "device modes, wall for the CPU peer); ns/pixel divides it by the covered pixels. Extra memory: beyond the "
+     << "base texture (level 0).\n\n";
   if (!info.command.empty()) md << "Command: `" << info.command << "`\n\n";
 
   md << "| scene | result | reference K vs 4K RMSE | best RMSE | modes outside their bound or with NaN/Inf |\n";
@@ -83,13 +84,14 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
        << "x the best, or " << kConvergenceFloor << "x the reference's RMS value " << fmt("%.4g", s.reference_rms)
        << " where that is larger). NaN/Inf pixels in the reference: " << s.reference.non_finite << ".\n\n";
     if (!s.peer_note.empty()) md << "CPU peer: " << s.peer_note << ".\n\n";
-    md << "| mode | kind | time ms | GPU ms | wall ms | RMSE | PSNR dB | max error | NaN/Inf | extra bytes | extra/base "
-          "| max RMSE | result |\n";
-    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "| mode | kind | time ms | GPU ms | wall ms | ns/pixel | RMSE | PSNR dB | max error | NaN/Inf | extra bytes "
+          "| extra/base | max RMSE | result |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : s.modes) {
+      const double ns_per_pixel = s.reference.covered_pixels ? 1e6 * r.time_ms() / double(s.reference.covered_pixels) : 0;
       md << "| " << r.name << " | " << r.family << " | " << fmt("%.3f", r.time_ms()) << " | "
          << (r.family == "cpu" ? std::string("-") : fmt("%.3f", r.gpu_ms)) << " | " << fmt("%.3f", r.wall_ms) << " | "
-         << fmt("%.5f", r.metrics.rmse) << " | " << fmt("%.2f", r.metrics.psnr) << " | " << fmt("%.4f", r.metrics.max_abs)
+         << fmt("%.1f", ns_per_pixel) << " | " << fmt("%.5f", r.metrics.rmse) << " | " << fmt("%.2f", r.metrics.psnr) << " | " << fmt("%.4f", r.metrics.max_abs)
          << " | " << r.metrics.non_finite << " | " << r.extra_bytes << (r.extra_what.empty() ? "" : " (" + r.extra_what + ")")
          << " | " << fmt("%.3f", r.extra_ratio) << " | " << (r.bound ? fmt("%.4g", *r.bound) : std::string("-")) << " | "
          << (r.pass ? "pass" : "**FAIL**") << " |\n";
@@ -143,6 +145,8 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
                        {"time_ms", number(r.time_ms())},
                        {"gpu_ms", r.family == "cpu" ? nlohmann::json(nullptr) : number(r.gpu_ms)},
                        {"wall_ms", number(r.wall_ms)},
+                       {"ns_per_covered_pixel",
+                        number(ref.covered_pixels ? 1e6 * r.time_ms() / double(ref.covered_pixels) : 0.0)},
                        {"gpu_ms_runs", r.gpu_ms_runs},
                        {"wall_ms_runs", r.wall_ms_runs},
                        {"rmse", number(r.metrics.rmse)},

@@ -115,7 +115,7 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
   ReferenceOptions ref_options;
   ref_options.min_samples = options.reference_samples.value_or(scene.bench.reference_samples);
   ref_options.density = options.reference_density.value_or(scene.bench.reference_density);
-  ref_options.max_axis = options.reference_max_axis;
+  ref_options.max_axis = options.reference_max_axis.value_or(scene.bench.reference_max_axis);
   ref_options.progress = options.progress;
   ref_options.label = scene.name + ": reference";
   result.reference = renderReference(renderer, g, ref_options);

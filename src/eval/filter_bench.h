@@ -33,7 +33,7 @@ struct BenchOptions {
   int peer_threads = 2;
   std::optional<uint32_t> reference_samples;  // overrides the scene's bench.reference_samples
   std::optional<float> reference_density;     // overrides bench.reference_density
-  uint32_t reference_max_axis = 256;
+  std::optional<uint32_t> reference_max_axis;  // overrides bench.reference_max_axis
   std::filesystem::path work_dir = std::filesystem::temp_directory_path();  // the peer's texture files
   std::ostream* progress = nullptr;         // progress bar (a terminal)
   std::ostream* log = nullptr;              // one line per step

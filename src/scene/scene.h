@@ -131,6 +131,7 @@ struct BenchDesc {
   std::map<std::string, double> max_rmse_by_mode;  // mode name (or CPU peer) -> bound
   uint32_t reference_samples = 256;                // K: at least this many samples per pixel
   float reference_density = 1.0f;                  // samples per texel along each pre-image edge
+  uint32_t reference_max_axis = 256;               // strata per pixel axis at most
 };
 
 struct SceneDesc {

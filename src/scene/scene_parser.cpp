@@ -715,12 +715,14 @@ void parseMaxRmse(const Node& n, BenchDesc& bench) {
 }
 
 void parseBench(const Node& n, BenchDesc& bench) {
-  ObjectNode obj(n, {"max_rmse", "reference_samples", "reference_density"});
+  ObjectNode obj(n, {"max_rmse", "reference_samples", "reference_density", "reference_max_axis"});
   if (auto v = obj.get("max_rmse")) parseMaxRmse(*v, bench);
   if (auto v = obj.get("reference_samples")) bench.reference_samples = static_cast<uint32_t>(readInteger(*v, 1, 65025));
   if (auto v = obj.get("reference_density"))
     bench.reference_density = readFloatWhere(*v, [](float x) { return x >= 0.0625f && x <= 64.0f; },
                                              "a number from 0.0625 to 64 (samples per texel)");
+  if (auto v = obj.get("reference_max_axis"))
+    bench.reference_max_axis = static_cast<uint32_t>(readInteger(*v, 1, 4095));
 }
 
 // ---------------------------------------------------------------------------------------------
