@@ -12,3 +12,17 @@ include(GoogleTest)
 gtest_discover_tests(texfilter_tests
   PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
   DISCOVERY_TIMEOUT 60)
+
+# Golden images of the scene gallery (texfilter check against tests/golden/<scene>/<mode>.png
+# within tests/golden/<scene>/tolerance.json; `texfilter check ... --update` approves changes),
+# and the same comparisons by OpenImageIO's idiff, which must agree with ours.
+file(GLOB GOLDEN_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/gallery/*.json)
+set(GOLDEN_OUT ${CMAKE_BINARY_DIR}/golden-check)
+add_test(NAME golden_images
+         COMMAND texfilter check ${GOLDEN_SCENES} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden -o ${GOLDEN_OUT}
+                 --write-actual --json ${GOLDEN_OUT}/report.json)
+set_tests_properties(golden_images PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
+                     FIXTURES_SETUP golden_actual TIMEOUT 600)
+add_test(NAME golden_images_idiff
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/golden_idiff.py ${GOLDEN_OUT}/report.json ${GOLDEN_OUT})
+set_tests_properties(golden_images_idiff PROPERTIES FIXTURES_REQUIRED golden_actual)

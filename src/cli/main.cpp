@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/bench_build_command.h"
+#include "cli/check_command.h"
 #include "cli/bench_command.h"
 #include "cli/compare_command.h"
 #include "cli/global_options.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   std::function<int()> selected;
   auto render = addRenderCommand(app, global);
   auto compare = addCompareCommand(app, global);
+  auto check = addCheckCommand(app, global);
   auto watch = addWatchCommand(app, global);
   auto view = addViewCommand(app, global);
   auto mips = addMipsCommand(app, global);
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
       for (const auto& line : Device::listDevices()) std::cout << line << "\n";
       return kExitOk;
     }
+    if (app.got_subcommand("check")) return check();
     if (app.got_subcommand("compare")) return compare();
     if (app.got_subcommand("mips")) return mips();
     if (app.got_subcommand("bench-build")) return bench_build();

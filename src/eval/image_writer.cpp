@@ -39,7 +39,7 @@ void writeAtomically(const fs::path& path, uint32_t width, uint32_t height, OIIO
 
 }  // namespace
 
-void writePngSrgb(const fs::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba) {
+std::vector<uint8_t> encodeSrgb8(const std::vector<float>& rgba) {
   std::vector<uint8_t> bytes(rgba.size());
   for (size_t i = 0; i < rgba.size(); ++i) {
     float v = rgba[i];
@@ -47,7 +47,15 @@ void writePngSrgb(const fs::path& path, uint32_t width, uint32_t height, const s
     float encoded = (i % 4 == 3) ? std::clamp(v, 0.0f, 1.0f) : linearToSrgb(v);
     bytes[i] = static_cast<uint8_t>(std::lround(encoded * 255.0f));
   }
-  writeAtomically(path, width, height, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, bytes.data());
+  return bytes;
+}
+
+void writePngRgba8(const fs::path& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
+  writeAtomically(path, width, height, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, rgba.data());
+}
+
+void writePngSrgb(const fs::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba) {
+  writePngRgba8(path, width, height, encodeSrgb8(rgba));
 }
 
 void writeExrLinear(const fs::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba) {

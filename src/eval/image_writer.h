@@ -12,6 +12,11 @@ namespace tf {
 struct RenderedImage;
 
 // rgba: linear float RGBA, row 0 at the top.
+// The 8-bit sRGB bytes writePngSrgb stores (colour encoded, alpha linear, NaN/Inf as 0), so a
+// comparison with a PNG on disk sees exactly what the file would hold.
+std::vector<uint8_t> encodeSrgb8(const std::vector<float>& rgba);
+// Writes 8-bit RGBA bytes as they are (already encoded), e.g. a difference image.
+void writePngRgba8(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba);
 void writePngSrgb(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
 void writeExrLinear(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
 

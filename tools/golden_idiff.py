@@ -1,0 +1,56 @@
+#!/usr/bin/python3
+"""Checks `texfilter check`'s verdicts with a tool nobody here wrote: OpenImageIO's idiff.
+
+    golden_idiff.py REPORT.json ACTUAL_DIR
+
+REPORT.json is what `texfilter check --json` wrote and ACTUAL_DIR the folder it wrote every image
+to (`--write-actual`). For each image, idiff compares the golden with the actual image using the
+scene's tolerance (a channel difference above max_channel_difference / 255, i.e. idiff's -fail at
+half a step more, and -failpercent 100 * max_fraction_beyond); its verdict and its count of pixels
+over the threshold must equal ours. Exit 0 when they all agree (and pass), 1 otherwise.
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+
+
+def idiff(golden, actual, max_channel_difference, max_fraction_beyond):
+    fail = f"{(max_channel_difference + 0.5) / 255.0:.6f}"
+    percent = f"{100.0 * max_fraction_beyond:.6f}"
+    run = subprocess.run(["idiff", "-v", "-fail", fail, "-failpercent", percent, "-warn", fail, "-warnpercent",
+                          percent, golden, actual], capture_output=True, text=True)
+    over = [int(m.group(1)) for m in re.finditer(r"^\s*(\d+) pixels \([^)]*\) over " + re.escape(fail),
+                                                  run.stdout, re.M)]
+    return run.returncode, (over[-1] if over else 0), run.stdout
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    report, actual_dir = sys.argv[1], sys.argv[2]
+    entries = json.load(open(report))
+    agreed = disagreed = 0
+    for e in entries:
+        actual = os.path.join(actual_dir, f"{e['scene']}-{e['mode']}.png")
+        code, over, output = idiff(e["golden"], actual, e["max_channel_difference"], e["max_fraction_beyond"])
+        idiff_pass = code == 0
+        same = idiff_pass == e["pass"] and over == e["beyond"] and code != 1
+        verdict = "pass" if idiff_pass else ("warn" if code == 1 else "FAIL")
+        print(f"{e['scene']:32} {e['mode']:22} texfilter {'pass' if e['pass'] else 'FAIL'} ({e['beyond']} beyond), "
+              f"idiff {verdict} ({over} over)  {'agree' if same else 'DISAGREE'}")
+        if not same:
+            print(output, file=sys.stderr)
+        agreed += same
+        disagreed += not same
+    if not entries:
+        print("golden_idiff: the report lists no images", file=sys.stderr)
+        return 1
+    print(f"{agreed} passed, {disagreed} failed")
+    failed = [e for e in entries if not e["pass"]]
+    return 0 if disagreed == 0 and not failed else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
