@@ -1,6 +1,7 @@
 // The render command.
 #include "cli/render_command.h"
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -46,6 +47,26 @@ void printBuildRecords(const std::vector<BuildRecord>& records, const SceneDesc&
   }
 }
 
+// NaN/Inf texels in file textures are reported whether or not the scene sanitizes them.
+void reportNonFiniteTexels(const std::vector<BuildRecord>& records, const SceneDesc& scene) {
+  for (const auto& r : records) {
+    if (r.non_finite_texels == 0) continue;
+    std::cerr << "texfilter: " << scene.name << ": texture '" << r.texture << "' has " << r.non_finite_texels
+              << " non-finite texel(s) (NaN or Inf)"
+              << (r.sanitized ? ", replaced by 0 (sanitize: true)"
+                              : ", kept: filtered pixels near them are NaN or Inf (\"sanitize\": true replaces them)")
+              << "\n";
+  }
+}
+
+uint64_t nonFinitePixels(const std::vector<float>& rgba) {
+  uint64_t count = 0;
+  for (size_t p = 0; p + 4 <= rgba.size(); p += 4)
+    count += !(std::isfinite(rgba[p]) && std::isfinite(rgba[p + 1]) && std::isfinite(rgba[p + 2]) &&
+               std::isfinite(rgba[p + 3]));
+  return count;
+}
+
 int run(const RenderArgs& args, const GlobalOptions& global) {
   std::vector<SceneDesc> scenes;
   for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
@@ -59,12 +80,17 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
     std::vector<FilterMode> modes = filterModesOf(scene);
     SceneRenderer renderer(device, shaders, scene, modes, args.rebuild_mips);
     if (global.verbose) printBuildRecords(renderer.buildRecords(), scene);
+    reportNonFiniteTexels(renderer.buildRecords(), scene);
     for (const auto& mode : modes) {
       RenderedImage image = renderer.render(mode);
       std::filesystem::path base = std::filesystem::path(args.output_dir) / (scene.name + "-" + mode.name);
       writePngSrgb(base.string() + ".png", image.width, image.height, image.rgba);
       std::cout << base.string() << ".png\n";
       if (!sheet_path.empty()) sheet.add(scene.name, scene.description, mode.name, image);
+      if (uint64_t bad = nonFinitePixels(image.rgba))
+        std::cerr << "texfilter: " << scene.name << ": " << mode.name << ": " << bad << " of "
+                  << uint64_t(image.width) * image.height << " pixels are NaN or Inf (0 in the PNG"
+                  << (args.exr ? ", kept in the EXR)" : ")") << "\n";
       if (args.exr) {
         writeExrLinear(base.string() + ".exr", image.width, image.height, image.rgba);
         std::cout << base.string() << ".exr\n";

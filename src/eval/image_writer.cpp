@@ -2,9 +2,12 @@
 #include "eval/image_writer.h"
 
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "core/color.h"
@@ -87,8 +90,13 @@ void ensureWritableDirectory(const fs::path& dir) {
     throw InputError(dir.string() + ": output path exists and is not a directory");
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create output directory: " + ec.message());
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    throw InputError(dir.string() + ": output directory is not writable");
+  // access() says yes to root for any directory, so actually create (and remove) a file: that
+  // also catches read-only mounts and pseudo file systems such as /proc.
+  fs::path probe = dir / (".texfilter-probe-" + std::to_string(::getpid()));
+  int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) throw InputError(dir.string() + ": output directory is not writable: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 }  // namespace tf

@@ -69,6 +69,7 @@ struct TextureDesc {
   TexelFormat format = TexelFormat::Rgba8;  // for files: taken from the file unless given
   bool format_given = false;
   std::filesystem::path path;           // File: resolved against the scene file's folder
+  bool sanitize = false;                // File: replace NaN/Inf texels with 0 at load time
   std::array<uint32_t, 3> size{1, 1, 1};  // Procedural: texels per axis (unused axes are 1)
   ProceduralDesc procedural;
 };

@@ -406,7 +406,7 @@ void parseSampler(const Node& n, SamplerDesc& sampler) {
 const KeyList kProceduralKeys = {"type",   "pattern",    "size",      "dimension", "color_space",
                                  "format", "cells",      "line_width", "frequency", "octaves",
                                  "seed",   "color_a",    "color_b",   "stops",     "reaction_diffusion"};
-const KeyList kFileKeys = {"type", "path", "color_space", "dimension", "format"};
+const KeyList kFileKeys = {"type", "path", "color_space", "dimension", "format", "sanitize"};
 
 void checkTextureName(const Node& n, const std::string& name) {
   auto allowed = [](char c) { return isPlainKey(std::string(1, c)) || c == '.'; };
@@ -550,6 +550,10 @@ void parseFileTexture(const ObjectNode& obj, TextureDesc& tex) {
   if (path.is_relative()) path = (obj.node().file().parent_path() / path).lexically_normal();
   checkReadableFile(pathNode, path);
   tex.path = path;
+  if (auto v = obj.get("sanitize")) {
+    if (!v->value().is_boolean()) v->expected("true or false");
+    tex.sanitize = v->value().get<bool>();
+  }
   if (auto v = obj.get("dimension")) tex.dimension = static_cast<int>(readInteger(*v, 1, 2));
 }
 

@@ -155,7 +155,18 @@ GpuTexture buildTexture(const Device& device, ShaderLibrary& shaders, const Text
     if (desc.dimension == 1 && host.levels.front().height != 1)
       throw InputError(desc.path.string() + ": " + field + ".dimension: a 1D texture file must be one row high, got " +
                        std::to_string(host.levels.front().height) + " rows");
-    return uploadTexture(device, shaders, host, options, records);
+    // NaN/Inf texels poison every filtered pixel (and mip level) they touch: counted always,
+    // replaced with 0 before upload when the scene says `sanitize: true`.
+    uint64_t non_finite = 0;
+    for (TexelImage& level : host.levels)
+      non_finite += desc.sanitize ? replaceNonFiniteTexels(level) : countNonFiniteTexels(level);
+    const size_t first_record = records ? records->size() : 0;
+    GpuTexture texture = uploadTexture(device, shaders, host, options, records);
+    if (records && records->size() > first_record) {
+      (*records)[first_record].non_finite_texels = non_finite;
+      (*records)[first_record].sanitized = desc.sanitize;
+    }
+    return texture;
   }
 
   GpuTexture texture;

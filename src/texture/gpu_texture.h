@@ -33,6 +33,8 @@ struct BuildRecord {
   double milliseconds = 0;
   uint64_t chain_bytes = 0;   // mip chains: every level, level 0 included
   double chain_overhead = 0;  // mip chains: memory beyond level 0 over level 0 (1/3 in 2D, 1/7 in 3D)
+  uint64_t non_finite_texels = 0;  // file textures: texels with a NaN/Inf channel, in every level read
+  bool sanitized = false;          // ... which `sanitize: true` replaced with 0
 };
 
 struct TextureBuildOptions {

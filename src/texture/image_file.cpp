@@ -4,6 +4,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -102,7 +103,45 @@ TexelImage readCurrentLevel(OIIO::ImageInput& input, uint32_t max_dimension, con
   return image;
 }
 
+// Visits every channel of a float image; `fix` may rewrite it. Returns texels with a non-finite channel.
+template <typename Fix>
+uint64_t forNonFinite(TexelImage& image, Fix fix) {
+  if (image.format != TexelFormat::Rgba16F && image.format != TexelFormat::Rgba32F) return 0;
+  const size_t channel = image.format == TexelFormat::Rgba16F ? 2 : 4;
+  uint64_t texels = 0;
+  for (size_t t = 0; t + 4 * channel <= image.bytes.size(); t += 4 * channel) {
+    bool bad = false;
+    for (size_t c = 0; c < 4; ++c) {
+      uint8_t* p = image.bytes.data() + t + c * channel;
+      bool finite;
+      if (channel == 2) {
+        uint16_t h;
+        std::memcpy(&h, p, 2);
+        finite = (h & 0x7c00u) != 0x7c00u;
+      } else {
+        float f;
+        std::memcpy(&f, p, 4);
+        finite = std::isfinite(f);
+      }
+      if (!finite) {
+        bad = true;
+        fix(p, channel);
+      }
+    }
+    texels += bad;
+  }
+  return texels;
+}
+
 }  // namespace
+
+uint64_t countNonFiniteTexels(const TexelImage& image) {
+  return forNonFinite(const_cast<TexelImage&>(image), [](uint8_t*, size_t) {});
+}
+
+uint64_t replaceNonFiniteTexels(TexelImage& image) {
+  return forNonFinite(image, [](uint8_t* p, size_t bytes) { std::memset(p, 0, bytes); });
+}
 
 TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimension, const std::string& field,
                          std::optional<TexelFormat> format) {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <string_view>
 
 #include "core/errors.h"
 #include "vk/vk_check.h"
@@ -178,6 +179,11 @@ void Device::choosePhysicalDevice(const std::string& selector) {
   }
   vkGetPhysicalDeviceProperties(physical_, &properties_);
   vkGetPhysicalDeviceFeatures(physical_, &features_);
+  // Test-only: TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy makes the device look as if it had
+  // no anisotropic filtering (lavapipe has it, and no other device is at hand in CI).
+  if (const char* hide = std::getenv("TEXFILTER_TEST_HIDE_FEATURES");
+      hide && std::string_view(hide).find("samplerAnisotropy") != std::string_view::npos)
+    features_.samplerAnisotropy = VK_FALSE;
   is_lavapipe_ = driverId(physical_) == VK_DRIVER_ID_MESA_LLVMPIPE;
   if (properties_.apiVersion < VK_API_VERSION_1_3)
     throw DeviceError(std::string(properties_.deviceName) + " supports only Vulkan " +

@@ -1,0 +1,258 @@
+// Bad input the program must survive with exit 2 (or 3 for a missing device feature), a
+// one-line message and no partial output: a PNG header claiming 100000 x 100000 pixels, an EXR
+// with NaN and Inf texels (counted, or replaced with `sanitize: true`), unwritable output
+// folders, a scene of 10^6 objects, and a device without samplerAnisotropy.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "texture/image_file.h"
+#include "test_util.h"
+
+namespace tf::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+uint32_t crc32(const std::string& bytes) {
+  uint32_t crc = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+std::string bigEndian(uint32_t v) {
+  return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+
+std::string pngChunk(const std::string& type, const std::string& data) {
+  return bigEndian(uint32_t(data.size())) + type + data + bigEndian(crc32(type + data));
+}
+
+// A well-formed PNG signature and IHDR (correct CRC) for width x height RGBA8, then a tiny IDAT
+// (an empty zlib stream) and IEND: the header promises 40 GB of pixels the file does not hold.
+std::string pngClaiming(uint32_t width, uint32_t height) {
+  std::string ihdr = bigEndian(width) + bigEndian(height) + std::string{8, 6, 0, 0, 0};
+  std::string idat{char(0x78), char(0x9c), char(0x03), char(0x00), char(0x00), char(0x00), char(0x00), char(0x01)};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", ihdr) + pngChunk("IDAT", idat) + pngChunk("IEND", "");
+}
+
+class HardeningTest : public ::testing::Test {
+ protected:
+  std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+  std::vector<std::string> files(const fs::path& dir) {
+    std::vector<std::string> names;
+    std::error_code ec;
+    if (fs::is_directory(dir, ec))
+      for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
+    return names;
+  }
+  CommandResult render(const fs::path& scene, const std::string& extra = "", const std::string& env = "") {
+    std::string command = env + " " + std::string(TEXFILTER_CLI) + " render " + quoted(scene) + " -o " +
+                          quoted(dir_ / "out") + " " + extra + " 2>&1";
+    CommandResult result;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    char buffer[4096];
+    size_t n;
+    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
+    int status = ::pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+  }
+  fs::path fileScene(const std::string& path, const std::string& extra = "", const std::string& filters = "\"hw-bilinear\"") {
+    return dir_.write("scene.json", R"({"image": {"width": 64, "height": 64}, "camera": {"position": [0, 0, 2.42], "fov_y": 45},
+      "textures": {"t": {"type": "file", "path": ")" + path + "\", \"color_space\": \"linear\"" + extra + R"(}},
+      "objects": [{"shape": "quad", "texture": "t"}], "filters": [)" + filters + "]}");
+  }
+  static size_t lines(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+  TempDir dir_;
+};
+
+TEST_F(HardeningTest, PngHeaderClaiming100000By100000IsRejectedFromTheHeader) {
+  dir_.write("huge.png", pngClaiming(100000, 100000));
+  {  // the crafted header really says so
+    auto in = OIIO::ImageInput::open((dir_ / "huge.png").string());
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().width, 100000);
+    EXPECT_EQ(in->spec().height, 100000);
+  }
+  auto start = std::chrono::steady_clock::now();
+  auto r = render(fileScene("huge.png"));
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("huge.png"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("100000x100000"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("device limit"), std::string::npos) << r.output;
+  EXPECT_EQ(lines(r.output), 1u) << r.output;
+  EXPECT_TRUE(files(dir_ / "out").empty());
+  EXPECT_LT(seconds, 20.0) << "no pixel was decoded";
+}
+
+TEST_F(HardeningTest, PngHeaderWithinTheLimitButNoPixelsIsACorruptFile) {
+  dir_.write("short.png", pngClaiming(2048, 2048));
+  auto r = render(fileScene("short.png"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("texfilter: " + (dir_ / "short.png").string() + ": textures.t.path: cannot decode image"),
+            std::string::npos) << r.output;
+  // libpng itself may print "libpng error: Not enough image data" before our one line.
+  EXPECT_EQ(lines(r.output.substr(r.output.find("texfilter: "))), 1u) << r.output;
+  EXPECT_TRUE(files(dir_ / "out").empty());
+}
+
+// A 16 x 16 float EXR, mid grey, with NaN, +Inf and -Inf texels in three places.
+void writeExrWithNonFinite(const fs::path& file) {
+  std::vector<float> pixels(16 * 16 * 4, 0.5f);
+  for (size_t p = 0; p < 16 * 16; ++p) pixels[p * 4 + 3] = 1.0f;
+  pixels[(3 * 16 + 4) * 4 + 0] = std::numeric_limits<float>::quiet_NaN();
+  pixels[(8 * 16 + 8) * 4 + 1] = std::numeric_limits<float>::infinity();
+  pixels[(12 * 16 + 2) * 4 + 2] = -std::numeric_limits<float>::infinity();
+  auto out = OIIO::ImageOutput::create(file.string());
+  ASSERT_TRUE(out && out->open(file.string(), OIIO::ImageSpec(16, 16, 4, OIIO::TypeDesc::FLOAT)));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close());
+}
+
+uint64_t nonFiniteInExr(const fs::path& file) {
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) return ~uint64_t(0);
+  std::vector<float> pixels(size_t(in->spec().width) * in->spec().height * 4);
+  in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, pixels.data());
+  uint64_t bad = 0;
+  for (float v : pixels) bad += !std::isfinite(v);
+  return bad;
+}
+
+TEST_F(HardeningTest, NonFiniteExrTexelsAreCountedAndPoisonTheFilteredImage) {
+  writeExrWithNonFinite(dir_ / "nan.exr");
+  auto r = render(fileScene("nan.exr", "", R"("hw-bilinear", "hw-trilinear", "trilinear")"), "--exr");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("texture 't' has 3 non-finite texel(s) (NaN or Inf), kept"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sanitize"), std::string::npos) << "says how to fix it: " << r.output;
+  EXPECT_NE(r.output.find("hw-trilinear: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pixels are NaN or Inf"), std::string::npos) << r.output;
+  EXPECT_GT(nonFiniteInExr(dir_ / "out" / "scene-hw-bilinear.exr"), 0u);
+  EXPECT_GT(nonFiniteInExr(dir_ / "out" / "scene-trilinear.exr"), 0u);
+}
+
+TEST_F(HardeningTest, SanitizeReplacesNonFiniteTexelsSoFilteredOutputStaysFinite) {
+  writeExrWithNonFinite(dir_ / "nan.exr");
+  auto r = render(fileScene("nan.exr", R"(, "sanitize": true)", R"("hw-bilinear", "hw-trilinear", "trilinear", "ewa")"),
+                  "--exr");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("3 non-finite texel(s) (NaN or Inf), replaced by 0 (sanitize: true)"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("pixels are NaN or Inf"), std::string::npos) << r.output;
+  for (const char* mode : {"hw-bilinear", "hw-trilinear", "trilinear", "ewa"})
+    EXPECT_EQ(nonFiniteInExr(dir_ / "out" / ("scene-" + std::string(mode) + ".exr")), 0u) << mode;
+}
+
+TEST_F(HardeningTest, SanitizeIsABooleanOfFileTexturesOnly) {
+  writeExrWithNonFinite(dir_ / "nan.exr");
+  auto r = render(fileScene("nan.exr", R"(, "sanitize": "yes")"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("textures.t.sanitize: expected true or false"), std::string::npos) << r.output;
+  auto p = render(dir_.write("p.json", R"({"textures": {"t": {"size": [4, 4], "sanitize": true}},
+      "objects": [{"shape": "quad", "texture": "t"}], "filters": ["hw-bilinear"]})"));
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find("textures.t.sanitize"), std::string::npos) << p.output;
+}
+
+TEST(SanitizeTexels, HalfAndFloatNaNAndInfBecomeZero) {
+  TexelImage half;
+  half.width = 2;
+  half.format = TexelFormat::Rgba16F;
+  const uint16_t texels[8] = {0x3c00, 0x7e00 /* NaN */, 0x3c00, 0x3c00, 0xfc00 /* -Inf */, 0x0000, 0x7bff, 0x3c00};
+  half.bytes.resize(sizeof(texels));
+  std::memcpy(half.bytes.data(), texels, sizeof(texels));
+  EXPECT_EQ(countNonFiniteTexels(half), 2u);
+  EXPECT_EQ(replaceNonFiniteTexels(half), 2u);
+  EXPECT_EQ(countNonFiniteTexels(half), 0u);
+  uint16_t fixed[8];
+  std::memcpy(fixed, half.bytes.data(), sizeof(fixed));
+  EXPECT_EQ(fixed[1], 0u);
+  EXPECT_EQ(fixed[4], 0u);
+  EXPECT_EQ(fixed[6], 0x7bffu) << "65504, the largest finite half, is kept";
+  TexelImage rgba8;
+  rgba8.format = TexelFormat::Rgba8;
+  rgba8.bytes.assign(16, 0xff);
+  EXPECT_EQ(countNonFiniteTexels(rgba8), 0u) << "integer texels are always finite";
+}
+
+const char* kPlainScene = R"({"image": {"width": 32, "height": 32},
+  "textures": {"c": {"pattern": "checkerboard", "size": [16, 16]}},
+  "objects": [{"shape": "quad", "texture": "c"}], "filters": ["hw-nearest"]})";
+
+TEST_F(HardeningTest, OutputFolderUnderARegularFileIsABadInput) {
+  auto scene = dir_.write("s.json", kPlainScene);
+  dir_.write("file.txt", "a file, not a folder");
+  for (const std::string& target : {std::string("file.txt"), std::string("file.txt/dir")}) {
+    SCOPED_TRACE(target);
+    auto r = runCli("render " + quoted(scene) + " -o " + quoted(dir_ / target));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("file.txt"), std::string::npos) << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+  }
+  std::ifstream in(dir_ / "file.txt");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(text, "a file, not a folder");
+}
+
+TEST_F(HardeningTest, OutputFolderThatRootCannotWriteEitherIsFoundBeforeRendering) {
+  // Tests run as root in CI, where permission bits stop nothing; /proc refuses new files to root
+  // too. A plain access() check would pass it and fail only at the first image.
+  auto scene = dir_.write("s.json", kPlainScene);
+  auto r = runCli("render " + quoted(scene) + " -o /proc");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/proc: output directory is not writable"), std::string::npos) << r.output;
+  EXPECT_EQ(lines(r.output), 1u) << r.output;
+  auto g = runCli("check " + quoted(scene) + " --update --golden /proc/texfilter-golden -o " + quoted(dir_ / "out"));
+  EXPECT_EQ(g.exit_code, 2) << g.output;
+  EXPECT_NE(g.output.find("/proc/texfilter-golden"), std::string::npos) << g.output;
+}
+
+TEST_F(HardeningTest, AMillionObjectsIsAClearLimitErrorNotAnOutOfMemoryKill) {
+  std::string text = R"({"textures": {"c": {"size": [4, 4]}}, "filters": ["hw-nearest"], "objects": [)";
+  for (size_t i = 0; i < 1000000; ++i) text += i ? R"(,{"shape":"quad","texture":"c"})" : R"({"shape":"quad","texture":"c"})";
+  text += "]}";
+  // 31 MB: beyond the 16 MiB file limit, so it is refused before parsing; a compact one of
+  // "{}" objects reaches the object-count check (tests/scene_parser_test.cpp).
+  auto big = runCli("render " + quoted(dir_.write("million.json", text)) + " -o " + quoted(dir_ / "out"));
+  EXPECT_EQ(big.exit_code, 2) << big.output;
+  EXPECT_NE(big.output.find("the limit is 16777216"), std::string::npos) << big.output;
+  std::string compact = R"({"textures": {"c": {"size": [4, 4]}}, "filters": ["hw-nearest"], "objects": [{})";
+  for (size_t i = 1; i < 1000000; ++i) compact += ",{}";
+  compact += "]}";
+  auto r = runCli("render " + quoted(dir_.write("compact.json", compact)) + " -o " + quoted(dir_ / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("objects: scene has 1000000 objects; the limit is 4096"), std::string::npos) << r.output;
+  EXPECT_EQ(lines(r.output), 1u);
+  EXPECT_TRUE(files(dir_ / "out").empty());
+}
+
+// No device without samplerAnisotropy is at hand (lavapipe has it), so a test-only environment
+// switch hides the feature: TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy.
+TEST_F(HardeningTest, DeviceWithoutSamplerAnisotropyExitsThreeForHardwareAnisoOnly) {
+  auto scene = dir_.write("s.json", R"({"image": {"width": 32, "height": 32},
+    "textures": {"c": {"pattern": "checkerboard", "size": [16, 16]}},
+    "objects": [{"shape": "plane", "texture": "c"}], "filters": ["hw-trilinear", "hw-aniso-8"]})");
+  const std::string hide = "env TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy";
+  auto r = render(scene, "", hide);
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("does not support samplerAnisotropy, needed by hw-aniso-8"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("apt-get install mesa-vulkan-drivers"), std::string::npos) << r.output;
+  EXPECT_EQ(lines(r.output), 1u) << r.output;
+  EXPECT_TRUE(files(dir_ / "out").empty()) << "fails before the first image";
+  // Our own aniso-8 shader needs no sampler feature.
+  auto custom = render(scene, "--filter hw-trilinear,aniso-8", hide);
+  EXPECT_EQ(custom.exit_code, 0) << custom.output;
+  // Without the switch the hardware mode works.
+  EXPECT_EQ(render(scene).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace tf::test
