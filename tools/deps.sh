@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev nlohmann-json3-dev libcli11-dev
   xvfb python3 python3-numpy python3-matplotlib
   python3-skimage fonts-dejavu-core
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -894,6 +894,10 @@ SceneDesc parseScene(const nlohmann::json& root, const std::filesystem::path& fi
   }
 }
 
+SceneDesc parseSceneText(const std::string& text, const std::filesystem::path& file) {
+  return parseScene(parseJsonText(text, file), file);
+}
+
 SceneDesc loadSceneFile(const std::filesystem::path& file) {
   return parseScene(parseJsonText(readSceneText(file), file), file);
 }

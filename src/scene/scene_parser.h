@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,10 @@ namespace tf {
 // "<file>: <json.path>: <what was expected / what is wrong>" (file-level problems such as a
 // missing or empty file read "<file>: <what is wrong>").
 SceneDesc loadSceneFile(const std::filesystem::path& file);
+
+// Parses and validates scene text as if read from `file` (which need not exist; file textures
+// are resolved against its folder). For the fuzzer and tests; same errors as loadSceneFile.
+SceneDesc parseSceneText(const std::string& text, const std::filesystem::path& file);
 
 // Validates an already parsed scene. `file` names the scene in messages, gives the scene its name
 // (the file stem) and is the folder that file textures' paths are relative to.

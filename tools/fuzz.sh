@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Fuzzes the scene parser and image loading with libFuzzer (clang, ASan + UBSan):
+#   tools/fuzz.sh [SECONDS]   SECONDS per target (default 300: the long run; CI runs 15 through
+#                             tools/test.sh). FUZZ_BUILD_DIR overrides the folder (build-fuzz).
+# First every input that once crashed (tests/data/fuzz/<target>/) is run again, then each target
+# fuzzes from seeds (the repository's scenes; tiny images of each format made by oiiotool) and the
+# corpus kept in the build folder, then the image corpus is replayed leak-checked. A new crash is
+# written to FUZZ_BUILD_DIR/artifacts/: add it to tests/data/fuzz/<target>/ with the fix, so it
+# stays a test (tests/fuzz_regression_test.cpp replays those files in the normal test suite too).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+TIME=${1:-300}
+BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
+if ! command -v clang++ >/dev/null; then
+  echo "texfilter: fuzzing needs clang and its libFuzzer runtime: apt-get install clang libclang-rt-14-dev" >&2
+  exit 2
+fi
+cmake -S fuzz -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$BUILD" -j "$(nproc)" >/dev/null
+
+mkdir -p "$BUILD"/seeds/scene "$BUILD"/seeds/image "$BUILD"/corpus/scene "$BUILD"/corpus/image "$BUILD"/artifacts
+cp scenes/*.json scenes/gallery/*.json "$BUILD"/seeds/scene/
+if compgen -G "scenes/stress/*.json" >/dev/null; then cp scenes/stress/*.json "$BUILD"/seeds/scene/; fi
+# Image seeds: the fuzzer's first byte picks the extension (its kExtensions order), the rest is the file.
+seed() {  # index extension oiiotool-arguments...
+  local index=$1 ext=$2
+  shift 2
+  oiiotool "$@" -o "$BUILD/seeds/s.$ext" 2>/dev/null || return 0
+  { printf "\\x$(printf %02x "$index")"; cat "$BUILD/seeds/s.$ext"; } >"$BUILD/seeds/image/$ext"
+}
+seed 0 png --pattern checker 8x8 4 -d uint8
+seed 1 exr --pattern checker 8x8 4 -d half
+seed 2 tif --pattern checker 8x8 3 -d uint16
+seed 3 jpg --pattern checker 8x8 3
+seed 4 hdr --pattern checker 8x8 3
+seed 5 tga --pattern checker 8x8 4
+seed 6 bmp --pattern checker 8x8 3
+seed 9 pnm --pattern checker 8x8 3
+if maketx "$BUILD/seeds/s.tif" -o "$BUILD/seeds/s.tx" >/dev/null 2>&1; then  # a multi-level TIFF
+  { printf '\x02'; cat "$BUILD/seeds/s.tx"; } >"$BUILD/seeds/image/mip-tif"
+fi
+
+SUPP="suppressions=$(pwd)/fuzz/lsan.supp"
+# Full stacks, so the suppressions of third-party leaks match (OpenImageIO has no frame pointers).
+LEAKCHECK="fast_unwind_on_malloc=0:malloc_context_size=40"
+COMMON=(-rss_limit_mb=2048 -timeout=20 -print_final_stats=1)
+
+echo "texfilter: fuzz: replaying the inputs that crashed before" >&2
+for target in scene image; do
+  exe="$BUILD/fuzz_scene_parser"; [[ $target == image ]] && exe="$BUILD/fuzz_image_file"
+  if compgen -G "tests/data/fuzz/$target/*" >/dev/null; then
+    ASAN_OPTIONS=$LEAKCHECK LSAN_OPTIONS=$SUPP "$exe" "${COMMON[@]}" tests/data/fuzz/$target/* 2>"$BUILD/replay-$target.log" ||
+      { cat "$BUILD/replay-$target.log" >&2; exit 1; }
+  fi
+done
+
+echo "texfilter: fuzz: scene parser for ${TIME}s" >&2
+ASAN_OPTIONS=$LEAKCHECK LSAN_OPTIONS=$SUPP "$BUILD/fuzz_scene_parser" "${COMMON[@]}" -max_total_time="$TIME" \
+  -max_len=8192 -artifact_prefix="$BUILD/artifacts/scene-" "$BUILD/corpus/scene" "$BUILD/seeds/scene" \
+  2>"$BUILD/fuzz-scene.log" || { tail -60 "$BUILD/fuzz-scene.log" >&2; exit 1; }
+grep -E "^(Done|stat::number_of_executed_units)" "$BUILD/fuzz-scene.log" >&2 || true
+
+# Image loading runs through OpenImageIO, libpng, OpenEXR, libtiff, ...: fuzzed fast without
+# leak checks, then the whole corpus is replayed once with them.
+echo "texfilter: fuzz: image loading for ${TIME}s" >&2
+ASAN_OPTIONS=detect_leaks=0 "$BUILD/fuzz_image_file" "${COMMON[@]}" -max_total_time="$TIME" -max_len=65536 \
+  -artifact_prefix="$BUILD/artifacts/image-" "$BUILD/corpus/image" "$BUILD/seeds/image" \
+  2>"$BUILD/fuzz-image.log" || { tail -60 "$BUILD/fuzz-image.log" >&2; exit 1; }
+grep -E "^(Done|stat::number_of_executed_units)" "$BUILD/fuzz-image.log" >&2 || true
+ASAN_OPTIONS=$LEAKCHECK LSAN_OPTIONS=$SUPP "$BUILD/fuzz_image_file" "${COMMON[@]}" -runs=0 "$BUILD/corpus/image" \
+  2>"$BUILD/replay-corpus.log" || { tail -60 "$BUILD/replay-corpus.log" >&2; exit 1; }
+echo "texfilter: fuzz: no crash; corpora: $(ls "$BUILD/corpus/scene" | wc -l) scenes, $(ls "$BUILD/corpus/image" | wc -l) images in $BUILD/corpus" >&2
