@@ -179,7 +179,7 @@ struct Size2D {
 };
 
 TEST_F(MipChainTest, Rgba8OddAndNonPowerOfTwoSizesMatchTheReference) {
-  const Size2D sizes[] = {{1, 1}, {2, 1}, {3, 3}, {5, 7}, {255, 256}, {257, 257}, {1000, 3}, {4097, 1}, {1, 129}};
+  const Size2D sizes[] = {{1, 1}, {2, 1}, {3, 3}, {5, 7}, {255, 256}, {257, 257}, {1000, 3}, {4097, 1}, {1, 129}, {256, 128}};
   int64_t worst = 0;
   uint32_t seed = 1;
   for (const Size2D& s : sizes)

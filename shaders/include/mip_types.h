@@ -10,19 +10,21 @@ namespace tf::gpu {
 using ivec4 = glm::ivec4;
 #endif
 
-// The chain is built in a storage buffer, one dispatch per level, and copied into the image
-// afterwards: on lavapipe uvec4 buffer loads and stores cost about a tenth of texelFetch and
-// imageStore per texel. Rows are padded to whole uvec4s (4 RGBA8, 2 RGBA16/RGBA16F or 1 RGBA32F
-// texels); each invocation writes one uvec4 of the destination row from the two (three for an
-// odd width) uvec4s below it in each source row it reads.
+// The chain is built in a buffer, one dispatch per level, and copied into the image afterwards:
+// on lavapipe a uvec4 fetched from a uniform texel buffer and stored to a storage buffer moves
+// 4 RGBA8 texels for about what texelFetch and imageStore on an image view cost for one. Rows are
+// padded to whole uvec4s (4 RGBA8, 2 RGBA16/RGBA16F or 1 RGBA32F texels); each invocation writes
+// one uvec4 of the destination row from the one, two or three uvec4s above it in each source row
+// it reads. Every tap count is a specialization constant, so a level's filter compiles to
+// straight-line code.
 #define SPEC_MIP_ENCODING 0  // TEXEL_* (shared_types.h)
-#define SPEC_MIP_ODD_X 1     // the source width is odd (3-tap box along x)
-#define SPEC_MIP_GROUP_X 2   // workgroup size
-#define SPEC_MIP_GROUP_Y 3
+#define SPEC_MIP_TAPS_X 1    // taps along x: 1 (source width 1), 2 (even width), 3 (odd width)
+#define SPEC_MIP_TAPS_Y 2    // ... along y
+#define SPEC_MIP_TAPS_Z 3    // ... along z
+#define SPEC_MIP_COLUMN 4    // the destination rows are one uvec4 long: invocations run along y
 #define MIP_BINDING_SRC 0
 #define MIP_BINDING_DST 1
-#define MIP_GROUP_1D 64  // 1D: 64 x 1
-#define MIP_GROUP_2D 8   // 2D and 3D: 8 x 8
+#define MIP_GROUP_SIZE 64  // workgroups of 64 x 1 x 1 invocations
 
 struct MipPush {
   uvec4 src_size;  // xyz: extent of the level read, in texels

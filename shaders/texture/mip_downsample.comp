@@ -1,7 +1,8 @@
 #version 460
-// Builds mip level l+1 from level l of a 1D, 2D or 3D texture held in a storage buffer (layout
-// in include/mip_types.h); one dispatch per level. Each invocation writes one uvec4 of a
-// destination row: 4, 2 or 1 texels (8-bit, 16-bit, float).
+// Builds mip level l+1 from level l of a 1D, 2D or 3D texture held in a buffer (layout in
+// include/mip_types.h; read through a uniform texel buffer view, written as a storage buffer);
+// one dispatch per level. Each invocation writes one uvec4 of a destination row: 4, 2 or 1 texels
+// (8-bit, 16-bit, float).
 //
 // Weights, per axis (separable), for a source of n texels and destination texel i:
 //   n == 1          -> 1 tap, weight 1
@@ -13,9 +14,11 @@
 //
 // Values averaged: unorm channels in code units (sums of 2 and 4 texels are exact), sRGB colour
 // in linear light (alpha in code units), half and float as they are. 8- and 16-bit results are
-// rounded to nearest. sRGB is decoded and encoded with polynomials (see srgbDecode/srgbEncode):
-// pow() or a table lookup per channel costs more than the memory traffic on lavapipe.
+// rounded to nearest (half up). sRGB is decoded and encoded with polynomials (srgbDecode,
+// srgbEncode): pow() or a table lookup per channel costs more than the memory traffic on
+// lavapipe. Linear RGBA8 levels with no odd axis take an exact integer path (packedAverage).
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_samplerless_texture_functions : require
 #include "mip_types.h"
 #include "mip_layout.glsl"
 
@@ -87,34 +90,8 @@ void encodeTexel(inout uvec4 v, uint t, vec4 x) {
   }
 }
 
-struct AxisTaps {
-  uint first;     // first source texel
-  uint count;     // 1, 2 or 3
-  vec3 weight;    // integer weights
-  float divisor;  // their sum
-};
-
-AxisTaps axisTaps(uint n, uint i) {
-  AxisTaps t;
-  if (n == 1u) {
-    t.first = 0u;
-    t.count = 1u;
-    t.weight = vec3(1.0, 0.0, 0.0);
-    t.divisor = 1.0;
-  } else if ((n & 1u) == 0u) {
-    t.first = 2u * i;
-    t.count = 2u;
-    t.weight = vec3(1.0, 1.0, 0.0);
-    t.divisor = 2.0;
-  } else {
-    uint m = n >> 1;
-    t.first = 2u * i;
-    t.count = 3u;
-    t.weight = vec3(float(m - i), float(m), float(i + 1u));
-    t.divisor = float(n);
-  }
-  return t;
-}
+// The first source texel of destination texel i along an axis with `taps` taps.
+uint firstTap(uint taps, uint i) { return taps == 1u ? 0u : 2u * i; }
 
 // Source texel s (0 .. 3 * kTexelsPerVec - 1) of the span held in a, b, c.
 vec4 spanTexel(uvec4 a, uvec4 b, uvec4 c, uint s) {
@@ -124,55 +101,91 @@ vec4 spanTexel(uvec4 a, uvec4 b, uvec4 c, uint s) {
 
 // Output texel t of this invocation's uvec4, filtered along x from the span a, b, c.
 vec4 rowTexel(uvec4 a, uvec4 b, uvec4 c, uint chunk, uint t) {
-  const uint n = pc.src_size.x;
-  if (kOddX) {
-    const uint m = n >> 1;
-    const uint i = chunk * kTexelsPerVec + t;  // destination texel; past m only in the row's padding
-    return (float(m - min(i, m)) * spanTexel(a, b, c, 2u * t) + float(m) * spanTexel(a, b, c, 2u * t + 1u) +
-            float(i + 1u) * spanTexel(a, b, c, 2u * t + 2u)) /
-           float(n);
-  }
-  const vec4 first = spanTexel(a, b, c, 2u * t);
-  return n == 1u ? first : (first + spanTexel(a, b, c, 2u * t + 1u)) * 0.5;
+  if (kTapsX == 1u) return spanTexel(a, b, c, 0u);
+  if (kTapsX == 2u) return (spanTexel(a, b, c, 2u * t) + spanTexel(a, b, c, 2u * t + 1u)) * 0.5;
+  const uint n = pc.src_size.x, m = n >> 1;
+  const uint i = chunk * kTexelsPerVec + t;  // destination texel; past m only in the row's padding
+  return (float(m - min(i, m)) * spanTexel(a, b, c, 2u * t) + float(m) * spanTexel(a, b, c, 2u * t + 1u) +
+          float(i + 1u) * spanTexel(a, b, c, 2u * t + 2u)) /
+         float(n);
 }
 
-// The texels of a uvec4 are spelled out (t = 0..3 under kTexelsPerVec) rather than looped over, so
-// every index is a constant and nothing lands in scratch memory.
+// Tap `tap` of destination texel i along an axis of n source texels with `taps` taps, weighted:
+// the odd axis' integer weights (m-i, m, i+1); 1 otherwise.
+vec4 weighted(uint taps, uint n, uint i, uint tap, vec4 v) {
+  if (taps != 3u) return v;
+  const uint m = n >> 1;
+  return (tap == 0u ? float(m - i) : tap == 1u ? float(m) : float(i + 1u)) * v;
+}
+
+// The weighted sum over an axis' taps, normalized: / n on an odd axis (exact: integer weights and
+// one correctly rounded division), * 1/2 on an even one.
+vec4 normalized(uint taps, uint n, vec4 v) { return taps == 3u ? v / float(n) : taps == 2u ? v * 0.5 : v; }
+
+// Linear RGBA8 without a 3-tap axis: every output is the plain average of 1, 2, 4 or 8 texels,
+// computed exactly on packed bytes (two channels per 16-bit half of a word: 8 x 255 fits) and
+// rounded half up, as floor(x + 0.5) of the float path would.
+const bool kPackedAverage = kEncoding == TEXEL_RGBA8_UNORM && kTapsX != 3u && kTapsY != 3u && kTapsZ != 3u;
+const uint kAveraged = kTapsX * kTapsY * kTapsZ;
+const uint kAverageShift = kAveraged == 8u ? 3u : kAveraged == 4u ? 2u : kAveraged == 2u ? 1u : 0u;
+
+uint spanWord(uvec4 a, uvec4 b, uint s) { return s < 4u ? a[s] : b[s - 4u]; }
+
+uvec4 packedAverage(uint chunk, uint y0, uint z0) {
+  uvec4 lo = uvec4(0u), hi = uvec4(0u);
+  const uint m = 0x00ff00ffu;
+  for (uint k = 0u; k < kTapsZ; ++k)
+    for (uint j = 0u; j < kTapsY; ++j) {
+      const uvec4 a = srcVec(z0 + k, y0 + j, int(2u * chunk));
+      const uvec4 b = kTapsX > 1u ? srcVec(z0 + k, y0 + j, int(2u * chunk) + 1) : uvec4(0u);
+      for (uint t = 0u; t < 4u; ++t)
+        for (uint i = 0u; i < kTapsX; ++i) {
+          const uint w = spanWord(a, b, kTapsX == 1u ? 0u : 2u * t + i);
+          lo[t] += w & m;
+          hi[t] += (w >> 8) & m;
+        }
+    }
+  const uint half_ = (kAveraged >> 1) * 0x00010001u;
+  return (((lo + half_) >> kAverageShift) & m) | ((((hi + half_) >> kAverageShift) & m) << 8);
+}
+
+// Every loop bound is a specialization constant and the texels of a uvec4 are spelled out
+// (t = 0..3 under kTexelsPerVec), so the whole filter unrolls and every index is a constant.
 void main() {
   uint chunk, y, z;
   if (!mipInvocation(chunk, y, z)) return;
-  const AxisTaps ty = axisTaps(pc.src_size.y, y);
-  const AxisTaps tz = axisTaps(pc.src_size.z, z);
   const int v0 = int(2u * chunk);  // the span's first source uvec4
+  const uint y0 = firstTap(kTapsY, y), z0 = firstTap(kTapsZ, z);
+  if (kPackedAverage) {
+    dst[dstIndex(z, y, chunk)] = packedAverage(chunk, y0, z0);
+    return;
+  }
 
   vec4 s0 = vec4(0.0), s1 = vec4(0.0), s2 = vec4(0.0), s3 = vec4(0.0);
-  for (uint k = 0u; k < tz.count; ++k) {
+  for (uint k = 0u; k < kTapsZ; ++k) {
     vec4 p0 = vec4(0.0), p1 = vec4(0.0), p2 = vec4(0.0), p3 = vec4(0.0);
-    for (uint j = 0u; j < ty.count; ++j) {
-      const uint sz = tz.first + k, sy = ty.first + j;
-      const uvec4 a = src[srcIndex(sz, sy, v0)];
-      const uvec4 b = src[srcIndex(sz, sy, v0 + 1)];
-      const uvec4 c = kOddX ? src[srcIndex(sz, sy, v0 + 2)] : uvec4(0u);
-      const float w = ty.weight[j];
-      p0 += w * rowTexel(a, b, c, chunk, 0u);
-      if (kTexelsPerVec > 1u) p1 += w * rowTexel(a, b, c, chunk, 1u);
+    for (uint j = 0u; j < kTapsY; ++j) {
+      const uvec4 a = srcVec(z0 + k, y0 + j, v0);
+      const uvec4 b = kTapsX > 1u ? srcVec(z0 + k, y0 + j, v0 + 1) : uvec4(0u);
+      const uvec4 c = kTapsX > 2u ? srcVec(z0 + k, y0 + j, v0 + 2) : uvec4(0u);
+      p0 += weighted(kTapsY, pc.src_size.y, y, j, rowTexel(a, b, c, chunk, 0u));
+      if (kTexelsPerVec > 1u) p1 += weighted(kTapsY, pc.src_size.y, y, j, rowTexel(a, b, c, chunk, 1u));
       if (kTexelsPerVec > 2u) {
-        p2 += w * rowTexel(a, b, c, chunk, 2u);
-        p3 += w * rowTexel(a, b, c, chunk, 3u);
+        p2 += weighted(kTapsY, pc.src_size.y, y, j, rowTexel(a, b, c, chunk, 2u));
+        p3 += weighted(kTapsY, pc.src_size.y, y, j, rowTexel(a, b, c, chunk, 3u));
       }
     }
-    const float w = tz.weight[k];
-    s0 += w * (p0 / ty.divisor);
-    s1 += w * (p1 / ty.divisor);
-    s2 += w * (p2 / ty.divisor);
-    s3 += w * (p3 / ty.divisor);
+    s0 += weighted(kTapsZ, pc.src_size.z, z, k, normalized(kTapsY, pc.src_size.y, p0));
+    s1 += weighted(kTapsZ, pc.src_size.z, z, k, normalized(kTapsY, pc.src_size.y, p1));
+    s2 += weighted(kTapsZ, pc.src_size.z, z, k, normalized(kTapsY, pc.src_size.y, p2));
+    s3 += weighted(kTapsZ, pc.src_size.z, z, k, normalized(kTapsY, pc.src_size.y, p3));
   }
   uvec4 packed = uvec4(0u);
-  encodeTexel(packed, 0u, s0 / tz.divisor);
-  if (kTexelsPerVec > 1u) encodeTexel(packed, 1u, s1 / tz.divisor);
+  encodeTexel(packed, 0u, normalized(kTapsZ, pc.src_size.z, s0));
+  if (kTexelsPerVec > 1u) encodeTexel(packed, 1u, normalized(kTapsZ, pc.src_size.z, s1));
   if (kTexelsPerVec > 2u) {
-    encodeTexel(packed, 2u, s2 / tz.divisor);
-    encodeTexel(packed, 3u, s3 / tz.divisor);
+    encodeTexel(packed, 2u, normalized(kTapsZ, pc.src_size.z, s2));
+    encodeTexel(packed, 3u, normalized(kTapsZ, pc.src_size.z, s3));
   }
   dst[dstIndex(z, y, chunk)] = packed;
 }

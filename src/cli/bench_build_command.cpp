@@ -63,7 +63,7 @@ std::function<int()> addBenchBuildCommand(CLI::App& app, const GlobalOptions& gl
   auto args = std::make_shared<BenchBuildArgs>();
   CLI::App* cmd = app.add_subcommand(
       "bench-build", "Time the compute mip chain against the vkCmdBlitImage chain, the CPU reference and the copy "
-                     "floor (and the summed-area table against its floor), RGBA8 sRGB and RGBA16F");
+                     "floor (and the summed-area table against its floor), RGBA8 (UNORM and sRGB) and RGBA16F");
   cmd->add_option("--sizes", args->options.sizes, "Square texture sizes")
       ->delimiter(',')
       ->check(CLI::Range(1u, 16384u))

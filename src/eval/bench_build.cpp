@@ -182,8 +182,7 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, void* sat
   // Compute chain and its copy floor: level 0 in a device-local chain buffer, as after an upload.
   const MipBufferLayout layout =
       mipBufferLayout(extent, row.levels, format, device.properties().limits.minStorageBufferOffsetAlignment);
-  Buffer chain(device, layout.bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  Buffer chain(device, layout.bytes, kMipChainBufferUsage, false);
   {
     Buffer staging(device, layout.levels[0].offset + layout.levels[0].bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
     writeMipLevel(staging.mapped(), layout, 0, level0.bytes.data());
@@ -196,7 +195,7 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, void* sat
   auto chain_ready = [&](VkCommandBuffer cmd) {
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT | VK_ACCESS_2_MEMORY_READ_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   };
   auto copy_out = [&](VkCommandBuffer cmd) {
     imageBarrier(cmd, {compute_image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -208,13 +207,14 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, void* sat
                        VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, row.levels});
   };
+  MipChainJob job;  // the views of the run being recorded (the previous run has finished)
   Variant compute{chain_ready, [&](VkCommandBuffer cmd, const std::function<void()>& mark) {
-                    builder.recordDispatches(cmd, chain, layout, encoding, 0);
+                    job = builder.recordDispatches(cmd, chain, layout, encoding, 0);
                     mark();
                     copy_out(cmd);
                   }};
   Variant floor{chain_ready, [&](VkCommandBuffer cmd, const std::function<void()>& mark) {
-                  builder.recordCopyFloor(cmd, chain, layout, encoding);
+                  job = builder.recordCopyFloor(cmd, chain, layout, encoding);
                   mark();
                   copy_out(cmd);
                 }};
@@ -350,7 +350,8 @@ std::vector<BenchBuildRow> runBuildBenchmark(const Device& device, ShaderLibrary
 #endif
   std::vector<BenchBuildRow> rows;
   for (uint32_t size : options.sizes)
-    for (auto [format, cs] : {std::pair{TexelFormat::Rgba8, ColorSpace::Srgb}, std::pair{TexelFormat::Rgba16F, ColorSpace::Linear}})
+    for (auto [format, cs] : {std::pair{TexelFormat::Rgba8, ColorSpace::Linear}, std::pair{TexelFormat::Rgba8, ColorSpace::Srgb},
+                              std::pair{TexelFormat::Rgba16F, ColorSpace::Linear}})
       rows.push_back(benchOne(device, builder, sat_pipelines_ptr, sat_error, size, format, cs, options.runs, progress));
   return rows;
 }

@@ -1,8 +1,9 @@
 // `texfilter bench-build`: times building a 2D mip chain four ways on the same texture (the
 // compute chain, the vkCmdBlitImage chain, the fp64 CPU reference, and the copy floor that moves
 // the chain's bytes without filtering) and, next to it, the summed-area table build and its copy
-// floor (texture/sat_builder.h). GPU timestamps around the recorded commands, cross-checked with
-// the submit-to-fence wall clock; one warm-up run, then the median of the runs.
+// floor (texture/sat_builder.h), for RGBA8 UNORM, RGBA8 sRGB and RGBA16F. GPU timestamps around
+// the recorded commands, cross-checked with the submit-to-fence wall clock; one warm-up run,
+// then the median of the runs.
 #pragma once
 
 #include <nlohmann/json.hpp>

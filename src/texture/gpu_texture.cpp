@@ -54,13 +54,14 @@ void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& tex
       fill(cmd);
       bufferBarrier(cmd, chain.handle(), VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
     });
   if (build_on_device) {
     MipChainBuilder builder(device, shaders);
+    MipChainJob job;
     mips_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
-      builder.recordDispatches(cmd, chain, layout, texelEncoding(texture.format, texture.color_space),
-                               stored_levels - 1);
+      job = builder.recordDispatches(cmd, chain, layout, texelEncoding(texture.format, texture.color_space),
+                                     stored_levels - 1);
     });
   }
   const double copy_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
@@ -92,9 +93,7 @@ void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& tex
   records->push_back(chain_record);
 }
 
-VkBufferUsageFlags chainBufferUsage() {
-  return VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-}
+VkBufferUsageFlags chainBufferUsage() { return kMipChainBufferUsage; }
 
 }  // namespace
 

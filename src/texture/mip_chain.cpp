@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "core/errors.h"
 #include "mip_types.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
 #include "vk/shader_library.h"
+#include "vk/vk_check.h"
 
 namespace tf {
 
@@ -85,61 +87,101 @@ void recordCopyChainToImage(VkCommandBuffer cmd, const Buffer& chain, const MipB
                          uint32_t(regions.size()), regions.data());
 }
 
-const Pipeline& MipChainBuilder::pipeline(bool copy_floor, uint32_t encoding, bool odd_x, bool rows) {
-  auto key = std::make_tuple(copy_floor, encoding, odd_x, rows);
+MipChainJob::~MipChainJob() { release(); }
+
+void MipChainJob::release() {
+  for (VkBufferView view : views_) vkDestroyBufferView(device_, view, nullptr);
+  views_.clear();
+}
+
+MipChainJob::MipChainJob(MipChainJob&& other) noexcept { *this = std::move(other); }
+
+MipChainJob& MipChainJob::operator=(MipChainJob&& other) noexcept {
+  if (this != &other) {
+    release();
+    device_ = other.device_;
+    views_ = std::move(other.views_);
+    other.views_.clear();
+  }
+  return *this;
+}
+
+VkBufferView MipChainJob::addView(const Buffer& buffer, VkDeviceSize offset, VkDeviceSize range) {
+  VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+  info.buffer = buffer.handle();
+  info.format = VK_FORMAT_R32G32B32A32_UINT;
+  info.offset = offset;
+  info.range = range;
+  VkBufferView view = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateBufferView(device_, &info, nullptr, &view));
+  views_.push_back(view);
+  return view;
+}
+
+const Pipeline& MipChainBuilder::pipeline(bool copy_floor, uint32_t encoding,
+                                          std::tuple<uint32_t, uint32_t, uint32_t> taps, bool column) {
+  auto key = std::make_tuple(copy_floor, encoding, taps, column);
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second;
   PipelineLayoutDesc layout;
-  layout.bindings = {{MIP_BINDING_SRC, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+  layout.bindings = {{MIP_BINDING_SRC, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                      {MIP_BINDING_DST, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
   layout.push_constant_size = sizeof(gpu::MipPush);
-  // A level one row high runs as 64 x 1 groups, anything taller as 8 x 8.
-  const uint32_t group_x = rows ? MIP_GROUP_1D : MIP_GROUP_2D, group_y = rows ? 1 : MIP_GROUP_2D;
   const char* shader = copy_floor ? "texture/copy_floor.comp" : "texture/mip_downsample.comp";
   Pipeline p = createComputePipeline(device_, shaders_.get(shader).spirv, layout,
                                      {{SPEC_MIP_ENCODING, encoding},
-                                      {SPEC_MIP_ODD_X, odd_x ? 1u : 0u},
-                                      {SPEC_MIP_GROUP_X, group_x},
-                                      {SPEC_MIP_GROUP_Y, group_y}});
+                                      {SPEC_MIP_TAPS_X, std::get<0>(taps)},
+                                      {SPEC_MIP_TAPS_Y, std::get<1>(taps)},
+                                      {SPEC_MIP_TAPS_Z, std::get<2>(taps)},
+                                      {SPEC_MIP_COLUMN, column ? 1u : 0u}});
   return pipelines_.emplace(key, std::move(p)).first->second;
 }
 
-void MipChainBuilder::recordLevels(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,
-                                   uint32_t encoding, uint32_t base_level, bool copy_floor) {
-  const VkDeviceSize limit = device_.properties().limits.maxStorageBufferRange;
-  const VkDeviceSize align = std::max<VkDeviceSize>(device_.properties().limits.minStorageBufferOffsetAlignment, kVecBytes);
+MipChainJob MipChainBuilder::recordLevels(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,
+                                          uint32_t encoding, uint32_t base_level, bool copy_floor) {
+  const VkPhysicalDeviceLimits& limits = device_.properties().limits;
+  // Source: a uniform texel buffer view; destination: a storage buffer binding.
+  const VkDeviceSize src_limit = VkDeviceSize(limits.maxTexelBufferElements) * kVecBytes;
+  const VkDeviceSize dst_limit = limits.maxStorageBufferRange;
+  const VkDeviceSize src_align = std::max<VkDeviceSize>(limits.minTexelBufferOffsetAlignment, kVecBytes);
+  const VkDeviceSize dst_align = std::max<VkDeviceSize>(limits.minStorageBufferOffsetAlignment, kVecBytes);
+  MipChainJob job(device_.device());
   for (uint32_t level = base_level + 1; level < layout.levels.size(); ++level) {
     const MipLevelLayout& s = layout.levels[level - 1];
     const MipLevelLayout& d = layout.levels[level];
     const bool three_d = d.extent.depth > 1 || s.extent.depth > 1;
-    const bool rows = d.extent.height == 1 && d.extent.depth == 1;
-    const Pipeline& p = pipeline(copy_floor, encoding, s.extent.width % 2 == 1 && s.extent.width > 1, rows);
+    auto taps = [](uint32_t n) { return n == 1 ? 1u : n % 2 == 0 ? 2u : 3u; };
+    const bool column = d.row_vecs == 1 && d.extent.height > 1;
+    const Pipeline& p = pipeline(copy_floor, encoding,
+                                 {taps(s.extent.width), taps(s.extent.height), taps(s.extent.depth)}, column);
     p.bind(cmd);
     // Bands: destination rows (1D/2D) or slices (3D) whose source and destination fit a binding.
     const uint32_t units = three_d ? d.extent.depth : d.extent.height;
     const VkDeviceSize src_unit = VkDeviceSize(s.row_vecs) * kVecBytes * (three_d ? s.extent.height : 1);
     const VkDeviceSize dst_unit = VkDeviceSize(d.row_vecs) * kVecBytes * (three_d ? d.extent.height : 1);
     // A band of u destination units reads at most 2u + 1 source units (plus alignment slack).
-    if (3 * src_unit + align > limit || dst_unit + align > limit)
+    if (3 * src_unit + src_align > src_limit || dst_unit + dst_align > dst_limit)
       throw DeviceError("mip chain: level " + std::to_string(level - 1) + " has rows or slices larger than " +
-                        device_.name() + "'s maxStorageBufferRange (" + std::to_string(limit) + " bytes)");
+                        device_.name() + "'s texel buffer or storage buffer range");
     const uint32_t per_band = uint32_t(std::max<VkDeviceSize>(
-        1, std::min((limit - align - src_unit) / (2 * src_unit), (limit - align) / dst_unit)));
+        1, std::min((src_limit - src_align - src_unit) / (2 * src_unit), (dst_limit - dst_align) / dst_unit)));
     const uint32_t src_units = three_d ? s.extent.depth : s.extent.height;
     for (uint32_t first = 0; first < units; first += per_band) {
       const uint32_t count = std::min(per_band, units - first);
       const uint32_t src_first = src_units == 1 ? 0 : 2 * first;
       const uint32_t src_last = src_units == 1 ? 0 : std::min(2 * (first + count - 1) + 2, src_units - 1);
-      const VkDeviceSize src_begin = s.offset + VkDeviceSize(src_first) * src_unit;
-      const VkDeviceSize src_offset = src_begin / align * align;
+      const VkDeviceSize src_offset = (s.offset + VkDeviceSize(src_first) * src_unit) / src_align * src_align;
       const VkDeviceSize src_end = s.offset + VkDeviceSize(src_last + 1) * src_unit;
-      const VkDeviceSize dst_begin = d.offset + VkDeviceSize(first) * dst_unit;
-      const VkDeviceSize dst_offset = dst_begin / align * align;
+      const VkDeviceSize dst_offset = (d.offset + VkDeviceSize(first) * dst_unit) / dst_align * dst_align;
       const VkDeviceSize dst_end = d.offset + VkDeviceSize(first + count) * dst_unit;
-      VkDescriptorBufferInfo src_info{chain.handle(), src_offset, src_end - src_offset};
+      VkBufferView src_view = job.addView(chain, src_offset, src_end - src_offset);
       VkDescriptorBufferInfo dst_info{chain.handle(), dst_offset, dst_end - dst_offset};
-      p.pushDescriptors(cmd, {writeBuffer(MIP_BINDING_SRC, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &src_info),
-                              writeBuffer(MIP_BINDING_DST, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &dst_info)});
+      VkWriteDescriptorSet src_write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      src_write.dstBinding = MIP_BINDING_SRC;
+      src_write.descriptorCount = 1;
+      src_write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+      src_write.pTexelBufferView = &src_view;
+      p.pushDescriptors(cmd, {src_write, writeBuffer(MIP_BINDING_DST, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &dst_info)});
       gpu::MipPush push{};
       push.src_size = {s.extent.width, s.extent.height, s.extent.depth, 0};
       push.dst_size = {d.extent.width, d.extent.height, d.extent.depth, 0};
@@ -148,27 +190,28 @@ void MipChainBuilder::recordLevels(VkCommandBuffer cmd, const Buffer& chain, con
                          int32_t((int64_t(d.offset) - int64_t(dst_offset)) / int64_t(kVecBytes))};
       push.band = {three_d ? 0 : first, three_d ? first : 0, 0, 0};
       p.pushConstants(cmd, &push, sizeof(push));
-      if (rows)
-        vkCmdDispatch(cmd, groupCount(d.row_vecs, MIP_GROUP_1D), 1, 1);
+      const uint32_t rows = three_d ? d.extent.height : count;
+      if (column)
+        vkCmdDispatch(cmd, groupCount(rows, MIP_GROUP_SIZE), 1, three_d ? count : 1);
       else
-        vkCmdDispatch(cmd, groupCount(d.row_vecs, MIP_GROUP_2D),
-                      groupCount(three_d ? d.extent.height : count, MIP_GROUP_2D), three_d ? count : 1);
+        vkCmdDispatch(cmd, groupCount(d.row_vecs, MIP_GROUP_SIZE), rows, three_d ? count : 1);
     }
     // The level just written is the next dispatch's source (and, at the end, the copy's).
     bufferBarrier(cmd, chain.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
   }
+  return job;
 }
 
-void MipChainBuilder::recordDispatches(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,
-                                       uint32_t encoding, uint32_t base_level) {
-  recordLevels(cmd, chain, layout, encoding, base_level, false);
+MipChainJob MipChainBuilder::recordDispatches(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,
+                                              uint32_t encoding, uint32_t base_level) {
+  return recordLevels(cmd, chain, layout, encoding, base_level, false);
 }
 
-void MipChainBuilder::recordCopyFloor(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,
-                                      uint32_t encoding) {
-  recordLevels(cmd, chain, layout, encoding, 0, true);
+MipChainJob MipChainBuilder::recordCopyFloor(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,
+                                             uint32_t encoding) {
+  return recordLevels(cmd, chain, layout, encoding, 0, true);
 }
 
 }  // namespace tf
