@@ -13,6 +13,8 @@ option(TEXFILTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 if(TEXFILTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # glslang is built without RTTI, so UBSan's vptr check cannot link against its classes.
+  set_source_files_properties(src/vk/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 
 find_package(Threads REQUIRED)

@@ -2,6 +2,18 @@
 # the Khronos validation layer and fails on any validation message.
 find_package(GTest REQUIRED)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(TEXFILTER_SANITIZE)
+  # The AddressSanitizer/UndefinedBehaviorSanitizer build (tools/test_sanitize.sh) compiles only
+  # the suites it runs, to fit CI's time: everything that reads untrusted input (scene parser,
+  # image files and the bad-input cases, the fuzzers' findings, golden PNGs), the command line,
+  # and render paths that move host memory into and out of buffers (procedural and
+  # reaction-diffusion textures, basic renders).
+  set(TEST_SOURCES)
+  foreach(name scene_parser_test hardening_test fuzz_regression_test check_test cli_test gallery_test
+               reaction_diffusion_test procedural_texture_test render_test mesh_test)
+    list(APPEND TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  endforeach()
+endif()
 add_executable(texfilter_tests ${TEST_SOURCES})
 target_link_libraries(texfilter_tests PRIVATE texfilter_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(texfilter_tests PRIVATE

@@ -26,16 +26,16 @@ struct TexelImage {
 TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimension, const std::string& field,
                          std::optional<TexelFormat> format = std::nullopt);
 
-// Every MIP level the file stores (a multi-level TIFF/EXR as maketx writes, or DDS), level 0
-// first; a plain image gives one level. Every level gets level 0's format. Throws InputError
-// naming the file when the levels do not form a chain: level k must be max(1, floor(w/2^k)) x
-// max(1, floor(h/2^k)), and there may be no more levels than a full chain down to 1x1 (fewer
-// are allowed: the rest are built on the device).
 // Texels with a NaN or Inf channel (RGBA16F and RGBA32F images; integer formats have none).
 uint64_t countNonFiniteTexels(const TexelImage& image);
 // Sets every NaN or Inf channel to 0 (a texture's `sanitize: true`); returns the texels changed.
 uint64_t replaceNonFiniteTexels(TexelImage& image);
 
+// Every MIP level the file stores (a multi-level TIFF/EXR as maketx writes, or DDS), level 0
+// first; a plain image gives one level. Every level gets level 0's format. Throws InputError
+// naming the file when the levels do not form a chain: level k must be max(1, floor(w/2^k)) x
+// max(1, floor(h/2^k)), and there may be no more levels than a full chain down to 1x1 (fewer
+// are allowed: the rest are built on the device).
 std::vector<TexelImage> loadImageFileLevels(const std::filesystem::path& path, uint32_t max_dimension,
                                             const std::string& field, std::optional<TexelFormat> format = std::nullopt);
 
