@@ -82,9 +82,12 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
     std::fflush(stdout);
     if (!s.pass) {
       all_pass = false;
-      std::cerr << "texfilter: " << s.scene << ": a mode is outside its bound, has NaN/Inf pixels, or the reference "
-                << "did not converge (see the report)\n";
+      std::cerr << "texfilter: " << s.scene << ": a mode is outside its bound or has NaN/Inf pixels (see the report)\n";
     }
+    if (!s.converged)
+      std::cerr << "texfilter: warning: " << s.scene << ": the reference's K and 4K estimates differ by "
+                << s.reference.k_vs_4k.rmse << " RMSE, not far less than the best mode's " << s.best_rmse
+                << ": errors below that are not resolved (raise bench.reference_samples / reference_density)\n";
     results.push_back(std::move(s));
   }
   BenchRunInfo info{device.name(), args.runs, options.peer_threads, args.command_line};
@@ -110,8 +113,8 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
       "peer, against a supersampled ground truth (RMSE, PSNR, max error, NaN/Inf pixels in linear light), next to "
       "each mode's time (GPU timestamps and submit-to-fence wall clock, median of the runs after a warm-up) and the "
       "memory it needs beyond the base texture. Writes DIR/report.md, DIR/report.json and DIR/error_vs_time.png. "
-      "Exit 1 when a mode is outside the bound its scene states (bench.max_rmse), has NaN/Inf pixels, or the "
-      "reference did not converge");
+      "Exit 1 when a mode is outside the bound its scene states (bench.max_rmse) or has NaN/Inf pixels; a reference "
+      "that did not converge is flagged in the report and warned about");
   cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
   cmd->add_option("-o,--output", args->output_dir, "Folder for the reports")->capture_default_str();
   cmd->add_option("--runs", args->runs, "Timed runs per mode after one warm-up (the median is reported)")

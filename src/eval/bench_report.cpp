@@ -51,21 +51,23 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
   md << "Device: " << info.device << ". Errors in linear light against the ground truth (the box-filtered "
      << "integral of level 0, bilinear, over each pixel's pre-image, by stratified supersampling), over the pixels an "
      << "object covers; scenes rendered unlit. Times: one warm-up, then the median of " << info.runs
-     << " runs; GPU = timestamps around the draw, wall = submit to fence (incl. the image copy); the CPU peer "
+     << " runs taken round-robin over the modes (so a change in the machine's load falls on all of them); GPU = timestamps around the draw, wall = submit to fence (incl. the image copy); the CPU peer "
      << "(OpenImageIO) has wall clock only, on " << info.peer_threads << " threads. Tables are sorted by time (GPU for "
      << "device modes, wall for the CPU peer); ns/pixel divides it by the covered pixels. Extra memory: beyond the "
      << "base texture (level 0).\n\n";
   if (!info.command.empty()) md << "Command: `" << info.command << "`\n\n";
 
-  md << "| scene | result | reference K vs 4K RMSE | best RMSE | modes outside their bound or with NaN/Inf |\n";
-  md << "|---|---|---|---|---|\n";
+  md << "| scene | result | reference K vs 4K RMSE | best RMSE | converged | modes outside their bound or with "
+        "NaN/Inf |\n";
+  md << "|---|---|---|---|---|---|\n";
   for (const auto& s : scenes) {
     std::string failing;
     for (const auto& r : s.modes)
       if (!r.pass) failing += (failing.empty() ? "" : ", ") + r.name;
-    if (!s.converged) failing += std::string(failing.empty() ? "" : ", ") + "reference not converged";
+    if (s.reference.non_finite) failing += std::string(failing.empty() ? "" : ", ") + "the reference";
     md << "| " << s.scene << " | " << (s.pass ? "pass" : "**FAIL**") << " | " << fmt("%.5f", s.reference.k_vs_4k.rmse)
-       << " | " << fmt("%.5f", s.best_rmse) << " | " << (failing.empty() ? "-" : failing) << " |\n";
+       << " | " << fmt("%.5f", s.best_rmse) << " | " << (s.converged ? "yes" : "**no**") << " | "
+       << (failing.empty() ? "-" : failing) << " |\n";
   }
   md << "\n";
 

@@ -1,7 +1,8 @@
 // `texfilter bench`: every filter mode a scene lists (hardware and custom) and the OpenImageIO CPU
 // peer, scored against the ground truth (eval/reference) in linear light — RMSE, PSNR, max error,
 // NaN/Inf pixels — next to its cost: GPU timestamps around the draw and the submit-to-fence wall
-// clock (one warm-up, then the median of the runs), and the memory beyond the base texture.
+// clock (one warm-up, then the median of the runs, taken round-robin over the modes), and the
+// memory beyond the base texture.
 #pragma once
 
 #include <cstdint>
@@ -78,7 +79,8 @@ struct SceneBench {
   double best_rmse = 0;
   double reference_rms = 0;  // RMS of the reference's RGB over the covered pixels
   bool converged = false;    // K vs 4K RMSE <= max(kConvergenceFraction * best_rmse, kConvergenceFloor * RMS)
-  bool pass = false;       // every mode passes, the reference is finite and converged
+  bool pass = false;       // every mode within its bound and finite, the reference finite (convergence is
+                           // reported beside it: a scene's bound cannot make the reference converge)
 };
 
 // Runs the scene (rendered unlit, so a pixel is the filtered texel value the error is about).

@@ -61,7 +61,8 @@ bool isMipChainFileType(const fs::path& path) {
   return ext == ".tif" || ext == ".tiff" || ext == ".exr";
 }
 
-void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& levels, ColorSpace color_space) {
+void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& levels, ColorSpace color_space,
+                       bool uncompressed) {
   if (!isMipChainFileType(path))
     throw InputError(path.string() + ": -o: a mip chain is written as .tif or .exr, not '" +
                      path.extension().string() + "'");
@@ -96,6 +97,7 @@ void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& leve
     spec.attribute("oiio:ColorSpace", exr || float_data || color_space == ColorSpace::Linear ? "Linear" : "sRGB");
     spec.attribute("textureformat", "Plain Texture");
     if (exr) spec.attribute("openexr:roundingmode", 0);  // ROUND_DOWN: level sizes floor(size/2), as in Vulkan
+    if (uncompressed) spec.attribute("compression", "none");
     if (!out->open(temp.string(), spec, l == 0 ? OIIO::ImageOutput::Create : append))
       fail(out->geterror());
     bool ok;

@@ -80,7 +80,7 @@ OiioPeer::OiioPeer(const Device& device, const SceneRenderer& renderer, const st
       }
       auto path = work_dir / (".oiio-peer-" + std::to_string(::getpid()) + "-" + fileSafe(scene.name) + "-" +
                               fileSafe(texture.name) + ".exr");
-      writeMipChainFile(path, levels, texture.color_space);
+      writeMipChainFile(path, levels, texture.color_space, /*uncompressed=*/true);
       impl_->written.push_back(path);
       impl_->levels = texture.levels;
       it = by_texture.emplace(texture.name, path).first;
@@ -102,8 +102,8 @@ OiioPeer::~OiioPeer() {
 
 std::string OiioPeer::describe() const {
   return "OpenImageIO " OIIO_VERSION_STRING
-         " TextureSystem on the device-built mip chain written to a tiled OpenEXR file (linear float) by the "
-         "`texfilter mips` writer";
+         " TextureSystem on the device-built mip chain written to a tiled, uncompressed OpenEXR file (linear "
+         "float) by the `texfilter mips` writer";
 }
 
 std::vector<float> OiioPeer::filter(const GBuffer& g, OiioMode mode, int threads, glm::vec4 background,
