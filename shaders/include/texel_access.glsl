@@ -6,6 +6,15 @@
 
 #include "fragment_common.glsl"
 
+// i mod period in [0, period) without integer division, which CPU drivers such as lavapipe run
+// lane by lane: a float quotient, then one correction step. Exact while |i| / period < 2^22 (the
+// quotient is then off by at most one); beyond that the clamp keeps the index inside the level.
+int floorMod(int i, int period) {
+  int r = i - int(floor(float(i) / float(period))) * period;
+  r += r < 0 ? period : (r >= period ? -period : 0);
+  return clamp(r, 0, period - 1);
+}
+
 // Applies the wrap mode to texel index i of an axis of `size` texels; false means the border.
 bool wrapTexel(inout int i, int size, uint mode) {
   if (mode == WRAP_CLAMP_TO_EDGE) {
@@ -13,11 +22,12 @@ bool wrapTexel(inout int i, int size, uint mode) {
     return true;
   }
   if (mode == WRAP_CLAMP_TO_BORDER) return i >= 0 && i < size;
-  int period = mode == WRAP_MIRRORED_REPEAT ? 2 * size : size;
-  int r = i - (i / period) * period;  // truncating division: r in (-period, period)
-  if (r < 0) r += period;
-  if (r >= size) r = period - 1 - r;  // mirrored half
-  i = r;
+  if (mode == WRAP_REPEAT) {
+    i = floorMod(i, size);
+    return true;
+  }
+  int r = floorMod(i, 2 * size);
+  i = r >= size ? 2 * size - 1 - r : r;  // mirrored half
   return true;
 }
 
@@ -37,15 +47,20 @@ ivec3 baseSize() {
 // lavapipe takes textureSize's level from one lane for all eight lanes it runs together.
 ivec3 levelSize(int level) { return max(baseSize() >> level, ivec3(1)); }
 
+// The texel at already wrapped index t (inside: false for the border colour).
+vec4 fetchWrapped(ivec3 t, bool inside, int level) {
+  if (!inside) return scene.border_color;
+  if (TEXTURE_DIM == 1) return texelFetch(texture_1d, t.x, level);
+  if (TEXTURE_DIM == 3) return texelFetch(texture_3d, t, level);
+  return texelFetch(texture_2d, t.xy, level);
+}
+
 vec4 fetchTexel(ivec3 t, int level) {
   ivec3 size = levelSize(level);
   bool inside = wrapTexel(t.x, size.x, scene.wrap.x);
   if (TEXTURE_DIM >= 2) inside = wrapTexel(t.y, size.y, scene.wrap.y) && inside;
   if (TEXTURE_DIM == 3) inside = wrapTexel(t.z, size.z, scene.wrap.z) && inside;
-  if (!inside) return scene.border_color;
-  if (TEXTURE_DIM == 1) return texelFetch(texture_1d, t.x, level);
-  if (TEXTURE_DIM == 3) return texelFetch(texture_3d, t, level);
-  return texelFetch(texture_2d, t.xy, level);
+  return fetchWrapped(t, inside, level);
 }
 
 // The texel containing normalized coordinate `coord` at `level`.
@@ -54,19 +69,38 @@ vec4 nearestTexel(vec3 coord, int level) {
   return fetchTexel(ivec3(floor(coord * size)), level);
 }
 
-// Bilinear (1D: linear, 3D: trilinear-in-space) reconstruction at `level`.
+// Bilinear (1D: linear, 3D: trilinear-in-space) reconstruction at `level`. Each axis's two
+// neighbouring indices are wrapped once and shared by the texels that use them.
 vec4 linearTexel(vec3 coord, int level) {
-  vec3 x = coord * vec3(levelSize(level)) - 0.5;
+  ivec3 size = levelSize(level);
+  vec3 x = coord * vec3(size) - 0.5;
   vec3 base = floor(x);
   vec3 f = x - base;
-  ivec3 i = ivec3(base);
-  if (TEXTURE_DIM == 1) return mix(fetchTexel(i, level), fetchTexel(i + ivec3(1, 0, 0), level), f.x);
-  vec4 c00 = mix(fetchTexel(i, level), fetchTexel(i + ivec3(1, 0, 0), level), f.x);
-  vec4 c10 = mix(fetchTexel(i + ivec3(0, 1, 0), level), fetchTexel(i + ivec3(1, 1, 0), level), f.x);
+  ivec3 i0 = ivec3(base), i1 = i0 + 1;
+  bvec3 in0 = bvec3(true), in1 = bvec3(true);
+  in0.x = wrapTexel(i0.x, size.x, scene.wrap.x);
+  in1.x = wrapTexel(i1.x, size.x, scene.wrap.x);
+  if (TEXTURE_DIM == 1)
+    return mix(fetchWrapped(ivec3(i0.x, 0, 0), in0.x, level), fetchWrapped(ivec3(i1.x, 0, 0), in1.x, level), f.x);
+  in0.y = wrapTexel(i0.y, size.y, scene.wrap.y);
+  in1.y = wrapTexel(i1.y, size.y, scene.wrap.y);
+  int z0 = 0, z1 = 0;
+  if (TEXTURE_DIM == 3) {
+    z0 = i0.z;
+    z1 = i1.z;
+    in0.z = wrapTexel(z0, size.z, scene.wrap.z);
+    in1.z = wrapTexel(z1, size.z, scene.wrap.z);
+  }
+  vec4 c00 = mix(fetchWrapped(ivec3(i0.x, i0.y, z0), in0.x && in0.y && in0.z, level),
+                 fetchWrapped(ivec3(i1.x, i0.y, z0), in1.x && in0.y && in0.z, level), f.x);
+  vec4 c10 = mix(fetchWrapped(ivec3(i0.x, i1.y, z0), in0.x && in1.y && in0.z, level),
+                 fetchWrapped(ivec3(i1.x, i1.y, z0), in1.x && in1.y && in0.z, level), f.x);
   vec4 c0 = mix(c00, c10, f.y);
   if (TEXTURE_DIM == 2) return c0;
-  vec4 c01 = mix(fetchTexel(i + ivec3(0, 0, 1), level), fetchTexel(i + ivec3(1, 0, 1), level), f.x);
-  vec4 c11 = mix(fetchTexel(i + ivec3(0, 1, 1), level), fetchTexel(i + ivec3(1, 1, 1), level), f.x);
+  vec4 c01 = mix(fetchWrapped(ivec3(i0.x, i0.y, z1), in0.x && in0.y && in1.z, level),
+                 fetchWrapped(ivec3(i1.x, i0.y, z1), in1.x && in0.y && in1.z, level), f.x);
+  vec4 c11 = mix(fetchWrapped(ivec3(i0.x, i1.y, z1), in0.x && in1.y && in1.z, level),
+                 fetchWrapped(ivec3(i1.x, i1.y, z1), in1.x && in1.y && in1.z, level), f.x);
   return mix(c0, mix(c01, c11, f.y), f.z);
 }
 
