@@ -25,10 +25,11 @@ gtest_discover_tests(texfilter_tests
   PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
   DISCOVERY_TIMEOUT 60)
 
-# Golden images of the scene gallery (texfilter check against tests/golden/<scene>/<mode>.png
+# Golden images of the scene gallery and the stress scenes (texfilter check against tests/golden/<scene>/<mode>.png
 # within tests/golden/<scene>/tolerance.json; `texfilter check ... --update` approves changes),
 # and the same comparisons by OpenImageIO's idiff, which must agree with ours.
-file(GLOB GOLDEN_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/gallery/*.json)
+file(GLOB GOLDEN_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/gallery/*.json
+     ${CMAKE_SOURCE_DIR}/scenes/stress/*.json)
 set(GOLDEN_OUT ${CMAKE_BINARY_DIR}/golden-check)
 add_test(NAME golden_images
          COMMAND texfilter check ${GOLDEN_SCENES} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden -o ${GOLDEN_OUT}
