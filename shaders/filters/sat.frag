@@ -9,7 +9,8 @@
 // mirrored half; clamp to edge extends the edge texels; clamp to border adds the border colour
 // times the area outside. Precision: the box is first moved by whole periods next to the origin
 // (exact), entries are exact in fp64 (u32/u64/f64 tables), and the table's per-channel offset is
-// added back as offset x area. The cost is the same for every footprint size.
+// added back as offset x area. The table reads are bounded whatever the footprint (16 integer
+// corners, at most 4 prefix terms each), not constant: boxes spanning whole periods need all four.
 // CPU twin: src/filters/sat_filter.cpp.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
