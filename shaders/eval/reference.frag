@@ -38,7 +38,7 @@ float nearOrigin(float c, uint mode) {
 }
 
 vec3 nearOrigin(vec3 c) {
-  return vec3(nearOrigin(c.x, scene.wrap.x), nearOrigin(c.y, scene.wrap.y), nearOrigin(c.z, scene.wrap.z));
+  return vec3(nearOrigin(c.x, WRAP_X), nearOrigin(c.y, WRAP_Y), nearOrigin(c.z, WRAP_Z));
 }
 
 // Strata along an edge of `texels` texels of the pre-image.

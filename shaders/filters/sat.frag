@@ -67,14 +67,14 @@ dvec4 entryStored(SatTableRef table, SatHeader header, int x, int y) {
 // I(x, y) in value units at an integer corner: the integral of the wrapped texture over
 // [0, x) x [0, y) (negative x or y integrate backwards).
 dvec4 integerCorner(SatTableRef table, SatHeader header, ivec2 c, ivec2 size) {
-  Terms tx = prefixTerms(c.x, size.x, scene.wrap.x);
-  Terms ty = prefixTerms(c.y, size.y, scene.wrap.y);
+  Terms tx = prefixTerms(c.x, size.x, WRAP_X);
+  Terms ty = prefixTerms(c.y, size.y, WRAP_Y);
   dvec4 stored = dvec4(0.0);
   if (tx.w0 != 0.0 && ty.w0 != 0.0) stored += tx.w0 * ty.w0 * entryStored(table, header, tx.p0, ty.p0);
   if (tx.w0 != 0.0 && ty.w1 != 0.0) stored += tx.w0 * ty.w1 * entryStored(table, header, tx.p0, ty.p1);
   if (tx.w1 != 0.0 && ty.w0 != 0.0) stored += tx.w1 * ty.w0 * entryStored(table, header, tx.p1, ty.p0);
   if (tx.w1 != 0.0 && ty.w1 != 0.0) stored += tx.w1 * ty.w1 * entryStored(table, header, tx.p1, ty.p1);
-  double ix = insideLength(double(c.x), size.x, scene.wrap.x), iy = insideLength(double(c.y), size.y, scene.wrap.y);
+  double ix = insideLength(double(c.x), size.x, WRAP_X), iy = insideLength(double(c.y), size.y, WRAP_Y);
   double inside = ix * iy, area = double(c.x) * double(c.y);
   return (stored + inside * dvec4(header.offset)) / dvec4(header.range) + (area - inside) * dvec4(scene.border_color);
 }
@@ -108,7 +108,7 @@ void main() {
   dvec2 half_extent = clamp(0.5 * (abs(dvec2(f.dx.xy)) + abs(dvec2(f.dy.xy))), dvec2(0.5), dvec2(1048576.0));
   dvec2 centre = dvec2(f.coord.xy) * dvec2(size);
   dvec2 lo = centre - half_extent, hi = centre + half_extent;
-  dvec2 shift = dvec2(periodShift(lo.x, size.x, scene.wrap.x), periodShift(lo.y, size.y, scene.wrap.y));
+  dvec2 shift = dvec2(periodShift(lo.x, size.x, WRAP_X), periodShift(lo.y, size.y, WRAP_Y));
   lo -= shift;
   hi -= shift;
   dvec4 sum = realCorner(table, header, hi, size) - realCorner(table, header, dvec2(lo.x, hi.y), size) -

@@ -7,6 +7,9 @@
 layout(constant_id = SPEC_TEXTURE_DIM) const int TEXTURE_DIM = 2;
 layout(constant_id = SPEC_AFFINE) const bool AFFINE = false;
 layout(constant_id = SPEC_LAMBERT) const bool LAMBERT = false;
+layout(constant_id = SPEC_WRAP_X) const uint WRAP_X = WRAP_REPEAT;
+layout(constant_id = SPEC_WRAP_Y) const uint WRAP_Y = WRAP_REPEAT;
+layout(constant_id = SPEC_WRAP_Z) const uint WRAP_Z = WRAP_REPEAT;
 
 layout(std140, set = 0, binding = BINDING_SCENE) uniform SceneBlock { SceneUniforms scene; };
 layout(std430, set = 0, binding = BINDING_OBJECTS) readonly buffer ObjectBlock { ObjectData objects[]; };

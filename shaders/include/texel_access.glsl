@@ -31,6 +31,30 @@ bool wrapTexel(inout int i, int size, uint mode) {
   return true;
 }
 
+// The wrapped indices of texels i and i + 1 along an axis (one remainder for both); in0/in1
+// false where a texel is the border.
+void wrapPair(int i, int size, uint mode, out int i0, out int i1, out bool in0, out bool in1) {
+  in0 = true;
+  in1 = true;
+  if (mode == WRAP_REPEAT) {
+    i0 = floorMod(i, size);
+    i1 = i0 + 1 == size ? 0 : i0 + 1;
+  } else if (mode == WRAP_MIRRORED_REPEAT) {
+    int r0 = floorMod(i, 2 * size);
+    int r1 = r0 + 1 == 2 * size ? 0 : r0 + 1;
+    i0 = r0 >= size ? 2 * size - 1 - r0 : r0;
+    i1 = r1 >= size ? 2 * size - 1 - r1 : r1;
+  } else if (mode == WRAP_CLAMP_TO_EDGE) {
+    i0 = clamp(i, 0, size - 1);
+    i1 = clamp(i + 1, 0, size - 1);
+  } else {
+    i0 = i;
+    i1 = i + 1;
+    in0 = i0 >= 0 && i0 < size;
+    in1 = i1 >= 0 && i1 < size;
+  }
+}
+
 int levelCount() {
   if (TEXTURE_DIM == 1) return textureQueryLevels(texture_1d);
   if (TEXTURE_DIM == 3) return textureQueryLevels(texture_3d);
@@ -57,9 +81,9 @@ vec4 fetchWrapped(ivec3 t, bool inside, int level) {
 
 vec4 fetchTexel(ivec3 t, int level) {
   ivec3 size = levelSize(level);
-  bool inside = wrapTexel(t.x, size.x, scene.wrap.x);
-  if (TEXTURE_DIM >= 2) inside = wrapTexel(t.y, size.y, scene.wrap.y) && inside;
-  if (TEXTURE_DIM == 3) inside = wrapTexel(t.z, size.z, scene.wrap.z) && inside;
+  bool inside = wrapTexel(t.x, size.x, WRAP_X);
+  if (TEXTURE_DIM >= 2) inside = wrapTexel(t.y, size.y, WRAP_Y) && inside;
+  if (TEXTURE_DIM == 3) inside = wrapTexel(t.z, size.z, WRAP_Z) && inside;
   return fetchWrapped(t, inside, level);
 }
 
@@ -76,21 +100,14 @@ vec4 linearTexel(vec3 coord, int level) {
   vec3 x = coord * vec3(size) - 0.5;
   vec3 base = floor(x);
   vec3 f = x - base;
-  ivec3 i0 = ivec3(base), i1 = i0 + 1;
+  ivec3 i = ivec3(base), i0, i1;
   bvec3 in0 = bvec3(true), in1 = bvec3(true);
-  in0.x = wrapTexel(i0.x, size.x, scene.wrap.x);
-  in1.x = wrapTexel(i1.x, size.x, scene.wrap.x);
+  wrapPair(i.x, size.x, WRAP_X, i0.x, i1.x, in0.x, in1.x);
   if (TEXTURE_DIM == 1)
     return mix(fetchWrapped(ivec3(i0.x, 0, 0), in0.x, level), fetchWrapped(ivec3(i1.x, 0, 0), in1.x, level), f.x);
-  in0.y = wrapTexel(i0.y, size.y, scene.wrap.y);
-  in1.y = wrapTexel(i1.y, size.y, scene.wrap.y);
+  wrapPair(i.y, size.y, WRAP_Y, i0.y, i1.y, in0.y, in1.y);
   int z0 = 0, z1 = 0;
-  if (TEXTURE_DIM == 3) {
-    z0 = i0.z;
-    z1 = i1.z;
-    in0.z = wrapTexel(z0, size.z, scene.wrap.z);
-    in1.z = wrapTexel(z1, size.z, scene.wrap.z);
-  }
+  if (TEXTURE_DIM == 3) wrapPair(i.z, size.z, WRAP_Z, z0, z1, in0.z, in1.z);
   vec4 c00 = mix(fetchWrapped(ivec3(i0.x, i0.y, z0), in0.x && in0.y && in0.z, level),
                  fetchWrapped(ivec3(i1.x, i0.y, z0), in1.x && in0.y && in0.z, level), f.x);
   vec4 c10 = mix(fetchWrapped(ivec3(i0.x, i1.y, z0), in0.x && in1.y && in0.z, level),

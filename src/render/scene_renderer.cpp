@@ -242,7 +242,9 @@ const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, i
   desc.vertex_spirv = &shaders_.get(kVertexShader).spirv;
   desc.fragment_spirv = &shaders_.get(fragment_shader).spirv;
   desc.spec_constants = {{SPEC_TEXTURE_DIM, uint32_t(dimension)}, {SPEC_AFFINE, affine}, {SPEC_LAMBERT, lambert},
-                         {SPEC_DERIVATIVES, derivatives},     {SPEC_MAX_ANISO, param},  {SPEC_GBUFFER_PART, param}};
+                         {SPEC_DERIVATIVES, derivatives},     {SPEC_MAX_ANISO, param},  {SPEC_GBUFFER_PART, param},
+                         {SPEC_WRAP_X, wrapId(scene_.sampler.wrap[0])}, {SPEC_WRAP_Y, wrapId(scene_.sampler.wrap[1])},
+                         {SPEC_WRAP_Z, wrapId(scene_.sampler.wrap[2])}};
   desc.vertex_input.stride = sizeof(Vertex);
   desc.vertex_input.attributes = {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
                                   {VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
