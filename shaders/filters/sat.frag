@@ -55,8 +55,11 @@ double insideLength(double x, int size, uint mode) {
   return mode == WRAP_CLAMP_TO_BORDER ? clamp(x, 0.0, double(size)) : x;
 }
 
+// The table's encoding, fixed per pipeline (the renderer makes one per object's table).
+layout(constant_id = SPEC_SAT_TABLE_ENCODING) const uint TABLE_ENCODING = SAT_ENCODING_U32;
+
 dvec4 entryStored(SatTableRef table, SatHeader header, int x, int y) {
-  uint encoding = header.size.z;
+  const uint encoding = TABLE_ENCODING;
   uint k = satEntryIndex(header.size.x, encoding, uvec2(x, y));
   if (encoding == SAT_ENCODING_U32) return dvec4(table.words[k]);
   if (encoding == SAT_ENCODING_U64) return dvec4(satUnpackU64(table.words[k], table.words[k + 1u]));

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "render/camera.h"
 #include "render/sampler_factory.h"
+#include "sat_types.h"
 #include "shared_types.h"
 #include "vk/device.h"
 #include "vk/shader_library.h"
@@ -244,7 +245,7 @@ const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, i
   desc.spec_constants = {{SPEC_TEXTURE_DIM, uint32_t(dimension)}, {SPEC_AFFINE, affine}, {SPEC_LAMBERT, lambert},
                          {SPEC_DERIVATIVES, derivatives},     {SPEC_MAX_ANISO, param},  {SPEC_GBUFFER_PART, param},
                          {SPEC_WRAP_X, wrapId(scene_.sampler.wrap[0])}, {SPEC_WRAP_Y, wrapId(scene_.sampler.wrap[1])},
-                         {SPEC_WRAP_Z, wrapId(scene_.sampler.wrap[2])}};
+                         {SPEC_WRAP_Z, wrapId(scene_.sampler.wrap[2])}, {SPEC_SAT_TABLE_ENCODING, param}};
   desc.vertex_input.stride = sizeof(Vertex);
   desc.vertex_input.attributes = {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
                                   {VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
@@ -273,7 +274,21 @@ void SceneRenderer::prepare(const FilterMode& mode) {
     throw InputError("filter mode '" + mode.name + "' needs a mip chain that this renderer did not build");
   const std::string fragment = fragmentShaderFor(mode);
   samplerFor(mode);
-  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension, maxAnisotropyOf(mode, scene_.sampler));
+  for (const auto& object : objects_)
+    pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, maxAnisotropyOf(mode, scene_.sampler)));
+}
+
+// sat.frag's TABLE_ENCODING constant is the SatEncoding value.
+static_assert(uint32_t(SatEncoding::U32) == SAT_ENCODING_U32 && uint32_t(SatEncoding::U64) == SAT_ENCODING_U64 &&
+              uint32_t(SatEncoding::F32) == SAT_ENCODING_F32 && uint32_t(SatEncoding::F32Offset) == SAT_ENCODING_F32_OFFSET &&
+              uint32_t(SatEncoding::F64Offset) == SAT_ENCODING_F64_OFFSET);
+
+uint32_t SceneRenderer::objectParam(const std::string& fragment, const ObjectBuffers& object, uint32_t param) const {
+  if (fragment != kSatShader) return param;
+  // The `sat` mode's constant is the encoding of this object's table.
+  const SatTable* sat = satFor(object.texture->name);
+  if (!sat) throw InputError("texture '" + object.texture->name + "' has no summed-area table");
+  return uint32_t(sat->encoding);
 }
 
 void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
@@ -318,7 +333,7 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
   VkDescriptorBufferInfo object_info{object_data_.handle(), 0, VK_WHOLE_SIZE};
   for (uint32_t i = 0; i < objects_.size(); ++i) {
     const ObjectBuffers& object = objects_[i];
-    const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension, param);
+    const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, param));
     pipeline.bind(cmd);
     VkDescriptorImageInfo images[3];
     for (int d = 0; d < 3; ++d) {
@@ -404,7 +419,7 @@ GBuffer SceneRenderer::renderGBuffer() {
 RenderedImage SceneRenderer::renderShader(const std::string& fragment, uint32_t param,
                                           const std::array<uint32_t, 3>& draw_params) {
   const Sampler& sampler = samplerFor(*parseFilterMode("nearest"));  // the shader fetches texels itself
-  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension, param);
+  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, param));
   return renderPass([&](VkCommandBuffer cmd) { recordPass(cmd, fragment, param, sampler, draw_params); });
 }
 

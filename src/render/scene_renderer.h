@@ -118,6 +118,8 @@ class SceneRenderer {
   using PipelineKey = std::tuple<std::string, int, bool, bool, uint32_t, uint32_t>;
 
   const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param);
+  // The pipeline parameter an object is drawn with: `param`, or for the sat shader its table's encoding.
+  uint32_t objectParam(const std::string& fragment, const ObjectBuffers& object, uint32_t param) const;
   const Sampler& samplerFor(const FilterMode& mode);
   void recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param, const Sampler& sampler,
                   const std::array<uint32_t, 3>& draw_params = {});
