@@ -16,10 +16,5 @@ void main() {
   float lambda = clampLod(safeLog2(minor));
   int n = int(clamp(ceil(e.major / max(minor, 1e-30)), 1.0, float(MAX_ANISO)));
   vec2 axis = e.major_dir * e.major / vec2(levelSize(0).xy);  // normalized units
-  vec4 sum = vec4(0.0);
-  for (int k = 0; k < n; ++k) {
-    float t = (float(k) + 0.5) / float(n) - 0.5;
-    sum += mipLinear(f.coord + vec3(axis * t, 0.0), lambda);
-  }
-  out_color = shade(sum / float(n));
+  out_color = shade(probesAlongAxis(f.coord, axis, n, lambda));
 }

@@ -22,10 +22,5 @@ void main() {
   }
   int n = int(clamp(needed, 1.0, float(LINE_MAX_PROBES)));
   vec2 axis = major / vec2(levelSize(0).xy);
-  vec4 sum = vec4(0.0);
-  for (int k = 0; k < n; ++k) {
-    float t = (float(k) + 0.5) / float(n) - 0.5;
-    sum += mipLinear(f.coord + vec3(axis * t, 0.0), lambda);
-  }
-  out_color = shade(sum / float(n));
+  out_color = shade(probesAlongAxis(f.coord, axis, n, lambda));
 }

@@ -78,6 +78,17 @@ vec4 mipLinear(vec3 coord, float lambda) {
   return mix(a, linearTexel(coord, hi), t);
 }
 
+// The mean of n trilinear probes at level lambda spread evenly over `axis` (normalized units)
+// around coord, at offsets ((k + 0.5) / n - 0.5) * axis, equal weights: aniso's and line's kernel.
+vec4 probesAlongAxis(vec3 coord, vec2 axis, int n, float lambda) {
+  vec4 sum = vec4(0.0);
+  for (int k = 0; k < n; ++k) {
+    float t = (float(k) + 0.5) / float(n) - 0.5;
+    sum += mipLinear(coord + vec3(axis * t, 0.0), lambda);
+  }
+  return sum / float(n);
+}
+
 // The ellipse the pixel's footprint maps to (singular value decomposition of the 2x2 Jacobian
 // [dx dy]): the major semi-axis direction and the singular values, in texels of level 0. The
 // minor value comes from det/major so it stays accurate for needle-thin footprints.

@@ -2,12 +2,12 @@
 #include "cli/sat_command.h"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <iostream>
 #include <memory>
 
 #include "core/errors.h"
+#include "eval/image_writer.h"
 #include "eval/sat_accuracy.h"
 #include "texture/sat_builder.h"
 #include "texture/texel_format.h"
@@ -40,7 +40,7 @@ ShaderLibrary makeShaders(const GlobalOptions& global) {
   return ShaderLibrary(global.shader_dir.empty() ? defaultShaderDir() : fs::path(global.shader_dir));
 }
 
-// Writes the table as a (W+1) x (H+1) float RGBA EXR under a temporary name, then renames it.
+// Writes the table as a (W+1) x (H+1) float RGBA EXR (write-then-rename).
 void writeSatExr(const fs::path& path, const SatTable& table, const std::vector<double>& entries, bool raw) {
   const uint32_t w = table.width + 1, h = table.height + 1;
   std::vector<float> pixels(entries.size());
@@ -52,28 +52,13 @@ void writeSatExr(const fs::path& path, const SatTable& table, const std::vector<
         if (!raw) v = (v + double(i) * double(j) * double(table.offsets[c])) / double(table.range[c]);
         pixels[k] = float(v);
       }
-  fs::path temp = path.parent_path() / ("." + path.stem().string() + ".partial-" + std::to_string(::getpid()) +
-                                        path.extension().string());
-  auto out = OIIO::ImageOutput::create(temp.string());
-  if (!out) throw InputError(path.string() + ": cannot write this image type: " + OIIO::geterror());
   OIIO::ImageSpec spec(int(w), int(h), 4, OIIO::TypeDesc::FLOAT);
   spec.attribute("texfilter:sat_encoding", satEncodingName(table.encoding));
   spec.attribute("texfilter:sat_units", raw ? "stored" : "value");
   spec.attribute("texfilter:sat_offset", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 4), &table.offsets[0]);
   spec.attribute("texfilter:sat_range", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 4), &table.range[0]);
   spec.attribute("ImageDescription", "summed-area table: pixel (i, j) = sum of texels x < i, y < j");
-  if (!out->open(temp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {
-    std::string message = out->geterror();
-    std::error_code ec;
-    fs::remove(temp, ec);
-    throw InputError(path.string() + ": cannot write image: " + message);
-  }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw InputError(path.string() + ": cannot move the finished image into place: " + ec.message());
-  }
+  writeImageAtomically(path, spec, OIIO::TypeDesc::FLOAT, pixels.data());
 }
 
 int runSat(const SatArgs& args, const GlobalOptions& global) {

@@ -21,26 +21,39 @@ namespace {
 
 void writeAtomically(const fs::path& path, uint32_t width, uint32_t height, OIIO::TypeDesc file_type,
                      OIIO::TypeDesc data_type, const void* data) {
-  fs::path temp = path.parent_path() / ("." + path.stem().string() + ".partial-" + std::to_string(::getpid()) +
-                                        path.extension().string());
+  writeImageAtomically(path, OIIO::ImageSpec(int(width), int(height), 4, file_type), data_type, data);
+}
+
+}  // namespace
+
+fs::path partialPathFor(const fs::path& path) {
+  return path.parent_path() /
+         ("." + path.stem().string() + ".partial-" + std::to_string(::getpid()) + path.extension().string());
+}
+
+void moveIntoPlace(const fs::path& temp, const fs::path& path) {
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw InputError(path.string() + ": cannot move the finished file into place: " + ec.message());
+  }
+}
+
+void writeImageAtomically(const fs::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc data_type,
+                          const void* data) {
+  fs::path temp = partialPathFor(path);
   auto out = OIIO::ImageOutput::create(temp.string());
   if (!out) throw InputError(path.string() + ": cannot write this image type: " + OIIO::geterror());
-  OIIO::ImageSpec spec(int(width), int(height), 4, file_type);
   if (!out->open(temp.string(), spec) || !out->write_image(data_type, data) || !out->close()) {
     std::string message = out->geterror();
     std::error_code ec;
     fs::remove(temp, ec);
     throw InputError(path.string() + ": cannot write image: " + message);
   }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw InputError(path.string() + ": cannot move the finished image into place: " + ec.message());
-  }
+  moveIntoPlace(temp, path);
 }
-
-}  // namespace
 
 std::vector<uint8_t> encodeSrgb8(const std::vector<float>& rgba) {
   std::vector<uint8_t> bytes(rgba.size());

@@ -2,6 +2,8 @@
 // written under a temporary name in the same folder and renamed, so no half-written file stays.
 #pragma once
 
+#include <OpenImageIO/imageio.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -19,6 +21,17 @@ std::vector<uint8_t> encodeSrgb8(const std::vector<float>& rgba);
 void writePngRgba8(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba);
 void writePngSrgb(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
 void writeExrLinear(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
+
+// The pieces of write-then-rename, for writers of their own (several subimages): the temporary
+// name beside `path` (hidden, with this process's id, the same extension so OpenImageIO picks the
+// same format), and the rename into place (on failure the temporary file is removed and an
+// InputError naming `path` thrown).
+std::filesystem::path partialPathFor(const std::filesystem::path& path);
+void moveIntoPlace(const std::filesystem::path& temp, const std::filesystem::path& path);
+
+// Writes one image described by `spec` (attributes included) from `data` the same way.
+void writeImageAtomically(const std::filesystem::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc data_type,
+                          const void* data);
 
 // Writes a text file (JSON, Markdown) the same way: temporary name, then rename.
 void writeTextAtomically(const std::filesystem::path& path, const std::string& text);

@@ -2,7 +2,6 @@
 #include "eval/mip_chain_writer.h"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -10,6 +9,7 @@
 
 #include "core/color.h"
 #include "core/errors.h"
+#include "eval/image_writer.h"
 #include "texture/texel_format.h"
 
 namespace tf {
@@ -73,8 +73,7 @@ void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& leve
   // EXR: linear values; 8/16-bit unorm become float (half cannot hold 16 bits).
   const OIIO::TypeDesc file_type = !exr || format == TexelFormat::Rgba16F ? storedType(format) : OIIO::TypeDesc::FLOAT;
 
-  fs::path temp = path.parent_path() / ("." + path.stem().string() + ".partial-" + std::to_string(::getpid()) +
-                                        path.extension().string());
+  fs::path temp = partialPathFor(path);
   auto fail = [&](const std::string& message) {
     std::error_code ec;
     fs::remove(temp, ec);
@@ -110,9 +109,7 @@ void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& leve
     if (!ok) fail(out->geterror());
   }
   if (!out->close()) fail(out->geterror());
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) fail("cannot move the finished file into place: " + ec.message());
+  moveIntoPlace(temp, path);
 }
 
 }  // namespace tf

@@ -12,12 +12,7 @@ glm::dvec4 cpuAniso(const CpuTexture& t, const CpuFootprint& f, const LodParams&
   double lambda = clampLod(safeLog2(minor), lod, t.levelCount());
   int n = int(std::clamp(std::ceil(e.major / std::max(minor, 1e-30)), 1.0, double(max_aniso)));
   glm::dvec2 axis = e.major_dir * e.major / glm::dvec2(t.sizes[0]);
-  glm::dvec4 sum(0);
-  for (int k = 0; k < n; ++k) {
-    double s = (k + 0.5) / n - 0.5;
-    sum += mipLinear(t, f.coord + glm::dvec3(axis * s, 0.0), lambda);
-  }
-  return sum / double(n);
+  return probesAlongAxis(t, f.coord, axis, n, lambda);
 }
 
 }  // namespace tf

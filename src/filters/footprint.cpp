@@ -30,6 +30,15 @@ glm::dvec4 mipLinear(const CpuTexture& texture, glm::dvec3 coord, double lambda)
   return glm::mix(a, texture.linear(coord, hi), t);
 }
 
+glm::dvec4 probesAlongAxis(const CpuTexture& texture, glm::dvec3 coord, glm::dvec2 axis, int n, double lambda) {
+  glm::dvec4 sum(0);
+  for (int k = 0; k < n; ++k) {
+    double s = (k + 0.5) / n - 0.5;
+    sum += mipLinear(texture, coord + glm::dvec3(axis * s, 0.0), lambda);
+  }
+  return sum / double(n);
+}
+
 Ellipse footprintEllipse(const CpuFootprint& f) {
   glm::dvec2 a(f.dx), b(f.dy);
   double m00 = a.x * a.x + b.x * b.x, m01 = a.x * a.y + b.x * b.y, m11 = a.y * a.y + b.y * b.y;

@@ -26,6 +26,9 @@ double lodFromLongerEdge(const CpuFootprint& f);
 double lodFromShorterEdge(const CpuFootprint& f);
 int nearestLevel(double lambda);
 glm::dvec4 mipLinear(const CpuTexture& texture, glm::dvec3 coord, double lambda);
+// The mean of n trilinear probes at level lambda spread evenly over `axis` (normalized units)
+// around coord, at offsets ((k + 0.5) / n - 0.5) * axis: aniso's and line's kernel.
+glm::dvec4 probesAlongAxis(const CpuTexture& texture, glm::dvec3 coord, glm::dvec2 axis, int n, double lambda);
 
 struct Ellipse {
   glm::dvec2 major_dir{1, 0};

@@ -19,12 +19,7 @@ glm::dvec4 cpuLine(const CpuTexture& t, const CpuFootprint& f, const LodParams& 
   }
   int n = int(std::clamp(needed, 1.0, double(LINE_MAX_PROBES)));
   glm::dvec2 axis = major / glm::dvec2(t.sizes[0]);
-  glm::dvec4 sum(0);
-  for (int k = 0; k < n; ++k) {
-    double s = (k + 0.5) / n - 0.5;
-    sum += mipLinear(t, f.coord + glm::dvec3(axis * s, 0.0), lambda);
-  }
-  return sum / double(n);
+  return probesAlongAxis(t, f.coord, axis, n, lambda);
 }
 
 }  // namespace tf

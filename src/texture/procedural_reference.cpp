@@ -3,20 +3,12 @@
 
 #include <cmath>
 
+#include "texture/procedural_hash.h"
 #include "texture/reaction_diffusion.h"
 
 namespace tf {
 
 namespace {
-
-uint32_t hashUint(uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
 
 double latticeValue(glm::uvec3 i, uint32_t seed) {
   uint32_t h = hashUint(i.x + hashUint(i.y + hashUint(i.z + hashUint(seed))));

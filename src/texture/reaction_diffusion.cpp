@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/errors.h"
+#include "texture/procedural_hash.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
 #include "vk/shader_library.h"
@@ -13,16 +14,6 @@
 namespace tf {
 
 namespace {
-
-// "lowbias32", the hash the procedural shaders use.
-uint32_t hashUint(uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
 
 double unitHash(uint32_t seed, uint32_t index, uint32_t axis) {
   return double(hashUint(axis + hashUint(index + hashUint(seed))) >> 8) / 16777216.0;
