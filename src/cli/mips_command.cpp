@@ -57,17 +57,7 @@ int run(const MipsArgs& args, const GlobalOptions& global) {
     for (const auto& r : records)
       std::cerr << "built " << r.what << ": " << r.bytes << " bytes in " << r.milliseconds << " ms\n";
 
-  std::vector<TexelImage> levels;
-  for (uint32_t level = 0; level < texture.levels; ++level) {
-    VkExtent3D extent = mipExtent(texture.extent, level);
-    TexelImage image;
-    image.width = extent.width;
-    image.height = extent.height;
-    image.format = format;
-    image.bytes = readImageLevel(device, texture.image, level, bytesPerTexel(format));
-    levels.push_back(std::move(image));
-  }
-  writeMipChainFile(output, levels, host.color_space);
+  writeMipChainFile(output, readBackLevels(device, texture), host.color_space);
   checkValidationClean(device);
 
   const MipChainMemory memory = mipChainMemory(texture.extent, texture.levels, format);

@@ -54,14 +54,4 @@ SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides) {
   return scene;
 }
 
-std::vector<FilterMode> filterModesOf(const SceneDesc& scene) {
-  std::vector<FilterMode> modes;
-  for (const auto& name : scene.filters) {
-    auto mode = parseFilterMode(name);
-    if (!mode) throw InputError(scene.file.string() + ": filters: unknown filter mode '" + name + "'");
-    modes.push_back(*mode);
-  }
-  return modes;
-}
-
 }  // namespace tf

@@ -24,7 +24,4 @@ void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides);
 // Applies the overrides; throws InputError naming the option on a bad value.
 SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides);
 
-// The scene's filter modes, parsed (the parser has validated the names).
-std::vector<FilterMode> filterModesOf(const SceneDesc& scene);
-
 }  // namespace tf

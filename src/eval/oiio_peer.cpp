@@ -68,16 +68,7 @@ OiioPeer::OiioPeer(const Device& device, const SceneRenderer& renderer, const st
     const GpuTexture& texture = renderer.objectTexture(i);
     auto it = by_texture.find(texture.name);
     if (it == by_texture.end()) {
-      std::vector<TexelImage> levels;
-      for (uint32_t level = 0; level < texture.levels; ++level) {
-        VkExtent3D extent = mipExtent(texture.extent, level);
-        TexelImage image;
-        image.width = extent.width;
-        image.height = extent.height;
-        image.format = texture.format;
-        image.bytes = readImageLevel(device, texture.image, level, bytesPerTexel(texture.format));
-        levels.push_back(std::move(image));
-      }
+      std::vector<TexelImage> levels = readBackLevels(device, texture);
       auto path = work_dir / (".oiio-peer-" + std::to_string(::getpid()) + "-" + fileSafe(scene.name) + "-" +
                               fileSafe(texture.name) + ".exr");
       writeMipChainFile(path, levels, texture.color_space, /*uncompressed=*/true);

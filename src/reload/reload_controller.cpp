@@ -47,16 +47,6 @@ std::string withoutSummaryLines(const std::string& log) {
   return result.empty() ? log : result;
 }
 
-std::vector<FilterMode> sceneModes(const SceneDesc& scene) {
-  std::vector<FilterMode> modes;
-  for (const auto& name : scene.filters) {
-    auto mode = parseFilterMode(name);
-    if (!mode) throw InputError(scene.file.string() + ": filters: unknown filter mode '" + name + "'");
-    modes.push_back(*mode);
-  }
-  return modes;
-}
-
 }  // namespace
 
 ReloadController::ReloadController(const Device& device, ShaderLibrary& shaders, ReloadOptions options)
@@ -66,7 +56,7 @@ ReloadController::ReloadController(const Device& device, ShaderLibrary& shaders,
       shader_dir_(canonicalOrAbsolute(shaders.shaderDir())),
       watcher_(options_.settle) {
   if (!options_.load_scene) options_.load_scene = [](const fs::path& file) { return loadSceneFile(file); };
-  if (!options_.modes_for) options_.modes_for = sceneModes;
+  if (!options_.modes_for) options_.modes_for = filterModesOf;
   options_.scene_file = canonicalOrAbsolute(options_.scene_file);
   buildRenderer(options_.load_scene(options_.scene_file));
   watcher_.watchTree(shader_dir_);
@@ -81,7 +71,7 @@ void ReloadController::buildRenderer(const SceneDesc& scene) {
   // Built beside the old one: if anything fails the old renderer is untouched.
   auto renderer = std::make_unique<SceneRenderer>(device_, shaders_, scene, options_.modes_for(scene),
                                                   options_.rebuild_mips);
-  for (const auto& mode : sceneModes(scene)) renderer->prepare(mode);
+  for (const auto& mode : filterModesOf(scene)) renderer->prepare(mode);
   VK_CHECK(vkDeviceWaitIdle(device_.device()));
   renderer_ = std::move(renderer);
   scene_ = scene;

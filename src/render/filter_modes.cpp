@@ -3,6 +3,9 @@
 
 #include <charconv>
 
+#include "core/errors.h"
+#include "scene/scene.h"
+
 namespace tf {
 
 bool FilterMode::needsMipChain() const {
@@ -86,6 +89,16 @@ std::optional<std::string> hardwareTwin(const FilterMode& mode) {
   if (mode.family != FilterFamily::Custom) return {};
   if (mode.kind == FilterKind::Sat || mode.kind == FilterKind::Line || mode.kind == FilterKind::Ewa) return {};
   return "hw-" + mode.name;
+}
+
+std::vector<FilterMode> filterModesOf(const SceneDesc& scene) {
+  std::vector<FilterMode> modes;
+  for (const auto& name : scene.filters) {
+    auto mode = parseFilterMode(name);
+    if (!mode) throw InputError(scene.file.string() + ": filters: unknown filter mode '" + name + "'");
+    modes.push_back(*mode);
+  }
+  return modes;
 }
 
 }  // namespace tf

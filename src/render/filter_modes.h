@@ -35,6 +35,10 @@ struct FilterMode {
 // Parses a filter mode name; nullopt when the name is not a known mode.
 std::optional<FilterMode> parseFilterMode(const std::string& name);
 
+struct SceneDesc;
+// The scene's `filters` list parsed; an unknown name is an InputError naming the scene file.
+std::vector<FilterMode> filterModesOf(const SceneDesc& scene);
+
 // The names accepted by parseFilterMode, for --help and error messages.
 std::string describeFilterModes();
 

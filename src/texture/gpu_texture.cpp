@@ -12,6 +12,7 @@
 #include "texture/procedural_texture.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
+#include "vk/image_readback.h"
 #include "vk/shader_library.h"
 
 namespace tf {
@@ -209,6 +210,20 @@ GpuTexture buildTexture(const Device& device, ShaderLibrary& shaders, const Text
   };
   createAndFill(device, shaders, texture, chain, layout, 1, fill, options, "texture (procedural, compute)", records);
   return texture;
+}
+
+std::vector<TexelImage> readBackLevels(const Device& device, const GpuTexture& texture) {
+  std::vector<TexelImage> levels;
+  for (uint32_t level = 0; level < texture.levels; ++level) {
+    VkExtent3D extent = mipExtent(texture.extent, level);
+    TexelImage image;
+    image.width = extent.width;
+    image.height = extent.height;
+    image.format = texture.format;
+    image.bytes = readImageLevel(device, texture.image, level, bytesPerTexel(texture.format));
+    levels.push_back(std::move(image));
+  }
+  return levels;
 }
 
 }  // namespace tf

@@ -25,6 +25,10 @@ struct GpuTexture {
   Image image;          // SHADER_READ_ONLY_OPTIMAL once built
 };
 
+// Every level of the texture read back from the device (2D: level 0 first), e.g. to write the
+// chain to a file.
+std::vector<TexelImage> readBackLevels(const Device& device, const GpuTexture& texture);
+
 // One thing the texture builder made, for `--verbose` and the tests.
 struct BuildRecord {
   std::string texture;
