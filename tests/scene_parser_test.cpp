@@ -14,6 +14,7 @@
 
 #include "core/errors.h"
 #include "render/filter_modes.h"
+#include "test_util.h"
 
 namespace tf {
 namespace {
@@ -338,18 +339,23 @@ TEST(SceneParser, EmptyFile) {
   }
 }
 
+// As root the loading runs as nobody (root reads a file without read permission).
 TEST(SceneParser, UnreadableFile) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root can read a file without read permission";
   ScenePaths paths;
   fs::path file = paths.write("locked.json", minimalScene().dump());
   fs::permissions(file, fs::perms::none);
-  try {
-    loadSceneFile(file);
-    FAIL() << "loaded an unreadable file";
-  } catch (const InputError& e) {
-    expectContains(e.what(), "locked.json");
-    expectContains(e.what(), "cannot open");
-  }
+  std::string problem = test::runUnprivileged([&]() -> std::string {
+    try {
+      loadSceneFile(file);
+      return "loaded an unreadable file";
+    } catch (const InputError& e) {
+      std::string m = e.what();
+      if (m.find("locked.json") == std::string::npos || m.find("cannot open") == std::string::npos)
+        return "unexpected message: " + m;
+    }
+    return "";
+  });
+  EXPECT_EQ(problem, "");
 }
 
 // --------------------------------------------------------------------------------------------
@@ -614,20 +620,24 @@ TEST(SceneParser, FileTextureIsADirectory) {
 }
 
 TEST(SceneParser, FileTextureUnreadable) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root can read a file without read permission";
   ScenePaths paths;
   fs::path image = paths.write("locked.png", "x");
   fs::permissions(image, fs::perms::none);
   json scene = minimalScene();
   scene["textures"]["photo"] = {{"type", "file"}, {"path", "locked.png"}};
-  try {
-    loadSceneFile(paths.write("locked_texture.json", scene.dump()));
-    FAIL() << "accepted an unreadable texture file";
-  } catch (const InputError& e) {
-    expectContains(e.what(), "textures.photo.path:");
-    expectContains(e.what(), "cannot open");
-    expectContains(e.what(), "locked.png");
-  }
+  fs::path scene_file = paths.write("locked_texture.json", scene.dump());
+  std::string problem = test::runUnprivileged([&]() -> std::string {
+    try {
+      loadSceneFile(scene_file);
+      return "accepted an unreadable texture file";
+    } catch (const InputError& e) {
+      std::string m = e.what();
+      for (const char* part : {"textures.photo.path:", "cannot open", "locked.png"})
+        if (m.find(part) == std::string::npos) return "unexpected message: " + m;
+    }
+    return "";
+  });
+  EXPECT_EQ(problem, "");
 }
 
 TEST(SceneParser, FileTextureOtherChecks) {

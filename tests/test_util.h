@@ -2,12 +2,14 @@
 // running the texfilter command line with its exit code and output.
 #pragma once
 
+#include <grp.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -38,6 +40,42 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// Runs `body` as the unprivileged user nobody (uid/gid 65534) in a child process when this one is
+// root, since root passes every permission check; directly otherwise. Returns what `body` returns
+// ("" for success, else what went wrong), or why the child could not run it.
+inline std::string runUnprivileged(const std::function<std::string()>& body) {
+  if (::geteuid() != 0) return body();
+  int fds[2];
+  if (::pipe(fds) != 0) return "pipe failed";
+  pid_t pid = ::fork();
+  if (pid < 0) return "fork failed";
+  if (pid == 0) {
+    ::close(fds[0]);
+    std::string result;
+    if (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) {
+      result = "cannot become nobody";
+    } else {
+      try {
+        result = body();
+      } catch (const std::exception& e) {
+        result = std::string("exception: ") + e.what();
+      }
+    }
+    if (!result.empty() && ::write(fds[1], result.data(), result.size()) < 0) ::_exit(2);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string text;
+  char buffer[1024];
+  ssize_t n;
+  while ((n = ::read(fds[0], buffer, sizeof(buffer))) > 0) text.append(buffer, size_t(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) text += " (the child failed)";
+  return text;
+}
 
 struct CommandResult {
   int exit_code = -1;
