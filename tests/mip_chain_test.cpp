@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <random>
 
 #include "core/errors.h"
@@ -416,6 +417,51 @@ TEST_F(MipFileTest, StoredLevelsAreUsedAsTheyAreUnlessRebuilt) {
                                            {colours[0].begin(), colours[0].end()}).bytes)
         << "rebuilt level " << l;
   EXPECT_NE(records_.back().what.find("compute shaders: levels 1..6"), std::string::npos) << records_.back().what;
+}
+
+// An uncompressed A8R8G8B8 DDS with a full MIP chain (as DirectX tools write it; OpenImageIO has
+// no DDS writer, so the header is built here): its levels are used as they are, like a TIFF's.
+void writeLevelsDds(const std::filesystem::path& path, uint32_t w, uint32_t h,
+                    const std::vector<std::array<uint8_t, 4>>& colours) {
+  std::vector<uint32_t> header(32, 0u);  // "DDS " then the 124-byte DDS_HEADER
+  header[0] = 0x20534444u;               // "DDS "
+  header[1] = 124;                       // dwSize
+  header[2] = 0x1 | 0x2 | 0x4 | 0x1000 | 0x20000;  // CAPS | HEIGHT | WIDTH | PIXELFORMAT | MIPMAPCOUNT
+  header[3] = h;
+  header[4] = w;
+  header[5] = w * 4;  // pitch
+  header[7] = uint32_t(colours.size());  // dwMipMapCount
+  header[19] = 32;                       // DDS_PIXELFORMAT.dwSize
+  header[20] = 0x40 | 0x1;               // RGB | ALPHAPIXELS
+  header[22] = 32;                       // bits per pixel
+  header[23] = 0x00ff0000u;              // R mask
+  header[24] = 0x0000ff00u;              // G
+  header[25] = 0x000000ffu;              // B
+  header[26] = 0xff000000u;              // A
+  header[27] = 0x1000 | 0x400000 | 0x8;  // dwCaps: TEXTURE | MIPMAP | COMPLEX
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(header.data()), std::streamsize(header.size() * 4));
+  for (size_t l = 0; l < colours.size(); ++l) {
+    const uint32_t lw = std::max(1u, w >> l), lh = std::max(1u, h >> l);
+    const auto& c = colours[l];
+    const char bgra[4] = {char(c[2]), char(c[1]), char(c[0]), char(c[3])};
+    for (uint32_t i = 0; i < lw * lh; ++i) out.write(bgra, 4);
+  }
+}
+
+TEST_F(MipFileTest, DdsLevelsAreUsedAsTheyAre) {
+  const auto path = dir_ / "levels.dds";
+  std::vector<std::array<uint8_t, 4>> colours;
+  for (size_t l = 0; l < 6; ++l) colours.push_back(levelColour(l));
+  writeLevelsDds(path, 32, 16, colours);
+  auto stored = readLevels(build(path, false));
+  ASSERT_EQ(stored.size(), 6u);
+  for (size_t l = 0; l < stored.size(); ++l)
+    EXPECT_EQ(stored[l].bytes, solidImage(stored[l].width, stored[l].height, 1, TexelFormat::Rgba8,
+                                          {colours[l].begin(), colours[l].end()}).bytes)
+        << "level " << l << " is not the file's colour";
+  ASSERT_FALSE(records_.empty());
+  EXPECT_NE(records_.back().what.find("6 levels from the file"), std::string::npos) << records_.back().what;
 }
 
 TEST_F(MipFileTest, APartialChainIsCompletedOnTheDevice) {
