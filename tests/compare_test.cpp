@@ -3,6 +3,9 @@
 // mirrored and clamped wrap, odd-sized and 1x1 textures, 1D and 3D textures and affine
 // interpolation; the bound itself; and the command's exit codes.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
 
 #include "eval/compare.h"
 #include "eval/sampler_tolerance.h"
@@ -123,6 +126,42 @@ TEST(CompareCommandTest, ExitsOneWhenAShaderLeavesTheBound) {
   EXPECT_NE(bad.output.find("trilinear vs hw-trilinear"), std::string::npos) << bad.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "bad/plane-trilinear-vs-hw-diff.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "r.json"));
+}
+
+// A fact about lavapipe the README states: its level of detail is 0.5 * log2~(rho^2), log2~ the
+// piecewise-linear approximation (exponent + mantissa - 1), up to 0.043 levels below log2(rho).
+// Custom trilinear given that log2 (a modified copy of the shaders) matches hw-trilinear to the
+// last bits; with the exact log2 it does not. Only on lavapipe: other drivers compute it their way.
+TEST(CompareCommandTest, LavapipeLevelOfDetailIsHalfAPiecewiseLinearLog2OfRhoSquared) {
+  if (runCli("devices").output.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not lavapipe";
+  TempDir dir;
+  std::filesystem::copy(TEXFILTER_SOURCE_DIR "/shaders", dir / "shaders", std::filesystem::copy_options::recursive);
+  auto path = dir / "shaders/include/footprint.glsl";
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string exact = "  return log2(min(x, 1e30));";
+  auto at = text.find(exact);
+  ASSERT_NE(at, std::string::npos) << "safeLog2 changed; update this test";
+  text.replace(at, exact.size(),
+               "  x = min(x, 1e18);\n  int e;\n  float m = frexp(x * x, e);\n"
+               "  return 0.5 * (float(e - 1) + (2.0 * m - 1.0));");
+  dir.write("shaders/include/footprint.glsl", text);
+  auto scene_file = dir.write("plane.json", scene(R"({"pattern": "checkerboard", "size": [256, 256], "cells": 16})",
+                                                  kPlane, kHorizon));
+  auto psnr = [&](const std::string& shader_dir, const std::string& name) {
+    auto json_path = dir / (name + ".json");
+    auto r = runCli((shader_dir.empty() ? "" : "--shader-dir '" + shader_dir + "' ") + "compare '" +
+                    scene_file.string() + "' --filter trilinear -o '" + (dir / name).string() + "' --json '" +
+                    json_path.string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream f(json_path);
+    auto report = nlohmann::json::parse(f);
+    const auto& v = report.at(0).at("psnr");
+    return v.is_string() ? 1e9 : v.get<double>();
+  };
+  double exact_log2 = psnr("", "exact"), lavapipe_log2 = psnr((dir / "shaders").string(), "approx");
+  EXPECT_LT(exact_log2, 80.0);
+  EXPECT_GT(lavapipe_log2, 120.0) << "with exact log2: " << exact_log2 << " dB";
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Bad input the program must survive with exit 2 (or 3 for a missing device feature), a
 // one-line message and no partial output: a PNG header claiming 100000 x 100000 pixels, an EXR
-// with NaN and Inf texels (counted, or replaced with `sanitize: true`), unwritable output
+// header attribute larger than the file, an EXR with NaN and Inf texels (counted, or replaced with `sanitize: true`), unwritable output
 // folders, a scene of 10^6 objects, and a device without samplerAnisotropy.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 
 #include "texture/image_file.h"
@@ -125,6 +126,35 @@ uint64_t nonFiniteInExr(const fs::path& file) {
   uint64_t bad = 0;
   for (float v : pixels) bad += !std::isfinite(v);
   return bad;
+}
+
+// OpenEXR 3.1 allocates a header attribute at its stated size before checking the file holds it;
+// the fuzzer's 567-byte file (tests/data/fuzz/image) states 1.77 GB. texfilter checks the sizes
+// first: the error names the attribute (OpenEXR itself would only say "unexpected end of file"
+// after the allocation), and the run stays small.
+TEST_F(HardeningTest, ExrHeaderAttributeLargerThanTheFileIsRejectedBeforeOpenExrAllocatesIt) {
+  std::ifstream in(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image/openexr-header-attribute-size-oom", std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GT(data.size(), 8u);
+  dir_.write("claims.exr", data.substr(1));  // the fuzzer's first byte picked the extension
+  auto r = render(fileScene("claims.exr"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(lines(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find("claims.exr: textures.t.path: not a valid OpenEXR file: header attribute "
+                          "'Exif:ImageHistory' claims 1769108546 bytes"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(files(dir_ / "out").empty());
+  // A valid OpenEXR file (several attributes, written by OpenImageIO) still loads.
+  auto out = OIIO::ImageOutput::create((dir_ / "ok.exr").string());
+  ASSERT_TRUE(out);
+  OIIO::ImageSpec spec(4, 4, 4, OIIO::TypeDesc::HALF);
+  spec.attribute("ImageDescription", std::string(1000, 'x'));
+  std::vector<float> pixels(64, 0.5f);
+  ASSERT_TRUE(out->open((dir_ / "ok.exr").string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) &&
+              out->close());
+  auto ok = render(fileScene("ok.exr"));
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
 TEST_F(HardeningTest, NonFiniteExrTexelsAreCountedAndPoisonTheFilteredImage) {

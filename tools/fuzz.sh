@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Fuzzes the scene parser and image loading with libFuzzer (clang, ASan + UBSan):
 #   tools/fuzz.sh [SECONDS]   SECONDS per target (default 300: the long run; CI runs 15 through
-#                             tools/test.sh). FUZZ_BUILD_DIR overrides the folder (build-fuzz).
+#                             tools/test.sh). FUZZ_BUILD_DIR overrides the folder (build-fuzz);
+#                             FUZZ_SEED fixes libFuzzer's seed (CI: 1, so a run can be repeated
+#                             exactly; default 0: a new random seed each run).
 # First every input that once crashed (tests/data/fuzz/<target>/) is run again, then each target
 # fuzzes from seeds (the repository's scenes; tiny images of each format made by oiiotool) and the
 # corpus kept in the build folder, then the image corpus is replayed leak-checked. A new crash is
@@ -16,7 +18,7 @@ if ! command -v clang++ >/dev/null; then
   exit 2
 fi
 cmake -S fuzz -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$BUILD" -j "$(nproc)" >/dev/null
+cmake --build "$BUILD" -j "$(nproc)" >"$BUILD/build.log" 2>&1 || { tail -30 "$BUILD/build.log" >&2; exit 1; }
 
 mkdir -p "$BUILD"/seeds/scene "$BUILD"/seeds/image "$BUILD"/corpus/scene "$BUILD"/corpus/image "$BUILD"/artifacts
 cp scenes/*.json scenes/gallery/*.json "$BUILD"/seeds/scene/
@@ -43,7 +45,7 @@ fi
 SUPP="suppressions=$(pwd)/fuzz/lsan.supp"
 # Full stacks, so the suppressions of third-party leaks match (OpenImageIO has no frame pointers).
 LEAKCHECK="fast_unwind_on_malloc=0:malloc_context_size=40"
-COMMON=(-rss_limit_mb=2048 -timeout=20 -print_final_stats=1)
+COMMON=(-rss_limit_mb=2048 -timeout=20 -print_final_stats=1 -seed="${FUZZ_SEED:-0}")
 
 echo "texfilter: fuzz: replaying the inputs that crashed before" >&2
 for target in scene image; do

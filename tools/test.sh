@@ -10,5 +10,5 @@ tools/gallery_textures.sh
 # The sanitizer pass and a bounded fuzz run (TEXFILTER_QUICK=1 skips both).
 if [[ "${TEXFILTER_QUICK:-0}" != 1 ]]; then
   tools/test_sanitize.sh
-  tools/fuzz.sh "${FUZZ_SECONDS:-15}"
+  FUZZ_SEED=${FUZZ_SEED:-1} tools/fuzz.sh "${FUZZ_SECONDS:-15}"
 fi
