@@ -32,5 +32,5 @@ function(add_fuzzer name)
 endfunction()
 
 add_fuzzer(fuzz_scene_parser scene_parser_fuzzer.cpp ${SRC}/scene/scene_parser.cpp ${SRC}/render/filter_modes.cpp)
-add_fuzzer(fuzz_image_file image_file_fuzzer.cpp ${SRC}/texture/image_file.cpp ${SRC}/texture/exr_header_guard.cpp
+add_fuzzer(fuzz_image_file image_file_fuzzer.cpp ${SRC}/texture/image_file.cpp ${SRC}/texture/header_size_guard.cpp
            ${SRC}/texture/texel_format.cpp)

@@ -128,10 +128,10 @@ uint64_t nonFiniteInExr(const fs::path& file) {
   return bad;
 }
 
-// OpenEXR 3.1 allocates a header attribute at its stated size before checking the file holds it;
-// the fuzzer's 567-byte file (tests/data/fuzz/image) states 1.77 GB. texfilter checks the sizes
-// first: the error names the attribute (OpenEXR itself would only say "unexpected end of file"
-// after the allocation), and the run stays small.
+// OpenEXR 3.1 allocates a header attribute, and libpng 1.6 a chunk, at its stated size before
+// checking the file holds it; the fuzzer's files (tests/data/fuzz/image) state 1.77 and 1.97 GB.
+// texfilter checks the sizes first: the error names the attribute or chunk (the libraries would
+// only say the file ended early, after the allocation).
 TEST_F(HardeningTest, ExrHeaderAttributeLargerThanTheFileIsRejectedBeforeOpenExrAllocatesIt) {
   std::ifstream in(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image/openexr-header-attribute-size-oom", std::ios::binary);
   std::string data((std::istreambuf_iterator<char>(in)), {});
@@ -155,6 +155,19 @@ TEST_F(HardeningTest, ExrHeaderAttributeLargerThanTheFileIsRejectedBeforeOpenExr
               out->close());
   auto ok = render(fileScene("ok.exr"));
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
+TEST_F(HardeningTest, PngChunkLargerThanTheFileIsRejectedBeforeLibpngAllocatesIt) {
+  std::ifstream in(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image/libpng-chunk-length-oom", std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GT(data.size(), 8u);
+  dir_.write("claims.png", data.substr(1));
+  auto r = render(fileScene("claims.png"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(lines(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find("claims.png: textures.t.path: not a valid PNG file: chunk '"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bytes, but the file ends"), std::string::npos) << r.output;
+  EXPECT_TRUE(files(dir_ / "out").empty());
 }
 
 TEST_F(HardeningTest, NonFiniteExrTexelsAreCountedAndPoisonTheFilteredImage) {

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "core/errors.h"
-#include "texture/exr_header_guard.h"
+#include "texture/header_size_guard.h"
 #include "texture/texel_format.h"
 
 namespace tf {
@@ -59,8 +59,8 @@ std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path, c
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where + "not a readable file");
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(where + "the file is empty");
-  // OpenImageIO picks readers by content too, so an OpenEXR file is recognised by its magic number.
-  if (auto problem = exrHeaderSizeProblem(path)) throw InputError(where + "not a valid OpenEXR file: " + *problem);
+  // OpenImageIO picks readers by content too, so the formats are recognised by their signatures.
+  if (auto problem = headerSizeProblem(path)) throw InputError(where + *problem);
   auto input = OIIO::ImageInput::open(path.string());
   if (!input) throw InputError(where + "cannot read image: " + oneLine(OIIO::geterror()));
   return input;

@@ -1,0 +1,86 @@
+// The walks of header_size_guard.h: OpenEXR headers (the OpenEXR file format, "Header") and PNG
+// chunks (PNG specification, section 5.3).
+#include "texture/header_size_guard.h"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+
+namespace tf {
+
+namespace {
+
+constexpr uint32_t kExrMagic = 20000630;  // 76 2f 31 01
+constexpr uint32_t kExrMultipartFlag = 0x1000;
+constexpr size_t kExrMaxName = 256;       // 255 characters with the long-names flag, and the null
+const char kPngSignature[8] = {char(0x89), 'P', 'N', 'G', '\r', '\n', char(0x1a), '\n'};
+
+// A null-terminated string of at most kExrMaxName bytes; false at the end of the file.
+bool readName(std::ifstream& in, std::string& out) {
+  out.clear();
+  for (size_t i = 0; i < kExrMaxName; ++i) {
+    char c;
+    if (!in.get(c)) return false;
+    if (c == '\0') return true;
+    out.push_back(c);
+  }
+  return false;  // too long: not a header OpenEXR would accept; it will say so
+}
+
+std::optional<std::string> exrProblem(std::ifstream& in, uint64_t file_size) {
+  uint32_t version = 0;
+  if (!in.read(reinterpret_cast<char*>(&version), 4)) return std::nullopt;
+  const bool multipart = (version & kExrMultipartFlag) != 0;
+  std::string name, type;
+  for (;;) {    // headers (one unless multi-part)
+    for (;;) {  // attributes, up to an empty name
+      if (!readName(in, name)) return std::nullopt;
+      if (name.empty()) break;
+      int32_t size = 0;
+      if (!readName(in, type) || !in.read(reinterpret_cast<char*>(&size), 4)) return std::nullopt;
+      const uint64_t at = uint64_t(in.tellg());
+      if (size < 0 || at + uint64_t(size) > file_size)
+        return "not a valid OpenEXR file: header attribute '" + name + "' claims " + std::to_string(size) +
+               " bytes, but the file ends " + std::to_string(file_size - at) + " bytes later (truncated or corrupt)";
+      in.seekg(size, std::ios::cur);
+    }
+    if (!multipart) return std::nullopt;
+    if (in.peek() == 0 || in.peek() == std::ifstream::traits_type::eof()) return std::nullopt;  // end of the headers
+  }
+}
+
+std::optional<std::string> pngProblem(std::ifstream& in, uint64_t file_size) {
+  for (;;) {
+    unsigned char head[8];  // length (big-endian), type
+    if (!in.read(reinterpret_cast<char*>(head), 8)) return std::nullopt;
+    const uint32_t length = uint32_t(head[0]) << 24 | uint32_t(head[1]) << 16 | uint32_t(head[2]) << 8 | head[3];
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    const uint64_t at = uint64_t(in.tellg());
+    if (at + uint64_t(length) + 4 > file_size) {  // data and CRC
+      std::string shown;
+      for (char c : type) shown += (c >= 32 && c < 127) ? c : '?';
+      return "not a valid PNG file: chunk '" + shown + "' claims " + std::to_string(length) +
+             " bytes, but the file ends " + std::to_string(file_size - at) + " bytes later (truncated or corrupt)";
+    }
+    if (type == "IEND") return std::nullopt;
+    in.seekg(std::streamoff(length) + 4, std::ios::cur);
+  }
+}
+
+}  // namespace
+
+std::optional<std::string> headerSizeProblem(const std::filesystem::path& path) {
+  std::error_code ec;
+  const uint64_t file_size = std::filesystem::file_size(path, ec);
+  if (ec) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  char start[8];
+  if (!in.read(start, 4)) return std::nullopt;
+  uint32_t magic;
+  std::memcpy(&magic, start, 4);
+  if (magic == kExrMagic) return exrProblem(in, file_size);
+  if (!in.read(start + 4, 4) || std::memcmp(start, kPngSignature, 8) != 0) return std::nullopt;
+  return pngProblem(in, file_size);
+}
+
+}  // namespace tf

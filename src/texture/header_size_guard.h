@@ -1,0 +1,21 @@
+// A guard in front of the image libraries for sizes a file states but does not hold. OpenEXR 3.1
+// allocates each header attribute, and libpng 1.6 each ancillary chunk, at the size the file
+// states before checking that the file holds that many bytes: files of a few hundred bytes found
+// by fuzzing (tests/data/fuzz/image/) made them allocate 1.77 GB and 1.97 GB. This walks an
+// OpenEXR file's header(s) (name, type, size; values skipped) and a PNG file's chunks (length,
+// type; data skipped) and reports a size that runs past the end of the file; everything else
+// about the file is left to the libraries.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace tf {
+
+// For a file that starts with the OpenEXR or PNG signature: what is wrong with the sizes its
+// structure states, as "not a valid <format> file: ...". std::nullopt for other files and for
+// sizes that fit.
+std::optional<std::string> headerSizeProblem(const std::filesystem::path& path);
+
+}  // namespace tf
