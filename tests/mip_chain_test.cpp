@@ -21,7 +21,6 @@
 #include "texture/gpu_texture.h"
 #include "texture/mip_reference.h"
 #include "texture/texel_format.h"
-#include "vk/image_readback.h"
 #include "vulkan_fixture.h"
 
 namespace tf::test {
@@ -128,20 +127,7 @@ std::string describe(const TexelImage& image) {
 class MipChainTest : public VulkanTest {
  protected:
   // Every level of the chain the device builds from `level0`, read back.
-  static std::vector<TexelImage> readLevels(const GpuTexture& texture) {
-    std::vector<TexelImage> levels;
-    for (uint32_t l = 0; l < texture.levels; ++l) {
-      VkExtent3D e = mipExtent(texture.extent, l);
-      TexelImage image;
-      image.width = e.width;
-      image.height = e.height;
-      image.depth = e.depth;
-      image.format = texture.format;
-      image.bytes = readImageLevel(device(), texture.image, l, bytesPerTexel(texture.format));
-      levels.push_back(std::move(image));
-    }
-    return levels;
-  }
+  static std::vector<TexelImage> readLevels(const GpuTexture& texture) { return readBackLevels(device(), texture); }
 
   static std::vector<TexelImage> gpuChain(const TexelImage& level0, ColorSpace color_space, int dimension) {
     HostTexture host;

@@ -219,6 +219,7 @@ std::vector<TexelImage> readBackLevels(const Device& device, const GpuTexture& t
     TexelImage image;
     image.width = extent.width;
     image.height = extent.height;
+    image.depth = extent.depth;
     image.format = texture.format;
     image.bytes = readImageLevel(device, texture.image, level, bytesPerTexel(texture.format));
     levels.push_back(std::move(image));

@@ -25,8 +25,8 @@ struct GpuTexture {
   Image image;          // SHADER_READ_ONLY_OPTIMAL once built
 };
 
-// Every level of the texture read back from the device (2D: level 0 first), e.g. to write the
-// chain to a file.
+// Every level of the texture (1D, 2D or 3D) read back from the device, level 0 first: to write
+// the chain to a file, or to check it.
 std::vector<TexelImage> readBackLevels(const Device& device, const GpuTexture& texture);
 
 // One thing the texture builder made, for `--verbose` and the tests.
