@@ -22,7 +22,7 @@ using uint = uint32_t;
 #define SPEC_GBUFFER_PART 5  // gbuffer.frag: 0 = (u, v, du/dx, dv/dx), 1 = (du/dy, dv/dy, lod, 1)
 #define SPEC_WRAP_X 6        // the sampler's wrap mode per axis (WRAP_*), fixed for a scene: as
 #define SPEC_WRAP_Y 7        // constants the custom modes' wrap code folds to one path (custom
-#define SPEC_WRAP_Z 8        // trilinear 2.4x -> 1.8x hw-trilinear's time on lavapipe)
+#define SPEC_WRAP_Z 8        // trilinear 2.4x -> 1.7-1.9x hw-trilinear's time on lavapipe)
 #define SPEC_SAT_TABLE_ENCODING 9  // sat.frag: the object's table encoding (SAT_ENCODING_*): lavapipe
                                    // runs every branch of a run-time switch, loads included (3x)
 

@@ -15,22 +15,6 @@ int floorMod(int i, int period) {
   return clamp(r, 0, period - 1);
 }
 
-// Applies the wrap mode to texel index i of an axis of `size` texels; false means the border.
-bool wrapTexel(inout int i, int size, uint mode) {
-  if (mode == WRAP_CLAMP_TO_EDGE) {
-    i = clamp(i, 0, size - 1);
-    return true;
-  }
-  if (mode == WRAP_CLAMP_TO_BORDER) return i >= 0 && i < size;
-  if (mode == WRAP_REPEAT) {
-    i = floorMod(i, size);
-    return true;
-  }
-  int r = floorMod(i, 2 * size);
-  i = r >= size ? 2 * size - 1 - r : r;  // mirrored half
-  return true;
-}
-
 // The wrapped indices of texels i and i + 1 along an axis (one remainder for both); in0/in1
 // false where a texel is the border.
 void wrapPair(int i, int size, uint mode, out int i0, out int i1, out bool in0, out bool in1) {
@@ -53,6 +37,15 @@ void wrapPair(int i, int size, uint mode, out int i0, out int i1, out bool in0, 
     in0 = i0 >= 0 && i0 < size;
     in1 = i1 >= 0 && i1 < size;
   }
+}
+
+// Applies the wrap mode to texel index i of an axis of `size` texels; false means the border.
+bool wrapTexel(inout int i, int size, uint mode) {
+  int i0, i1;
+  bool in0, in1;
+  wrapPair(i, size, mode, i0, i1, in0, in1);  // i1 is unused and folds away
+  i = i0;
+  return in0;
 }
 
 int levelCount() {

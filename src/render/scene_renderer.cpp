@@ -283,12 +283,15 @@ static_assert(uint32_t(SatEncoding::U32) == SAT_ENCODING_U32 && uint32_t(SatEnco
               uint32_t(SatEncoding::F32) == SAT_ENCODING_F32 && uint32_t(SatEncoding::F32Offset) == SAT_ENCODING_F32_OFFSET &&
               uint32_t(SatEncoding::F64Offset) == SAT_ENCODING_F64_OFFSET);
 
-uint32_t SceneRenderer::objectParam(const std::string& fragment, const ObjectBuffers& object, uint32_t param) const {
-  if (fragment != kSatShader) return param;
-  // The `sat` mode's constant is the encoding of this object's table.
+const SatTable& SceneRenderer::satOf(const ObjectBuffers& object) const {
   const SatTable* sat = satFor(object.texture->name);
   if (!sat) throw InputError("texture '" + object.texture->name + "' has no summed-area table");
-  return uint32_t(sat->encoding);
+  return *sat;
+}
+
+uint32_t SceneRenderer::objectParam(const std::string& fragment, const ObjectBuffers& object, uint32_t param) const {
+  // The `sat` mode's constant is the encoding of this object's table.
+  return fragment == kSatShader ? uint32_t(satOf(object).encoding) : param;
 }
 
 void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
@@ -348,10 +351,9 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
     gpu::DrawPush push{i, draw_params[0], draw_params[1], draw_params[2]};
     if (fragment == kSatShader) {
       // The `sat` mode reads this object's table by device address (param0, param1).
-      const SatTable* sat = satFor(object.texture->name);
-      if (!sat) throw InputError("texture '" + object.texture->name + "' has no summed-area table");
-      push.param0 = uint32_t(sat->address());
-      push.param1 = uint32_t(sat->address() >> 32);
+      const VkDeviceAddress address = satOf(object).address();
+      push.param0 = uint32_t(address);
+      push.param1 = uint32_t(address >> 32);
     }
     pipeline.pushConstants(cmd, &push, sizeof(push));
     VkDeviceSize offset = 0;

@@ -120,6 +120,8 @@ class SceneRenderer {
   const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param);
   // The pipeline parameter an object is drawn with: `param`, or for the sat shader its table's encoding.
   uint32_t objectParam(const std::string& fragment, const ObjectBuffers& object, uint32_t param) const;
+  // The object's summed-area table; InputError when the renderer built none for its texture.
+  const SatTable& satOf(const ObjectBuffers& object) const;
   const Sampler& samplerFor(const FilterMode& mode);
   void recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param, const Sampler& sampler,
                   const std::array<uint32_t, 3>& draw_params = {});
