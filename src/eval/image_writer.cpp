@@ -79,7 +79,7 @@ void writeExrLinear(const fs::path& path, uint32_t width, uint32_t height, const
 }
 
 void writeTextAtomically(const fs::path& path, const std::string& text) {
-  fs::path temp = path.parent_path() / ("." + path.filename().string() + ".partial-" + std::to_string(::getpid()));
+  fs::path temp = partialPathFor(path);
   {
     std::ofstream out(temp, std::ios::binary);
     out << text;
@@ -89,12 +89,7 @@ void writeTextAtomically(const fs::path& path, const std::string& text) {
       throw InputError(path.string() + ": cannot write file");
     }
   }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw InputError(path.string() + ": cannot move the finished file into place: " + ec.message());
-  }
+  moveIntoPlace(temp, path);
 }
 
 void ensureWritableDirectory(const fs::path& dir) {
