@@ -1,6 +1,6 @@
 // Bad input the program must survive with exit 2 (or 3 for a missing device feature), a
 // one-line message and no partial output: a PNG header claiming 100000 x 100000 pixels, an EXR
-// header attribute larger than the file, an EXR with NaN and Inf texels (counted, or replaced with `sanitize: true`), unwritable output
+// header attribute larger than the file or another size than its value, an EXR with NaN and Inf texels (counted, or replaced with `sanitize: true`), unwritable output
 // folders, a scene of 10^6 objects, and a device without samplerAnisotropy.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -155,6 +155,55 @@ TEST_F(HardeningTest, ExrHeaderAttributeLargerThanTheFileIsRejectedBeforeOpenExr
               out->close());
   auto ok = render(fileScene("ok.exr"));
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
+// OpenEXR reads a channel list up to its end marker and a fixed-size value (a float, a box) at
+// its own size, whatever size the file states, and then reads the next attribute from there: a
+// fuzzed file whose channel list is shorter than stated made OpenEXR take string bytes for the
+// next size (2.0 GB). Both disagreements are rejected, naming the attribute.
+TEST_F(HardeningTest, ExrChannelListShorterThanItsStatedSizeIsRejected) {
+  std::ifstream in(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image/openexr-chlist-shorter-than-stated-oom",
+                   std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GT(data.size(), 8u);
+  dir_.write("short.exr", data.substr(1));
+  auto r = render(fileScene("short.exr"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(lines(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find("short.exr: textures.t.path: not a valid OpenEXR file: header attribute 'channels' "
+                          "(chlist) states 73 bytes but holds 37"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(files(dir_ / "out").empty());
+}
+
+TEST_F(HardeningTest, ExrFixedSizeAttributeWithAnotherStatedSizeIsRejected) {
+  auto out = OIIO::ImageOutput::create((dir_ / "ok.exr").string());
+  ASSERT_TRUE(out);
+  OIIO::ImageSpec spec(4, 4, 4, OIIO::TypeDesc::HALF);
+  std::vector<float> pixels(64, 0.5f);
+  ASSERT_TRUE(out->open((dir_ / "ok.exr").string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) &&
+              out->close());
+  std::ifstream in(dir_ / "ok.exr", std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), {});
+  // pixelAspectRatio is a float: state 8 bytes and hold 8 (4 more zeros OpenEXR would take for
+  // the end of the header).
+  const std::string key("pixelAspectRatio\0float\0", 23);
+  size_t at = data.find(key);
+  ASSERT_NE(at, std::string::npos);
+  at += key.size();
+  ASSERT_EQ(data.substr(at, 4), std::string("\x04\0\0\0", 4));
+  data[at] = 8;
+  data.insert(at + 8, std::string(4, '\0'));
+  dir_.write("fixed.exr", data);
+  auto r = render(fileScene("fixed.exr"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(lines(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find("fixed.exr: textures.t.path: not a valid OpenEXR file: header attribute "
+                          "'pixelAspectRatio' (float) states 8 bytes but holds 4"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(files(dir_ / "out").empty());
 }
 
 TEST_F(HardeningTest, PngChunkLargerThanTheFileIsRejectedBeforeLibpngAllocatesIt) {

@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Fuzzes the scene parser and image loading with libFuzzer (clang, ASan + UBSan):
-#   tools/fuzz.sh [SECONDS]   SECONDS per target (default 300: the long run; CI runs 15 through
-#                             tools/test.sh). FUZZ_BUILD_DIR overrides the folder (build-fuzz);
-#                             FUZZ_SEED fixes libFuzzer's seed (CI: 1, so a run can be repeated
-#                             exactly; default 0: a new random seed each run).
+#   tools/fuzz.sh [SECONDS]   SECONDS per target (default 300: the long run; CI runs a fixed
+#                             number of inputs instead, through tools/test.sh). FUZZ_BUILD_DIR
+#                             overrides the folder (build-fuzz); FUZZ_SEED fixes libFuzzer's seed
+#                             (default 0: a new random seed each run); FUZZ_SCENE_RUNS and
+#                             FUZZ_IMAGE_RUNS replace the time limit by a number of inputs per
+#                             target (CI: seed 1, 20000 scenes, 5000 images), the same amount of
+#                             fuzzing on a fast machine and a slow one. The inputs still differ
+#                             from run to run: the seed images carry oiiotool's time stamps and
+#                             libFuzzer learns from comparisons that see heap addresses.
 # First every input that once crashed (tests/data/fuzz/<target>/) is run again, then each target
 # fuzzes from seeds (the repository's scenes; tiny images of each format made by oiiotool) and the
 # corpus kept in the build folder, then the image corpus is replayed leak-checked. A new crash is
@@ -56,16 +61,24 @@ for target in scene image; do
   fi
 done
 
-echo "texfilter: fuzz: scene parser for ${TIME}s" >&2
-ASAN_OPTIONS=$LEAKCHECK LSAN_OPTIONS=$SUPP "$BUILD/fuzz_scene_parser" "${COMMON[@]}" -max_total_time="$TIME" \
+# How long each target fuzzes: a number of inputs where given, else seconds.
+limit() {  # runs
+  if [[ -n $1 ]]; then echo "-runs=$1"; else echo "-max_total_time=$TIME"; fi
+}
+described() {  # runs
+  if [[ -n $1 ]]; then echo "$1 inputs"; else echo "${TIME}s"; fi
+}
+
+echo "texfilter: fuzz: scene parser for $(described "${FUZZ_SCENE_RUNS:-}")" >&2
+ASAN_OPTIONS=$LEAKCHECK LSAN_OPTIONS=$SUPP "$BUILD/fuzz_scene_parser" "${COMMON[@]}" "$(limit "${FUZZ_SCENE_RUNS:-}")" \
   -max_len=8192 -artifact_prefix="$BUILD/artifacts/scene-" "$BUILD/corpus/scene" "$BUILD/seeds/scene" \
   2>"$BUILD/fuzz-scene.log" || { tail -60 "$BUILD/fuzz-scene.log" >&2; exit 1; }
 grep -E "^(Done|stat::number_of_executed_units)" "$BUILD/fuzz-scene.log" >&2 || true
 
 # Image loading runs through OpenImageIO, libpng, OpenEXR, libtiff, ...: fuzzed fast without
 # leak checks, then the whole corpus is replayed once with them.
-echo "texfilter: fuzz: image loading for ${TIME}s" >&2
-ASAN_OPTIONS=detect_leaks=0 "$BUILD/fuzz_image_file" "${COMMON[@]}" -max_total_time="$TIME" -max_len=65536 \
+echo "texfilter: fuzz: image loading for $(described "${FUZZ_IMAGE_RUNS:-}")" >&2
+ASAN_OPTIONS=detect_leaks=0 "$BUILD/fuzz_image_file" "${COMMON[@]}" "$(limit "${FUZZ_IMAGE_RUNS:-}")" -max_len=65536 \
   -artifact_prefix="$BUILD/artifacts/image-" "$BUILD/corpus/image" "$BUILD/seeds/image" \
   2>"$BUILD/fuzz-image.log" || { tail -60 "$BUILD/fuzz-image.log" >&2; exit 1; }
 grep -E "^(Done|stat::number_of_executed_units)" "$BUILD/fuzz-image.log" >&2 || true

@@ -10,5 +10,7 @@ tools/gallery_textures.sh
 # The sanitizer pass and a bounded fuzz run (TEXFILTER_QUICK=1 skips both).
 if [[ "${TEXFILTER_QUICK:-0}" != 1 ]]; then
   tools/test_sanitize.sh
-  FUZZ_SEED=${FUZZ_SEED:-1} tools/fuzz.sh "${FUZZ_SECONDS:-15}"
+  # A fixed seed and input count: the same amount of fuzzing on every machine, however fast
+  # (tools/fuzz.sh alone explores for a time, with a random seed).
+  FUZZ_SEED=${FUZZ_SEED:-1} FUZZ_SCENE_RUNS=${FUZZ_SCENE_RUNS:-20000} FUZZ_IMAGE_RUNS=${FUZZ_IMAGE_RUNS:-5000} tools/fuzz.sh
 fi

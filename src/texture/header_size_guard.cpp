@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <map>
 
 namespace tf {
 
@@ -27,6 +28,56 @@ bool readName(std::ifstream& in, std::string& out) {
   return false;  // too long: not a header OpenEXR would accept; it will say so
 }
 
+// The size of each attribute type OpenEXR 3.1 reads a fixed number of bytes of, whatever size
+// the file states (TypedAttribute<T>::readValueFrom).
+std::optional<uint32_t> exrFixedSize(const std::string& type) {
+  static const std::map<std::string, uint32_t> sizes = {
+      {"box2i", 16},  {"box2f", 16},    {"chromaticities", 32}, {"compression", 1}, {"double", 8},
+      {"envmap", 1},  {"float", 4},     {"int", 4},             {"keycode", 28},    {"lineOrder", 1},
+      {"m33f", 36},   {"m33d", 72},     {"m44f", 64},           {"m44d", 128},      {"rational", 8},
+      {"tiledesc", 9}, {"timecode", 8}, {"v2i", 8},             {"v2f", 8},         {"v2d", 16},
+      {"v3i", 12},    {"v3f", 12},      {"v3d", 24},            {"deepImageState", 1}};
+  auto it = sizes.find(type);
+  if (it == sizes.end()) return std::nullopt;
+  return it->second;
+}
+
+// The bytes a channel list takes: (name, 16 bytes) entries up to an empty name. OpenEXR reads
+// them without looking at the stated size; std::nullopt where the list does not end inside it.
+std::optional<uint32_t> exrChannelListSize(std::ifstream& in, uint32_t size) {
+  uint32_t used = 0;
+  std::string channel;
+  for (;;) {
+    if (!readName(in, channel)) return std::nullopt;
+    used += uint32_t(channel.size()) + 1;
+    if (used > size) return std::nullopt;
+    if (channel.empty()) return used;
+    used += 16;  // pixel type, pLinear, 3 reserved bytes, x and y sampling
+    in.seekg(16, std::ios::cur);
+  }
+}
+
+// OpenEXR 3.1 reads the next attribute where the value reader stopped, not where the stated size
+// ends. For the types whose reader takes a number of bytes of its own (the fixed-size types, the
+// channel list, the float vector), a size that differs puts OpenEXR and this walk at different
+// places: the next "size" OpenEXR reads is bytes this walk skipped (a fuzzed file whose
+// channel list was shorter than stated made it allocate 2.0 GB). Such a file is corrupt.
+std::optional<std::string> exrValueProblem(std::ifstream& in, const std::string& name, const std::string& type,
+                                           uint32_t size) {
+  const std::string what = "not a valid OpenEXR file: header attribute '" + name + "' (" + type + ") ";
+  std::optional<uint32_t> used;
+  if (type == "chlist") {
+    used = exrChannelListSize(in, size);
+    if (!used) return what + "does not end within its " + std::to_string(size) + " bytes (corrupt)";
+  } else if (type == "floatvector") {
+    used = size - size % 4;
+  } else {
+    used = exrFixedSize(type);
+  }
+  if (!used || *used == size) return std::nullopt;  // other types read the size they state
+  return what + "states " + std::to_string(size) + " bytes but holds " + std::to_string(*used) + " (corrupt)";
+}
+
 std::optional<std::string> exrProblem(std::ifstream& in, uint64_t file_size) {
   uint32_t version = 0;
   if (!in.read(reinterpret_cast<char*>(&version), 4)) return std::nullopt;
@@ -42,7 +93,8 @@ std::optional<std::string> exrProblem(std::ifstream& in, uint64_t file_size) {
       if (size < 0 || at + uint64_t(size) > file_size)
         return "not a valid OpenEXR file: header attribute '" + name + "' claims " + std::to_string(size) +
                " bytes, but the file ends " + std::to_string(file_size - at) + " bytes later (truncated or corrupt)";
-      in.seekg(size, std::ios::cur);
+      if (auto problem = exrValueProblem(in, name, type, uint32_t(size))) return problem;
+      in.seekg(std::streamoff(at) + size);
     }
     if (!multipart) return std::nullopt;
     if (in.peek() == 0 || in.peek() == std::ifstream::traits_type::eof()) return std::nullopt;  // end of the headers

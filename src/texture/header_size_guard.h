@@ -1,10 +1,12 @@
 // A guard in front of the image libraries for sizes a file states but does not hold. OpenEXR 3.1
 // allocates each header attribute, and libpng 1.6 each ancillary chunk, at the size the file
 // states before checking that the file holds that many bytes: files of a few hundred bytes found
-// by fuzzing (tests/data/fuzz/image/) made them allocate 1.77 GB and 1.97 GB. This walks an
-// OpenEXR file's header(s) (name, type, size; values skipped) and a PNG file's chunks (length,
-// type; data skipped) and reports a size that runs past the end of the file; everything else
-// about the file is left to the libraries.
+// by fuzzing (tests/data/fuzz/image/) made them allocate 1.77 GB, 2.0 GB and 1.97 GB. This walks
+// an OpenEXR file's header(s) (name, type, size; values skipped, except that a value OpenEXR reads
+// a length of its own from must have the stated size, or OpenEXR would read the next attribute
+// from elsewhere) and a PNG file's chunks (length, type; data skipped) and reports a size that
+// runs past the end of the file or disagrees with its value; everything else about the file is
+// left to the libraries.
 #pragma once
 
 #include <filesystem>
