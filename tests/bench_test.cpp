@@ -146,6 +146,24 @@ TEST(BenchCli, StressSuiteAtASmallSizeHasNoNanAndMeetsItsBounds) {
   }
 }
 
+// A reference whose pixels have all the strata the cap allows and still disagrees between K and
+// 4K: the warning says the cap is what to raise (the other knobs would change nothing).
+TEST(BenchCli, UnconvergedReferenceAtItsStrataCapNamesTheCap) {
+  TempDir dir;
+  CommandResult r = runCli("bench " + std::string(TEXFILTER_SOURCE_DIR) +
+                           "/scenes/stress/extreme_minification.json --size 32x24 --runs 1 --no-peer --filter sat "
+                           "--reference-max-axis 8 -o " +
+                           (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << "sat is measured against a reference this coarse and misses its bound: " << r.output;
+  EXPECT_NE(r.output.find("NOT converged"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("its pixels reach bench.reference_max_axis = 8 strata per axis: raise it "
+                          "(--reference-max-axis)"),
+            std::string::npos)
+      << r.output;
+  nlohmann::json report = readJson(dir / "out" / "report.json");
+  EXPECT_EQ(report["scenes"][0]["converged"], false);
+}
+
 class BenchTest : public VulkanTest {};
 
 // OpenImageIO's trilinear filters the same chain with the same derivatives; it picks its level

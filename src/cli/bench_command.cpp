@@ -84,10 +84,18 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
       all_pass = false;
       std::cerr << "texfilter: " << s.scene << ": a mode is outside its bound or has NaN/Inf pixels (see the report)\n";
     }
-    if (!s.converged)
+    if (!s.converged) {
+      // Where the pixels that need the most strata already have the cap, only the cap helps.
+      const double cap = options.reference_max_axis.value_or(scene.bench.reference_max_axis);
+      const bool capped = s.reference.max_samples >= cap * cap;
       std::cerr << "texfilter: warning: " << s.scene << ": the reference's K and 4K estimates differ by "
                 << s.reference.k_vs_4k.rmse << " RMSE, not far less than the best mode's " << s.best_rmse
-                << ": errors below that are not resolved (raise bench.reference_samples / reference_density)\n";
+                << ": errors below that are not resolved ("
+                << (capped ? "its pixels reach bench.reference_max_axis = " + std::to_string(int(cap)) +
+                                 " strata per axis: raise it (--reference-max-axis)"
+                           : std::string("raise bench.reference_samples / reference_density"))
+                << ")\n";
+    }
     results.push_back(std::move(s));
   }
   BenchRunInfo info{device.name(), args.runs, options.peer_threads, args.command_line};
