@@ -1,6 +1,6 @@
 # texfilter: a Vulkan renderer for studying texture filters (see README.md).
 cmake_minimum_required(VERSION 3.25)
-project(texfilter LANGUAGES CXX)
+project(texfilter VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -59,6 +59,7 @@ target_include_directories(texfilter_core PUBLIC src shaders/include)
 target_compile_definitions(texfilter_core PUBLIC
   TEXFILTER_SHADER_DIR="${TEXFILTER_SHADER_DIR}"
   TEXFILTER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  TEXFILTER_VERSION="${PROJECT_VERSION}"
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(texfilter_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(texfilter_core PUBLIC

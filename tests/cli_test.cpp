@@ -55,6 +55,12 @@ TEST_F(CliTest, HelpExplainsCommandsAndExitCodes) {
     EXPECT_NE(render.output.find(option), std::string::npos) << option;
 }
 
+TEST_F(CliTest, VersionPrintsTheProjectVersion) {
+  auto r = runCli("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, std::string("texfilter ") + TEXFILTER_VERSION + "\n");
+}
+
 TEST_F(CliTest, RenderWritesOneImagePerFilterAndPrintsThePaths) {
   auto r = renderScene(kScene, "--exr --size 32x24");
   ASSERT_EQ(r.exit_code, 0) << r.output;

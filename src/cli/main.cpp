@@ -19,6 +19,7 @@
 int main(int argc, char** argv) {
   using namespace tf;
   CLI::App app{"texfilter: render, build and compare texture filters on Vulkan (lavapipe by default)"};
+  app.set_version_flag("--version", "texfilter " TEXFILTER_VERSION);
   app.require_subcommand(1);
   app.fallthrough();  // global options may also follow the command
   app.footer("Exit codes: 0 success, 1 a comparison fell outside its tolerance, 2 bad input or usage, "
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
