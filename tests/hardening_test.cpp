@@ -72,6 +72,7 @@ class HardeningTest : public ::testing::Test {
       "objects": [{"shape": "quad", "texture": "t"}], "filters": [)" + filters + "]}");
   }
   static size_t lines(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+  std::string expectRejected(const std::string& name, const std::string& data, const std::string& message);
   TempDir dir_;
 };
 
@@ -128,31 +129,50 @@ uint64_t nonFiniteInExr(const fs::path& file) {
   return bad;
 }
 
+// A file the fuzzer found (tests/data/fuzz/image/NAME), without the first byte, which picked the
+// extension.
+std::string fuzzedImage(const std::string& name) {
+  std::ifstream in(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image" / name, std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), {});
+  return data.empty() ? data : data.substr(1);
+}
+
+// A valid 4x4 half-float OpenEXR file written by OpenImageIO, its bytes.
+std::string validExr(const fs::path& path, const std::string& description = "") {
+  auto out = OIIO::ImageOutput::create(path.string());
+  if (!out) return {};
+  OIIO::ImageSpec spec(4, 4, 4, OIIO::TypeDesc::HALF);
+  if (!description.empty()) spec.attribute("ImageDescription", description);
+  std::vector<float> pixels(64, 0.5f);
+  if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
+    return {};
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Rendering a scene with texture file NAME (holding `data`) exits 2 with one line that contains
+// "NAME: textures.t.path: <message>", and writes nothing.
+std::string HardeningTest::expectRejected(const std::string& name, const std::string& data,
+                                          const std::string& message) {
+  EXPECT_GT(data.size(), 8u);
+  dir_.write(name, data);
+  auto r = render(fileScene(name));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(lines(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find(name + ": textures.t.path: " + message), std::string::npos) << r.output;
+  EXPECT_TRUE(files(dir_ / "out").empty());
+  return r.output;
+}
+
 // OpenEXR 3.1 allocates a header attribute, and libpng 1.6 a chunk, at its stated size before
 // checking the file holds it; the fuzzer's files (tests/data/fuzz/image) state 1.77 and 1.97 GB.
 // texfilter checks the sizes first: the error names the attribute or chunk (the libraries would
 // only say the file ended early, after the allocation).
 TEST_F(HardeningTest, ExrHeaderAttributeLargerThanTheFileIsRejectedBeforeOpenExrAllocatesIt) {
-  std::ifstream in(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image/openexr-header-attribute-size-oom", std::ios::binary);
-  std::string data((std::istreambuf_iterator<char>(in)), {});
-  ASSERT_GT(data.size(), 8u);
-  dir_.write("claims.exr", data.substr(1));  // the fuzzer's first byte picked the extension
-  auto r = render(fileScene("claims.exr"));
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(lines(r.output), 1u) << r.output;
-  EXPECT_NE(r.output.find("claims.exr: textures.t.path: not a valid OpenEXR file: header attribute "
-                          "'Exif:ImageHistory' claims 1769108546 bytes"),
-            std::string::npos)
-      << r.output;
-  EXPECT_TRUE(files(dir_ / "out").empty());
+  expectRejected("claims.exr", fuzzedImage("openexr-header-attribute-size-oom"),
+                 "not a valid OpenEXR file: header attribute 'Exif:ImageHistory' claims 1769108546 bytes");
   // A valid OpenEXR file (several attributes, written by OpenImageIO) still loads.
-  auto out = OIIO::ImageOutput::create((dir_ / "ok.exr").string());
-  ASSERT_TRUE(out);
-  OIIO::ImageSpec spec(4, 4, 4, OIIO::TypeDesc::HALF);
-  spec.attribute("ImageDescription", std::string(1000, 'x'));
-  std::vector<float> pixels(64, 0.5f);
-  ASSERT_TRUE(out->open((dir_ / "ok.exr").string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) &&
-              out->close());
+  ASSERT_FALSE(validExr(dir_ / "ok.exr", std::string(1000, 'x')).empty());
   auto ok = render(fileScene("ok.exr"));
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
@@ -162,30 +182,12 @@ TEST_F(HardeningTest, ExrHeaderAttributeLargerThanTheFileIsRejectedBeforeOpenExr
 // fuzzed file whose channel list is shorter than stated made OpenEXR take string bytes for the
 // next size (2.0 GB). Both disagreements are rejected, naming the attribute.
 TEST_F(HardeningTest, ExrChannelListShorterThanItsStatedSizeIsRejected) {
-  std::ifstream in(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image/openexr-chlist-shorter-than-stated-oom",
-                   std::ios::binary);
-  std::string data((std::istreambuf_iterator<char>(in)), {});
-  ASSERT_GT(data.size(), 8u);
-  dir_.write("short.exr", data.substr(1));
-  auto r = render(fileScene("short.exr"));
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(lines(r.output), 1u) << r.output;
-  EXPECT_NE(r.output.find("short.exr: textures.t.path: not a valid OpenEXR file: header attribute 'channels' "
-                          "(chlist) states 73 bytes but holds 37"),
-            std::string::npos)
-      << r.output;
-  EXPECT_TRUE(files(dir_ / "out").empty());
+  expectRejected("short.exr", fuzzedImage("openexr-chlist-shorter-than-stated-oom"),
+                 "not a valid OpenEXR file: header attribute 'channels' (chlist) states 73 bytes but holds 37");
 }
 
 TEST_F(HardeningTest, ExrFixedSizeAttributeWithAnotherStatedSizeIsRejected) {
-  auto out = OIIO::ImageOutput::create((dir_ / "ok.exr").string());
-  ASSERT_TRUE(out);
-  OIIO::ImageSpec spec(4, 4, 4, OIIO::TypeDesc::HALF);
-  std::vector<float> pixels(64, 0.5f);
-  ASSERT_TRUE(out->open((dir_ / "ok.exr").string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) &&
-              out->close());
-  std::ifstream in(dir_ / "ok.exr", std::ios::binary);
-  std::string data((std::istreambuf_iterator<char>(in)), {});
+  std::string data = validExr(dir_ / "ok.exr");
   // pixelAspectRatio is a float: state 8 bytes and hold 8 (4 more zeros OpenEXR would take for
   // the end of the header).
   const std::string key("pixelAspectRatio\0float\0", 23);
@@ -195,28 +197,14 @@ TEST_F(HardeningTest, ExrFixedSizeAttributeWithAnotherStatedSizeIsRejected) {
   ASSERT_EQ(data.substr(at, 4), std::string("\x04\0\0\0", 4));
   data[at] = 8;
   data.insert(at + 8, std::string(4, '\0'));
-  dir_.write("fixed.exr", data);
-  auto r = render(fileScene("fixed.exr"));
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(lines(r.output), 1u) << r.output;
-  EXPECT_NE(r.output.find("fixed.exr: textures.t.path: not a valid OpenEXR file: header attribute "
-                          "'pixelAspectRatio' (float) states 8 bytes but holds 4"),
-            std::string::npos)
-      << r.output;
-  EXPECT_TRUE(files(dir_ / "out").empty());
+  expectRejected("fixed.exr", data,
+                 "not a valid OpenEXR file: header attribute 'pixelAspectRatio' (float) states 8 bytes but holds 4");
 }
 
 TEST_F(HardeningTest, PngChunkLargerThanTheFileIsRejectedBeforeLibpngAllocatesIt) {
-  std::ifstream in(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image/libpng-chunk-length-oom", std::ios::binary);
-  std::string data((std::istreambuf_iterator<char>(in)), {});
-  ASSERT_GT(data.size(), 8u);
-  dir_.write("claims.png", data.substr(1));
-  auto r = render(fileScene("claims.png"));
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(lines(r.output), 1u) << r.output;
-  EXPECT_NE(r.output.find("claims.png: textures.t.path: not a valid PNG file: chunk '"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("bytes, but the file ends"), std::string::npos) << r.output;
-  EXPECT_TRUE(files(dir_ / "out").empty());
+  std::string output =
+      expectRejected("claims.png", fuzzedImage("libpng-chunk-length-oom"), "not a valid PNG file: chunk '");
+  EXPECT_NE(output.find("bytes, but the file ends"), std::string::npos) << output;
 }
 
 TEST_F(HardeningTest, NonFiniteExrTexelsAreCountedAndPoisonTheFilteredImage) {
