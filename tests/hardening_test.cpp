@@ -4,6 +4,9 @@
 // folders, a scene of 10^6 objects, and a device without samplerAnisotropy.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -205,6 +208,42 @@ TEST_F(HardeningTest, PngChunkLargerThanTheFileIsRejectedBeforeLibpngAllocatesIt
   std::string output =
       expectRejected("claims.png", fuzzedImage("libpng-chunk-length-oom"), "not a valid PNG file: chunk '");
   EXPECT_NE(output.find("bytes, but the file ends"), std::string::npos) << output;
+}
+
+// Runs `command` through /bin/sh; the exit code and the peak resident memory of the command and
+// the processes it waited for (wait4's rusage), in KiB.
+std::pair<int, long> runMeasured(const std::string& command) {
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  if (pid < 0 || ::wait4(pid, &status, 0, &usage) != pid) return {-1, 0};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss};
+}
+
+// A Radiance HDR header stating 16000x16000 (under the device limit of 16384 per axis) and 16
+// bytes of pixels: read as float RGB that is 3.07 GB. The buffer is not filled before decoding,
+// so the read fails at the first scanline having touched almost none of it (before: 3.2 GB
+// resident and 7 s).
+TEST_F(HardeningTest, HeaderPromisingMorePixelsThanTheFileHoldsFailsWithoutFillingMemory) {
+  ASSERT_FALSE(validExr(dir_ / "ok.exr").empty());
+  auto [ok_code, ok_peak] = runMeasured(std::string(TEXFILTER_CLI) + " render " + quoted(fileScene("ok.exr")) +
+                                        " -o " + quoted(dir_ / "ok-out") + " >/dev/null 2>&1");
+  ASSERT_EQ(ok_code, 0);
+  dir_.write("short.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 16000 +X 16000\n" + std::string(16, '\0'));
+  auto [code, peak] = runMeasured(std::string(TEXFILTER_CLI) + " render " + quoted(fileScene("short.hdr")) + " -o " +
+                                  quoted(dir_ / "out") + " >" + quoted(dir_ / "log") + " 2>&1");
+  std::ifstream in(dir_ / "log");
+  std::string output((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(code, 2) << output;
+  EXPECT_EQ(lines(output), 1u) << output;
+  EXPECT_NE(output.find("short.hdr: textures.t.path: cannot decode image (corrupt or truncated)"), std::string::npos)
+      << output;
+  EXPECT_LT(peak, ok_peak + 512 * 1024) << "KiB resident; a 4x4 file took " << ok_peak;
+  EXPECT_TRUE(files(dir_ / "out").empty());
 }
 
 TEST_F(HardeningTest, NonFiniteExrTexelsAreCountedAndPoisonTheFilteredImage) {

@@ -86,14 +86,17 @@ TexelImage readCurrentLevel(OIIO::ImageInput& input, uint32_t max_dimension, con
   const int used = std::min(channels, 4);
   const size_t channel_bytes = type.size();
   const size_t pixels = size_t(image.width) * image.height;
-  std::vector<uint8_t> raw(pixels * used * channel_bytes);
-  if (!input.read_image(input.current_subimage(), input.current_miplevel(), 0, used, type, raw.data()))
+  // Not zero-filled: the pages are touched only as they are decoded, so a header that promises
+  // more pixels than the file holds (a 60-byte HDR file stating 16000x16000) fails at the first
+  // missing scanline instead of filling 3 GB first.
+  auto raw = std::make_unique_for_overwrite<uint8_t[]>(pixels * used * channel_bytes);
+  if (!input.read_image(input.current_subimage(), input.current_miplevel(), 0, used, type, raw.get()))
     throw InputError(where + "cannot decode image (corrupt or truncated): " + oneLine(input.geterror()));
 
   // Expand to RGBA: grey -> (g,g,g,1), grey+alpha -> (g,g,g,a), RGB -> (r,g,b,1).
   image.bytes.resize(pixels * 4 * channel_bytes);
   for (size_t p = 0; p < pixels; ++p) {
-    const uint8_t* src = raw.data() + p * used * channel_bytes;
+    const uint8_t* src = raw.get() + p * used * channel_bytes;
     uint8_t* dst = image.bytes.data() + p * 4 * channel_bytes;
     auto channel = [&](int c) { return src + c * channel_bytes; };
     const uint8_t* rgb[3] = {channel(0), used >= 3 ? channel(1) : channel(0), used >= 3 ? channel(2) : channel(0)};
