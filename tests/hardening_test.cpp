@@ -210,6 +210,34 @@ TEST_F(HardeningTest, PngChunkLargerThanTheFileIsRejectedBeforeLibpngAllocatesIt
   EXPECT_NE(output.find("bytes, but the file ends"), std::string::npos) << output;
 }
 
+// libjpeg fills a JPEG file that stops early with grey and only warns, and OpenImageIO reports
+// success: without the marker walk both files below rendered as if they were whole.
+TEST_F(HardeningTest, JpegCutShortOrStatingMorePixelsThanItCodesIsRejected) {
+  auto out = OIIO::ImageOutput::create((dir_ / "ok.jpg").string());
+  ASSERT_TRUE(out);
+  OIIO::ImageSpec spec(64, 64, 3, OIIO::TypeDesc::UINT8);
+  std::vector<uint8_t> pixels(64 * 64 * 3);
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = uint8_t((i * 2654435761u) >> 13);
+  ASSERT_TRUE(out->open((dir_ / "ok.jpg").string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) &&
+              out->close());
+  std::ifstream in(dir_ / "ok.jpg", std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(in)), {});
+  expectRejected("half.jpg", data.substr(0, data.size() / 2),
+                 "not a valid JPEG file: the file ends before its end-of-image marker");
+  // The frame header (0xFFC0: length, precision, height, width) states 16000x16000.
+  std::string tall = data;
+  size_t sof = tall.find("\xff\xc0");
+  ASSERT_NE(sof, std::string::npos);
+  tall[sof + 5] = char(16000 >> 8);
+  tall[sof + 6] = char(16000 & 0xff);
+  tall[sof + 7] = char(16000 >> 8);
+  tall[sof + 8] = char(16000 & 0xff);
+  expectRejected("tall.jpg", tall,
+                 "not a valid JPEG file: 16000x16000 needs at least 500000 bytes of image data (a bit per 8x8 block)");
+  auto ok = render(fileScene("ok.jpg"));  // the whole file still loads
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
 // Runs `command` through /bin/sh; the exit code and the peak resident memory of the command and
 // the processes it waited for (wait4's rusage), in KiB.
 std::pair<int, long> runMeasured(const std::string& command) {

@@ -5,8 +5,9 @@
 // an OpenEXR file's header(s) (name, type, size; values skipped, except that a value OpenEXR reads
 // a length of its own from must have the stated size, or OpenEXR would read the next attribute
 // from elsewhere) and a PNG file's chunks (length, type; data skipped) and reports a size that
-// runs past the end of the file or disagrees with its value; everything else about the file is
-// left to the libraries.
+// runs past the end of the file or disagrees with its value. It also walks a JPEG file's markers
+// to its end-of-image marker: libjpeg 6.2 fills a file cut short with grey, with only a warning,
+// and OpenImageIO 2.4 reports success. Everything else about the file is left to the libraries.
 #pragma once
 
 #include <filesystem>
@@ -15,7 +16,7 @@
 
 namespace tf {
 
-// For a file that starts with the OpenEXR or PNG signature: what is wrong with the sizes its
+// For a file that starts with the OpenEXR, PNG or JPEG signature: what is wrong with the sizes its
 // structure states, as "not a valid <format> file: ...". std::nullopt for other files and for
 // sizes that fit.
 std::optional<std::string> headerSizeProblem(const std::filesystem::path& path);
