@@ -238,6 +238,24 @@ TEST_F(HardeningTest, JpegCutShortOrStatingMorePixelsThanItCodesIsRejected) {
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
+// libtiff fails to read a strip past the end of the file, but OpenImageIO 2.4 then reports
+// success with those rows missing: a TIFF cut in half rendered as if whole.
+TEST_F(HardeningTest, TiffWhoseStripsRunPastTheEndOfTheFileIsRejected) {
+  auto out = OIIO::ImageOutput::create((dir_ / "ok.tif").string());
+  ASSERT_TRUE(out);
+  OIIO::ImageSpec spec(64, 64, 3, OIIO::TypeDesc::UINT8);
+  std::vector<uint8_t> pixels(64 * 64 * 3);
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = uint8_t((i * 2654435761u) >> 13);
+  ASSERT_TRUE(out->open((dir_ / "ok.tif").string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) &&
+              out->close());
+  std::ifstream in(dir_ / "ok.tif", std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(in)), {});
+  expectRejected("half.tif", data.substr(0, data.size() / 2),
+                 "not a valid TIFF file: directory 0, strip or tile ");
+  auto ok = render(fileScene("ok.tif"));  // the whole file still loads
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
 // Runs `command` through /bin/sh; the exit code and the peak resident memory of the command and
 // the processes it waited for (wait4's rusage), in KiB.
 std::pair<int, long> runMeasured(const std::string& command) {

@@ -1,12 +1,15 @@
 // The walks of header_size_guard.h: OpenEXR headers (the OpenEXR file format, "Header"), PNG
-// chunks (PNG specification, section 5.3) and JPEG markers (ITU T.81, annex B).
+// chunks (PNG specification, section 5.3), JPEG markers (ITU T.81, annex B) and TIFF directories
+// (TIFF 6.0, BigTIFF).
 #include "texture/header_size_guard.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <vector>
 
 namespace tf {
 
@@ -194,6 +197,78 @@ std::optional<std::string> jpegProblem(std::ifstream& in, uint64_t file_size) {
   }
 }
 
+// A TIFF file's image file directories (TIFF 6.0 section 2; BigTIFF's 8-byte offsets), each
+// directory's strips or tiles (offsets and byte counts, tags 273/279 and 324/325) checked against
+// the file's size. libtiff fails to read a strip that runs past the end, but OpenImageIO 2.4 then
+// reports success with the missing rows left as they were.
+class TiffReader {
+ public:
+  TiffReader(std::ifstream& in, uint64_t file_size, bool big_endian, bool big_tiff)
+      : in_(in), file_size_(file_size), big_endian_(big_endian), big_tiff_(big_tiff) {}
+
+  // An unsigned integer of `bytes` bytes at `at`; false past the end of the file.
+  bool read(uint64_t at, int bytes, uint64_t& value) {
+    if (at + uint64_t(bytes) > file_size_) return false;
+    unsigned char b[8];
+    in_.seekg(std::streamoff(at));
+    if (!in_.read(reinterpret_cast<char*>(b), bytes)) return false;
+    value = 0;
+    for (int i = 0; i < bytes; ++i) value |= uint64_t(b[big_endian_ ? bytes - 1 - i : i]) << (8 * i);
+    return true;
+  }
+  int offsetBytes() const { return big_tiff_ ? 8 : 4; }
+
+  // The values of a SHORT, LONG or LONG8 entry (an array stored in place when it fits).
+  bool values(uint64_t entry, std::vector<uint64_t>& out) {
+    uint64_t type = 0, count = 0;
+    if (!read(entry + 2, 2, type) || !read(entry + 4, offsetBytes(), count)) return false;
+    const int size = type == 3 ? 2 : type == 4 ? 4 : type == 16 ? 8 : 0;
+    if (size == 0 || count > file_size_ / uint64_t(size)) return false;
+    uint64_t at = entry + 4 + uint64_t(offsetBytes());
+    if (count * uint64_t(size) > uint64_t(offsetBytes()) && !read(at, offsetBytes(), at)) return false;
+    out.resize(count);
+    for (uint64_t i = 0; i < count; ++i)
+      if (!read(at + i * uint64_t(size), size, out[i])) return false;
+    return true;
+  }
+
+  uint64_t fileSize() const { return file_size_; }
+
+ private:
+  std::ifstream& in_;
+  uint64_t file_size_;
+  bool big_endian_, big_tiff_;
+};
+
+std::optional<std::string> tiffProblem(std::ifstream& in, uint64_t file_size, bool big_endian, bool big_tiff) {
+  TiffReader tiff(in, file_size, big_endian, big_tiff);
+  const int offset_bytes = tiff.offsetBytes();
+  const int count_bytes = big_tiff ? 8 : 2, entry_bytes = big_tiff ? 20 : 12;
+  uint64_t directory = 0;
+  if (!tiff.read(big_tiff ? 8 : 4, offset_bytes, directory)) return std::nullopt;
+  for (int index = 0; directory != 0 && index < 1000; ++index) {  // a loop of directories ends too
+    uint64_t entries = 0;
+    if (!tiff.read(directory, count_bytes, entries) || entries > file_size / uint64_t(entry_bytes))
+      return std::nullopt;  // libtiff will say what is wrong
+    std::vector<uint64_t> offsets, counts;
+    for (uint64_t e = 0; e < entries; ++e) {
+      const uint64_t entry = directory + uint64_t(count_bytes) + e * uint64_t(entry_bytes);
+      uint64_t tag = 0;
+      if (!tiff.read(entry, 2, tag)) return std::nullopt;
+      if (tag == 273 || tag == 324) tiff.values(entry, offsets);
+      if (tag == 279 || tag == 325) tiff.values(entry, counts);
+    }
+    for (size_t i = 0; i < std::min(offsets.size(), counts.size()); ++i)
+      if (offsets[i] > file_size || counts[i] > file_size - offsets[i])
+        return "not a valid TIFF file: directory " + std::to_string(index) + ", strip or tile " + std::to_string(i) +
+               " (" + std::to_string(counts[i]) + " bytes at " + std::to_string(offsets[i]) +
+               ") runs past the end of the file at " + std::to_string(file_size) + " (truncated or corrupt)";
+    if (!tiff.read(directory + uint64_t(count_bytes) + entries * uint64_t(entry_bytes), offset_bytes, directory))
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> headerSizeProblem(const std::filesystem::path& path) {
@@ -206,6 +281,11 @@ std::optional<std::string> headerSizeProblem(const std::filesystem::path& path) 
   uint32_t magic;
   std::memcpy(&magic, start, 4);
   if (magic == kExrMagic) return exrProblem(in, file_size);
+  const bool little = std::memcmp(start, "II", 2) == 0, big = std::memcmp(start, "MM", 2) == 0;
+  if (little || big) {  // TIFF: byte order, then 42 (BigTIFF: 43)
+    const int version = little ? uint8_t(start[2]) | uint8_t(start[3]) << 8 : uint8_t(start[2]) << 8 | uint8_t(start[3]);
+    if (version == 42 || version == 43) return tiffProblem(in, file_size, big, version == 43);
+  }
   if (uint8_t(start[0]) == 0xFF && uint8_t(start[1]) == 0xD8) {  // JPEG start of image
     in.seekg(2);
     return jpegProblem(in, file_size);

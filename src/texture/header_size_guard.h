@@ -6,8 +6,9 @@
 // a length of its own from must have the stated size, or OpenEXR would read the next attribute
 // from elsewhere) and a PNG file's chunks (length, type; data skipped) and reports a size that
 // runs past the end of the file or disagrees with its value. It also walks a JPEG file's markers
-// to its end-of-image marker: libjpeg 6.2 fills a file cut short with grey, with only a warning,
-// and OpenImageIO 2.4 reports success. Everything else about the file is left to the libraries.
+// to its end-of-image marker, and a TIFF file's strips and tiles against its size: libjpeg 6.2
+// fills a JPEG cut short with grey with only a warning, libtiff fails on a strip past the end,
+// and OpenImageIO 2.4 reports success for both. Everything else is left to the libraries.
 #pragma once
 
 #include <filesystem>
@@ -16,9 +17,9 @@
 
 namespace tf {
 
-// For a file that starts with the OpenEXR, PNG or JPEG signature: what is wrong with the sizes its
-// structure states, as "not a valid <format> file: ...". std::nullopt for other files and for
-// sizes that fit.
+// For a file that starts with the OpenEXR, PNG, JPEG or TIFF signature: what is wrong with the
+// sizes its structure states, as "not a valid <format> file: ...". std::nullopt for other files
+// and for sizes that fit.
 std::optional<std::string> headerSizeProblem(const std::filesystem::path& path);
 
 }  // namespace tf
