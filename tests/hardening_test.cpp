@@ -135,22 +135,31 @@ uint64_t nonFiniteInExr(const fs::path& file) {
 // A file the fuzzer found (tests/data/fuzz/image/NAME), without the first byte, which picked the
 // extension.
 std::string fuzzedImage(const std::string& name) {
-  std::ifstream in(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image" / name, std::ios::binary);
-  std::string data((std::istreambuf_iterator<char>(in)), {});
+  std::string data = readFile(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image" / name);
   return data.empty() ? data : data.substr(1);
 }
 
-// A valid 4x4 half-float OpenEXR file written by OpenImageIO, its bytes.
-std::string validExr(const fs::path& path, const std::string& description = "") {
+// `spec`'s image written by OpenImageIO to `path` (the format from its extension) from `pixels`
+// of `type`; the file's bytes, empty where writing failed.
+std::string writtenImage(const fs::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type, const void* pixels) {
   auto out = OIIO::ImageOutput::create(path.string());
-  if (!out) return {};
+  if (!out || !out->open(path.string(), spec) || !out->write_image(type, pixels) || !out->close()) return {};
+  return readFile(path);
+}
+
+// A valid 4x4 half-float OpenEXR file, mid grey, its bytes.
+std::string validExr(const fs::path& path, const std::string& description = "") {
   OIIO::ImageSpec spec(4, 4, 4, OIIO::TypeDesc::HALF);
   if (!description.empty()) spec.attribute("ImageDescription", description);
   std::vector<float> pixels(64, 0.5f);
-  if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
-    return {};
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
+  return writtenImage(path, spec, OIIO::TypeDesc::FLOAT, pixels.data());
+}
+
+// A valid 64x64 8-bit RGB file of hashed noise (JPEG, TIFF, ... by the extension), its bytes.
+std::string noiseImage(const fs::path& path) {
+  std::vector<uint8_t> pixels(64 * 64 * 3);
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = uint8_t((i * 2654435761u) >> 13);
+  return writtenImage(path, OIIO::ImageSpec(64, 64, 3, OIIO::TypeDesc::UINT8), OIIO::TypeDesc::UINT8, pixels.data());
 }
 
 // Rendering a scene with texture file NAME (holding `data`) exits 2 with one line that contains
@@ -213,15 +222,8 @@ TEST_F(HardeningTest, PngChunkLargerThanTheFileIsRejectedBeforeLibpngAllocatesIt
 // libjpeg fills a JPEG file that stops early with grey and only warns, and OpenImageIO reports
 // success: without the marker walk both files below rendered as if they were whole.
 TEST_F(HardeningTest, JpegCutShortOrStatingMorePixelsThanItCodesIsRejected) {
-  auto out = OIIO::ImageOutput::create((dir_ / "ok.jpg").string());
-  ASSERT_TRUE(out);
-  OIIO::ImageSpec spec(64, 64, 3, OIIO::TypeDesc::UINT8);
-  std::vector<uint8_t> pixels(64 * 64 * 3);
-  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = uint8_t((i * 2654435761u) >> 13);
-  ASSERT_TRUE(out->open((dir_ / "ok.jpg").string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) &&
-              out->close());
-  std::ifstream in(dir_ / "ok.jpg", std::ios::binary);
-  const std::string data((std::istreambuf_iterator<char>(in)), {});
+  const std::string data = noiseImage(dir_ / "ok.jpg");
+  ASSERT_FALSE(data.empty());
   expectRejected("half.jpg", data.substr(0, data.size() / 2),
                  "not a valid JPEG file: the file ends before its end-of-image marker");
   // The frame header (0xFFC0: length, precision, height, width) states 16000x16000.
@@ -241,15 +243,8 @@ TEST_F(HardeningTest, JpegCutShortOrStatingMorePixelsThanItCodesIsRejected) {
 // libtiff fails to read a strip past the end of the file, but OpenImageIO 2.4 then reports
 // success with those rows missing: a TIFF cut in half rendered as if whole.
 TEST_F(HardeningTest, TiffWhoseStripsRunPastTheEndOfTheFileIsRejected) {
-  auto out = OIIO::ImageOutput::create((dir_ / "ok.tif").string());
-  ASSERT_TRUE(out);
-  OIIO::ImageSpec spec(64, 64, 3, OIIO::TypeDesc::UINT8);
-  std::vector<uint8_t> pixels(64 * 64 * 3);
-  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = uint8_t((i * 2654435761u) >> 13);
-  ASSERT_TRUE(out->open((dir_ / "ok.tif").string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) &&
-              out->close());
-  std::ifstream in(dir_ / "ok.tif", std::ios::binary);
-  const std::string data((std::istreambuf_iterator<char>(in)), {});
+  const std::string data = noiseImage(dir_ / "ok.tif");
+  ASSERT_FALSE(data.empty());
   expectRejected("half.tif", data.substr(0, data.size() / 2),
                  "not a valid TIFF file: directory 0, strip or tile ");
   auto ok = render(fileScene("ok.tif"));  // the whole file still loads
@@ -282,8 +277,7 @@ TEST_F(HardeningTest, HeaderPromisingMorePixelsThanTheFileHoldsFailsWithoutFilli
   dir_.write("short.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 16000 +X 16000\n" + std::string(16, '\0'));
   auto [code, peak] = runMeasured(std::string(TEXFILTER_CLI) + " render " + quoted(fileScene("short.hdr")) + " -o " +
                                   quoted(dir_ / "out") + " >" + quoted(dir_ / "log") + " 2>&1");
-  std::ifstream in(dir_ / "log");
-  std::string output((std::istreambuf_iterator<char>(in)), {});
+  const std::string output = readFile(dir_ / "log");
   EXPECT_EQ(code, 2) << output;
   EXPECT_EQ(lines(output), 1u) << output;
   EXPECT_NE(output.find("short.hdr: textures.t.path: cannot decode image (corrupt or truncated)"), std::string::npos)

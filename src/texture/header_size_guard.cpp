@@ -20,6 +20,12 @@ constexpr uint32_t kExrMultipartFlag = 0x1000;
 constexpr size_t kExrMaxName = 256;       // 255 characters with the long-names flag, and the null
 const char kPngSignature[8] = {char(0x89), 'P', 'N', 'G', '\r', '\n', char(0x1a), '\n'};
 
+// "not a valid FORMAT file: WHAT claims N bytes, but the file ends M bytes later ...".
+std::string pastTheEnd(const std::string& format, const std::string& what, int64_t claimed, uint64_t left) {
+  return "not a valid " + format + " file: " + what + " claims " + std::to_string(claimed) +
+         " bytes, but the file ends " + std::to_string(left) + " bytes later (truncated or corrupt)";
+}
+
 // A null-terminated string of at most kExrMaxName bytes; false at the end of the file.
 bool readName(std::ifstream& in, std::string& out) {
   out.clear();
@@ -95,8 +101,7 @@ std::optional<std::string> exrProblem(std::ifstream& in, uint64_t file_size) {
       if (!readName(in, type) || !in.read(reinterpret_cast<char*>(&size), 4)) return std::nullopt;
       const uint64_t at = uint64_t(in.tellg());
       if (size < 0 || at + uint64_t(size) > file_size)
-        return "not a valid OpenEXR file: header attribute '" + name + "' claims " + std::to_string(size) +
-               " bytes, but the file ends " + std::to_string(file_size - at) + " bytes later (truncated or corrupt)";
+        return pastTheEnd("OpenEXR", "header attribute '" + name + "'", size, file_size - at);
       if (auto problem = exrValueProblem(in, name, type, uint32_t(size))) return problem;
       in.seekg(std::streamoff(at) + size);
     }
@@ -115,8 +120,7 @@ std::optional<std::string> pngProblem(std::ifstream& in, uint64_t file_size) {
     if (at + uint64_t(length) + 4 > file_size) {  // data and CRC
       std::string shown;
       for (char c : type) shown += (c >= 32 && c < 127) ? c : '?';
-      return "not a valid PNG file: chunk '" + shown + "' claims " + std::to_string(length) +
-             " bytes, but the file ends " + std::to_string(file_size - at) + " bytes later (truncated or corrupt)";
+      return pastTheEnd("PNG", "chunk '" + shown + "'", length, file_size - at);
     }
     if (type == "IEND") return std::nullopt;
     in.seekg(std::streamoff(length) + 4, std::ios::cur);
@@ -163,8 +167,7 @@ std::optional<std::string> jpegProblem(std::ifstream& in, uint64_t file_size) {
     if (length < 2 || at + length > file_size) {
       char name[8];
       std::snprintf(name, sizeof(name), "0xFF%02X", code);
-      return "not a valid JPEG file: segment " + std::string(name) + " claims " + std::to_string(length) +
-             " bytes, but the file ends " + std::to_string(file_size - at) + " bytes later (truncated or corrupt)";
+      return pastTheEnd("JPEG", "segment " + std::string(name), length, file_size - at);
     }
     const bool frame = code >= 0xC0 && code <= 0xCF && code != 0xC4 && code != 0xC8 && code != 0xCC;
     if (frame && length >= 7) {  // start of frame: precision, height, width
@@ -231,8 +234,6 @@ class TiffReader {
       if (!read(at + i * uint64_t(size), size, out[i])) return false;
     return true;
   }
-
-  uint64_t fileSize() const { return file_size_; }
 
  private:
   std::ifstream& in_;
