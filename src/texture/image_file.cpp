@@ -87,7 +87,7 @@ TexelImage readCurrentLevel(OIIO::ImageInput& input, uint32_t max_dimension, con
   const size_t channel_bytes = type.size();
   const size_t pixels = size_t(image.width) * image.height;
   // Not zero-filled: the pages are touched only as they are decoded, so a header that promises
-  // more pixels than the file holds (a 60-byte HDR file stating 16000x16000) fails at the first
+  // more pixels than the file holds (a 69-byte HDR file stating 16000x16000) fails at the first
   // missing scanline instead of filling 3 GB first.
   auto raw = std::make_unique_for_overwrite<uint8_t[]>(pixels * used * channel_bytes);
   if (!input.read_image(input.current_subimage(), input.current_miplevel(), 0, used, type, raw.get()))
