@@ -57,10 +57,14 @@ add_library(texfilter_core STATIC ${TEXFILTER_SOURCES})
 add_dependencies(texfilter_core shaders)
 target_include_directories(texfilter_core PUBLIC src shaders/include)
 target_compile_definitions(texfilter_core PUBLIC
-  TEXFILTER_SHADER_DIR="${TEXFILTER_SHADER_DIR}"
-  TEXFILTER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   TEXFILTER_VERSION="${PROJECT_VERSION}"
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+# Absolute paths only where they are read, so every other file compiles to the same object in any
+# checkout (a compiler cache shared between checkouts then hits).
+set_property(SOURCE src/vk/shader_compiler.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  TEXFILTER_SHADER_DIR="${TEXFILTER_SHADER_DIR}")
+set_property(SOURCE src/eval/bench_report.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  TEXFILTER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(texfilter_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(texfilter_core PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
