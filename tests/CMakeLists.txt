@@ -18,7 +18,8 @@ add_executable(texfilter_tests ${TEST_SOURCES})
 target_link_libraries(texfilter_tests PRIVATE texfilter_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(texfilter_tests PRIVATE
   TEXFILTER_CLI="$<TARGET_FILE:texfilter>"
-  TEXFILTER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  TEXFILTER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(texfilter_tests texfilter)
 include(GoogleTest)
 gtest_discover_tests(texfilter_tests
