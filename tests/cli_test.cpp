@@ -99,6 +99,9 @@ struct BadInput {
   std::string expected;      // a part of the message
 };
 
+// GoogleTest prints a parameter into the CTest name; its name keeps the name stable from run to run.
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
 class CliBadInputTest : public CliTest, public ::testing::WithParamInterface<BadInput> {};
 
 TEST_P(CliBadInputTest, ExitsTwoWithOneLineNamingTheField) {

@@ -33,6 +33,9 @@ struct CompareCase {
   std::string json;
 };
 
+// GoogleTest prints a parameter into the CTest name; its name keeps the name stable from run to run.
+void PrintTo(const CompareCase& c, std::ostream* os) { *os << c.name; }
+
 class CompareTest : public VulkanTest, public ::testing::WithParamInterface<CompareCase> {};
 
 TEST_P(CompareTest, EveryPairPasses) {

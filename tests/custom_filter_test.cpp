@@ -76,6 +76,9 @@ std::vector<TwinCase> cases() {
   };
 }
 
+// GoogleTest prints a parameter into the CTest name; its name keeps the name stable from run to run.
+void PrintTo(const TwinCase& c, std::ostream* os) { *os << c.name; }
+
 class CustomFilterTwinTest : public VulkanTest, public ::testing::WithParamInterface<TwinCase> {};
 
 TEST_P(CustomFilterTwinTest, ShaderMatchesCpuTwin) {
