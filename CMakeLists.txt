@@ -65,6 +65,13 @@ set_property(SOURCE src/vk/shader_compiler.cpp APPEND PROPERTY COMPILE_DEFINITIO
   TEXFILTER_SHADER_DIR="${TEXFILTER_SHADER_DIR}")
 set_property(SOURCE src/eval/bench_report.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TEXFILTER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The commit reports name (src/eval/run_info.cpp), refreshed at every build.
+add_custom_target(git_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h)
+add_dependencies(texfilter_core git_commit_header)
+set_property(SOURCE src/eval/run_info.cpp APPEND PROPERTY INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(texfilter_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(texfilter_core PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits

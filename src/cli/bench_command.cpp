@@ -1,6 +1,8 @@
-// The bench command: runs each scene, prints a line per mode, writes report.md, report.json and
-// error_vs_time.png (and the images with --images).
+// The bench command: runs each scene, prints a line per mode and the summary, writes report.json,
+// error_vs_time.png, the error pictures, report.md and report.html (and the images with --images).
 #include "cli/bench_command.h"
+
+#include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
@@ -9,7 +11,9 @@
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "core/progress_bar.h"
+#include "eval/bench_html.h"
 #include "eval/bench_report.h"
+#include "eval/bench_summary.h"
 #include "eval/filter_bench.h"
 #include "eval/image_writer.h"
 #include "scene/scene_parser.h"
@@ -29,8 +33,8 @@ struct BenchArgs {
   float reference_density = 0;     // 0: the scene's
   uint32_t reference_max_axis = 0;  // 0: the scene's
   bool images = false;
+  double error_budget = kDefaultErrorBudget;
   SceneOverrides overrides;
-  std::string command_line;
 };
 
 std::string row(const SceneBench& s, const ModeResult& r) {
@@ -43,11 +47,17 @@ std::string row(const SceneBench& s, const ModeResult& r) {
 
 int run(const BenchArgs& args, const GlobalOptions& global) {
   if (args.runs < 1) throw InputError("--runs: expected at least 1");
+  if (!(args.error_budget > 0)) throw InputError("--error-budget: expected an RMSE above 0");
   std::vector<SceneDesc> scenes;
   for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
   const std::filesystem::path dir(args.output_dir);
   ensureWritableDirectory(dir);
   if (args.images) ensureWritableDirectory(dir / "images");
+  // The linear images the error pictures are drawn from: kept in DIR/images with --images, else
+  // in a hidden folder removed once the pictures are drawn.
+  const std::filesystem::path exr_dir = args.images ? dir / "images" : dir / (".exr-" + std::to_string(::getpid()));
+  ensureWritableDirectory(exr_dir);
+  ensureWritableDirectory(dir / "pictures");
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
 
@@ -67,12 +77,11 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   std::cout << "scene                  mode                 kind        time ms    wall ms      rmse    psnr      max "
                "NaN/Inf  result\n";
   for (const auto& scene : scenes) {
-    if (args.images)
-      options.on_image = [&](const std::string& name, uint32_t w, uint32_t h, const std::vector<float>& rgba) {
-        auto base = dir / "images" / (scene.name + "-" + name);
-        writePngSrgb(base.string() + ".png", w, h, rgba);
-        if (name.rfind("reference", 0) == 0) writeExrLinear(base.string() + ".exr", w, h, rgba);
-      };
+    options.on_image = [&](const std::string& name, uint32_t w, uint32_t h, const std::vector<float>& rgba) {
+      const std::string base = (exr_dir / (scene.name + "-" + name)).string();
+      writeExrLinear(base + ".exr", w, h, rgba);
+      if (args.images) writePngSrgb(base + ".png", w, h, rgba);
+    };
     SceneBench s = benchScene(device, shaders, scene, options);
     for (const auto& r : s.modes) std::cout << row(s, r) << "\n";
     std::printf("%-22s reference: K >= %u (mean %.0f, max %.0f), K vs 4K RMSE %.6f, best RMSE %.5f: %s\n",
@@ -98,15 +107,34 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
     }
     results.push_back(std::move(s));
   }
-  BenchRunInfo info{device.name(), args.runs, options.peer_threads, args.command_line};
-  writeTextAtomically(dir / "report.md", benchMarkdown(results, info));
+  BenchRunInfo info;
+  info.run = collectRunInfo(&device);
+  info.runs = args.runs;
+  info.peer_threads = options.peer_threads;
+  info.error_budget = args.error_budget;
+  if (args.images) info.images_dir = "images";
+  std::cout << benchSummaryText(summarizeBench(results, args.error_budget));
+  // The scripts read report.json; it is written again below with the pictures they made.
   writeTextAtomically(dir / "report.json", benchJson(results, info).dump(2) + "\n");
-  std::string skipped = plotErrorVsTime(dir / "report.json", dir / "error_vs_time.png");
-  std::cout << "wrote " << (dir / "report.md").string() << ", " << (dir / "report.json").string();
-  if (skipped.empty())
-    std::cout << ", " << (dir / "error_vs_time.png").string() << "\n";
-  else
-    std::cout << "\nplot skipped: " << skipped << "\n";
+  std::string plot_skipped = plotErrorVsTime(dir / "report.json", dir / "error_vs_time.png");
+  if (plot_skipped.empty()) info.plot = "error_vs_time.png";
+  std::string maps_skipped = plotErrorMaps(dir / "report.json", exr_dir, dir / "pictures");
+  if (!args.images) {
+    std::error_code ec;
+    std::filesystem::remove_all(exr_dir, ec);
+  }
+  for (const auto& s : results)
+    if (auto pictures = readScenePictures(dir, "pictures", s.scene)) info.pictures[s.scene] = *pictures;
+  writeTextAtomically(dir / "report.json", benchJson(results, info).dump(2) + "\n");
+  writeTextAtomically(dir / "report.md", benchMarkdown(results, info));
+  writeTextAtomically(dir / "report.html", benchHtml(results, info));
+  std::cout << "wrote " << (dir / "report.html").string() << " (open it in a browser), "
+            << (dir / "report.md").string() << ", " << (dir / "report.json").string();
+  if (plot_skipped.empty()) std::cout << ", " << (dir / "error_vs_time.png").string();
+  if (maps_skipped.empty()) std::cout << ", " << (dir / "pictures").string() << "/";
+  std::cout << "\n";
+  if (!plot_skipped.empty()) std::cout << "plot skipped: " << plot_skipped << "\n";
+  if (!maps_skipped.empty()) std::cout << "error pictures skipped: " << maps_skipped << "\n";
   checkValidationClean(device);
   return all_pass ? kExitOk : kExitToleranceFailed;
 }
@@ -120,7 +148,9 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
       "Score every filter mode a scene lists, and OpenImageIO's TextureSystem (trilinear, anisotropic 16) as a CPU "
       "peer, against a supersampled ground truth (RMSE, PSNR, max error, NaN/Inf pixels in linear light), next to "
       "each mode's time (GPU timestamps and submit-to-fence wall clock, median of the runs after a warm-up) and the "
-      "memory it needs beyond the base texture. Writes DIR/report.md, DIR/report.json and DIR/error_vs_time.png. "
+      "memory it needs beyond the base texture. Writes DIR/report.html (tables, plot, per scene each mode's error "
+      "picture against the truth and crops where the modes differ most, in DIR/pictures), DIR/report.md, "
+      "DIR/report.json and DIR/error_vs_time.png, and prints the fastest mode within --error-budget per scene. "
       "Exit 1 when a mode is outside the bound its scene states (bench.max_rmse) or has NaN/Inf pixels; a reference "
       "that did not converge is flagged in the report and warned about");
   cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
@@ -141,16 +171,15 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
                   "Ground-truth strata per axis of a pixel at most (default: the scene's bench.reference_max_axis, "
                   "else 256; caps extreme minification)")
       ->check(CLI::Range(1u, 4095u));
-  cmd->add_flag("--images", args->images, "Also write every image to DIR/images (PNG; the references also as EXR)");
+  cmd->add_flag("--images", args->images,
+                "Also write every image to DIR/images: each mode's and the reference's as PNG (sRGB) and EXR (linear), "
+                "and the coverage mask");
+  cmd->add_option("--error-budget", args->error_budget,
+                  "RMSE (linear light) a mode may have to count as good enough: the summary names the fastest mode "
+                  "within it per scene")
+      ->capture_default_str();
   addOverrideOptions(*cmd, args->overrides);
-  return [args, &global]() {
-    std::string line = "texfilter bench";
-    for (const auto& s : args->scenes) line += " " + s;
-    if (args->output_dir != "out/bench") line += " -o " + args->output_dir;
-    auto copy = *args;
-    copy.command_line = line;
-    return run(copy, global);
-  };
+  return [args, &global]() { return run(*args, global); };
 }
 
 }  // namespace tf

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 namespace tf {
@@ -41,21 +42,63 @@ std::string samplesLine(const ReferenceImage& ref) {
   return s.str();
 }
 
+std::string summaryMarkdown(const BenchSummary& summary, size_t scene_count) {
+  std::ostringstream md;
+  md << "## Which filter should I use?\n\n";
+  md << "The fastest mode per scene whose RMSE is within " << fmt("%.4g", summary.error_budget)
+     << " (`--error-budget`), and how many of the " << scene_count
+     << " scenes each mode is on the Pareto frontier of (no other mode both at most as slow and at most as wrong).\n\n";
+  md << "| scene | fastest within the budget | time ms | RMSE |\n|---|---|---|---|\n";
+  for (const auto& c : summary.choices) {
+    if (c.mode)
+      md << "| " << c.scene << " | " << *c.mode << " | " << fmt("%.3f", c.time_ms) << " | " << fmt("%.5f", c.rmse)
+         << " |\n";
+    else
+      md << "| " << c.scene << " | none (most accurate: " << c.most_accurate << ") | - | "
+         << fmt("%.5f", c.best_rmse) << " |\n";
+  }
+  md << "\n| mode | kind | on the frontier in |\n|---|---|---|\n";
+  for (const auto& c : summary.frontier)
+    md << "| " << c.mode << " | " << c.family << " | " << c.frontier_scenes << " of " << c.scenes << " scenes |\n";
+  md << "\n";
+  return md.str();
+}
+
+nlohmann::json summaryJson(const BenchSummary& summary) {
+  nlohmann::json frontier = nlohmann::json::array();
+  for (const auto& c : summary.frontier)
+    frontier.push_back(
+        {{"mode", c.mode}, {"family", c.family}, {"frontier_scenes", c.frontier_scenes}, {"scenes", c.scenes}});
+  nlohmann::json choices = nlohmann::json::array();
+  for (const auto& c : summary.choices)
+    choices.push_back({{"scene", c.scene},
+                       {"mode", c.mode ? nlohmann::json(*c.mode) : nlohmann::json(nullptr)},
+                       {"time_ms", c.mode ? number(c.time_ms) : nlohmann::json(nullptr)},
+                       {"rmse", c.mode ? number(c.rmse) : nlohmann::json(nullptr)},
+                       {"most_accurate", c.most_accurate},
+                       {"best_rmse", number(c.best_rmse)}});
+  return {{"error_budget", summary.error_budget}, {"pareto_frontier", frontier}, {"fastest_within_budget", choices}};
+}
+
 }  // namespace
 
 std::filesystem::path plotScriptPath() { return std::filesystem::path(TEXFILTER_SOURCE_DIR) / "tools" / "plot_error_vs_time.py"; }
+std::filesystem::path errorMapScriptPath() { return std::filesystem::path(TEXFILTER_SOURCE_DIR) / "tools" / "plot_error_maps.py"; }
 
 std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunInfo& info) {
   std::ostringstream md;
   md << "# texfilter bench\n\n";
-  md << "Device: " << info.device << ". Errors in linear light against the ground truth (the box-filtered "
+  md << "Device: " << info.run.device << ". Errors in linear light against the ground truth (the box-filtered "
      << "integral of level 0, bilinear, over each pixel's pre-image, by stratified supersampling), over the pixels an "
      << "object covers; scenes rendered unlit. Times: one warm-up, then the median of " << info.runs
      << " runs taken round-robin over the modes (so a change in the machine's load falls on all of them); GPU = timestamps around the draw, wall = submit to fence (incl. the image copy); the CPU peer "
      << "(OpenImageIO) has wall clock only, on " << info.peer_threads << " threads. Tables are sorted by time (GPU for "
      << "device modes, wall for the CPU peer); ns/pixel divides it by the covered pixels. Extra memory: beyond the "
      << "base texture (level 0).\n\n";
-  if (!info.command.empty()) md << "Command: `" << info.command << "`\n\n";
+  md << runInfoMarkdown(info.run) << "\n";
+  md << "Pictures: report.html (open it in a browser) shows the tables with the plot"
+     << (info.plot.empty() ? "" : " (" + info.plot + ")")
+     << " and, per scene, each mode's error against the truth and enlarged crops where the modes differ most.\n\n";
 
   md << "| scene | result | reference K vs 4K RMSE | best RMSE | converged | modes outside their bound or with "
         "NaN/Inf |\n";
@@ -70,9 +113,15 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
        << (failing.empty() ? "-" : failing) << " |\n";
   }
   md << "\n";
+  md << summaryMarkdown(summarizeBench(scenes, info.error_budget), scenes.size());
 
   for (const auto& s : scenes) {
     md << "## " << s.scene << "\n\n";
+    auto pictures = info.pictures.find(s.scene);
+    if (pictures != info.pictures.end())
+      md << "Pictures: [error per mode](" << pictures->second.error_map << "), [signed error]("
+         << pictures->second.signed_map << "), [crops where the modes differ most](" << pictures->second.crops
+         << ").\n\n";
     md << "`" << s.file << "`, " << s.width << "x" << s.height << ", " << s.reference.covered_pixels
        << " covered pixels, base texture " << s.base_bytes << " bytes; footprints: longest axis "
        << fmt("%.4g", s.max_major_texels) << " texels, anisotropy up to " << fmt("%.4g", s.max_anisotropy) << ", "
@@ -105,10 +154,14 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
 
 nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunInfo& info) {
   nlohmann::json root;
-  root["device"] = info.device;
+  root["run"] = runInfoJson(info.run);
+  root["device"] = info.run.device;
   root["runs"] = info.runs;
   root["peer_threads"] = info.peer_threads;
-  root["command"] = info.command;
+  root["command"] = info.run.command_line;
+  root["plot"] = info.plot.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.plot);
+  root["images_dir"] = info.images_dir.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.images_dir);
+  root["summary"] = summaryJson(summarizeBench(scenes, info.error_budget));
   root["convergence_fraction"] = kConvergenceFraction;
   root["convergence_floor"] = kConvergenceFloor;
   nlohmann::json list = nlohmann::json::array();
@@ -163,17 +216,28 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
                        {"pass", r.pass}});
     }
     scene["modes"] = modes;
+    auto pictures = info.pictures.find(s.scene);
+    scene["pictures"] = pictures == info.pictures.end()
+                            ? nlohmann::json(nullptr)
+                            : nlohmann::json{{"error_map", pictures->second.error_map},
+                                             {"signed_map", pictures->second.signed_map},
+                                             {"crops", pictures->second.crops},
+                                             {"layout", pictures->second.layout}};
     list.push_back(scene);
   }
   root["scenes"] = list;
   return root;
 }
 
-std::string plotErrorVsTime(const std::filesystem::path& json_file, const std::filesystem::path& png_file) {
+namespace {
+
+// Runs `script` with `args` under the plotting interpreter; "" on success, else why not and the
+// command to run by hand (the last line the script printed says what went wrong).
+std::string runPlotScript(const std::filesystem::path& script, const std::vector<std::string>& args) {
   const char* env = std::getenv("TEXFILTER_PLOT_PYTHON");
   const std::string python = env && *env ? env : kPlotPython;
-  const std::string command = python + " " + shellQuote(plotScriptPath().string()) + " " +
-                              shellQuote(json_file.string()) + " " + shellQuote(png_file.string());
+  std::string command = python + " " + shellQuote(script.string());
+  for (const auto& arg : args) command += " " + shellQuote(arg);
   std::error_code ec;
   if (!std::filesystem::exists(python, ec))
     return python + " not found (install python3-matplotlib: tools/deps.sh); to plot later: " + command;
@@ -189,6 +253,52 @@ std::string plotErrorVsTime(const std::filesystem::path& json_file, const std::f
   auto last_newline = output.rfind('\n');
   std::string last_line = last_newline == std::string::npos ? output : output.substr(last_newline + 1);
   return "the plotting script failed (" + last_line + "); to plot later: " + command;
+}
+
+}  // namespace
+
+std::string plotErrorVsTime(const std::filesystem::path& json_file, const std::filesystem::path& png_file) {
+  return runPlotScript(plotScriptPath(), {json_file.string(), png_file.string()});
+}
+
+std::string plotErrorMaps(const std::filesystem::path& json_file, const std::filesystem::path& exr_dir,
+                          const std::filesystem::path& out_dir) {
+  return runPlotScript(errorMapScriptPath(), {json_file.string(), exr_dir.string(), out_dir.string()});
+}
+
+std::optional<ScenePictures> readScenePictures(const std::filesystem::path& report_dir, const std::filesystem::path& dir,
+                                               const std::string& scene) {
+  std::ifstream in(report_dir / dir / (scene + "-pictures.json"));
+  if (!in) return std::nullopt;
+  ScenePictures pictures;
+  try {
+    pictures.layout = nlohmann::json::parse(in);
+    auto file = [&](const char* key) { return (dir / pictures.layout.at(key).at("file").get<std::string>()).string(); };
+    pictures.error_map = file("error_map");
+    pictures.signed_map = file("signed_map");
+    pictures.crops = file("crops");
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+  for (const auto& f : {pictures.error_map, pictures.signed_map, pictures.crops})
+    if (!std::filesystem::exists(report_dir / f)) return std::nullopt;
+  return pictures;
+}
+
+std::string benchSummaryText(const BenchSummary& summary) {
+  std::ostringstream out;
+  out << "on the Pareto frontier (no mode both faster and more accurate), scenes:";
+  for (const auto& c : summary.frontier)
+    if (c.frontier_scenes) out << " " << c.mode << " " << c.frontier_scenes << "/" << c.scenes;
+  out << "\nfastest mode within RMSE " << fmt("%.4g", summary.error_budget) << " (--error-budget):\n";
+  for (const auto& c : summary.choices) {
+    out << "  " << c.scene << ": ";
+    if (c.mode)
+      out << *c.mode << " (" << fmt("%.3f", c.time_ms) << " ms, RMSE " << fmt("%.5f", c.rmse) << ")\n";
+    else
+      out << "none; the most accurate is " << c.most_accurate << " (RMSE " << fmt("%.5f", c.best_rmse) << ")\n";
+  }
+  return out.str();
 }
 
 }  // namespace tf

@@ -127,6 +127,11 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
   if (options.on_image) {
     options.on_image("reference", ref.width, ref.height, ref.rgba);
     options.on_image("reference-K", ref.width, ref.height, ref.first_pass);
+    // The pixels the errors are taken over (1 where an object covers the pixel), for pictures of them.
+    std::vector<float> coverage(mask.size() * 4, 1.0f);
+    for (size_t p = 0; p < mask.size(); ++p)
+      for (int c = 0; c < 3; ++c) coverage[p * 4 + c] = mask[p] ? 1.0f : 0.0f;
+    options.on_image("coverage", g.width, g.height, coverage);
   }
 
   // Warm-up and scoring: one render of every mode (pipelines, caches; renders are deterministic,

@@ -38,7 +38,8 @@ struct BenchOptions {
   std::filesystem::path work_dir = std::filesystem::temp_directory_path();  // the peer's texture files
   std::ostream* progress = nullptr;         // progress bar (a terminal)
   std::ostream* log = nullptr;              // one line per step
-  // Receives every image (the reference as "reference", each mode by name), e.g. to write it.
+  // Receives every image (the reference as "reference", its first pass as "reference-K", the
+  // coverage mask as "coverage", each mode by name), e.g. to write it.
   std::function<void(const std::string& name, uint32_t width, uint32_t height, const std::vector<float>& rgba)> on_image;
 };
 

@@ -1,0 +1,44 @@
+// The benchmark's answer across scenes to "which filter should I use?": how many scenes each mode
+// is on the Pareto frontier of (no other mode both at most as slow and at most as wrong, one of
+// them strictly), and per scene the fastest mode whose RMSE is within an error budget.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eval/filter_bench.h"
+
+namespace tf {
+
+inline constexpr double kDefaultErrorBudget = 0.02;  // RMSE in linear light, about 5/255 near mid-grey
+
+struct FrontierCount {
+  std::string mode;
+  std::string family;
+  int frontier_scenes = 0;  // scenes where it is on the frontier
+  int scenes = 0;           // scenes that ran it
+};
+
+struct BudgetChoice {
+  std::string scene;
+  std::optional<std::string> mode;  // the fastest within the budget; none when no mode meets it
+  double time_ms = 0;
+  double rmse = 0;
+  std::string most_accurate;  // the mode with the lowest RMSE, for when none meets the budget
+  double best_rmse = 0;
+};
+
+struct BenchSummary {
+  double error_budget = kDefaultErrorBudget;
+  std::vector<FrontierCount> frontier;  // most frontier scenes first, then by name
+  std::vector<BudgetChoice> choices;    // in scene order
+};
+
+// A mode takes part when its RMSE and time are finite and it has no NaN/Inf pixels.
+BenchSummary summarizeBench(const std::vector<SceneBench>& scenes, double error_budget);
+
+// The modes of `scene` on its Pareto frontier, fastest first.
+std::vector<const ModeResult*> paretoFrontier(const SceneBench& scene);
+
+}  // namespace tf
