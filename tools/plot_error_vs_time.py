@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Error against time for `texfilter bench`: one panel per scene, one point per mode (RMSE
 against the ground truth over its time, both on log axes), the Pareto frontier (no other mode is
-both faster and more accurate) drawn as a step line, the scene's bound as a dotted line, and the
+both faster and more accurate) drawn as a step line, the scene's bound as a dotted line (a red
+bar above each point where modes have bounds of their own), and the
 band below the reference's own K vs 4K error (errors there are not resolved) shaded; hardware,
 custom and CPU-peer modes told apart by marker and colour. Labels are placed where they overlap
 no other label and no point (greedy, with a leader line when moved away). Points far above the
@@ -130,7 +131,7 @@ def draw_scene(ax, scene):
     ax.set_yscale("log")
     ax.set_ylim(low, high)
     floor = low * 1.05
-    plotted = []
+    plotted, bound_marks = [], []
     for mode in scene["modes"]:
         t, e = mode.get("time_ms"), mode.get("rmse")
         if not (usable(t) and usable(e)) or t <= 0:
@@ -153,13 +154,22 @@ def draw_scene(ax, scene):
     if frontier:
         ax.step([p[0] for p in frontier], [min(p[1], high) for p in frontier], where="post", color="gray",
                 linestyle="--", linewidth=1, zorder=2)
-    for b in bounds:
-        if low < b < high:
-            applies = [m["mode"] for m in scene["modes"] if m.get("max_rmse") == b]
-            ax.axhline(b, color="#b00000", linestyle=":", linewidth=1.2, zorder=1)
-            text = f"bound {b:.3g}" + ("" if len(applies) == len(scene["modes"]) else f" ({len(applies)} modes)")
-            ax.text(0.995, b, text, transform=ax.get_yaxis_transform(), ha="right", va="bottom", fontsize=7,
-                    color="#b00000")
+    if len(bounds) == 1 and all(m.get("max_rmse") == bounds[0] for m in scene["modes"]):
+        # One bound for every mode: a line across the panel.
+        if low < bounds[0] < high:
+            ax.axhline(bounds[0], color="#b00000", linestyle=":", linewidth=1.2, zorder=1)
+            ax.text(0.995, bounds[0], f"bound {bounds[0]:.3g}", transform=ax.get_yaxis_transform(), ha="right",
+                    va="bottom", fontsize=7, color="#b00000")
+    else:
+        # A bound per mode: a red bar above each point at its bound, joined to it by a dotted line.
+        for mode in scene["modes"]:
+            t, b, e = mode.get("time_ms"), mode.get("max_rmse"), mode.get("rmse")
+            if usable(t) and t > 0 and usable(b) and low < b < high:
+                ax.scatter([t], [b], marker="_", color="#b00000", s=120, linewidths=1.6, zorder=3)
+                if usable(e):
+                    ax.plot([t, t], [max(min(e, high), floor), b], color="#b00000", linestyle=":", linewidth=0.7,
+                            zorder=1)
+                bound_marks.append((t, b))
     k = scene.get("reference", {}).get("k_vs_4k_rmse")
     if usable(k) and k > low:
         ax.axhspan(low, min(k, high), color="#999999", alpha=0.15, zorder=0, linewidth=0)
@@ -183,14 +193,14 @@ def draw_scene(ax, scene):
     ax.set_title(f"{title}\n{scene['width']}x{scene['height']}, reference K vs 4K RMSE "
                  f"{ref.get('k_vs_4k_rmse', float('nan')):.2g}", fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
-    return items, plotted
+    return items, plotted + bound_marks
 
 
-def label_scene(ax, renderer, items, plotted):
+def label_scene(ax, renderer, items, marks):
     from matplotlib.transforms import Bbox
 
     marker_boxes = []
-    for t, y in plotted:
+    for t, y in marks:
         cx, cy = ax.transData.transform((t, y))
         marker_boxes.append(Bbox([[cx - 5, cy - 5], [cx + 5, cy + 5]]))
     return place_labels(ax, renderer, items, marker_boxes)
@@ -228,7 +238,9 @@ def main(argv):
                       color=STYLE.get(f, STYLE["custom"])["color"], label=STYLE.get(f, STYLE["custom"])["label"])
                for f in families]
     handles += [Line2D([], [], color="gray", linestyle="--", label="Pareto frontier"),
-                Line2D([], [], color="#b00000", linestyle=":", label="the scene's bound (max RMSE)"),
+                Line2D([], [], color="#b00000", linestyle=":", label="the scene's bound (max RMSE), for all modes"),
+                Line2D([], [], color="#b00000", linestyle="none", marker="_", markersize=10, markeredgewidth=1.6,
+                       label="a mode's own bound"),
                 Patch(color="#999999", alpha=0.3, label="below the reference's K vs 4K error (not resolved)"),
                 Line2D([], [], linestyle="none", marker="^", color="white", markeredgecolor="black",
                        markersize=9, label=f"off scale (over {OUTLIER_FACTOR:.0f}x the median error)")]
