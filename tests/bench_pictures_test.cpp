@@ -147,8 +147,8 @@ TEST_F(BenchPictures, CropStripShowsTheTruthAroundTheWindowWhereTheModesDifferMo
   EXPECT_EQ(png.width, crops["width"].get<uint32_t>());
   EXPECT_EQ(png.height, crops["height"].get<uint32_t>());
   const int wx = crops["window"][0], wy = crops["window"][1], size = crops["window"][2], k = crops["scale"];
-  EXPECT_EQ(size, 12);  // a quarter of the shorter side
-  EXPECT_EQ(k, 20);     // enlarged to the 240-pixel target
+  EXPECT_EQ(size, 12);  // an eighth of the shorter side, 12 at least
+  EXPECT_EQ(k, 21);     // enlarged to the 256-pixel target
   ASSERT_LE(wx + size, 64);
   ASSERT_LE(wy + size, 48);
 
@@ -291,6 +291,19 @@ TEST(BenchPicturesCli, WithoutImagesThePicturesAreDrawnAndNoLinearImagesAreLeft)
   EXPECT_FALSE(fs::exists(dir / "out" / "images"));
   for (const auto& entry : fs::directory_iterator(dir / "out"))
     EXPECT_NE(entry.path().filename().string().rfind(".exr-", 0), 0u) << entry.path();
+
+  // Run again where the pictures cannot be drawn: the last run's must not stand in for them.
+  std::string command = "TEXFILTER_PLOT_PYTHON=/nonexistent/python3 " + std::string(TEXFILTER_CLI) + " bench " +
+                        scene.string() + " -o " + (dir / "out").string() +
+                        " --runs 1 --no-peer --reference-samples 16 > " + (dir / "log").string() + " 2>&1";
+  int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readFile(dir / "log");
+  EXPECT_NE(readFile(dir / "log").find("error pictures skipped"), std::string::npos) << readFile(dir / "log");
+  EXPECT_FALSE(fs::exists(dir / "out" / "pictures" / "checker-error.png"));
+  EXPECT_TRUE(readJson(dir / "out" / "report.json")["scenes"][0]["pictures"].is_null());
+  const std::string html = readFile(dir / "out" / "report.html");
+  EXPECT_EQ(html.find("<img"), std::string::npos) << "no plot and no pictures to show";
+  EXPECT_NE(html.find("No error pictures for this scene"), std::string::npos);
 }
 
 TEST(BenchPicturesCli, ErrorBudgetMustBePositive) {
@@ -302,17 +315,18 @@ TEST(BenchPicturesCli, ErrorBudgetMustBePositive) {
   EXPECT_FALSE(fs::exists(dir / "out" / "report.json"));
 }
 
-// A crowded scene (modes at nearly the same time and error) and an outlier 100x the others: the
-// plot is at least 1200 px wide, no two labels overlap, and the outlier is marked off scale.
+// A crowded scene (a grid of modes closer together than their labels are long) and an outlier 100x
+// the others: the plot is at least 1200 px wide, no two labels overlap as saved (placing them by
+// boxes not yet moved to their points overlapped 7 pairs), and the outlier is marked off scale.
 TEST(BenchPlot, LabelsNeverOverlapAndOutliersAreMarkedOffScale) {
   TempDir dir;
   nlohmann::json modes = nlohmann::json::array();
   const char* families[] = {"hardware", "custom", "cpu"};
-  for (int i = 0; i < 12; ++i)
+  for (int i = 0; i < 16; ++i)  // a 4x4 grid of points closer together than their labels are long
     modes.push_back({{"mode", "mode-" + std::to_string(i)},
                      {"family", families[i % 3]},
-                     {"time_ms", 1.0 + 0.01 * i},
-                     {"rmse", 0.02 + 0.0002 * i},
+                     {"time_ms", std::pow(1.25, i % 4)},
+                     {"rmse", 0.02 * std::pow(1.3, i / 4)},
                      {"max_rmse", 0.05},
                      {"pass", true}});
   modes.push_back(
@@ -331,7 +345,7 @@ TEST(BenchPlot, LabelsNeverOverlapAndOutliersAreMarkedOffScale) {
   nlohmann::json labels = readJson(dir / "labels.json");
   ASSERT_EQ(labels["labels"].size(), 2u);
   for (const auto& s : labels["labels"]) {
-    ASSERT_EQ(s["labels"].size(), 13u);
+    ASSERT_EQ(s["labels"].size(), 17u);
     bool outlier_marked = false;
     for (size_t i = 0; i < s["labels"].size(); ++i) {
       const auto& a = s["labels"][i];

@@ -9,8 +9,9 @@ coverage mask and every mode's image), one set per scene of report.json:
                     pixels no object covers are grey, NaN/Inf pixels magenta.
   SCENE-signed.png  the same panels of the signed error (mean over R, G, B of mode - truth) on a
                     diverging map (blue: darker than the truth, red: brighter), symmetric scale.
-  SCENE-crops.png   a thumbnail of the truth with a box around the window where the modes differ
-                    most (the largest spread, over the modes, of the mean error in the window),
+  SCENE-crops.png   a thumbnail of the truth with a box around the window (an eighth of the shorter
+                    side, 12 to 64 pixels) where the modes differ most (the largest spread, over
+                    the modes, of the mean error in the window),
                     then that window of the truth and of each mode, enlarged with nearest neighbour.
   SCENE-pictures.json  where each panel lies in those PNGs (pixels), the RMSE computed here,
                     the colour scale and the crop window, for the HTML report and the tests.
@@ -24,10 +25,11 @@ import json
 import math
 import os
 import sys
+import textwrap
 
 DPI = 100
 PANEL_TARGET = 360   # longest side of an error panel, pixels
-CROP_TARGET = 240    # side of an enlarged crop panel, pixels
+CROP_TARGET = 256    # side of an enlarged crop panel, pixels
 TITLE_H = 40         # title band above each panel
 MARGIN = 14
 HEADER_H = 46        # figure title
@@ -131,7 +133,7 @@ def crops_figure(plt, np, scene, modes, images, reference, covered, errors):
     from matplotlib.patches import Rectangle
 
     height, width = covered.shape
-    size = max(4, min(128, min(width, height) // 4))
+    size = max(4, min(min(width, height), max(12, min(64, min(width, height) // 8))))
     x0, y0 = crop_window(np, [errors[m["mode"]] for m in modes], covered, size)
     k = max(1, CROP_TARGET // size)
     cw = size * k
@@ -143,9 +145,10 @@ def crops_figure(plt, np, scene, modes, images, reference, covered, errors):
     fig_w = MARGIN + cols * (cell_w + MARGIN)
     fig_h = HEADER_H + rows * (TITLE_H + cell_h + MARGIN)
     fig = plt.figure(figsize=(fig_w / DPI, fig_h / DPI), dpi=DPI)
-    fig.text(MARGIN / fig_w, 1 - 14 / fig_h,
-             f"{scene['scene']}: the {size}x{size} window at ({x0}, {y0}) where the modes differ most, "
-             f"enlarged {k}x (nearest neighbour); sRGB display of linear light", fontsize=11, va="top")
+    title = (f"{scene['scene']}: the {size}x{size} window at ({x0}, {y0}) where the modes differ most, "
+             f"enlarged {k}x (nearest neighbour); sRGB display of linear light")
+    fig.text(MARGIN / fig_w, 1 - 8 / fig_h, "\n".join(textwrap.wrap(title, max(40, (fig_w - 2 * MARGIN) // 8))),
+             fontsize=10, va="top")
     window = (slice(y0, y0 + size), slice(x0, x0 + size))
     panels = []
     for index, label in enumerate(labels):

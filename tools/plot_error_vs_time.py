@@ -10,7 +10,8 @@ others (over 30 times the median error) are drawn at the top edge as arrows with
 they do not squeeze the good modes against the axis.
 
 Usage: /usr/bin/python3 tools/plot_error_vs_time.py report.json error_vs_time.png [labels.json]
-labels.json, when given, receives every label's text and box in pixels (the tests check that no two overlap).
+labels.json, when given, receives every label's text and its box in pixels as saved (the tests check that
+no two overlap).
 Needs matplotlib (Debian: python3-matplotlib, installed by tools/deps.sh). Exit 3 without it.
 """
 import json
@@ -79,14 +80,14 @@ def text_box(note, renderer):
 def place_labels(ax, renderer, items, obstacles):
     """Greedy label placement: for each (x, y, text, color) in display order, the first offset
     around the point (nearest first) whose box overlaps no placed label, no point and stays inside
-    the axes; the least overlapping one when none is free. Returns the labels' boxes as drawn."""
+    the axes; the least overlapping one when none is free. Returns the labels."""
     from matplotlib.transforms import Bbox
 
     offsets = []
     for radius in (1, 2, 3, 4, 6, 8):
         for dx, dy in ((1, 0.6), (1, -1.4), (-1, 0.6), (-1, -1.4), (0, 1.4), (0, -2.4), (1.6, -0.4), (-1.6, -0.4)):
             offsets.append((dx * 7 * radius, dy * 7 * radius))
-    placed, drawn = [], []  # the boxes with a margin (for the placement), and as drawn
+    placed, notes = [], []  # the boxes with a margin (for the placement), and the labels
     axes_box = ax.get_window_extent(renderer)
     for x, y, text, color in items:
         best = None
@@ -118,8 +119,8 @@ def place_labels(ax, renderer, items, obstacles):
                                arrowprops=dict(arrowstyle="-", color="gray", linewidth=0.6, shrinkA=0, shrinkB=3))
             box = text_box(note, renderer).expanded(1.05, 1.15)
         placed.append(box)
-        drawn.append(Bbox(text_box(note, renderer).get_points()))
-    return drawn
+        notes.append(note)
+    return notes
 
 
 def draw_scene(ax, scene):
@@ -259,14 +260,20 @@ def main(argv):
     renderer = fig.canvas.get_renderer()
     labels = []
     for index, scene in enumerate(scenes):
-        boxes = label_scene(axes[index // cols][index % cols], renderer, *drawn[index])
-        texts = [item[2] for item in drawn[index][0]]
-        labels.append({"scene": scene["scene"],
-                       "labels": [{"text": t, "box": [b.x0, b.y0, b.x1, b.y1]} for t, b in zip(texts, boxes)]})
+        labels.append((scene["scene"], label_scene(axes[index // cols][index % cols], renderer, *drawn[index])))
     fig.savefig(argv[2], dpi=DPI)
     if len(argv) == 4:
+        # The boxes as the saved figure drew them (not as the placement predicted them).
+        from matplotlib.text import Text
+
+        layout = [{"scene": name, "labels": [{"text": n.get_text(), "box": list(Text.get_window_extent(n).bounds)}
+                                             for n in notes]} for name, notes in labels]
+        for scene in layout:
+            for label in scene["labels"]:
+                x, y, w, h = label["box"]
+                label["box"] = [x, y, x + w, y + h]
         with open(argv[3], "w", encoding="utf-8") as f:
-            json.dump({"width": fig.canvas.get_width_height()[0], "labels": labels}, f, indent=1)
+            json.dump({"width": fig.canvas.get_width_height()[0], "labels": layout}, f, indent=1)
     return 0
 
 

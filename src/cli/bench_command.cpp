@@ -37,6 +37,15 @@ struct BenchArgs {
   SceneOverrides overrides;
 };
 
+// Removes a folder (with what is in it) when the command ends, however it ends; nothing for an empty path.
+struct RemoveOnExit {
+  std::filesystem::path path;
+  ~RemoveOnExit() {
+    std::error_code ec;
+    if (!path.empty()) std::filesystem::remove_all(path, ec);
+  }
+};
+
 std::string row(const SceneBench& s, const ModeResult& r) {
   char line[512];
   std::snprintf(line, sizeof(line), "%-22s %-20s %-8s %10.3f %10.3f %9.5f %7.2f %8.4f %7llu  %s", s.scene.c_str(),
@@ -57,7 +66,14 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   // in a hidden folder removed once the pictures are drawn.
   const std::filesystem::path exr_dir = args.images ? dir / "images" : dir / (".exr-" + std::to_string(::getpid()));
   ensureWritableDirectory(exr_dir);
+  const RemoveOnExit remove_exr_dir{args.images ? std::filesystem::path() : exr_dir};
   ensureWritableDirectory(dir / "pictures");
+  // A previous run's pictures of these scenes must not stand in for this run's if drawing fails.
+  for (const auto& scene : scenes)
+    for (const char* suffix : {"-error.png", "-signed.png", "-crops.png", "-pictures.json"}) {
+      std::error_code ec;
+      std::filesystem::remove(dir / "pictures" / (scene.name + suffix), ec);
+    }
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
 
@@ -119,10 +135,6 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   std::string plot_skipped = plotErrorVsTime(dir / "report.json", dir / "error_vs_time.png");
   if (plot_skipped.empty()) info.plot = "error_vs_time.png";
   std::string maps_skipped = plotErrorMaps(dir / "report.json", exr_dir, dir / "pictures");
-  if (!args.images) {
-    std::error_code ec;
-    std::filesystem::remove_all(exr_dir, ec);
-  }
   for (const auto& s : results)
     if (auto pictures = readScenePictures(dir, "pictures", s.scene)) info.pictures[s.scene] = *pictures;
   writeTextAtomically(dir / "report.json", benchJson(results, info).dump(2) + "\n");

@@ -287,9 +287,13 @@ std::optional<ScenePictures> readScenePictures(const std::filesystem::path& repo
 
 std::string benchSummaryText(const BenchSummary& summary) {
   std::ostringstream out;
-  out << "on the Pareto frontier (no mode both faster and more accurate), scenes:";
+  out << "on the Pareto frontier (no other mode both faster and more accurate), in how many scenes:";
+  const char* separator = " ";
   for (const auto& c : summary.frontier)
-    if (c.frontier_scenes) out << " " << c.mode << " " << c.frontier_scenes << "/" << c.scenes;
+    if (c.frontier_scenes) {
+      out << separator << c.mode << " " << c.frontier_scenes << " of " << c.scenes;
+      separator = ", ";
+    }
   out << "\nfastest mode within RMSE " << fmt("%.4g", summary.error_budget) << " (--error-budget):\n";
   for (const auto& c : summary.choices) {
     out << "  " << c.scene << ": ";
