@@ -123,7 +123,8 @@ def place_labels(ax, renderer, items, obstacles):
     return notes
 
 
-def draw_scene(ax, scene):
+def draw_scene(ax, scene, used):
+    """Draws one panel; adds to `used` the legend entries it needs (bound, bars, band, off scale)."""
     points, items = [], []
     errors = [m["rmse"] for m in scene["modes"] if usable(m.get("rmse")) and usable(m.get("time_ms"))]
     bounds = sorted({m["max_rmse"] for m in scene["modes"] if usable(m.get("max_rmse"))})
@@ -144,6 +145,7 @@ def draw_scene(ax, scene):
             y = high / 1.12
             ax.scatter([t], [y], marker="^", color=style["color"], s=90, zorder=4, edgecolors="black", linewidths=0.8)
             label += f" {e:.3g}, off scale"
+            used.add("off scale")
         else:
             y = max(e, floor)
             ax.scatter([t], [y], marker=style["marker"], color=style["color"], s=40, zorder=4,
@@ -159,6 +161,7 @@ def draw_scene(ax, scene):
         # One bound for every mode: a line across the panel.
         if low < bounds[0] < high:
             ax.axhline(bounds[0], color="#b00000", linestyle=":", linewidth=1.2, zorder=1)
+            used.add("bound")
             ax.text(0.995, bounds[0], f"bound {bounds[0]:.3g}", transform=ax.get_yaxis_transform(), ha="right",
                     va="bottom", fontsize=7, color="#b00000")
     else:
@@ -167,6 +170,7 @@ def draw_scene(ax, scene):
             t, b, e = mode.get("time_ms"), mode.get("max_rmse"), mode.get("rmse")
             if usable(t) and t > 0 and usable(b) and low < b < high:
                 ax.scatter([t], [b], marker="_", color="#b00000", s=120, linewidths=1.6, zorder=3)
+                used.add("bars")
                 if usable(e):
                     ax.plot([t, t], [max(min(e, high), floor), b], color="#b00000", linestyle=":", linewidth=0.7,
                             zorder=1)
@@ -174,6 +178,7 @@ def draw_scene(ax, scene):
     k = scene.get("reference", {}).get("k_vs_4k_rmse")
     if usable(k) and k > low:
         ax.axhspan(low, min(k, high), color="#999999", alpha=0.15, zorder=0, linewidth=0)
+        used.add("band")
     if plotted:
         ts = [p[0] for p in plotted]
         ax.set_xlim(min(ts) / 2.2, max(ts) * 2.2)
@@ -182,7 +187,7 @@ def draw_scene(ax, scene):
     # Plain numbers at 1, 2 and 5 of each decade: a range of a decade or two still has labels.
     from matplotlib.ticker import FuncFormatter, LogLocator
 
-    plain = FuncFormatter(lambda v, _: f"{v:.3g}")
+    plain = FuncFormatter(lambda v, _: f"{v:.0f}" if v >= 1000 else f"{v:.3g}")
     for axis in (ax.xaxis, ax.yaxis):
         axis.set_major_formatter(plain)
         axis.set_minor_locator(LogLocator(subs=(2.0, 5.0)))
@@ -238,21 +243,25 @@ def main(argv):
     handles = [Line2D([], [], linestyle="none", marker=STYLE.get(f, STYLE["custom"])["marker"],
                       color=STYLE.get(f, STYLE["custom"])["color"], label=STYLE.get(f, STYLE["custom"])["label"])
                for f in families]
-    handles += [Line2D([], [], color="gray", linestyle="--", label="Pareto frontier"),
-                Line2D([], [], color="#b00000", linestyle=":", label="the scene's bound (max RMSE), for all modes"),
-                Line2D([], [], color="#b00000", linestyle="none", marker="_", markersize=10, markeredgewidth=1.6,
+    for index in range(len(scenes), rows * cols):
+        axes[index // cols][index % cols].axis("off")
+    used = set()
+    drawn = [draw_scene(axes[i // cols][i % cols], scene, used) for i, scene in enumerate(scenes)]
+    optional = {
+        "bound": Line2D([], [], color="#b00000", linestyle=":", label="the scene's bound (max RMSE), for all modes"),
+        "bars": Line2D([], [], color="#b00000", linestyle="none", marker="_", markersize=10, markeredgewidth=1.6,
                        label="a mode's own bound"),
-                Patch(color="#999999", alpha=0.3, label="below the reference's K vs 4K error (not resolved)"),
-                Line2D([], [], linestyle="none", marker="^", color="white", markeredgecolor="black",
-                       markersize=9, label=f"off scale (over {OUTLIER_FACTOR:.0f}x the median error)")]
+        "band": Patch(color="#999999", alpha=0.3, label="below the reference's K vs 4K error (not resolved)"),
+        "off scale": Line2D([], [], linestyle="none", marker="^", color="white", markeredgecolor="black",
+                            markersize=9, label=f"off scale (over {OUTLIER_FACTOR:.0f}x the median error)"),
+    }
+    handles += [Line2D([], [], color="gray", linestyle="--", label="Pareto frontier")]
+    handles += [handle for key, handle in optional.items() if key in used]
     # The legend in a strip of its own at the bottom, outside the panels' layout.
     legend_h = 0.55 / (PANEL_H * rows + 0.9)
     fig.get_layout_engine().set(rect=(0, legend_h, 1, 1 - legend_h))
     fig.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, 0), ncol=min(len(handles), 4), fontsize=8,
                frameon=False)
-    for index in range(len(scenes), rows * cols):
-        axes[index // cols][index % cols].axis("off")
-    drawn = [draw_scene(axes[i // cols][i % cols], scene) for i, scene in enumerate(scenes)]
     # Layout first (constrained layout settles the axes around titles and ticks), then the labels
     # against the final geometry.
     fig.canvas.draw()
