@@ -65,6 +65,18 @@ set_property(SOURCE src/vk/shader_compiler.cpp APPEND PROPERTY COMPILE_DEFINITIO
   TEXFILTER_SHADER_DIR="${TEXFILTER_SHADER_DIR}")
 set_property(SOURCE src/eval/bench_report.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TEXFILTER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The git commit reports and image metadata name: written at every build into a header that only
+# run_info.cpp includes (and rewritten only when it changed).
+set(TEXFILTER_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(git_commit
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${TEXFILTER_GENERATED_DIR}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${TEXFILTER_GENERATED_DIR}/git_commit.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_describe.cmake
+  BYPRODUCTS ${TEXFILTER_GENERATED_DIR}/git_commit.h
+  COMMENT "git describe"
+  VERBATIM)
+add_dependencies(texfilter_core git_commit)
+set_property(SOURCE src/eval/run_info.cpp APPEND PROPERTY INCLUDE_DIRECTORIES ${TEXFILTER_GENERATED_DIR})
 target_compile_options(texfilter_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(texfilter_core PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits

@@ -8,7 +8,10 @@
 #include <fstream>
 #include <regex>
 
+#include "eval/failure_index.h"
 #include "eval/golden.h"
+#include "eval/golden_failure.h"
+#include "eval/heat_map.h"
 #include "eval/image_writer.h"
 #include "test_util.h"
 
@@ -81,9 +84,7 @@ TEST_F(CheckTest, AChangedImageFailsWithTheActualImageTheDifferenceAndTheNumbers
       << r.output;
   EXPECT_NE(r.output.find("board.json"), std::string::npos) << "names the scene file: " << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "out" / "board-hw-trilinear-actual.png"));
-  Png8 diff = readPng8(dir_ / "out" / "board-hw-trilinear-diff.png");
-  EXPECT_EQ(diff.rgba[0], 255) << "a pixel beyond the tolerance is marked red";
-  EXPECT_EQ(diff.rgba[4 * 10 + 1], 0) << "an unchanged pixel is black";
+  EXPECT_NE(r.output.find("board-hw-trilinear-side-by-side.png"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "out" / "board-hw-nearest-actual.png")) << "the passing mode writes nothing";
   // A looser tolerance next to the goldens lets it pass; --update approves the render again.
   dir_.write("golden/board/tolerance.json", R"({"max_channel_difference": 6})");
@@ -126,6 +127,156 @@ TEST_F(CheckTest, ASizeMismatchFailsAndBadToleranceFilesAreBadInput) {
   auto corrupt = check();
   EXPECT_EQ(corrupt.exit_code, 2) << corrupt.output;
   EXPECT_NE(corrupt.output.find("hw-nearest.png"), std::string::npos) << corrupt.output;
+}
+
+TEST_F(CheckTest, AFailureShowsExpectedActualAndDifferenceSideBySideWithTheFailingPixelsBoxed) {
+  Png8 expected = readPng8(golden("hw-trilinear"));
+  for (uint32_t x = 20; x < 24; ++x) {  // pixels (20..23, 10) beyond 5/255
+    uint8_t& g = expected.rgba[(10 * 64 + x) * 4 + 1];
+    g = uint8_t(g > 128 ? g - 6 : g + 6);
+  }
+  writePngRgba8(golden("hw-trilinear"), expected.width, expected.height, expected.rgba);
+  ASSERT_EQ(check().exit_code, 1);
+  const Png8 actual = readPng8(dir_ / "out" / "board-hw-trilinear-actual.png");
+  const Png8 sheet = readPng8(dir_ / "out" / "board-hw-trilinear-side-by-side.png");
+  const uint32_t zoom = 4;  // 64 pixels wide: each pixel drawn as 4x4 to make a 256-pixel panel
+  ASSERT_EQ(sideBySideZoom(64), int(zoom));
+  ASSERT_EQ(sideBySideZoom(256), 1);
+  ASSERT_EQ(sheet.width, 3 * zoom * 64u) << "three panels of the image's width";
+  ASSERT_EQ(sheet.height, zoom * 48u + kColourBarHeight) << "the image's height and the captions with the colour bar";
+  EXPECT_EQ(readPng8(dir_ / "out" / "board-hw-trilinear-expected.png").rgba, expected.rgba)
+      << "the golden is copied beside the other pictures";
+  const uint32_t w = zoom * 64;
+  // Image pixel (x, y) of a panel, at the centre of its block.
+  auto at = [&](uint32_t panel, uint32_t x, uint32_t y) {
+    const uint8_t* p = &sheet.rgba[(size_t(y * zoom + 2) * sheet.width + panel * w + x * zoom + 2) * 4];
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  auto raw = [&](uint32_t x, uint32_t y) {
+    const uint8_t* p = &sheet.rgba[(size_t(y) * sheet.width + x) * 4];
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  auto pixel = [](const Png8& png, uint32_t x, uint32_t y) {
+    const uint8_t* p = &png.rgba[(size_t(y) * png.width + x) * 4];
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  auto bytes = [](std::array<float, 3> c) {
+    return std::array<int, 3>{int(std::lround(c[0] * 255)), int(std::lround(c[1] * 255)), int(std::lround(c[2] * 255))};
+  };
+  const std::array<int, 3> magenta{255, 0, 255};
+  // Each panel shows its image; an unchanged pixel is the bottom of the scale, the failing pixels
+  // (the largest difference) its top.
+  EXPECT_EQ(at(0, 30, 30), pixel(expected, 30, 30));
+  EXPECT_EQ(at(0, 21, 10), pixel(expected, 21, 10));
+  EXPECT_EQ(at(1, 30, 30), pixel(actual, 30, 30));
+  EXPECT_EQ(at(1, 21, 10), pixel(actual, 21, 10));
+  EXPECT_EQ(at(2, 30, 30), bytes(viridis(0.0)));
+  EXPECT_EQ(at(2, 21, 10), bytes(viridis(1.0)));
+  // The box around pixels (20..23, 10): output pixels 79..96 across, 39..44 down, magenta in each panel.
+  for (uint32_t panel = 0; panel < 3; ++panel) {
+    SCOPED_TRACE(panel);
+    EXPECT_EQ(raw(panel * w + 79, 39), magenta);
+    EXPECT_EQ(raw(panel * w + 96, 44), magenta);
+    EXPECT_EQ(raw(panel * w + 88, 44), magenta);
+    EXPECT_EQ(raw(panel * w + 79, 41), magenta);
+    EXPECT_NE(raw(panel * w + 88, 46), magenta);
+    EXPECT_NE(raw(panel * w + 98, 41), magenta);
+  }
+}
+
+// "Max error 0.0235294 @ (20, 10, G)  values are a, b, c, d vs e, f, g, h": the position, channel
+// and numbers, from idiff's or our output (idiff has "Max error  = ").
+struct WorstLine {
+  bool found = false;
+  double error = 0;
+  int x = -1, y = -1;
+  std::string channel;
+  std::vector<double> values;
+};
+
+WorstLine parseWorstLine(const std::string& output) {
+  WorstLine w;
+  std::smatch m;
+  if (!std::regex_search(output, m, std::regex(R"(Max error\s+=?\s*([0-9.e+-]+) @ \((\d+), (\d+), (\w)\)\s+values are ([^\n]*))")))
+    return w;
+  w.found = true;
+  w.error = std::stod(m[1]);
+  w.x = std::stoi(m[2]);
+  w.y = std::stoi(m[3]);
+  w.channel = m[4];
+  std::string values = m[5];
+  std::regex number(R"([0-9.e+-]+)");
+  for (auto it = std::sregex_iterator(values.begin(), values.end(), number); it != std::sregex_iterator(); ++it)
+    w.values.push_back(std::stod((*it)[0]));
+  return w;
+}
+
+TEST_F(CheckTest, TheWorstPixelIsPrintedWithIdiffsNumbers) {
+  if (std::system("idiff --help > /dev/null 2>&1") != 0) GTEST_SKIP() << "idiff (openimageio-tools) is not installed";
+  Png8 png = readPng8(golden("hw-nearest"));
+  for (size_t p = 0; p < 10; ++p) png.rgba[p * 4 + 2] = uint8_t(std::clamp(png.rgba[p * 4 + 2] + 9, 0, 255));
+  const size_t worst = 10 * 64 + 20;  // (20, 10), green, the one largest difference
+  png.rgba[worst * 4 + 1] = uint8_t(png.rgba[worst * 4 + 1] > 128 ? png.rgba[worst * 4 + 1] - 77 : png.rgba[worst * 4 + 1] + 77);
+  writePngRgba8(golden("hw-nearest"), png.width, png.height, png.rgba);
+  auto r = check();
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  WorstLine ours = parseWorstLine(r.output);
+  ASSERT_TRUE(ours.found) << r.output;
+  std::string command = "idiff -v '" + golden("hw-nearest").string() + "' '" +
+                        (dir_ / "out" / "board-hw-nearest-actual.png").string() + "' 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_TRUE(pipe);
+  char buffer[1024];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) output.append(buffer, n);
+  ::pclose(pipe);
+  WorstLine theirs = parseWorstLine(output);
+  ASSERT_TRUE(theirs.found) << output;
+  EXPECT_EQ(ours.x, 20);
+  EXPECT_EQ(ours.y, 10);
+  EXPECT_EQ(ours.channel, "G");
+  EXPECT_EQ(ours.x, theirs.x);
+  EXPECT_EQ(ours.y, theirs.y);
+  EXPECT_EQ(ours.channel, theirs.channel);
+  EXPECT_NEAR(ours.error, 77.0 / 255.0, 1e-6);
+  EXPECT_NEAR(ours.error, theirs.error, 1e-6);
+  ASSERT_EQ(ours.values.size(), 8u) << r.output;
+  ASSERT_EQ(theirs.values.size(), 8u) << output;
+  for (size_t i = 0; i < 8; ++i) EXPECT_NEAR(ours.values[i], theirs.values[i], 1e-6) << i;
+}
+
+TEST_F(CheckTest, TheIndexPageListsEveryFailureAndLinksOnlyFilesBesideIt) {
+  perturb("hw-nearest", 64 * 48, 40);
+  perturb("hw-trilinear", 10, 30);
+  auto r = check();
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const fs::path out = dir_ / "out";
+  EXPECT_NE(r.output.find((out / "index.html").string()), std::string::npos) << r.output;
+  const std::string html = readFile(out / "index.html");
+  for (const char* mode : {"hw-nearest", "hw-trilinear"}) {
+    EXPECT_NE(html.find(std::string("id=\"board-") + mode + "\""), std::string::npos) << mode;
+    EXPECT_NE(html.find(std::string("src=\"board-") + mode + "-side-by-side.png\""), std::string::npos) << mode;
+    EXPECT_NE(html.find(std::string("board-") + mode + "-actual.png"), std::string::npos) << mode;
+    EXPECT_NE(html.find(std::string("board-") + mode + "-expected.png"), std::string::npos) << mode;
+  }
+  EXPECT_NE(html.find("Max error"), std::string::npos);
+  // Every link and picture is a file in the same folder: the folder can be reviewed on its own.
+  std::regex link(R"re((?:href|src)="([^"]*)")re");
+  size_t links = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), link); it != std::sregex_iterator(); ++it, ++links) {
+    std::string target = (*it)[1];
+    EXPECT_EQ(target.find('/'), std::string::npos) << target;
+    EXPECT_TRUE(fs::is_regular_file(out / target)) << target;
+  }
+  EXPECT_GE(links, 2u * 5) << html;
+  EXPECT_EQ(html.find("http"), std::string::npos) << "nothing from the network";
+  // Fixed: the next run removes the failure's files and the index says there are none.
+  ASSERT_EQ(check("--update").exit_code, 0);
+  ASSERT_EQ(check().exit_code, 0);
+  EXPECT_FALSE(fs::exists(out / "board-hw-nearest-side-by-side.png"));
+  EXPECT_FALSE(fs::exists(out / ("board-hw-nearest" + std::string(kFailureRecordSuffix))));
+  EXPECT_NE(readFile(out / "index.html").find("No failures"), std::string::npos);
 }
 
 // idiff's own numbers for the same pair: its exit code (0 pass, 1 warn, 2 fail) and the count

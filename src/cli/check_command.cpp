@@ -13,8 +13,11 @@
 
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
+#include "eval/failure_index.h"
 #include "eval/golden.h"
+#include "eval/golden_failure.h"
 #include "eval/image_writer.h"
+#include "eval/run_info.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
 #include "vk/shader_library.h"
@@ -25,8 +28,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kDifferenceGain = 10;
 constexpr const char* kToleranceFile = "tolerance.json";
+
+// The files check writes for a failing image, by suffix after OUTPUT/<scene>-<mode>.
+constexpr const char* kActualSuffix = "-actual.png";
+constexpr const char* kExpectedSuffix = "-expected.png";
+constexpr const char* kSideBySideSuffix = "-side-by-side.png";
 
 struct CheckArgs {
   std::vector<std::string> scenes;
@@ -66,6 +73,23 @@ std::optional<std::pair<uint32_t, uint32_t>> goldenSize(const std::map<std::stri
   return size;
 }
 
+std::string fileName(const fs::path& base, const char* suffix) { return base.filename().string() + suffix; }
+
+// A failure's files from an earlier run describe a failure that is gone once the image passes.
+void removeEarlierFailure(const fs::path& base) {
+  for (const char* suffix : {kActualSuffix, kExpectedSuffix, kSideBySideSuffix, kFailureRecordSuffix}) {
+    std::error_code ec;
+    fs::remove(base.string() + suffix, ec);
+  }
+}
+
+// OUTPUT/<scene>-<mode>-failure.json, which the index page is built from.
+void writeFailureRecord(const fs::path& base, nlohmann::ordered_json record, const RunInfo& run) {
+  record["format_version"] = kReportFormatVersion;
+  record["run"] = runInfoJson(run);
+  writeTextAtomically(base.string() + kFailureRecordSuffix, record.dump(2) + "\n");
+}
+
 std::string row(const std::string& scene, const std::string& mode, const GoldenComparison& c, const std::string& result) {
   char line[512];
   std::snprintf(line, sizeof(line), "%-32s %-22s %5d %9llu %9.4f%%  %s", scene.c_str(), mode.c_str(), c.max_difference,
@@ -103,6 +127,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
 
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : fs::path(global.shader_dir));
+  const RunInfo run_info = collectRunInfo(&device);
   bool all_pass = true;
   size_t approved = 0, removed = 0;
   nlohmann::json report = nlohmann::json::array();
@@ -119,21 +144,28 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
       RenderedImage image = renderer.render(mode);
       std::vector<uint8_t> actual = encodeSrgb8(image.rgba);
       const fs::path base = fs::path(args.output_dir) / (scene.name + "-" + mode.name);
-      if (args.write_actual) writePngRgba8(base.string() + ".png", image.width, image.height, actual);
+      const ImageTags tags{scene.name, mode.name, run_info.device};
+      if (!args.update) removeEarlierFailure(base);
+      if (args.write_actual) writePngRgba8(base.string() + ".png", image.width, image.height, actual, tags);
       if (args.update) {
         ensureWritableDirectory(folder);
-        writePngRgba8(folder / (mode.name + ".png"), image.width, image.height, actual);
+        writePngRgba8(folder / (mode.name + ".png"), image.width, image.height, actual, tags);
         ++approved;
         continue;
       }
       auto golden_file = goldens[s].find(mode.name);
       if (golden_file == goldens[s].end()) {
         all_pass = false;
-        writePngRgba8(base.string() + "-actual.png", image.width, image.height, actual);
+        writePngRgba8(base.string() + kActualSuffix, image.width, image.height, actual, tags);
         std::cout << row(scene.name, mode.name, {}, "NO GOLDEN") << "\n";
-        std::cerr << "texfilter: check: " << scene.name << ": " << mode.name << ": no golden image "
-                  << (folder / (mode.name + ".png")).string() << "; the image is " << base.string()
-                  << "-actual.png (run with --update to approve it)\n";
+        const std::string message = "no golden image " + (folder / (mode.name + ".png")).string() + "; the image is " +
+                                    base.string() + kActualSuffix + " (run with --update to approve it)";
+        std::cerr << "texfilter: check: " << scene.name << ": " << mode.name << ": " << message << "\n";
+        writeFailureRecord(base,
+                           {{"scene", scene.name}, {"scene_file", scene.file.string()}, {"mode", mode.name},
+                            {"kind", "no_golden"}, {"message", message},
+                            {"images", {{"actual", fileName(base, kActualSuffix)}}}},
+                           run_info);
         continue;
       }
       Png8 golden = readPng8(golden_file->second);
@@ -151,23 +183,50 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
       std::cout << row(scene.name, mode.name, c, c.pass ? "pass" : "FAIL") << "\n";
       if (c.pass) continue;
       all_pass = false;
-      writePngRgba8(base.string() + "-actual.png", image.width, image.height, actual);
+      writePngRgba8(base.string() + kActualSuffix, image.width, image.height, actual, tags);
+      writePngRgba8(base.string() + kExpectedSuffix, golden.width, golden.height, golden.rgba,
+                    {scene.name, mode.name, "golden " + golden_file->second.string()});
+      nlohmann::ordered_json record{{"scene", scene.name}, {"scene_file", scene.file.string()}, {"mode", mode.name},
+                                    {"golden", golden_file->second.string()}};
       if (!c.size_matches) {
-        std::cerr << "texfilter: check: " << scene.name << ": " << mode.name << ": rendered " << image.width << "x"
-                  << image.height << " but the golden " << golden_file->second.string() << " is " << golden.width
-                  << "x" << golden.height << "; the image is " << base.string() << "-actual.png\n";
+        const std::string message = "rendered " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                    " but the golden " + golden_file->second.string() + " is " +
+                                    std::to_string(golden.width) + "x" + std::to_string(golden.height) +
+                                    "; the image is " + base.string() + kActualSuffix;
+        std::cerr << "texfilter: check: " << scene.name << ": " << mode.name << ": " << message << "\n";
+        record["kind"] = "size_mismatch";
+        record["message"] = message;
+        record["images"] = {{"expected", fileName(base, kExpectedSuffix)}, {"actual", fileName(base, kActualSuffix)}};
+        writeFailureRecord(base, record, run_info);
         continue;
       }
-      writePngRgba8(base.string() + "-diff.png", image.width, image.height,
-                    goldenDifferenceImage(actual, golden, tolerance, kDifferenceGain));
+      const GoldenFailureDetail detail = analyseGoldenFailure(actual, golden, tolerance);
+      writeSideBySide(base.string() + kSideBySideSuffix, actual, golden, detail, tolerance, tags);
       char numbers[256];
       std::snprintf(numbers, sizeof(numbers), "%llu of %llu pixels (%.4f%%) differ by more than %d/255 (max %d/255); "
                     "at most %.4f%% may", static_cast<unsigned long long>(c.beyond),
                     static_cast<unsigned long long>(c.pixels), 100.0 * c.fraction, tolerance.max_channel_difference,
                     c.max_difference, 100.0 * tolerance.max_fraction_beyond);
+      const std::string worst = worstPixelLine(detail.worst);
       std::cerr << "texfilter: check: " << scene.name << " (" << scene.file.string() << "): " << mode.name << ": "
-                << numbers << "; see " << base.string() << "-actual.png and " << base.string() << "-diff.png (x"
-                << kDifferenceGain << ", red: beyond the tolerance)\n";
+                << numbers << "; see " << base.string() << kSideBySideSuffix << " (expected | actual | difference)\n"
+                << "texfilter: check: " << scene.name << ": " << mode.name << ": " << worst << "\n";
+      record["kind"] = "beyond_tolerance";
+      record["message"] = numbers;
+      record["worst_pixel_line"] = worst;
+      record["max_difference"] = c.max_difference;
+      record["beyond"] = c.beyond;
+      record["pixels"] = c.pixels;
+      record["fraction"] = c.fraction;
+      record["max_channel_difference"] = tolerance.max_channel_difference;
+      record["max_fraction_beyond"] = tolerance.max_fraction_beyond;
+      record["bounding_box"] = detail.any_beyond ? nlohmann::ordered_json{{"x0", detail.x0}, {"y0", detail.y0},
+                                                                          {"x1", detail.x1}, {"y1", detail.y1}}
+                                                 : nlohmann::ordered_json(nullptr);
+      record["images"] = {{"side_by_side", fileName(base, kSideBySideSuffix)},
+                          {"expected", fileName(base, kExpectedSuffix)},
+                          {"actual", fileName(base, kActualSuffix)}};
+      writeFailureRecord(base, record, run_info);
     }
     // Goldens of modes the scene no longer lists.
     for (const auto& [mode, file] : goldens[s]) {
@@ -181,8 +240,13 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
       }
       all_pass = false;
       std::cout << row(scene.name, mode, {}, "STALE") << "\n";
-      std::cerr << "texfilter: check: " << scene.name << ": " << file.string()
-                << " is the golden of a mode the scene does not list (run with --update to remove it)\n";
+      const std::string message =
+          file.string() + " is the golden of a mode the scene does not list (run with --update to remove it)";
+      std::cerr << "texfilter: check: " << scene.name << ": " << message << "\n";
+      writeFailureRecord(fs::path(args.output_dir) / (scene.name + "-" + mode),
+                         {{"scene", scene.name}, {"scene_file", scene.file.string()}, {"mode", mode},
+                          {"kind", "stale_golden"}, {"message", message}},
+                         run_info);
     }
     if (args.update && !fs::exists(folder / kToleranceFile))
       writeTextAtomically(folder / kToleranceFile, toleranceJson(tolerance));
@@ -191,6 +255,12 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
     std::cout << "approved " << approved << " image(s) as goldens under " << golden_root.string() << " (removed "
               << removed << " stale)\n";
   if (!args.json.empty()) writeTextAtomically(args.json, report.dump(2) + "\n");
+  if (!args.update) {
+    const size_t failures = writeFailureIndex(args.output_dir);
+    if (failures)
+      std::cerr << "texfilter: check: " << failures << " failure(s) in " << args.output_dir << "; open "
+                << (fs::path(args.output_dir) / kFailureIndexName).string() << "\n";
+  }
   checkValidationClean(device);
   return all_pass ? kExitOk : kExitToleranceFailed;
 }
@@ -203,13 +273,15 @@ std::function<int()> addCheckCommand(CLI::App& app, const GlobalOptions& global)
       "check",
       "Render each scene with each of its modes and compare with the golden PNGs DIR/<scene>/<mode>.png, within "
       "DIR/<scene>/tolerance.json (max_channel_difference in 8-bit steps, default 5; max_fraction_beyond, default "
-      "0.001). On a failure the actual image and an amplified difference go to the output folder; exit 1");
+      "0.001). On a failure OUTPUT/<scene>-<mode>-side-by-side.png shows expected | actual | difference (pixels beyond the "
+      "tolerance boxed), the expected and actual images are written beside it, and OUTPUT/index.html lists every "
+      "failure in the folder; exit 1");
   cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
   cmd->add_option("--golden", args->golden_dir, "Folder of the golden images, one subfolder per scene")->required();
   cmd->add_flag("--update", args->update,
                 "Approve: write the current images as the goldens (and a default tolerance.json where none is), "
                 "remove goldens of modes a scene no longer lists");
-  cmd->add_option("-o,--output", args->output_dir, "Folder for actual and difference images")->capture_default_str();
+  cmd->add_option("-o,--output", args->output_dir, "Folder for the failures' pictures and index.html")->capture_default_str();
   cmd->add_option("--size", args->size,
                   "Render at WxH (default: the size of the scene's goldens; with --update and no goldens yet, the "
                   "scene's own)");

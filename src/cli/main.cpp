@@ -15,9 +15,11 @@
 #include "cli/sat_command.h"
 #include "cli/watch_command.h"
 #include "core/errors.h"
+#include "eval/run_info.h"
 
 int main(int argc, char** argv) {
   using namespace tf;
+  recordCommandLine(argc, argv);
   CLI::App app{"texfilter: render, build and compare texture filters on Vulkan (lavapipe by default)"};
   app.set_version_flag("--version", "texfilter " TEXFILTER_VERSION);
   app.require_subcommand(1);

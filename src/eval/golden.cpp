@@ -102,22 +102,4 @@ GoldenComparison compareWithGolden(const std::vector<uint8_t>& actual, uint32_t 
   return result;
 }
 
-std::vector<uint8_t> goldenDifferenceImage(const std::vector<uint8_t>& actual, const Png8& golden,
-                                           const GoldenTolerance& tolerance, int gain) {
-  std::vector<uint8_t> out(golden.rgba.size(), 0);
-  if (actual.size() != golden.rgba.size()) return out;
-  for (size_t p = 0; p < out.size() / 4; ++p) {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) {
-      int d = std::abs(int(actual[p * 4 + c]) - int(golden.rgba[p * 4 + c]));
-      worst = std::max(worst, d);
-      out[p * 4 + c] = uint8_t(std::min(255, d * gain));
-    }
-    worst = std::max(worst, std::abs(int(actual[p * 4 + 3]) - int(golden.rgba[p * 4 + 3])));
-    if (worst > tolerance.max_channel_difference) out[p * 4 + 0] = 255;
-    out[p * 4 + 3] = 255;
-  }
-  return out;
-}
-
 }  // namespace tf

@@ -43,9 +43,4 @@ struct GoldenComparison {
 GoldenComparison compareWithGolden(const std::vector<uint8_t>& actual, uint32_t actual_width, uint32_t actual_height,
                                    const Png8& golden, const GoldenTolerance& tolerance);
 
-// |actual - golden| * gain per channel, opaque; pixels beyond the tolerance are marked with a
-// full red channel so a single bad pixel stands out.
-std::vector<uint8_t> goldenDifferenceImage(const std::vector<uint8_t>& actual, const Png8& golden,
-                                           const GoldenTolerance& tolerance, int gain);
-
 }  // namespace tf

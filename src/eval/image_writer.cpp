@@ -20,8 +20,10 @@ namespace fs = std::filesystem;
 namespace {
 
 void writeAtomically(const fs::path& path, uint32_t width, uint32_t height, OIIO::TypeDesc file_type,
-                     OIIO::TypeDesc data_type, const void* data) {
-  writeImageAtomically(path, OIIO::ImageSpec(int(width), int(height), 4, file_type), data_type, data);
+                     OIIO::TypeDesc data_type, const void* data, const ImageTags& tags) {
+  OIIO::ImageSpec spec(int(width), int(height), 4, file_type);
+  tagImageSpec(spec, tags);
+  writeImageAtomically(path, spec, data_type, data);
 }
 
 }  // namespace
@@ -41,8 +43,10 @@ void moveIntoPlace(const fs::path& temp, const fs::path& path) {
   }
 }
 
-void writeImageAtomically(const fs::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc data_type,
+void writeImageAtomically(const fs::path& path, const OIIO::ImageSpec& given_spec, OIIO::TypeDesc data_type,
                           const void* data) {
+  OIIO::ImageSpec spec = given_spec;
+  if (!spec.extra_attribs.contains("Software")) tagImageSpec(spec, {});
   fs::path temp = partialPathFor(path);
   auto out = OIIO::ImageOutput::create(temp.string());
   if (!out) throw InputError(path.string() + ": cannot write this image type: " + OIIO::geterror());
@@ -66,16 +70,19 @@ std::vector<uint8_t> encodeSrgb8(const std::vector<float>& rgba) {
   return bytes;
 }
 
-void writePngRgba8(const fs::path& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
-  writeAtomically(path, width, height, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, rgba.data());
+void writePngRgba8(const fs::path& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba,
+                   const ImageTags& tags) {
+  writeAtomically(path, width, height, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, rgba.data(), tags);
 }
 
-void writePngSrgb(const fs::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba) {
-  writePngRgba8(path, width, height, encodeSrgb8(rgba));
+void writePngSrgb(const fs::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
+                  const ImageTags& tags) {
+  writePngRgba8(path, width, height, encodeSrgb8(rgba), tags);
 }
 
-void writeExrLinear(const fs::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba) {
-  writeAtomically(path, width, height, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT, rgba.data());
+void writeExrLinear(const fs::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
+                    const ImageTags& tags) {
+  writeAtomically(path, width, height, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT, rgba.data(), tags);
 }
 
 void writeTextAtomically(const fs::path& path, const std::string& text) {

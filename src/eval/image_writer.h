@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "eval/run_info.h"
+
 namespace tf {
 
 struct RenderedImage;
@@ -17,10 +19,14 @@ struct RenderedImage;
 // The 8-bit sRGB bytes writePngSrgb stores (colour encoded, alpha linear, NaN/Inf as 0), so a
 // comparison with a PNG on disk sees exactly what the file would hold.
 std::vector<uint8_t> encodeSrgb8(const std::vector<float>& rgba);
-// Writes 8-bit RGBA bytes as they are (already encoded), e.g. a difference image.
-void writePngRgba8(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba);
-void writePngSrgb(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
-void writeExrLinear(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba);
+// Writes 8-bit RGBA bytes as they are (already encoded), e.g. a difference image. Every image
+// carries Software and the build's commit; `tags` add the scene, mode and device it shows.
+void writePngRgba8(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba,
+                   const ImageTags& tags = {});
+void writePngSrgb(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
+                  const ImageTags& tags = {});
+void writeExrLinear(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<float>& rgba,
+                    const ImageTags& tags = {});
 
 // The pieces of write-then-rename, for writers of their own (several subimages): the temporary
 // name beside `path` (hidden, with this process's id, the same extension so OpenImageIO picks the
@@ -29,7 +35,8 @@ void writeExrLinear(const std::filesystem::path& path, uint32_t width, uint32_t 
 std::filesystem::path partialPathFor(const std::filesystem::path& path);
 void moveIntoPlace(const std::filesystem::path& temp, const std::filesystem::path& path);
 
-// Writes one image described by `spec` (attributes included) from `data` the same way.
+// Writes one image described by `spec` (attributes included; Software and the commit are added
+// where `spec` has no Software) from `data` the same way.
 void writeImageAtomically(const std::filesystem::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc data_type,
                           const void* data);
 
