@@ -27,16 +27,20 @@ gtest_discover_tests(texfilter_tests
   DISCOVERY_TIMEOUT 60)
 
 # Golden images of the scene gallery and the stress scenes (texfilter check against tests/golden/<scene>/<mode>.png
-# within tests/golden/<scene>/tolerance.json; `texfilter check ... --update` approves changes),
-# and the same comparisons by OpenImageIO's idiff, which must agree with ours.
+# within tests/golden/<scene>/tolerance.json; `texfilter check ... --update` approves changes), one test per scene
+# (golden.<scene>) so that a failure names its scene, and the same comparisons by OpenImageIO's idiff
+# (golden_idiff.<scene>), which must agree with ours. All write into one folder, whose index.html lists every failure.
 file(GLOB GOLDEN_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/gallery/*.json
      ${CMAKE_SOURCE_DIR}/scenes/stress/*.json)
 set(GOLDEN_OUT ${CMAKE_BINARY_DIR}/golden-check)
-add_test(NAME golden_images
-         COMMAND texfilter check ${GOLDEN_SCENES} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden -o ${GOLDEN_OUT}
-                 --write-actual --json ${GOLDEN_OUT}/report.json)
-set_tests_properties(golden_images PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
-                     FIXTURES_SETUP golden_actual TIMEOUT 600)
-add_test(NAME golden_images_idiff
-         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/golden_idiff.py ${GOLDEN_OUT}/report.json ${GOLDEN_OUT})
-set_tests_properties(golden_images_idiff PROPERTIES FIXTURES_REQUIRED golden_actual)
+foreach(scene_file ${GOLDEN_SCENES})
+  get_filename_component(scene ${scene_file} NAME_WLE)
+  add_test(NAME golden.${scene}
+           COMMAND texfilter check ${scene_file} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden -o ${GOLDEN_OUT}
+                   --write-actual --json ${GOLDEN_OUT}/${scene}.json)
+  set_tests_properties(golden.${scene} PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
+                       FIXTURES_SETUP golden_actual.${scene} TIMEOUT 300)
+  add_test(NAME golden_idiff.${scene}
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/golden_idiff.py ${GOLDEN_OUT}/${scene}.json ${GOLDEN_OUT})
+  set_tests_properties(golden_idiff.${scene} PROPERTIES FIXTURES_REQUIRED golden_actual.${scene})
+endforeach()

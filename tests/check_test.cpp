@@ -279,6 +279,28 @@ TEST_F(CheckTest, TheIndexPageListsEveryFailureAndLinksOnlyFilesBesideIt) {
   EXPECT_NE(readFile(out / "index.html").find("No failures"), std::string::npos);
 }
 
+TEST_F(CheckTest, AMistypedGoldenFolderIsBadInputInOneLine) {
+  auto run = [&](const fs::path& golden) {
+    return runCli("check " + quoted(scene_) + " --golden " + quoted(golden) + " -o " + quoted(dir_ / "out2"));
+  };
+  for (const fs::path& golden : {dir_ / "golde", dir_ / "golden" / "board", dir_.path()}) {
+    SCOPED_TRACE(golden.string());
+    auto r = run(golden);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(golden.string() + ": --golden: "), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+    EXPECT_EQ(r.output.find("NO GOLDEN"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "out2")) << "nothing is written on bad input";
+  }
+  EXPECT_NE(run(dir_ / "golde").output.find("no such folder"), std::string::npos);
+  // One scene among several without goldens yet is still a failure to approve, not bad input.
+  fs::copy_file(scene_, dir_ / "other.json");
+  auto r = runCli("check " + quoted(scene_) + " " + quoted(dir_ / "other.json") + " --golden " + quoted(dir_ / "golden") +
+                  " -o " + quoted(dir_ / "out"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("NO GOLDEN"), std::string::npos) << r.output;
+}
+
 // idiff's own numbers for the same pair: its exit code (0 pass, 1 warn, 2 fail) and the count
 // of pixels over the failure threshold.
 struct IdiffResult {

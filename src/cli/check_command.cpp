@@ -110,6 +110,21 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
                        "' (goldens are kept per scene name, the file's stem)");
     scenes.push_back(std::move(scene));
   }
+  // A mistyped --golden is bad input, not a "NO GOLDEN" row per image: the folder must exist and
+  // hold at least one of the scenes' folders (--update creates them).
+  if (!args.update) {
+    std::error_code ec;
+    if (!fs::is_directory(golden_root, ec))
+      throw InputError(args.golden_dir + ": --golden: " + (fs::exists(golden_root, ec) ? "not a folder" : "no such folder") +
+                       " (expected DIR/<scene>/<mode>.png; --update creates it)");
+    bool any = false;
+    for (const auto& scene : scenes) any = any || fs::is_directory(golden_root / scene.name, ec);
+    if (!any)
+      throw InputError(args.golden_dir + ": --golden: holds no folder for " +
+                       (scenes.size() == 1 ? "the scene '" + scenes[0].name + "'"
+                                           : "any of the " + std::to_string(scenes.size()) + " scenes") +
+                       " (expected DIR/<scene>/<mode>.png; --update approves new goldens)");
+  }
   // Sizes and tolerances are read (and so validated) before anything is rendered.
   std::vector<GoldenTolerance> tolerances;
   std::vector<std::map<std::string, fs::path>> goldens;
