@@ -2,12 +2,16 @@
 // criterion on scenes covering magnification, minification, the horizon, the repeat seam,
 // mirrored and clamped wrap, odd-sized and 1x1 textures, 1D and 3D textures and affine
 // interpolation; the bound itself; and the command's exit codes.
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "eval/compare.h"
+#include "eval/heat_map.h"
 #include "eval/sampler_tolerance.h"
 #include "scene/scene_parser.h"
 #include "test_util.h"
@@ -104,6 +108,68 @@ TEST(SamplerToleranceTest, TrilinearBoundRejectsTheWrongLevel) {
   glm::dvec4 level0 = t.linear(f.coord, 0);
   EXPECT_FALSE(range.contains(glm::vec4(level0), 2.0 / 255)) << "level 0 value " << level0.r << " range "
                                                                << range.lo.r << ".." << range.hi.r;
+}
+
+// The difference picture's scale comes from the data: the largest difference is on the scale
+// (nothing clips), even far above 1 (HDR), and the scale is drawn under the picture.
+TEST(DifferencePictureTest, TheScaleIsChosenFromTheDataSoNothingClips) {
+  auto colour = [](const OIIO::ImageBuf& image, int x, int y) {
+    float p[4];
+    image.getpixel(x, y, p, 4);
+    return std::array<int, 3>{int(std::lround(p[0] * 255)), int(std::lround(p[1] * 255)), int(std::lround(p[2] * 255))};
+  };
+  auto expected = [](double t) {
+    std::array<float, 3> c = viridis(t);
+    return std::array<int, 3>{int(std::lround(c[0] * 255)), int(std::lround(c[1] * 255)), int(std::lround(c[2] * 255))};
+  };
+  for (double peak : {0.003, 0.3, 100.0}) {
+    SCOPED_TRACE(peak);
+    std::vector<float> a(4 * 4 * 4, 0.0f), b = a;
+    b[0 * 4 + 1] = float(peak);        // pixel (0, 0): the largest difference, in green
+    b[1 * 4 + 2] = float(peak / 2);    // pixel (1, 0): half of it
+    b[2 * 4 + 0] = std::nanf("");      // pixel (2, 0): not a number
+    double scale = 0;
+    OIIO::ImageBuf picture = linearDifferencePicture(a, b, 4, 4, "test", &scale);
+    EXPECT_GE(scale, peak);
+    EXPECT_LE(scale, 2.5 * peak) << "the scale fits the data";
+    EXPECT_EQ(picture.spec().width, 4);
+    EXPECT_EQ(picture.spec().height, 4 + kColourBarHeight) << "the colour bar is drawn under the picture";
+    EXPECT_EQ(colour(picture, 0, 0), expected(peak / scale));
+    EXPECT_EQ(colour(picture, 1, 0), expected(peak / 2 / scale));
+    EXPECT_EQ(colour(picture, 3, 3), expected(0.0));
+    EXPECT_EQ(colour(picture, 2, 0), (std::array<int, 3>{255, 0, 255})) << "NaN is shown, not hidden";
+  }
+  EXPECT_DOUBLE_EQ(niceScale(0.3), 0.5);
+  EXPECT_DOUBLE_EQ(niceScale(0.02), 0.02);
+  EXPECT_DOUBLE_EQ(niceScale(0.0021), 0.0025);
+  EXPECT_DOUBLE_EQ(niceScale(0.0), 1.0);
+}
+
+TEST(CompareCommandTest, DifferenceImagesCarryTheirScaleAndFuzzyPairsAreMarked) {
+  TempDir dir;
+  auto scene_file = dir.write("plane.json", scene(kNoise, kPlane, kHorizon));
+  auto r = runCli("compare '" + scene_file.string() + "' --filter trilinear,aniso-4 --size 80x60 -o '" +
+                  (dir / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::string line;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    if (line.find("hw-aniso-4") != std::string::npos) {
+      ++rows;
+      EXPECT_NE(line.find("pass (fuzzy)"), std::string::npos) << line;
+    } else if (line.find("hw-trilinear") != std::string::npos) {
+      ++rows;
+      EXPECT_EQ(line.find("fuzzy"), std::string::npos) << "judged by the exact bound: " << line;
+    }
+  }
+  EXPECT_EQ(rows, 2) << r.output;
+  for (const char* name : {"plane-trilinear-vs-hw-diff.png", "plane-aniso-4-vs-hw-diff.png"}) {
+    auto in = OIIO::ImageInput::open((dir / "out" / name).string());
+    ASSERT_TRUE(in) << name;
+    EXPECT_EQ(in->spec().width, 80);
+    EXPECT_EQ(in->spec().height, 60 + kColourBarHeight) << name << ": the picture and its colour bar";
+  }
 }
 
 TEST(CompareCommandTest, ExitsOneWhenAShaderLeavesTheBound) {

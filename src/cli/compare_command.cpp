@@ -10,6 +10,7 @@
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "eval/compare.h"
+#include "eval/heat_map.h"
 #include "eval/image_writer.h"
 #include "scene/scene_parser.h"
 #include "vk/shader_library.h"
@@ -17,8 +18,6 @@
 namespace tf {
 
 namespace {
-
-constexpr float kDifferenceGain = 10.0f;
 
 struct CompareArgs {
   std::vector<std::string> scenes;
@@ -31,7 +30,7 @@ std::string row(const std::string& scene, const PairResult& r) {
   char line[512];
   std::snprintf(line, sizeof(line), "%-18s %-20s %-22s %8.5f %8.5f %7.2f %9.4f%%  %s", scene.c_str(), r.custom.c_str(),
                 r.hardware.c_str(), r.metrics.max_abs, r.metrics.rmse, r.metrics.psnr, 100.0 * r.outside_fraction,
-                r.pass ? "pass" : "FAIL");
+                (std::string(r.pass ? "pass" : "FAIL") + (r.fuzzy ? " (fuzzy)" : "")).c_str());
   return line;
 }
 
@@ -51,8 +50,11 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
       writePngSrgb(base.string() + ".png", images.custom.width, images.custom.height, images.custom.rgba);
       auto hw = std::filesystem::path(args.output_dir) / (scene.name + "-" + images.result.hardware);
       writePngSrgb(hw.string() + ".png", images.hardware.width, images.hardware.height, images.hardware.rgba);
-      auto diff = differenceImage(images.custom.rgba, images.hardware.rgba, kDifferenceGain);
-      writePngSrgb(base.string() + "-vs-hw-diff.png", images.custom.width, images.custom.height, diff);
+      // The scale comes from the data (nothing clips) and is drawn under the picture.
+      OIIO::ImageBuf diff = linearDifferencePicture(images.custom.rgba, images.hardware.rgba, int(images.custom.width),
+                                                    int(images.custom.height), "max |custom - hw| of RGB, linear");
+      writePngRgba8(base.string() + "-vs-hw-diff.png", uint32_t(diff.spec().width), uint32_t(diff.spec().height),
+                    rgba8Bytes(diff));
     });
     for (const auto& r : results) {
       std::cout << row(scene.name, r) << "\n";
@@ -75,7 +77,8 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
                         {"pass", r.pass}});
     }
   }
-  std::cout << "images and amplified (x" << kDifferenceGain << ") differences: " << args.output_dir << "\n";
+  std::cout << "images and differences (viridis over 0 to a scale chosen from each pair, drawn under it): "
+            << args.output_dir << "\n";
   if (!args.json.empty()) writeTextAtomically(args.json, report.dump(2) + "\n");
   checkValidationClean(device);
   return all_pass ? kExitOk : kExitToleranceFailed;
