@@ -3,6 +3,7 @@
 // and pixel count on the same images and thresholds.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "eval/golden_failure.h"
 #include "eval/heat_map.h"
 #include "eval/image_writer.h"
+#include "eval/run_info.h"
 #include "test_util.h"
 
 namespace tf::test {
@@ -299,6 +301,52 @@ TEST_F(CheckTest, AMistypedGoldenFolderIsBadInputInOneLine) {
                   " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("NO GOLDEN"), std::string::npos) << r.output;
+}
+
+TEST_F(CheckTest, TheJsonReportAndTheImagesRecordHowTheyWereMade) {
+  perturb("hw-trilinear", 64 * 48, 30);
+  const fs::path json = dir_ / "report.json";
+  auto r = check("--write-actual --json " + quoted(json));
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  nlohmann::json report = nlohmann::json::parse(readFile(json));
+  EXPECT_EQ(report.at("format_version"), 1);
+  const auto& run = report.at("run");
+  const std::string command = run.at("command");
+  auto q = [](const fs::path& p) { return shellQuoted(p.string()); };
+  EXPECT_EQ(command, std::string(TEXFILTER_CLI) + " check " + q(scene_) + " --golden " + q(dir_ / "golden") + " -o " +
+                         q(dir_ / "out") + " --write-actual --json " + q(json))
+      << "the command line as given, quoted where a shell needs it";
+  EXPECT_EQ(run.at("version"), TEXFILTER_VERSION);
+  EXPECT_FALSE(run.at("git_commit").get<std::string>().empty());
+  EXPECT_NE(run.at("driver").get<std::string>().find("Vulkan 1."), std::string::npos) << run.dump();
+  EXPECT_TRUE(std::regex_match(run.at("date").get<std::string>(), std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")));
+  const std::string device = run.at("device");
+  EXPECT_FALSE(device.empty());
+  ASSERT_EQ(report.at("results").size(), 2u);
+  for (const auto& result : report.at("results")) {
+    EXPECT_TRUE(result.at("fraction").is_number());
+    EXPECT_TRUE(result.at("max_difference").is_number_integer());
+  }
+  // The images say what they show and what made them (OpenImageIO reads the PNG text chunks).
+  for (const char* file : {"board-hw-trilinear-actual.png", "board-hw-trilinear-side-by-side.png", "board-hw-nearest.png"}) {
+    SCOPED_TRACE(file);
+    auto in = OIIO::ImageInput::open((dir_ / "out" / file).string());
+    ASSERT_TRUE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    const std::string software = spec.get_string_attribute("Software");
+    const std::string prefix = std::string("texfilter ") + TEXFILTER_VERSION + " (";
+    EXPECT_EQ(software.substr(0, prefix.size()), prefix);
+    EXPECT_EQ(spec.get_string_attribute("texfilter:scene"), "board");
+    EXPECT_EQ(spec.get_string_attribute("texfilter:mode"), std::string(file).find("nearest") != std::string::npos
+                                                                ? "hw-nearest" : "hw-trilinear");
+    EXPECT_EQ(spec.get_string_attribute("texfilter:device"), device);
+    EXPECT_EQ(spec.get_string_attribute("texfilter:command"), command);
+  }
+  // The failure record beside the pictures carries the same conventions.
+  nlohmann::json record = nlohmann::json::parse(readFile(dir_ / "out" / "board-hw-trilinear-failure.json"));
+  EXPECT_EQ(record.at("format_version"), 1);
+  EXPECT_EQ(record.at("run").at("command"), command);
+  EXPECT_EQ(record.at("kind"), "beyond_tolerance");
 }
 
 // idiff's own numbers for the same pair: its exit code (0 pass, 1 warn, 2 fail) and the count

@@ -148,9 +148,28 @@ TEST(DifferencePictureTest, TheScaleIsChosenFromTheDataSoNothingClips) {
 TEST(CompareCommandTest, DifferenceImagesCarryTheirScaleAndFuzzyPairsAreMarked) {
   TempDir dir;
   auto scene_file = dir.write("plane.json", scene(kNoise, kPlane, kHorizon));
-  auto r = runCli("compare '" + scene_file.string() + "' --filter trilinear,aniso-4 --size 80x60 -o '" +
-                  (dir / "out").string() + "'");
+  auto json_file = dir / "r.json";
+  auto r = runCli("compare '" + scene_file.string() + "' --filter nearest,trilinear,aniso-4 --size 80x60 -o '" +
+                  (dir / "out").string() + "' --json '" + json_file.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream json_in(json_file);
+  auto report = nlohmann::json::parse(json_in);
+  EXPECT_EQ(report.at("format_version"), 1);
+  EXPECT_NE(report.at("run").at("command").get<std::string>().find("--filter nearest,trilinear,aniso-4"),
+            std::string::npos);
+  ASSERT_EQ(report.at("results").size(), 3u);
+  for (const auto& result : report.at("results")) {
+    SCOPED_TRACE(result.dump());
+    EXPECT_TRUE(result.at("psnr").is_number() || result.at("psnr").is_null()) << "a number, or null when identical";
+    EXPECT_TRUE(result.at("rmse").is_number());
+  }
+  // nearest matches hw-nearest bit for bit on lavapipe: PSNR is infinite, written as null.
+  if (report.at("run").at("driver").get<std::string>().find("llvmpipe") != std::string::npos)
+    EXPECT_TRUE(report.at("results").at(0).at("psnr").is_null()) << report.at("results").at(0).dump();
+  auto diff_in = OIIO::ImageInput::open((dir / "out" / "plane-aniso-4-vs-hw-diff.png").string());
+  ASSERT_TRUE(diff_in);
+  EXPECT_EQ(diff_in->spec().get_string_attribute("texfilter:mode"), "aniso-4 - hw-aniso-4");
+  EXPECT_EQ(diff_in->spec().get_string_attribute("texfilter:scene"), "plane");
   std::istringstream lines(r.output);
   std::string line;
   int rows = 0;
@@ -158,12 +177,12 @@ TEST(CompareCommandTest, DifferenceImagesCarryTheirScaleAndFuzzyPairsAreMarked) 
     if (line.find("hw-aniso-4") != std::string::npos) {
       ++rows;
       EXPECT_NE(line.find("pass (fuzzy)"), std::string::npos) << line;
-    } else if (line.find("hw-trilinear") != std::string::npos) {
+    } else if (line.find("hw-trilinear") != std::string::npos || line.find("hw-nearest") != std::string::npos) {
       ++rows;
       EXPECT_EQ(line.find("fuzzy"), std::string::npos) << "judged by the exact bound: " << line;
     }
   }
-  EXPECT_EQ(rows, 2) << r.output;
+  EXPECT_EQ(rows, 2 + 1) << r.output;
   for (const char* name : {"plane-trilinear-vs-hw-diff.png", "plane-aniso-4-vs-hw-diff.png"}) {
     auto in = OIIO::ImageInput::open((dir / "out" / name).string());
     ASSERT_TRUE(in) << name;
@@ -222,8 +241,8 @@ TEST(CompareCommandTest, LavapipeLevelOfDetailIsHalfAPiecewiseLinearLog2OfRhoSqu
     EXPECT_EQ(r.exit_code, 0) << r.output;
     std::ifstream f(json_path);
     auto report = nlohmann::json::parse(f);
-    const auto& v = report.at(0).at("psnr");
-    return v.is_string() ? 1e9 : v.get<double>();
+    const auto& v = report.at("results").at(0).at("psnr");
+    return v.is_null() ? 1e9 : v.get<double>();  // null: identical
   };
   double exact_log2 = psnr("", "exact"), lavapipe_log2 = psnr((dir / "shaders").string(), "approx");
   EXPECT_LT(exact_log2, 80.0);

@@ -30,7 +30,8 @@ def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     report, actual_dir = sys.argv[1], sys.argv[2]
-    entries = json.load(open(report))
+    loaded = json.load(open(report))
+    entries = loaded["results"] if isinstance(loaded, dict) else loaded  # format_version 1, or the old list
     agreed = disagreed = 0
     for e in entries:
         actual = os.path.join(actual_dir, f"{e['scene']}-{e['mode']}.png")

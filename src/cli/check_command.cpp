@@ -145,7 +145,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   const RunInfo run_info = collectRunInfo(&device);
   bool all_pass = true;
   size_t approved = 0, removed = 0;
-  nlohmann::json report = nlohmann::json::array();
+  nlohmann::ordered_json results = nlohmann::ordered_json::array();
   std::cout << "scene                            mode                     max    beyond    beyond%   result\n";
   for (size_t s = 0; s < scenes.size(); ++s) {
     const SceneDesc& scene = scenes[s];
@@ -185,7 +185,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
       }
       Png8 golden = readPng8(golden_file->second);
       GoldenComparison c = compareWithGolden(actual, image.width, image.height, golden, tolerance);
-      report.push_back({{"scene", scene.name},
+      results.push_back({{"scene", scene.name},
                         {"mode", mode.name},
                         {"golden", golden_file->second.string()},
                         {"max_difference", c.max_difference},
@@ -269,7 +269,11 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   if (args.update)
     std::cout << "approved " << approved << " image(s) as goldens under " << golden_root.string() << " (removed "
               << removed << " stale)\n";
-  if (!args.json.empty()) writeTextAtomically(args.json, report.dump(2) + "\n");
+  if (!args.json.empty()) {
+    nlohmann::ordered_json report{
+        {"format_version", kReportFormatVersion}, {"run", runInfoJson(run_info)}, {"results", results}};
+    writeTextAtomically(args.json, report.dump(2) + "\n");
+  }
   if (!args.update) {
     const size_t failures = writeFailureIndex(args.output_dir);
     if (failures)

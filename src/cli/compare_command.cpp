@@ -12,6 +12,7 @@
 #include "eval/compare.h"
 #include "eval/heat_map.h"
 #include "eval/image_writer.h"
+#include "eval/run_info.h"
 #include "scene/scene_parser.h"
 #include "vk/shader_library.h"
 
@@ -40,21 +41,24 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
   ensureWritableDirectory(args.output_dir);
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
-  nlohmann::json report = nlohmann::json::array();
+  const RunInfo run_info = collectRunInfo(&device);
+  nlohmann::ordered_json report_results = nlohmann::ordered_json::array();
   bool all_pass = true;
   std::cout << "scene              custom               hardware                  max      rmse    psnr   outside   result\n";
   for (const auto& scene : scenes) {
     auto modes = comparedModes(scene);
     auto results = compareScene(device, shaders, scene, modes, [&](const ComparedImages& images) {
       auto base = std::filesystem::path(args.output_dir) / (scene.name + "-" + images.result.custom);
-      writePngSrgb(base.string() + ".png", images.custom.width, images.custom.height, images.custom.rgba);
+      writePngSrgb(base.string() + ".png", images.custom.width, images.custom.height, images.custom.rgba,
+                   {scene.name, images.result.custom, run_info.device});
       auto hw = std::filesystem::path(args.output_dir) / (scene.name + "-" + images.result.hardware);
-      writePngSrgb(hw.string() + ".png", images.hardware.width, images.hardware.height, images.hardware.rgba);
+      writePngSrgb(hw.string() + ".png", images.hardware.width, images.hardware.height, images.hardware.rgba,
+                   {scene.name, images.result.hardware, run_info.device});
       // The scale comes from the data (nothing clips) and is drawn under the picture.
       OIIO::ImageBuf diff = linearDifferencePicture(images.custom.rgba, images.hardware.rgba, int(images.custom.width),
                                                     int(images.custom.height), "max |custom - hw| of RGB, linear");
       writePngRgba8(base.string() + "-vs-hw-diff.png", uint32_t(diff.spec().width), uint32_t(diff.spec().height),
-                    rgba8Bytes(diff));
+                    rgba8Bytes(diff), {scene.name, images.result.custom + " - " + images.result.hardware, run_info.device});
     });
     for (const auto& r : results) {
       std::cout << row(scene.name, r) << "\n";
@@ -63,12 +67,13 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
         std::cerr << "texfilter: " << scene.name << ": " << r.custom << " vs " << r.hardware
                   << " is outside its tolerance (" << r.criterion << ")\n";
       }
-      report.push_back({{"scene", scene.name},
+      report_results.push_back({{"scene", scene.name},
                         {"custom", r.custom},
                         {"hardware", r.hardware},
                         {"max_abs", r.metrics.max_abs},
                         {"rmse", r.metrics.rmse},
-                        {"psnr", std::isfinite(r.metrics.psnr) ? nlohmann::json(r.metrics.psnr) : nlohmann::json("inf")},
+                        // null when the images are identical (PSNR infinite): JSON has no infinity.
+                        {"psnr", std::isfinite(r.metrics.psnr) ? nlohmann::ordered_json(r.metrics.psnr) : nullptr},
                         {"pixels_outside", r.outside},
                         {"fraction_outside", r.outside_fraction},
                         {"non_finite_pixels", r.metrics.non_finite},
@@ -79,7 +84,11 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
   }
   std::cout << "images and differences (viridis over 0 to a scale chosen from each pair, drawn under it): "
             << args.output_dir << "\n";
-  if (!args.json.empty()) writeTextAtomically(args.json, report.dump(2) + "\n");
+  if (!args.json.empty()) {
+    nlohmann::ordered_json report{
+        {"format_version", kReportFormatVersion}, {"run", runInfoJson(run_info)}, {"results", report_results}};
+    writeTextAtomically(args.json, report.dump(2) + "\n");
+  }
   checkValidationClean(device);
   return all_pass ? kExitOk : kExitToleranceFailed;
 }

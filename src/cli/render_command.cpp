@@ -84,7 +84,8 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
     for (const auto& mode : modes) {
       RenderedImage image = renderer.render(mode);
       std::filesystem::path base = std::filesystem::path(args.output_dir) / (scene.name + "-" + mode.name);
-      writePngSrgb(base.string() + ".png", image.width, image.height, image.rgba);
+      const ImageTags tags{scene.name, mode.name, device.name()};
+      writePngSrgb(base.string() + ".png", image.width, image.height, image.rgba, tags);
       std::cout << base.string() << ".png\n";
       if (!sheet_path.empty()) sheet.add(scene.name, scene.description, mode.name, image);
       if (uint64_t bad = nonFinitePixels(image.rgba))
@@ -92,7 +93,7 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
                   << uint64_t(image.width) * image.height << " pixels are NaN or Inf (0 in the PNG"
                   << (args.exr ? ", kept in the EXR)" : ")") << "\n";
       if (args.exr) {
-        writeExrLinear(base.string() + ".exr", image.width, image.height, image.rgba);
+        writeExrLinear(base.string() + ".exr", image.width, image.height, image.rgba, tags);
         std::cout << base.string() << ".exr\n";
       }
       if (global.verbose)

@@ -20,9 +20,9 @@ std::string fmt(const char* format, double value) {
   return text;
 }
 
+// JSON has no NaN or infinity: both are null (e.g. the PSNR of identical images), as in check and compare.
 nlohmann::json number(double value) {
-  if (std::isnan(value)) return nullptr;
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  if (!std::isfinite(value)) return nullptr;
   return value;
 }
 
