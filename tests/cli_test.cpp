@@ -3,7 +3,9 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 
 #include "test_util.h"
 
@@ -91,6 +93,98 @@ TEST_F(CliTest, VerboseNamesTheDeviceAndWhatWasBuilt) {
   EXPECT_EQ(r.output.find("mip chain"), std::string::npos) << "hw-bilinear needs no mip chain:\n" << r.output;
   auto t = renderScene(kScene, "--verbose --filter hw-trilinear");
   EXPECT_NE(t.output.find("mip chain"), std::string::npos) << t.output;
+}
+
+TEST_F(CliTest, NoCommandHelpAndAMistypedCommandPrintTheUsageAndTheNearestCommand) {
+  auto none = runCli("");
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_NE(none.output.find("Usage: texfilter"), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find("no command given"), std::string::npos) << none.output;
+  EXPECT_EQ(none.output.find("A subcommand is required"), std::string::npos) << none.output;
+  auto help = runCli("help");
+  EXPECT_EQ(help.exit_code, 0) << help.output;
+  for (const char* command : {"render", "compare", "check", "bench", "sat"})
+    EXPECT_NE(help.output.find(std::string("  ") + command + " "), std::string::npos) << command;
+  auto check_help = runCli("help check");
+  EXPECT_EQ(check_help.exit_code, 0) << check_help.output;
+  EXPECT_NE(check_help.output.find("--golden"), std::string::npos) << check_help.output;
+  for (const auto& [typed, meant] : std::vector<std::pair<std::string, std::string>>{
+           {"rendr scene.json", "render"}, {"--device 0 chekc", "check"}, {"compar", "compare"}, {"help bnech", "bench"}}) {
+    SCOPED_TRACE(typed);
+    auto r = runCli(typed);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("did you mean '" + meant + "'?"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("commands: render, compare, check"), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  }
+  auto far = runCli("xyzzy");
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_EQ(far.output.find("did you mean"), std::string::npos) << "nothing is near: " << far.output;
+}
+
+TEST_F(CliTest, UsageErrorsAreOneLineNamingTheCommand) {
+  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"render", "render: scenes is required"},
+           {"render x.json --size", "render: --size"},
+           {"check x.json", "check: --golden is required"},
+           {"render x.json --interp sideways", "render: --interp"},
+           {"render x.json --bogus", "render: "}}) {
+    SCOPED_TRACE(args);
+    auto r = runCli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("texfilter: " + expected), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  }
+}
+
+TEST_F(CliTest, FilterBeforeTheSceneTakesOneValue) {
+  auto scene = dir_.write("scene.json", kScene);
+  auto r = runCli("render --filter hw-bilinear " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --exr --size 32x24");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto files = outputFiles();
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"scene-hw-bilinear.exr", "scene-hw-bilinear.png"}));
+  auto two = runCli("render --filter hw-bilinear --filter hw-nearest " + quoted(scene) + " -o " + quoted(dir_ / "out2"));
+  EXPECT_EQ(two.exit_code, 0) << two.output;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out2" / "scene-hw-nearest.png"));
+  // The EXR says what it shows, like the PNGs.
+  auto in = OIIO::ImageInput::open((dir_ / "out" / "scene-hw-bilinear.exr").string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().get_string_attribute("texfilter:scene"), "scene");
+  EXPECT_EQ(in->spec().get_string_attribute("texfilter:mode"), "hw-bilinear");
+  EXPECT_FALSE(in->spec().get_string_attribute("texfilter:device").empty());
+  const std::string software = in->spec().get_string_attribute("Software");
+  EXPECT_EQ(software.substr(0, 10), "texfilter ");
+}
+
+TEST_F(CliTest, SatWithoutAnOutputSaysItWroteNothing) {
+  writePng("photo.png", 16, 8);
+  auto r = runCli("sat " + quoted(dir_ / "photo.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote nothing (-o FILE.exr writes the table)"), std::string::npos) << r.output;
+}
+
+TEST_F(CliTest, TableColumnsAreAsWideAsTheirNames) {
+  const std::string name = "a_scene_whose_name_is_longer_than_thirty_two_letters";
+  auto scene = dir_.write(name + ".json", kScene);
+  const std::string golden = " --golden " + quoted(dir_ / "golden") + " -o " + quoted(dir_ / "out");
+  ASSERT_EQ(runCli("check " + quoted(scene) + golden + " --update").exit_code, 0);
+  auto r = runCli("check " + quoted(scene) + golden);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::string header, line;
+  std::getline(lines, header);
+  const size_t mode_column = header.find("mode"), result_column = header.find("result");
+  ASSERT_NE(mode_column, std::string::npos) << header;
+  EXPECT_EQ(mode_column, name.size() + 1) << header;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    if (line.rfind(name, 0) != 0) continue;
+    ++rows;
+    EXPECT_EQ(line.find("hw-"), mode_column) << line;
+    EXPECT_EQ(line.find("pass"), result_column) << line;
+  }
+  EXPECT_EQ(rows, 2) << r.output;
 }
 
 struct BadInput {

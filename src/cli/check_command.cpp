@@ -1,6 +1,7 @@
 // The check command: golden images per scene and mode, a tolerance per scene.
 #include "cli/check_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -90,10 +91,24 @@ void writeFailureRecord(const fs::path& base, nlohmann::ordered_json record, con
   writeTextAtomically(base.string() + kFailureRecordSuffix, record.dump(2) + "\n");
 }
 
-std::string row(const std::string& scene, const std::string& mode, const GoldenComparison& c, const std::string& result) {
-  char line[512];
-  std::snprintf(line, sizeof(line), "%-32s %-22s %5d %9llu %9.4f%%  %s", scene.c_str(), mode.c_str(), c.max_difference,
-                static_cast<unsigned long long>(c.beyond), 100.0 * c.fraction, result.c_str());
+// The table's name columns, as wide as the longest scene and mode name.
+struct Columns {
+  int scene = 5;  // "scene"
+  int mode = 4;   // "mode"
+};
+
+std::string header(const Columns& w) {
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-*s %-*s %5s %9s %10s  %s", w.scene, "scene", w.mode, "mode", "max", "beyond",
+                "beyond%", "result");
+  return line;
+}
+
+std::string row(const Columns& w, const std::string& scene, const std::string& mode, const GoldenComparison& c,
+                const std::string& result) {
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-*s %-*s %5d %9llu %9.4f%%  %s", w.scene, scene.c_str(), w.mode, mode.c_str(),
+                c.max_difference, static_cast<unsigned long long>(c.beyond), 100.0 * c.fraction, result.c_str());
   return line;
 }
 
@@ -146,7 +161,13 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   bool all_pass = true;
   size_t approved = 0, removed = 0;
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
-  std::cout << "scene                            mode                     max    beyond    beyond%   result\n";
+  Columns columns;
+  for (size_t s = 0; s < scenes.size(); ++s) {
+    columns.scene = std::max(columns.scene, int(scenes[s].name.size()));
+    for (const auto& mode : filterModesOf(scenes[s])) columns.mode = std::max(columns.mode, int(mode.name.size()));
+    for (const auto& golden : goldens[s]) columns.mode = std::max(columns.mode, int(golden.first.size()));
+  }
+  std::cout << header(columns) << "\n";
   for (size_t s = 0; s < scenes.size(); ++s) {
     const SceneDesc& scene = scenes[s];
     const GoldenTolerance& tolerance = tolerances[s];
@@ -172,7 +193,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
       if (golden_file == goldens[s].end()) {
         all_pass = false;
         writePngRgba8(base.string() + kActualSuffix, image.width, image.height, actual, tags);
-        std::cout << row(scene.name, mode.name, {}, "NO GOLDEN") << "\n";
+        std::cout << row(columns, scene.name, mode.name, {}, "NO GOLDEN") << "\n";
         const std::string message = "no golden image " + (folder / (mode.name + ".png")).string() + "; the image is " +
                                     base.string() + kActualSuffix + " (run with --update to approve it)";
         std::cerr << "texfilter: check: " << scene.name << ": " << mode.name << ": " << message << "\n";
@@ -195,7 +216,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
                         {"max_channel_difference", tolerance.max_channel_difference},
                         {"max_fraction_beyond", tolerance.max_fraction_beyond},
                         {"pass", c.pass}});
-      std::cout << row(scene.name, mode.name, c, c.pass ? "pass" : "FAIL") << "\n";
+      std::cout << row(columns, scene.name, mode.name, c, c.pass ? "pass" : "FAIL") << "\n";
       if (c.pass) continue;
       all_pass = false;
       writePngRgba8(base.string() + kActualSuffix, image.width, image.height, actual, tags);
@@ -254,7 +275,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
         continue;
       }
       all_pass = false;
-      std::cout << row(scene.name, mode, {}, "STALE") << "\n";
+      std::cout << row(columns, scene.name, mode, {}, "STALE") << "\n";
       const std::string message =
           file.string() + " is the golden of a mode the scene does not list (run with --update to remove it)";
       std::cerr << "texfilter: check: " << scene.name << ": " << message << "\n";

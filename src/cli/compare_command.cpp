@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -27,10 +28,23 @@ struct CompareArgs {
   SceneOverrides overrides;
 };
 
-std::string row(const std::string& scene, const PairResult& r) {
-  char line[512];
-  std::snprintf(line, sizeof(line), "%-18s %-20s %-22s %8.5f %8.5f %7.2f %9.4f%%  %s", scene.c_str(), r.custom.c_str(),
-                r.hardware.c_str(), r.metrics.max_abs, r.metrics.rmse, r.metrics.psnr, 100.0 * r.outside_fraction,
+// The table's name columns, as wide as the longest name in them.
+struct Columns {
+  int scene = 5, custom = 6, hardware = 8;  // "scene", "custom", "hardware"
+};
+
+std::string header(const Columns& w) {
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-*s %8s %8s %7s %10s  %s", w.scene, "scene", w.custom, "custom",
+                w.hardware, "hardware", "max", "rmse", "psnr", "outside", "result");
+  return line;
+}
+
+std::string row(const Columns& w, const std::string& scene, const PairResult& r) {
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-*s %8.5f %8.5f %7.2f %9.4f%%  %s", w.scene, scene.c_str(), w.custom,
+                r.custom.c_str(), w.hardware, r.hardware.c_str(), r.metrics.max_abs, r.metrics.rmse, r.metrics.psnr,
+                100.0 * r.outside_fraction,
                 (std::string(r.pass ? "pass" : "FAIL") + (r.fuzzy ? " (fuzzy)" : "")).c_str());
   return line;
 }
@@ -44,7 +58,15 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
   const RunInfo run_info = collectRunInfo(&device);
   nlohmann::ordered_json report_results = nlohmann::ordered_json::array();
   bool all_pass = true;
-  std::cout << "scene              custom               hardware                  max      rmse    psnr   outside   result\n";
+  Columns columns;
+  for (const auto& scene : scenes) {
+    columns.scene = std::max(columns.scene, int(scene.name.size()));
+    for (const auto& mode : comparedModes(scene)) {
+      columns.custom = std::max(columns.custom, int(mode.name.size()));
+      if (auto twin = hardwareTwin(mode)) columns.hardware = std::max(columns.hardware, int(twin->size()));
+    }
+  }
+  std::cout << header(columns) << "\n";
   for (const auto& scene : scenes) {
     auto modes = comparedModes(scene);
     auto results = compareScene(device, shaders, scene, modes, [&](const ComparedImages& images) {
@@ -61,7 +83,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
                     rgba8Bytes(diff), {scene.name, images.result.custom + " - " + images.result.hardware, run_info.device});
     });
     for (const auto& r : results) {
-      std::cout << row(scene.name, r) << "\n";
+      std::cout << row(columns, scene.name, r) << "\n";
       if (!r.pass) {
         all_pass = false;
         std::cerr << "texfilter: " << scene.name << ": " << r.custom << " vs " << r.hardware

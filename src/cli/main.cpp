@@ -2,10 +2,13 @@
 // (0 ok, 1 outside tolerance, 2 bad input or usage, 3 Vulkan or device failure).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <optional>
 
 #include "cli/bench_build_command.h"
 #include "cli/check_command.h"
+#include "cli/command_suggestion.h"
 #include "cli/bench_command.h"
 #include "cli/compare_command.h"
 #include "cli/global_options.h"
@@ -17,10 +20,30 @@
 #include "core/errors.h"
 #include "eval/run_info.h"
 
+namespace {
+
+// CLI11's message in one line (some span several), e.g. "render: scenes is required".
+std::string oneLine(std::string text) {
+  for (char& c : text)
+    if (c == '\n') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+bool asksForHelpOrVersion(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "--version") return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace tf;
   recordCommandLine(argc, argv);
-  CLI::App app{"texfilter: render, build and compare texture filters on Vulkan (lavapipe by default)"};
+  CLI::App app{"texfilter: render, build and compare texture filters on Vulkan (lavapipe by default)", "texfilter"};
   app.set_version_flag("--version", "texfilter " TEXFILTER_VERSION);
   app.require_subcommand(1);
   app.fallthrough();  // global options may also follow the command
@@ -39,6 +62,40 @@ int main(int argc, char** argv) {
   auto bench = addBenchCommand(app, global);
   auto sat = addSatCommands(app, global);
   CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices the loader sees");
+  app.add_subcommand("help", "Print this usage, or with a command its options (texfilter help render)");
+
+  // Usage before parsing: no command, `help [COMMAND]`, and a mistyped command get the usage or the
+  // nearest command rather than CLI11's "A subcommand is required".
+  std::vector<std::string> commands;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(sub->get_name());
+  std::string command_list;
+  for (const auto& name : commands) command_list += (command_list.empty() ? "" : ", ") + name;
+  std::optional<std::string> word = firstCommandWord(argc, argv, {"--device", "--shader-dir"});
+  if (!word && !asksForHelpOrVersion(argc, argv)) {
+    std::cerr << app.help() << "texfilter: no command given (texfilter help COMMAND shows a command's options)\n";
+    return kExitBadInput;
+  }
+  if (word == "help") {
+    int at = 1;
+    while (at < argc && std::string(argv[at]) != "help") ++at;
+    if (at + 1 >= argc) {
+      std::cout << app.help();
+      return kExitOk;
+    }
+    const std::string topic = argv[at + 1];
+    if (std::find(commands.begin(), commands.end(), topic) != commands.end() && topic != "help") {
+      std::cout << app.get_subcommand(topic)->help();
+      return kExitOk;
+    }
+    word.emplace(topic);  // judged below as a command word
+  }
+  if (word && std::find(commands.begin(), commands.end(), *word) == commands.end()) {
+    auto nearest = nearestCommand(*word, commands);
+    std::cerr << "texfilter: '" << *word << "' is not a command"
+              << (nearest ? "; did you mean '" + *nearest + "'?" : std::string())
+              << " (commands: " << command_list << "; texfilter help COMMAND shows its options)\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,7 +105,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // One line, naming the command, as every other bad input is reported.
+    std::cerr << "texfilter: " << (word ? *word + ": " : std::string()) << oneLine(e.what()) << " (texfilter help"
+              << (word ? " " + *word : std::string()) << ")\n";
     return kExitBadInput;
   }
   try {

@@ -93,6 +93,8 @@ int runSat(const SatArgs& args, const GlobalOptions& global) {
   if (!args.output.empty()) {
     writeSatExr(output, table, readSatEntries(device, table), args.raw);
     std::cout << args.output << "\n";
+  } else {
+    std::cout << "wrote nothing (-o FILE.exr writes the table)\n";
   }
   if (args.time > 0) {
     SatTiming t = timeSatBuild(pipelines, texture, table.encoding, args.time);
@@ -177,7 +179,7 @@ std::function<int()> addSatCommands(CLI::App& app, const GlobalOptions& global) 
       "sat-accuracy", "Measure the summed-area table encodings on the numerical-stability cases against an exact "
                       "CPU reference and print the error tables (and build times); exit 1 if an integer table "
                       "is not exact");
-  acc->add_option("--case", accuracy->cases, "Only these cases (default: all)");
+  acc->add_option("--case", accuracy->cases, "Only these cases (default: all)")->allow_extra_args(false);
   acc->add_option("--boxes", accuracy->boxes, "Random boxes per class")->capture_default_str();
   acc->add_option("--time", accuracy->time, "Builds timed per table (0: no timing)")->capture_default_str();
 

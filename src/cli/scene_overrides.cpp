@@ -20,8 +20,11 @@ uint32_t parseDimension(const std::string& text, const std::string& whole) {
 }  // namespace
 
 void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides) {
+  // One value per --filter (comma-separated, the option may repeat), so that in
+  // `render --filter hw-bilinear scene.json` the scene is not taken for a filter mode.
   cmd.add_option("--filter", overrides.filters, "Filter modes to render instead of the scene's list: " + describeFilterModes())
-      ->delimiter(',');
+      ->delimiter(',')
+      ->allow_extra_args(false);
   cmd.add_option("--size", overrides.size, "Image size WxH instead of the scene's image size");
   cmd.add_option("--interp", overrides.interpolation, "Texture-coordinate interpolation instead of the scene's")
       ->check(CLI::IsMember({"perspective", "affine"}));
