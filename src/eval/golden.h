@@ -1,4 +1,4 @@
-// Golden-image comparison in the style of Filament's renderdiff: a rendered image, encoded to
+// Golden-image comparison: a rendered image, encoded to
 // 8-bit sRGB exactly as its PNG would be, against an approved PNG, with a per-scene tolerance
 // (the largest channel difference a pixel may have, and the fraction of pixels allowed beyond
 // it). Used by `texfilter check`; a test checks that OpenImageIO's idiff agrees.
@@ -11,7 +11,8 @@
 
 namespace tf {
 
-// Filament's defaults: 5/255 per channel, 0.1% of the pixels.
+// Defaults chosen for this project (5/255 per channel, 0.1% of the pixels): lavapipe's renders are
+// identical from run to run, so the tolerance only absorbs other CPUs and driver builds.
 struct GoldenTolerance {
   int max_channel_difference = 5;     // in 8-bit steps (0..255), any of R, G, B, A
   double max_fraction_beyond = 0.001;  // of all pixels, 0..1
