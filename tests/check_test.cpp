@@ -64,6 +64,19 @@ TEST_F(CheckTest, UpdateWritesGoldensAndADefaultTolerance) {
   EXPECT_DOUBLE_EQ(t.max_fraction_beyond, 0.001);
 }
 
+TEST_F(CheckTest, ApprovingTheSameImagesAgainWritesTheSameBytes) {
+  const std::string before = readFile(golden("hw-trilinear"));
+  auto in = OIIO::ImageInput::open(golden("hw-trilinear").string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().get_string_attribute("texfilter:mode"), "hw-trilinear");
+  EXPECT_EQ(in->spec().get_string_attribute("texfilter:command"), "") << "nothing that changes from run to run";
+  EXPECT_EQ(in->spec().get_string_attribute("DateTime"), "");
+  in.reset();
+  ::sleep(1);  // a date in the file would now differ
+  ASSERT_EQ(check("--update --size 64x48").exit_code, 0);
+  EXPECT_EQ(readFile(golden("hw-trilinear")), before) << "goldens are kept in git: no churn without a change";
+}
+
 TEST_F(CheckTest, RendersAreDeterministicSoTheGoldensPassAtTheirOwnSize) {
   auto r = check();  // no --size: the goldens' 64x48
   EXPECT_EQ(r.exit_code, 0) << r.output;

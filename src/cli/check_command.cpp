@@ -185,7 +185,8 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
       if (args.write_actual) writePngRgba8(base.string() + ".png", image.width, image.height, actual, tags);
       if (args.update) {
         ensureWritableDirectory(folder);
-        writePngRgba8(folder / (mode.name + ".png"), image.width, image.height, actual, tags);
+        writePngRgba8(folder / (mode.name + ".png"), image.width, image.height, actual,
+                      {scene.name, mode.name, "", /*reproducible=*/true});
         ++approved;
         continue;
       }

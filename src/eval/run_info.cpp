@@ -93,6 +93,12 @@ std::string runInfoMarkdown(const RunInfo& info) {
 }
 
 void tagImageSpec(OIIO::ImageSpec& spec, const ImageTags& tags) {
+  if (tags.reproducible) {
+    spec.attribute("Software", "texfilter " + texfilterVersion());
+    if (!tags.scene.empty()) spec.attribute("texfilter:scene", tags.scene);
+    if (!tags.mode.empty()) spec.attribute("texfilter:mode", tags.mode);
+    return;
+  }
   spec.attribute("Software", softwareName());
   // TIFF/EXIF DateTime layout, which OpenImageIO maps into each format's own field.
   std::string date = utcDateNow();

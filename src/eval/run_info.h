@@ -46,9 +46,13 @@ struct ImageTags {
   std::string scene;
   std::string mode;
   std::string device;
+  // Only what the pixels depend on (Software without the commit, scene, mode): for files kept in
+  // git, such as goldens, whose bytes must not change when nothing but the date or commit did.
+  bool reproducible = false;
 };
 
-// Sets Software, DateTime, texfilter:commit, texfilter:command and the non-empty tags.
+// Sets Software, DateTime, texfilter:commit, texfilter:command and the non-empty tags (with
+// `reproducible`: Software as "texfilter VERSION", scene and mode only).
 void tagImageSpec(OIIO::ImageSpec& spec, const ImageTags& tags);
 
 }  // namespace tf
