@@ -267,8 +267,9 @@ TEST_F(BenchPictures, SummaryNamesTheFastestModeWithinTheBudgetInEveryReport) {
 }
 
 TEST_F(BenchPictures, ReportsRecordTheCommandLineAsGivenVersionDeviceAndDate) {
+  EXPECT_EQ(report()["format_version"], 1) << "bench, check and compare share one JSON layout version";
   const nlohmann::json run = report()["run"];
-  const std::string command = run["command_line"];
+  const std::string command = run["command"];
   for (const char* part : {" bench ", "--runs 1", "--images", "--error-budget 0.09", "checker.json"})
     EXPECT_NE(command.find(part), std::string::npos) << part << " in " << command;
   EXPECT_EQ(run["version"], TEXFILTER_VERSION);

@@ -2,12 +2,16 @@
 // criterion on scenes covering magnification, minification, the horizon, the repeat seam,
 // mirrored and clamped wrap, odd-sized and 1x1 textures, 1D and 3D textures and affine
 // interpolation; the bound itself; and the command's exit codes.
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "eval/compare.h"
+#include "eval/heat_map.h"
 #include "eval/sampler_tolerance.h"
 #include "scene/scene_parser.h"
 #include "test_util.h"
@@ -109,6 +113,87 @@ TEST(SamplerToleranceTest, TrilinearBoundRejectsTheWrongLevel) {
                                                                << range.lo.r << ".." << range.hi.r;
 }
 
+// The difference picture's scale comes from the data: the largest difference is on the scale
+// (nothing clips), even far above 1 (HDR), and the scale is drawn under the picture.
+TEST(DifferencePictureTest, TheScaleIsChosenFromTheDataSoNothingClips) {
+  auto colour = [](const OIIO::ImageBuf& image, int x, int y) {
+    float p[4];
+    image.getpixel(x, y, p, 4);
+    return std::array<int, 3>{int(std::lround(p[0] * 255)), int(std::lround(p[1] * 255)), int(std::lround(p[2] * 255))};
+  };
+  auto expected = [](double t) {
+    std::array<float, 3> c = viridis(t);
+    return std::array<int, 3>{int(std::lround(c[0] * 255)), int(std::lround(c[1] * 255)), int(std::lround(c[2] * 255))};
+  };
+  for (double peak : {0.003, 0.3, 100.0}) {
+    SCOPED_TRACE(peak);
+    std::vector<float> a(4 * 4 * 4, 0.0f), b = a;
+    b[0 * 4 + 1] = float(peak);        // pixel (0, 0): the largest difference, in green
+    b[1 * 4 + 2] = float(peak / 2);    // pixel (1, 0): half of it
+    b[2 * 4 + 0] = std::nanf("");      // pixel (2, 0): not a number
+    double scale = 0;
+    OIIO::ImageBuf picture = linearDifferencePicture(a, b, 4, 4, "test", &scale);
+    EXPECT_GE(scale, peak);
+    EXPECT_LE(scale, 2.5 * peak) << "the scale fits the data";
+    EXPECT_EQ(picture.spec().width, 4);
+    EXPECT_EQ(picture.spec().height, 4 + kColourBarHeight) << "the colour bar is drawn under the picture";
+    EXPECT_EQ(colour(picture, 0, 0), expected(peak / scale));
+    EXPECT_EQ(colour(picture, 1, 0), expected(peak / 2 / scale));
+    EXPECT_EQ(colour(picture, 3, 3), expected(0.0));
+    EXPECT_EQ(colour(picture, 2, 0), (std::array<int, 3>{255, 0, 255})) << "NaN is shown, not hidden";
+  }
+  EXPECT_DOUBLE_EQ(niceScale(0.3), 0.5);
+  EXPECT_DOUBLE_EQ(niceScale(0.02), 0.02);
+  EXPECT_DOUBLE_EQ(niceScale(0.0021), 0.0025);
+  EXPECT_DOUBLE_EQ(niceScale(0.0), 1.0);
+}
+
+TEST(CompareCommandTest, DifferenceImagesCarryTheirScaleAndFuzzyPairsAreMarked) {
+  TempDir dir;
+  auto scene_file = dir.write("plane.json", scene(kNoise, kPlane, kHorizon));
+  auto json_file = dir / "r.json";
+  auto r = runCli("compare '" + scene_file.string() + "' --filter nearest,trilinear,aniso-4 --size 80x60 -o '" +
+                  (dir / "out").string() + "' --json '" + json_file.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream json_in(json_file);
+  auto report = nlohmann::json::parse(json_in);
+  EXPECT_EQ(report.at("format_version"), 1);
+  EXPECT_NE(report.at("run").at("command").get<std::string>().find("--filter nearest,trilinear,aniso-4"),
+            std::string::npos);
+  ASSERT_EQ(report.at("results").size(), 3u);
+  for (const auto& result : report.at("results")) {
+    SCOPED_TRACE(result.dump());
+    EXPECT_TRUE(result.at("psnr").is_number() || result.at("psnr").is_null()) << "a number, or null when identical";
+    EXPECT_TRUE(result.at("rmse").is_number());
+  }
+  // nearest matches hw-nearest bit for bit on lavapipe: PSNR is infinite, written as null.
+  if (report.at("run").at("driver").get<std::string>().find("llvmpipe") != std::string::npos)
+    EXPECT_TRUE(report.at("results").at(0).at("psnr").is_null()) << report.at("results").at(0).dump();
+  auto diff_in = OIIO::ImageInput::open((dir / "out" / "plane-aniso-4-vs-hw-diff.png").string());
+  ASSERT_TRUE(diff_in);
+  EXPECT_EQ(diff_in->spec().get_string_attribute("texfilter:mode"), "aniso-4 - hw-aniso-4");
+  EXPECT_EQ(diff_in->spec().get_string_attribute("texfilter:scene"), "plane");
+  std::istringstream lines(r.output);
+  std::string line;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    if (line.find("hw-aniso-4") != std::string::npos) {
+      ++rows;
+      EXPECT_NE(line.find("pass (fuzzy)"), std::string::npos) << line;
+    } else if (line.find("hw-trilinear") != std::string::npos || line.find("hw-nearest") != std::string::npos) {
+      ++rows;
+      EXPECT_EQ(line.find("fuzzy"), std::string::npos) << "judged by the exact bound: " << line;
+    }
+  }
+  EXPECT_EQ(rows, 2 + 1) << r.output;
+  for (const char* name : {"plane-trilinear-vs-hw-diff.png", "plane-aniso-4-vs-hw-diff.png"}) {
+    auto in = OIIO::ImageInput::open((dir / "out" / name).string());
+    ASSERT_TRUE(in) << name;
+    EXPECT_EQ(in->spec().width, 80);
+    EXPECT_EQ(in->spec().height, 60 + kColourBarHeight) << name << ": the picture and its colour bar";
+  }
+}
+
 TEST(CompareCommandTest, ExitsOneWhenAShaderLeavesTheBound) {
   TempDir dir;
   std::filesystem::copy(TEXFILTER_SOURCE_DIR "/shaders", dir / "shaders", std::filesystem::copy_options::recursive);
@@ -159,8 +244,8 @@ TEST(CompareCommandTest, LavapipeLevelOfDetailIsHalfAPiecewiseLinearLog2OfRhoSqu
     EXPECT_EQ(r.exit_code, 0) << r.output;
     std::ifstream f(json_path);
     auto report = nlohmann::json::parse(f);
-    const auto& v = report.at(0).at("psnr");
-    return v.is_string() ? 1e9 : v.get<double>();
+    const auto& v = report.at("results").at(0).at("psnr");
+    return v.is_null() ? 1e9 : v.get<double>();  // null: identical
   };
   double exact_log2 = psnr("", "exact"), lavapipe_log2 = psnr((dir / "shaders").string(), "approx");
   EXPECT_LT(exact_log2, 80.0);

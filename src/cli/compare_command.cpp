@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,15 +11,15 @@
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "eval/compare.h"
+#include "eval/heat_map.h"
 #include "eval/image_writer.h"
+#include "eval/run_info.h"
 #include "scene/scene_parser.h"
 #include "vk/shader_library.h"
 
 namespace tf {
 
 namespace {
-
-constexpr float kDifferenceGain = 10.0f;
 
 struct CompareArgs {
   std::vector<std::string> scenes;
@@ -27,11 +28,24 @@ struct CompareArgs {
   SceneOverrides overrides;
 };
 
-std::string row(const std::string& scene, const PairResult& r) {
-  char line[512];
-  std::snprintf(line, sizeof(line), "%-18s %-20s %-22s %8.5f %8.5f %7.2f %9.4f%%  %s", scene.c_str(), r.custom.c_str(),
-                r.hardware.c_str(), r.metrics.max_abs, r.metrics.rmse, r.metrics.psnr, 100.0 * r.outside_fraction,
-                r.pass ? "pass" : "FAIL");
+// The table's name columns, as wide as the longest name in them.
+struct Columns {
+  int scene = 5, custom = 6, hardware = 8;  // "scene", "custom", "hardware"
+};
+
+std::string header(const Columns& w) {
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-*s %8s %8s %7s %10s  %s", w.scene, "scene", w.custom, "custom",
+                w.hardware, "hardware", "max", "rmse", "psnr", "outside", "result");
+  return line;
+}
+
+std::string row(const Columns& w, const std::string& scene, const PairResult& r) {
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-*s %8.5f %8.5f %7.2f %9.4f%%  %s", w.scene, scene.c_str(), w.custom,
+                r.custom.c_str(), w.hardware, r.hardware.c_str(), r.metrics.max_abs, r.metrics.rmse, r.metrics.psnr,
+                100.0 * r.outside_fraction,
+                (std::string(r.pass ? "pass" : "FAIL") + (r.fuzzy ? " (fuzzy)" : "")).c_str());
   return line;
 }
 
@@ -41,32 +55,47 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
   ensureWritableDirectory(args.output_dir);
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
-  nlohmann::json report = nlohmann::json::array();
+  const RunInfo run_info = collectRunInfo(&device);
+  nlohmann::ordered_json report_results = nlohmann::ordered_json::array();
   bool all_pass = true;
-  std::cout << "scene              custom               hardware                  max      rmse    psnr   outside   result\n";
+  Columns columns;
+  for (const auto& scene : scenes) {
+    columns.scene = std::max(columns.scene, int(scene.name.size()));
+    for (const auto& mode : comparedModes(scene)) {
+      columns.custom = std::max(columns.custom, int(mode.name.size()));
+      if (auto twin = hardwareTwin(mode)) columns.hardware = std::max(columns.hardware, int(twin->size()));
+    }
+  }
+  std::cout << header(columns) << "\n";
   for (const auto& scene : scenes) {
     auto modes = comparedModes(scene);
     auto results = compareScene(device, shaders, scene, modes, [&](const ComparedImages& images) {
       auto base = std::filesystem::path(args.output_dir) / (scene.name + "-" + images.result.custom);
-      writePngSrgb(base.string() + ".png", images.custom.width, images.custom.height, images.custom.rgba);
+      writePngSrgb(base.string() + ".png", images.custom.width, images.custom.height, images.custom.rgba,
+                   {scene.name, images.result.custom, run_info.device});
       auto hw = std::filesystem::path(args.output_dir) / (scene.name + "-" + images.result.hardware);
-      writePngSrgb(hw.string() + ".png", images.hardware.width, images.hardware.height, images.hardware.rgba);
-      auto diff = differenceImage(images.custom.rgba, images.hardware.rgba, kDifferenceGain);
-      writePngSrgb(base.string() + "-vs-hw-diff.png", images.custom.width, images.custom.height, diff);
+      writePngSrgb(hw.string() + ".png", images.hardware.width, images.hardware.height, images.hardware.rgba,
+                   {scene.name, images.result.hardware, run_info.device});
+      // The scale comes from the data (nothing clips) and is drawn under the picture.
+      OIIO::ImageBuf diff = linearDifferencePicture(images.custom.rgba, images.hardware.rgba, int(images.custom.width),
+                                                    int(images.custom.height), "max |custom - hw| of RGB, linear");
+      writePngRgba8(base.string() + "-vs-hw-diff.png", uint32_t(diff.spec().width), uint32_t(diff.spec().height),
+                    rgba8Bytes(diff), {scene.name, images.result.custom + " - " + images.result.hardware, run_info.device});
     });
     for (const auto& r : results) {
-      std::cout << row(scene.name, r) << "\n";
+      std::cout << row(columns, scene.name, r) << "\n";
       if (!r.pass) {
         all_pass = false;
         std::cerr << "texfilter: " << scene.name << ": " << r.custom << " vs " << r.hardware
                   << " is outside its tolerance (" << r.criterion << ")\n";
       }
-      report.push_back({{"scene", scene.name},
+      report_results.push_back({{"scene", scene.name},
                         {"custom", r.custom},
                         {"hardware", r.hardware},
                         {"max_abs", r.metrics.max_abs},
                         {"rmse", r.metrics.rmse},
-                        {"psnr", std::isfinite(r.metrics.psnr) ? nlohmann::json(r.metrics.psnr) : nlohmann::json("inf")},
+                        // null when the images are identical (PSNR infinite): JSON has no infinity.
+                        {"psnr", std::isfinite(r.metrics.psnr) ? nlohmann::ordered_json(r.metrics.psnr) : nullptr},
                         {"pixels_outside", r.outside},
                         {"fraction_outside", r.outside_fraction},
                         {"non_finite_pixels", r.metrics.non_finite},
@@ -75,8 +104,13 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
                         {"pass", r.pass}});
     }
   }
-  std::cout << "images and amplified (x" << kDifferenceGain << ") differences: " << args.output_dir << "\n";
-  if (!args.json.empty()) writeTextAtomically(args.json, report.dump(2) + "\n");
+  std::cout << "images and differences (viridis over 0 to a scale chosen from each pair, drawn under it): "
+            << args.output_dir << "\n";
+  if (!args.json.empty()) {
+    nlohmann::ordered_json report{
+        {"format_version", kReportFormatVersion}, {"run", runInfoJson(run_info)}, {"results", report_results}};
+    writeTextAtomically(args.json, report.dump(2) + "\n");
+  }
   checkValidationClean(device);
   return all_pass ? kExitOk : kExitToleranceFailed;
 }

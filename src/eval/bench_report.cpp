@@ -21,9 +21,9 @@ std::string fmt(const char* format, double value) {
   return text;
 }
 
+// JSON has no NaN or infinity: both are null (e.g. the PSNR of identical images), as in check and compare.
 nlohmann::json number(double value) {
-  if (std::isnan(value)) return nullptr;
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  if (!std::isfinite(value)) return nullptr;
   return value;
 }
 
@@ -154,6 +154,7 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
 
 nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunInfo& info) {
   nlohmann::json root;
+  root["format_version"] = kReportFormatVersion;  // the layout check and compare share (run_info.h)
   root["run"] = runInfoJson(info.run);
   root["device"] = info.run.device;
   root["runs"] = info.runs;
