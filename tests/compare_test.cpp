@@ -20,7 +20,7 @@ std::string scene(const std::string& texture, const std::string& objects, const 
                   const std::string& extra = "") {
   return R"({"image": {"width": 96, "height": 72}, "camera": )" + camera + R"(, "textures": {"t": )" + texture +
          R"(}, "objects": )" + objects + R"(, )" + extra + R"("filters": ["nearest", "bilinear", "nearest-mip-nearest",
-         "linear-mip-nearest", "trilinear", "aniso-8"]})";
+         "linear-mip-nearest", "trilinear", "aniso-8", "hwtap-trilinear", "hwtap-aniso-8"]})";
 }
 
 const std::string kNoise = R"({"pattern": "noise", "size": [61, 37], "cells": 4})";

@@ -39,6 +39,10 @@ using uint = uint32_t;
 // Caps of the custom modes (documented in shaders/filters/*.frag and README).
 #define LINE_MAX_PROBES 32
 #define EWA_MAX_TEXELS 1024
+// hwtap-aniso / hwtap-ewa: a footprint whose probe segment reaches less than this fraction of the
+// probe spacing past the centre takes one probe (the two end probes it drops would change the
+// result by at most 2 * fraction^2 of the texture's contrast: 0.002).
+#define HWTAP_ONE_PROBE_FRACTION 0.03125
 
 // Descriptor bindings of the scene pipelines (set 0, push descriptors).
 #define BINDING_SCENE 0

@@ -27,6 +27,7 @@ std::vector<FilterMode> comparedModes(const SceneDesc& scene) {
   for (std::string name : {"nearest", "bilinear", "nearest-mip-nearest", "linear-mip-nearest", "trilinear"})
     modes.push_back(*parseFilterMode(name));
   modes.push_back(*parseFilterMode("aniso-" + std::to_string(n)));
+  modes.push_back(*parseFilterMode("hwtap-trilinear"));
   return modes;
 }
 

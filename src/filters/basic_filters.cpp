@@ -1,4 +1,5 @@
-// CPU twins of nearest, bilinear, nearest-mip-nearest, linear-mip-nearest and trilinear.
+// CPU twins of nearest, bilinear, nearest-mip-nearest, linear-mip-nearest and trilinear, and
+// cpuFilter, which picks a mode's twin (hwtap-trilinear's and hwtap-line's are trilinear's and line's).
 #include "filters/cpu_filters.h"
 
 #include <stdexcept>
@@ -24,6 +25,8 @@ glm::dvec4 cpuTrilinear(const CpuTexture& t, const CpuFootprint& f, const LodPar
 glm::dvec4 cpuFilter(const FilterMode& mode, const CpuTexture& texture, const CpuFootprint& f, const LodParams& lod,
                      int max_aniso) {
   if (mode.family != FilterFamily::Custom) throw std::invalid_argument("cpuFilter: " + mode.name + " is not a custom mode");
+  if (mode.hardware_taps && mode.kind == FilterKind::Aniso) return cpuHardwareTapAniso(texture, f, lod, max_aniso);
+  if (mode.hardware_taps && mode.kind == FilterKind::Ewa) return cpuHardwareTapEwa(texture, f, lod, 16);
   switch (mode.kind) {
     case FilterKind::Nearest: return cpuNearest(texture, f);
     case FilterKind::Bilinear: return cpuBilinear(texture, f);

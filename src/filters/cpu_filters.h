@@ -37,4 +37,10 @@ glm::dvec4 cpuSat(const CpuTexture& t, const CpuSat& sat, const CpuFootprint& f)
 
 glm::dvec4 cpuEwa(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod, int max_eccentricity);
 
+// hwtap-aniso-N (Feline placement) and hwtap-ewa with exact trilinear probes; the probe count
+// of hwtap-aniso-N for an ellipse with these singular values (1 for a circle).
+int hardwareTapAnisoProbeCount(double major, double minor, int max_aniso);
+glm::dvec4 cpuHardwareTapAniso(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod, int max_aniso);
+glm::dvec4 cpuHardwareTapEwa(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod, int max_eccentricity);
+
 }  // namespace tf

@@ -32,7 +32,12 @@ std::optional<FilterMode> parseFilterMode(const std::string& name) {
   FilterMode mode;
   mode.name = name;
   std::string rest = name;
-  if (rest.rfind("hw-", 0) == 0) {
+  if (rest.rfind("hwtap-", 0) == 0) {
+    mode.family = FilterFamily::Custom;
+    mode.hardware_taps = true;
+    rest = rest.substr(6);
+    if (rest != "trilinear" && rest != "line" && rest != "ewa" && rest.rfind("aniso", 0) != 0) return {};
+  } else if (rest.rfind("hw-", 0) == 0) {
     mode.family = FilterFamily::Hardware;
     rest = rest.substr(3);
   } else {
@@ -74,7 +79,8 @@ std::optional<FilterMode> parseFilterMode(const std::string& name) {
 std::string describeFilterModes() {
   return "hw-nearest, hw-bilinear, hw-nearest-mip-nearest, hw-linear-mip-nearest, hw-trilinear, "
          "hw-aniso, hw-aniso-N (N in 2..16); custom: nearest, bilinear, nearest-mip-nearest, "
-         "linear-mip-nearest, trilinear, aniso, aniso-N, sat, line, ewa";
+         "linear-mip-nearest, trilinear, aniso, aniso-N, sat, line, ewa; custom with hardware taps: "
+         "hwtap-trilinear, hwtap-aniso, hwtap-aniso-N, hwtap-line, hwtap-ewa";
 }
 
 bool isFilterModeAvailable(const FilterMode&) { return true; }
@@ -88,7 +94,7 @@ bool needsTwoDimensionalTexture(const FilterMode& mode) {
 std::optional<std::string> hardwareTwin(const FilterMode& mode) {
   if (mode.family != FilterFamily::Custom) return {};
   if (mode.kind == FilterKind::Sat || mode.kind == FilterKind::Line || mode.kind == FilterKind::Ewa) return {};
-  return "hw-" + mode.name;
+  return "hw-" + (mode.hardware_taps ? mode.name.substr(6) : mode.name);
 }
 
 std::vector<FilterMode> filterModesOf(const SceneDesc& scene) {

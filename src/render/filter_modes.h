@@ -27,6 +27,9 @@ struct FilterMode {
   FilterFamily family = FilterFamily::Hardware;
   FilterKind kind = FilterKind::Nearest;
   int max_anisotropy = 1;  // Aniso: N; 0 means "the scene sampler's max_anisotropy"
+  // hwtap-*: a custom mode (our level, probe placement and weights) whose probes are hardware
+  // trilinear lookups (textureLod) instead of texel fetches; trilinear, aniso, line and ewa.
+  bool hardware_taps = false;
 
   bool needsMipChain() const;
   bool needsSat() const;
@@ -48,8 +51,8 @@ bool isFilterModeAvailable(const FilterMode& mode);
 // Custom modes that filter 2D footprints only (aniso, sat, line, ewa).
 bool needsTwoDimensionalTexture(const FilterMode& mode);
 
-// The hardware mode a custom mode is compared with ("trilinear" -> "hw-trilinear"); none for
-// sat, line and ewa, which the sampler does not offer.
+// The hardware mode a custom mode is compared with ("trilinear" and "hwtap-trilinear" ->
+// "hw-trilinear"); none for sat, line and ewa, which the sampler does not offer.
 std::optional<std::string> hardwareTwin(const FilterMode& mode);
 
 }  // namespace tf

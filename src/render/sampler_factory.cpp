@@ -36,6 +36,15 @@ VkSamplerCreateInfo samplerInfoFor(const FilterMode& mode, const SamplerDesc& sa
   info.magFilter = VK_FILTER_NEAREST;
   info.minFilter = VK_FILTER_NEAREST;
   info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  if (mode.hardware_taps) {
+    // Our shader picks the level (bias and clamps included) and passes it to textureLod: a
+    // trilinear sampler over every level that adds nothing of its own.
+    info.magFilter = info.minFilter = VK_FILTER_LINEAR;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.mipLodBias = info.minLod = 0.0f;
+    info.maxLod = VK_LOD_CLAMP_NONE;
+    return info;
+  }
   if (mode.family == FilterFamily::Custom) {
     info.minLod = info.maxLod = info.mipLodBias = 0.0f;
     return info;

@@ -25,6 +25,16 @@ constexpr const char* kSatShader = "filters/sat.frag";
 
 std::string fragmentShaderFor(const FilterMode& mode) {
   if (mode.family == FilterFamily::Hardware) return "filters/hardware.frag";
+  if (mode.hardware_taps) {
+    switch (mode.kind) {
+      case FilterKind::Trilinear: return "filters/hwtap_trilinear.frag";
+      case FilterKind::Aniso: return "filters/hwtap_aniso.frag";
+      case FilterKind::Line: return "filters/hwtap_line.frag";
+      case FilterKind::Ewa: return "filters/hwtap_ewa.frag";
+      default: break;
+    }
+    throw InputError("filter mode '" + mode.name + "' is not implemented in this build");
+  }
   switch (mode.kind) {
     case FilterKind::Nearest: return "filters/nearest.frag";
     case FilterKind::Bilinear: return "filters/bilinear.frag";

@@ -37,7 +37,7 @@ const VkClearColorValue kBorderOk{{0.02f, 0.02f, 0.02f, 1.0f}};
 const VkClearColorValue kBorderError{{0.7f, 0.0f, 0.0f, 1.0f}};
 
 // The modes the viewer offers besides the scene's own, in cycling order: each custom mode next
-// to its hardware twin.
+// to its hardware twin, then the hardware-tap versions of the custom modes.
 const char* const kOfferedModes[] = {
     "nearest",            "hw-nearest",
     "bilinear",           "hw-bilinear",
@@ -47,6 +47,8 @@ const char* const kOfferedModes[] = {
     "aniso-16",           "hw-aniso-16",
     "line",               "ewa",
     "sat",
+    "hwtap-trilinear",    "hwtap-aniso-16",
+    "hwtap-line",         "hwtap-ewa",
 };
 
 struct KeyName {

@@ -1,0 +1,60 @@
+// Hardware taps for the hwtap-* modes: a probe is one trilinear lookup (textureLod) of the
+// sampler src/render/sampler_factory.cpp sets up for them (linear, linear between levels, every
+// level, no bias), at a level our formulas chose. The texel-fetch modes build the same probe from
+// eight texelFetch; these let the sampler filter. CPU twins: src/filters/hardware_tap_filters.cpp.
+#ifndef TEXFILTER_HARDWARE_TAPS_GLSL
+#define TEXFILTER_HARDWARE_TAPS_GLSL
+
+#include "footprint.glsl"
+
+// One hardware trilinear probe at level lambda (already through clampLod).
+vec4 hardwareTap(vec3 coord, float lambda) {
+  if (TEXTURE_DIM == 1) return textureLod(texture_1d, coord.x, lambda);
+  if (TEXTURE_DIM == 3) return textureLod(texture_3d, coord, lambda);
+  return textureLod(texture_2d, coord.xy, lambda);
+}
+
+// probesAlongAxis with hardware probes: the mean of n probes at offsets ((k + 0.5)/n - 0.5) * axis.
+vec4 hardwareTapsAlongAxis(vec3 coord, vec2 axis, int n, float lambda) {
+  vec4 sum = vec4(0.0);
+  for (int k = 0; k < n; ++k) {
+    float t = (float(k) + 0.5) / float(n) - 0.5;
+    sum += hardwareTap(coord + vec3(axis * t, 0.0), lambda);
+  }
+  return sum / float(n);
+}
+
+// Weighted probes on the segment from -half_len to +half_len texels (of level 0) along `dir`
+// (normalized units per texel of level 0) around coord: at the lattice d = k * spacing for
+// |k| <= K = floor(half_len / spacing) with weight w(d), and, where the segment ends between
+// lattice points, one more at each end with weight phi * w(half_len), phi = half_len / spacing - K.
+// Every position and weight is continuous in half_len (a new probe enters with weight 0 where an
+// end probe reaches the next lattice point), so the probe count changes without a seam. A segment
+// that reaches less than HWTAP_ONE_PROBE_FRACTION of the spacing is one probe (a nearly isotropic
+// pixel; dropping the end probes changes it by at most 2 * fraction^2 of the contrast, as the
+// probes sit phi * spacing from the centre). w(d) = exp(-falloff * d^2), 0 for a box. K is capped
+// at max_k.
+vec4 hardwareTapsOnSegment(vec3 coord, vec2 dir, float half_len, float spacing, float falloff, float lambda,
+                           int max_k) {
+  float q = half_len / max(spacing, 1e-30);
+  int k_max = int(min(floor(q), float(max_k)));
+  float phi = clamp(q - float(k_max), 0.0, 1.0);
+  if (k_max == 0 && phi < HWTAP_ONE_PROBE_FRACTION) return hardwareTap(coord, lambda);
+  vec4 sum = vec4(0.0);
+  float weights = 0.0;
+  for (int k = -k_max; k <= k_max; ++k) {
+    float d = float(k) * spacing;
+    float w = exp(-falloff * d * d);
+    sum += w * hardwareTap(coord + vec3(dir * d, 0.0), lambda);
+    weights += w;
+  }
+  if (phi > 0.0) {
+    float w = phi * exp(-falloff * half_len * half_len);
+    sum += w * (hardwareTap(coord + vec3(dir * half_len, 0.0), lambda) +
+                hardwareTap(coord - vec3(dir * half_len, 0.0), lambda));
+    weights += 2.0 * w;
+  }
+  return sum / weights;
+}
+
+#endif
