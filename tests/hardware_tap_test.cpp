@@ -142,10 +142,10 @@ CpuFootprint footprint(double major, double minor) {
 
 TEST(HardwareTapProbes, IsotropicPixelTakesOneProbeAndTheCountFollowsTheAnisotropy) {
   EXPECT_EQ(hardwareTapAnisoProbeCount(4, 4, 16), 1);
-  EXPECT_EQ(hardwareTapAnisoProbeCount(4.2, 4, 16), 1) << "major - minor below minor / 16: one probe";
-  EXPECT_EQ(hardwareTapAnisoProbeCount(4.4, 4, 16), 3);
+  EXPECT_EQ(hardwareTapAnisoProbeCount(4.99, 4, 16), 1) << "major below 1.25 minor: one probe";
+  EXPECT_EQ(hardwareTapAnisoProbeCount(5.2, 4, 16), 3) << "the end probes have entered";
   EXPECT_EQ(hardwareTapAnisoProbeCount(12, 4, 16), 3) << "ratio 3: centre and the lattice points one minor away";
-  EXPECT_EQ(hardwareTapAnisoProbeCount(12.4, 4, 16), 5);
+  EXPECT_EQ(hardwareTapAnisoProbeCount(13.2, 4, 16), 5);
   EXPECT_EQ(hardwareTapAnisoProbeCount(64, 4, 16), 17);
   EXPECT_EQ(hardwareTapAnisoProbeCount(1000, 4, 16), 17) << "the minor is widened to major / 16";
   EXPECT_EQ(hardwareTapAnisoProbeCount(1000, 4, 4), 5);

@@ -24,22 +24,22 @@ vec4 hardwareTapsAlongAxis(vec3 coord, vec2 axis, int n, float lambda) {
   return sum / float(n);
 }
 
-// Weighted probes on the segment from -half_len to +half_len texels (of level 0) along `dir`
-// (normalized units per texel of level 0) around coord: at the lattice d = k * spacing for
-// |k| <= K = floor(half_len / spacing) with weight w(d), and, where the segment ends between
-// lattice points, one more at each end with weight phi * w(half_len), phi = half_len / spacing - K.
-// Every position and weight is continuous in half_len (a new probe enters with weight 0 where an
-// end probe reaches the next lattice point), so the probe count changes without a seam. A segment
-// that reaches less than HWTAP_ONE_PROBE_FRACTION of the spacing is one probe (a nearly isotropic
-// pixel; dropping the end probes changes it by at most 2 * fraction^2 of the contrast, as the
-// probes sit phi * spacing from the centre). w(d) = exp(-falloff * d^2), 0 for a box. K is capped
-// at max_k.
+// Weighted probes that stand for a box from -(half_len + spacing/2) to +(half_len + spacing/2)
+// texels (of level 0) along `dir` (normalized units per texel of level 0) around coord, each
+// probe one `spacing` wide: lattice probes at d = k * spacing for |k| <= K = floor(half_len /
+// spacing), weight w(d); the box's leftover at each end, phi * spacing long (phi = half_len /
+// spacing - K), one more probe at its middle, d = +-(K + (1 + phi) / 2) * spacing, with weight
+// psi(phi) * w(d), psi = max(0, phi - HWTAP_END_PROBE_START) / (1 - HWTAP_END_PROBE_START).
+// Every position and weight is continuous in half_len: an end probe enters with weight 0 and
+// becomes the next lattice point when phi reaches 1, so the count changes without a seam. A
+// segment of length below HWTAP_END_PROBE_START * spacing is one probe. w(d) = exp(-falloff d^2),
+// 1 for a box. K is capped at max_k.
 vec4 hardwareTapsOnSegment(vec3 coord, vec2 dir, float half_len, float spacing, float falloff, float lambda,
                            int max_k) {
   float q = half_len / max(spacing, 1e-30);
   int k_max = int(min(floor(q), float(max_k)));
   float phi = clamp(q - float(k_max), 0.0, 1.0);
-  if (k_max == 0 && phi < HWTAP_ONE_PROBE_FRACTION) return hardwareTap(coord, lambda);
+  float psi = max(phi - HWTAP_END_PROBE_START, 0.0) / (1.0 - HWTAP_END_PROBE_START);
   vec4 sum = vec4(0.0);
   float weights = 0.0;
   for (int k = -k_max; k <= k_max; ++k) {
@@ -48,10 +48,10 @@ vec4 hardwareTapsOnSegment(vec3 coord, vec2 dir, float half_len, float spacing, 
     sum += w * hardwareTap(coord + vec3(dir * d, 0.0), lambda);
     weights += w;
   }
-  if (phi > 0.0) {
-    float w = phi * exp(-falloff * half_len * half_len);
-    sum += w * (hardwareTap(coord + vec3(dir * half_len, 0.0), lambda) +
-                hardwareTap(coord - vec3(dir * half_len, 0.0), lambda));
+  if (psi > 0.0) {
+    float d = (float(k_max) + 0.5 * (1.0 + phi)) * spacing;
+    float w = psi * exp(-falloff * d * d);
+    sum += w * (hardwareTap(coord + vec3(dir * d, 0.0), lambda) + hardwareTap(coord - vec3(dir * d, 0.0), lambda));
     weights += 2.0 * w;
   }
   return sum / weights;

@@ -39,10 +39,11 @@ using uint = uint32_t;
 // Caps of the custom modes (documented in shaders/filters/*.frag and README).
 #define LINE_MAX_PROBES 32
 #define EWA_MAX_TEXELS 1024
-// hwtap-aniso / hwtap-ewa: a footprint whose probe segment reaches less than this fraction of the
-// probe spacing past the centre takes one probe (the two end probes it drops would change the
-// result by at most 2 * fraction^2 of the texture's contrast: 0.002).
-#define HWTAP_ONE_PROBE_FRACTION 0.03125
+// hwtap-aniso / hwtap-ewa (shaders/include/hardware_taps.glsl): the end probes of the segment
+// enter once it reaches this fraction of the probe spacing past the last lattice point, their
+// weight rising from 0; below it on the first lattice point a pixel takes one probe (hwtap-aniso:
+// major < 1.25 minor).
+#define HWTAP_END_PROBE_START 0.125
 
 // Descriptor bindings of the scene pipelines (set 0, push descriptors).
 #define BINDING_SCENE 0

@@ -15,7 +15,8 @@ namespace {
 
 struct SegmentProbes {
   int k_max = 0;   // lattice probes at k * spacing, |k| <= k_max
-  double phi = 0;  // weight factor of the two end probes (none when 0)
+  double phi = 0;  // the box's leftover past the last lattice point, in spacings
+  double psi = 0;  // weight factor of the two end probes (none when 0)
 };
 
 SegmentProbes segmentProbes(double half_len, double spacing, int max_k) {
@@ -23,14 +24,13 @@ SegmentProbes segmentProbes(double half_len, double spacing, int max_k) {
   SegmentProbes p;
   p.k_max = int(std::min(std::floor(q), double(max_k)));
   p.phi = std::clamp(q - p.k_max, 0.0, 1.0);
-  if (p.k_max == 0 && p.phi < HWTAP_ONE_PROBE_FRACTION) p.phi = 0;  // one probe
+  p.psi = std::max(p.phi - HWTAP_END_PROBE_START, 0.0) / (1 - HWTAP_END_PROBE_START);
   return p;
 }
 
 glm::dvec4 tapsOnSegment(const CpuTexture& t, glm::dvec3 coord, glm::dvec2 dir, double half_len, double spacing,
                          double falloff, double lambda, int max_k) {
   SegmentProbes p = segmentProbes(half_len, spacing, max_k);
-  if (p.k_max == 0 && p.phi < HWTAP_ONE_PROBE_FRACTION) return mipLinear(t, coord, lambda);
   glm::dvec4 sum(0);
   double weights = 0;
   for (int k = -p.k_max; k <= p.k_max; ++k) {
@@ -39,10 +39,11 @@ glm::dvec4 tapsOnSegment(const CpuTexture& t, glm::dvec3 coord, glm::dvec2 dir, 
     sum += w * mipLinear(t, coord + glm::dvec3(dir * d, 0.0), lambda);
     weights += w;
   }
-  if (p.phi > 0) {
-    double w = p.phi * std::exp(-falloff * half_len * half_len);
-    sum += w * (mipLinear(t, coord + glm::dvec3(dir * half_len, 0.0), lambda) +
-                mipLinear(t, coord - glm::dvec3(dir * half_len, 0.0), lambda));
+  if (p.psi > 0) {
+    double d = (p.k_max + 0.5 * (1 + p.phi)) * spacing;
+    double w = p.psi * std::exp(-falloff * d * d);
+    sum += w * (mipLinear(t, coord + glm::dvec3(dir * d, 0.0), lambda) +
+                mipLinear(t, coord - glm::dvec3(dir * d, 0.0), lambda));
     weights += 2 * w;
   }
   return sum / weights;
@@ -53,7 +54,7 @@ glm::dvec4 tapsOnSegment(const CpuTexture& t, glm::dvec3 coord, glm::dvec2 dir, 
 int hardwareTapAnisoProbeCount(double major, double minor, int max_aniso) {
   minor = std::max(minor, major / max_aniso);
   SegmentProbes p = segmentProbes(0.5 * std::max(major - minor, 0.0), minor, max_aniso / 2);
-  return 2 * p.k_max + 1 + (p.phi > 0 ? 2 : 0);
+  return 2 * p.k_max + 1 + (p.psi > 0 ? 2 : 0);
 }
 
 glm::dvec4 cpuHardwareTapAniso(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod, int max_aniso) {
