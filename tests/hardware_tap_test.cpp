@@ -55,6 +55,8 @@ std::vector<TapCase> cases() {
        sceneJson(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
                  kQuadCamera, R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
        k2dModes},
+      {"AnalyticDerivatives", sceneJson(kChecker, kPlane, kHorizonCamera, R"("derivatives": "analytic",)"), k2dModes},
+      {"AffineInterpolation", sceneJson(kChecker, kPlane, kHorizonCamera, R"("interpolation": "affine",)"), k2dModes},
       {"LodBiasAndClamp", sceneJson(kChecker, kPlane, kHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
        k2dModes},
       {"OneDimensionalRamp",
