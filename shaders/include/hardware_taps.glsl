@@ -7,31 +7,11 @@
 
 #include "footprint.glsl"
 
-// The length of an isotropic gradient (in texels of level 0) whose level of detail on lavapipe is
-// lambda: lavapipe's level is 0.5 * log2~(rho^2), log2~ piecewise linear (exponent + mantissa - 1;
-// README), so rho^2 = 2^e (1 + f) for 2 lambda = e + f. A driver with an exact log2 takes a level
-// at most 0.043 above lambda from it (log2(1 + f) >= f), inside the Vulkan bound.
-float gradientForLevel(float lambda) {
-  float t = 2.0 * lambda;
-  float e = floor(t);
-  return sqrt(exp2(e) * (1.0 + t - e));
-}
-
-// One hardware trilinear probe at level lambda (already through clampLod). With the per-quad
-// screen derivatives lambda is the same across the 2x2 quad, and it goes to the sampler as an
-// isotropic gradient (textureGrad): lavapipe then takes one level per quad, where textureLod's
-// per-pixel level makes it filter each pixel's level apart (4x slower on extreme_minification,
-// README). With exact per-pixel derivatives the level differs within a quad: textureLod.
+// One hardware trilinear probe at level lambda (already through clampLod).
 vec4 hardwareTap(vec3 coord, float lambda) {
-  if (DERIVATIVES == DERIVATIVES_ANALYTIC && !AFFINE) {
-    if (TEXTURE_DIM == 1) return textureLod(texture_1d, coord.x, lambda);
-    if (TEXTURE_DIM == 3) return textureLod(texture_3d, coord, lambda);
-    return textureLod(texture_2d, coord.xy, lambda);
-  }
-  vec3 g = gradientForLevel(lambda) / vec3(levelSize(0));
-  if (TEXTURE_DIM == 1) return textureGrad(texture_1d, coord.x, g.x, 0.0);
-  if (TEXTURE_DIM == 3) return textureGrad(texture_3d, coord, vec3(g.x, 0.0, 0.0), vec3(0.0, g.y, 0.0));
-  return textureGrad(texture_2d, coord.xy, vec2(g.x, 0.0), vec2(0.0, g.y));
+  if (TEXTURE_DIM == 1) return textureLod(texture_1d, coord.x, lambda);
+  if (TEXTURE_DIM == 3) return textureLod(texture_3d, coord, lambda);
+  return textureLod(texture_2d, coord.xy, lambda);
 }
 
 // probesAlongAxis with hardware probes: the mean of n probes at offsets ((k + 0.5)/n - 0.5) * axis.
