@@ -110,7 +110,7 @@ TEST_F(HardwareTapTest, AnisoIsCloseToTheTexelFetchAniso16) {
   RenderedImage texel_fetch = renderer.render(modes[0]);
   ImageMetrics taps = compareImages(texel_fetch.rgba, renderer.render(modes[1]).rgba);
   ImageMetrics hardware = compareImages(texel_fetch.rgba, renderer.render(modes[2]).rgba);
-  EXPECT_GT(taps.psnr, 40.0);  // measured 45.8 dB
+  EXPECT_GT(taps.psnr, 40.0);  // measured 47.4 dB
   EXPECT_GT(taps.psnr, hardware.psnr + 10.0) << "hw-aniso-16 vs aniso-16: " << hardware.psnr << " dB";  // 28.0
 }
 
