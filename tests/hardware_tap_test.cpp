@@ -97,6 +97,21 @@ TEST_P(HardwareTapTwinTest, ShaderMatchesCpuTwinWithinTheSamplersPrecision) {
 INSTANTIATE_TEST_SUITE_P(Scenes, HardwareTapTwinTest, ::testing::ValuesIn(cases()),
                          [](const testing::TestParamInfo<TapCase>& info) { return std::string(info.param.name); });
 
+TEST(HardwareTapModes, NamesParseToCustomModesWithHardwareTaps) {
+  auto aniso = parseFilterMode("hwtap-aniso-8");
+  ASSERT_TRUE(aniso);
+  EXPECT_EQ(aniso->family, FilterFamily::Custom);
+  EXPECT_TRUE(aniso->hardware_taps);
+  EXPECT_EQ(aniso->kind, FilterKind::Aniso);
+  EXPECT_EQ(aniso->max_anisotropy, 8);
+  EXPECT_FALSE(parseFilterMode("aniso-8")->hardware_taps);
+  EXPECT_EQ(hardwareTwin(*parseFilterMode("hwtap-trilinear")), "hw-trilinear");
+  EXPECT_EQ(hardwareTwin(*aniso), "hw-aniso-8");
+  EXPECT_FALSE(hardwareTwin(*parseFilterMode("hwtap-line")));
+  for (const char* name : {"hwtap-nearest", "hwtap-sat", "hwtap-aniso-1", "hwtap-aniso-17", "hwtap-", "hw-hwtap-line"})
+    EXPECT_FALSE(parseFilterMode(name)) << name;
+}
+
 class HardwareTapTest : public VulkanTest {};
 
 TEST_F(HardwareTapTest, AnisoIsCloseToTheTexelFetchAniso16) {
