@@ -59,12 +59,13 @@ target_include_directories(texfilter_core PUBLIC src shaders/include)
 target_compile_definitions(texfilter_core PUBLIC
   TEXFILTER_VERSION="${PROJECT_VERSION}"
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
-# Absolute paths only where they are read, so every other file compiles to the same object in any
-# checkout (a compiler cache shared between checkouts then hits).
-set_property(SOURCE src/vk/shader_compiler.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  TEXFILTER_SHADER_DIR="${TEXFILTER_SHADER_DIR}")
-set_property(SOURCE src/eval/bench_report.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  TEXFILTER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# No absolute path is compiled in: the program finds its data from its own location
+# (src/core/install_paths.h), the installed layout by this relative path from bin/ to share/.
+include(GNUInstallDirs)
+set(TEXFILTER_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/texfilter)
+file(RELATIVE_PATH TEXFILTER_DATA_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/texfilter)
+set_property(SOURCE src/core/install_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  TEXFILTER_DATA_FROM_BINDIR="${TEXFILTER_DATA_FROM_BINDIR}")
 target_compile_options(texfilter_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(texfilter_core PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
@@ -72,6 +73,28 @@ target_link_libraries(texfilter_core PUBLIC
 
 add_executable(texfilter src/cli/main.cpp)
 target_link_libraries(texfilter PRIVATE texfilter_core)
+
+# A build tree's executables read the source tree's shaders and scripts: this marker next to them
+# says where (an installed copy has none, so it only ever reads its own share/texfilter).
+set(TEXFILTER_PATHS_MARKER "# Written by CMake: this is a texfilter build tree (src/core/install_paths.h).
+shaders=${TEXFILTER_SHADER_DIR}
+spirv=${CMAKE_CURRENT_BINARY_DIR}/spirv
+tools=${CMAKE_CURRENT_SOURCE_DIR}/tools
+")
+file(GENERATE OUTPUT $<TARGET_FILE_DIR:texfilter>/texfilter-paths.txt CONTENT "${TEXFILTER_PATHS_MARKER}")
+
+# --- Install: cmake --install build --prefix P gives P/bin/texfilter and P/share/texfilter/
+# (shaders, the plotting scripts, example scenes), the docs in P/share/doc/texfilter.
+install(TARGETS texfilter RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY shaders/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/shaders)
+file(GLOB TEXFILTER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.py)
+install(PROGRAMS ${TEXFILTER_SCRIPTS} DESTINATION ${TEXFILTER_INSTALL_DATADIR}/tools)
+# Example scenes with the gallery's photographs when tools/gallery_textures.sh has copied them.
+install(DIRECTORY scenes/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/scenes
+        PATTERN "README.md" EXCLUDE PATTERN ".*" EXCLUDE)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES scenes/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/scenes)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs OPTIONAL)
 
 # --- Tests
 include(CTest)

@@ -21,6 +21,7 @@ target_compile_definitions(texfilter_tests PRIVATE
   TEXFILTER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(texfilter_tests texfilter)
+file(GENERATE OUTPUT $<TARGET_FILE_DIR:texfilter_tests>/texfilter-paths.txt CONTENT "${TEXFILTER_PATHS_MARKER}")
 include(GoogleTest)
 gtest_discover_tests(texfilter_tests
   PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
@@ -40,3 +41,9 @@ set_tests_properties(golden_images PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;
 add_test(NAME golden_images_idiff
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/golden_idiff.py ${GOLDEN_OUT}/report.json ${GOLDEN_OUT})
 set_tests_properties(golden_images_idiff PROPERTIES FIXTURES_REQUIRED golden_actual)
+
+# The installed program, moved to another prefix, run from an unrelated folder (tests/install_test.sh).
+if(NOT TEXFILTER_SANITIZE)
+  add_test(NAME install_relocated COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(install_relocated PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2" TIMEOUT 300)
+endif()

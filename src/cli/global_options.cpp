@@ -13,7 +13,9 @@ void addGlobalOptions(CLI::App& app, GlobalOptions& options) {
   app.add_flag("--validate", options.validate,
                "Enable the Khronos validation layer; any message makes the run fail (exit 3). "
                "TEXFILTER_VALIDATE=1 does the same");
-  app.add_option("--shader-dir", options.shader_dir, "Folder of GLSL shaders (default: the source tree's shaders/)")
+  app.add_option("--shader-dir", options.shader_dir,
+                 "Folder of GLSL shaders (default: share/texfilter/shaders next to an installed texfilter, "
+                 "the source tree's shaders/ in a build tree)")
       ->check(CLI::ExistingDirectory);
 }
 

@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "core/errors.h"
+#include "core/install_paths.h"
+
 namespace tf {
 
 namespace {
@@ -43,7 +46,7 @@ std::string samplesLine(const ReferenceImage& ref) {
 
 }  // namespace
 
-std::filesystem::path plotScriptPath() { return std::filesystem::path(TEXFILTER_SOURCE_DIR) / "tools" / "plot_error_vs_time.py"; }
+std::filesystem::path plotScriptPath() { return dataPaths().tools / "plot_error_vs_time.py"; }
 
 std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunInfo& info) {
   std::ostringstream md;
@@ -172,7 +175,13 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
 std::string plotErrorVsTime(const std::filesystem::path& json_file, const std::filesystem::path& png_file) {
   const char* env = std::getenv("TEXFILTER_PLOT_PYTHON");
   const std::string python = env && *env ? env : kPlotPython;
-  const std::string command = python + " " + shellQuote(plotScriptPath().string()) + " " +
+  std::filesystem::path script;
+  try {
+    script = plotScriptPath();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  const std::string command = python + " " + shellQuote(script.string()) + " " +
                               shellQuote(json_file.string()) + " " + shellQuote(png_file.string());
   std::error_code ec;
   if (!std::filesystem::exists(python, ec))

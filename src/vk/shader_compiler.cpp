@@ -1,6 +1,8 @@
 // glslang-based shader compilation with a file-system includer.
 #include "vk/shader_compiler.h"
 
+#include "core/install_paths.h"
+
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
@@ -74,7 +76,7 @@ class FileIncluder : public glslang::TShader::Includer {
 
 }  // namespace
 
-fs::path defaultShaderDir() { return fs::path(TEXFILTER_SHADER_DIR); }
+fs::path defaultShaderDir() { return dataPaths().shaders; }
 
 ShaderCompiler::ShaderCompiler(fs::path shader_dir) : shader_dir_(std::move(shader_dir)) {
   std::lock_guard lock(g_glslang_mutex);

@@ -37,7 +37,8 @@ class ShaderCompiler {
   std::filesystem::path shader_dir_;
 };
 
-// The shader directory used when --shader-dir is not given: the source tree's shaders/.
+// The shader directory used when --shader-dir is not given: the installed share/texfilter/shaders
+// next to the executable, or the source tree's shaders/ for a build tree (core/install_paths.h).
 std::filesystem::path defaultShaderDir();
 
 }  // namespace tf

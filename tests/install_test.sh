@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# CTest `install_relocated`: installs the build to a temporary prefix, moves the prefix (so no
+# path the install step knew is valid), then runs the installed texfilter from an unrelated
+# folder: it renders the default scene, benches a small scene and plots, all from the installed
+# shaders, SPIR-V and scripts; and a broken installed shader is reported under the installed path
+# (so that is what the program read, not the source tree).
+#   tests/install_test.sh BUILD_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd)
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/texfilter-install.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "install_relocated: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$tmp/staged" >/dev/null
+mv "$tmp/staged" "$tmp/moved"
+prefix=$tmp/moved
+exe=$prefix/bin/texfilter
+data=$prefix/share/texfilter
+[[ -x $exe ]] || fail "no executable at $exe"
+[[ ! -e $prefix/bin/texfilter-paths.txt ]] || fail "the build tree's path marker was installed"
+for f in shaders/filters/trilinear.frag shaders/include/footprint.glsl tools/plot_error_vs_time.py \
+         scenes/default.json scenes/gallery/01_texture_1d.json; do
+  [[ -f $data/$f ]] || fail "missing $data/$f"
+done
+[[ -f $prefix/share/doc/texfilter/README.md && -f $prefix/share/doc/texfilter/scenes/README.md ]] ||
+  fail "docs missing under $prefix/share/doc/texfilter"
+
+mkdir "$tmp/work"
+cd "$tmp/work"
+"$exe" render "$data/scenes/default.json" --size 64x48 -o rendered >render.log 2>&1 || { cat render.log; fail "render failed"; }
+for mode in hw-nearest hw-bilinear hw-trilinear hw-aniso-16; do
+  [[ -s rendered/default-$mode.png ]] || { cat render.log; fail "render wrote no rendered/default-$mode.png"; }
+done
+
+"$exe" bench "$data/scenes/default.json" --size 32x24 --runs 1 --no-peer --filter hw-trilinear,trilinear \
+  -o bench >bench.log 2>&1 || { cat bench.log; fail "bench failed"; }
+for f in report.md report.json error_vs_time.png; do
+  [[ -s bench/$f ]] || { cat bench.log; fail "bench wrote no bench/$f"; }
+done
+
+# The installed shader is the one read: break it and the error names the installed file.
+echo "this is not GLSL" >>"$data/shaders/filters/trilinear.frag"
+set +e
+"$exe" render "$data/scenes/default.json" --size 16x12 --filter trilinear -o broken >broken.log 2>&1
+rc=$?
+set -e
+[[ $rc == 2 ]] || { cat broken.log; fail "a broken installed shader gave exit $rc, expected 2"; }
+grep -qF "$data/shaders/filters/trilinear.frag" broken.log || { cat broken.log; fail "the error does not name the installed shader"; }
+echo "install_relocated: ok ($prefix)"
