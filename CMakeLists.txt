@@ -9,6 +9,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# The libFuzzer targets are a build of their own (clang; preset "fuzz", tools/fuzz.sh): with
+# TEXFILTER_FUZZ=ON this folder configures only fuzz/, which also builds on its own (cmake -S fuzz).
+option(TEXFILTER_FUZZ "Build only the libFuzzer targets of fuzz/ (needs clang)" OFF)
+if(TEXFILTER_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 option(TEXFILTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(TEXFILTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

@@ -1,5 +1,6 @@
 # libFuzzer targets for the scene parser and image loading, built with clang on their own
-# (cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++; tools/fuzz.sh does it). They compile
+# (cmake --preset fuzz, the same as cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++;
+# tools/fuzz.sh does it). They compile
 # just the sources they exercise, with AddressSanitizer and UndefinedBehaviorSanitizer.
 cmake_minimum_required(VERSION 3.25)
 project(texfilter_fuzz LANGUAGES CXX)
@@ -20,6 +21,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 set(SRC ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+# The fuzzers at the top of the build folder, whether this is the top project or a subfolder of
+# the main one (TEXFILTER_FUZZ=ON, the "fuzz" preset): tools/fuzz.sh runs them from there.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 function(add_fuzzer name)

@@ -22,7 +22,10 @@ if ! command -v clang++ >/dev/null; then
   echo "texfilter: fuzzing needs clang and its libFuzzer runtime: apt-get install clang libclang-rt-14-dev" >&2
   exit 2
 fi
-cmake -S fuzz -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+# A folder configured by `cmake -S fuzz` before the "fuzz" preset existed has another source
+# folder in its cache: that cache is started afresh (the corpus stays).
+if grep -qs '^CMAKE_HOME_DIRECTORY:INTERNAL=.*/fuzz$' "$BUILD/CMakeCache.txt"; then rm -rf "$BUILD/CMakeCache.txt" "$BUILD/CMakeFiles"; fi
+cmake --preset fuzz -B "$BUILD" ${CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD" -j "$(nproc)" >"$BUILD/build.log" 2>&1 || { tail -30 "$BUILD/build.log" >&2; exit 1; }
 
 mkdir -p "$BUILD"/seeds/scene "$BUILD"/seeds/image "$BUILD"/corpus/scene "$BUILD"/corpus/image "$BUILD"/artifacts

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
 tools/gallery_textures.sh
-(cd "${BUILD_DIR:-build}" && ctest --output-on-failure -j "$(nproc)" --timeout 900)
+ctest --preset default --test-dir "${BUILD_DIR:-build}" -j "$(nproc)"
 # The sanitizer pass and a bounded fuzz run (TEXFILTER_QUICK=1 skips both).
 if [[ "${TEXFILTER_QUICK:-0}" != 1 ]]; then
   tools/test_sanitize.sh

@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${SANITIZE_BUILD_DIR:-build-asan}
-cmake -S . -B "$BUILD" -G Ninja -DTEXFILTER_SANITIZE=ON -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O0 -g1" >/dev/null
+cmake --preset sanitize -B "$BUILD" ${CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD" -j "$(nproc)"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 echo "texfilter: sanitize: suites without Vulkan, leak-checked" >&2
@@ -19,9 +19,7 @@ ASAN_OPTIONS="detect_leaks=1:halt_on_error=1" LSAN_OPTIONS="suppressions=$(pwd)/
   "$BUILD/tests/texfilter_tests" --gtest_brief=1 \
   --gtest_filter='SceneParser*:FuzzRegression*:SanitizeTexels*:ReactionDiffusionTwin*:ReactionDiffusionScene*:Gallery*:Mesh*'
 echo "texfilter: sanitize: all sanitizer suites and the golden images (CTest)" >&2
-cd "$BUILD"
-# MillionObjectsFailFast has a wall-clock bound that -O0 ASan code misses next to a parallel
-# test; it ran in the serial pass above.
-ASAN_OPTIONS="detect_leaks=0:halt_on_error=1" ctest --output-on-failure -j "$(nproc)" --timeout 900 \
-  -E '^SceneParser.MillionObjectsFailFast$'
+# The "sanitize" test preset: leak detection off, and without MillionObjectsFailFast, whose
+# wall-clock bound -O0 ASan code misses next to a parallel test (it ran in the serial pass above).
+ctest --preset sanitize --test-dir "$BUILD" -j "$(nproc)"
 
