@@ -35,32 +35,53 @@ find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-# --- Shaders: every GLSL entry point is compiled at build time so a broken shader fails the
-# build. The program itself compiles the same sources at run time (for hot reload).
+# --- Shader compilation (glslang), a library of its own: the build runs it (texfilter_spirv) on
+# every entry point before the program is linked.
+set(TEXFILTER_SHADERC_SOURCES src/vk/shader_compiler.cpp src/vk/prebuilt_spirv.cpp src/core/install_paths.cpp)
+add_library(texfilter_shaderc STATIC ${TEXFILTER_SHADERC_SOURCES})
+target_include_directories(texfilter_shaderc PUBLIC src)
+target_compile_options(texfilter_shaderc PRIVATE -Wall -Wextra)
+target_link_libraries(texfilter_shaderc PUBLIC glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+add_executable(texfilter_spirv src/prebuild/spirv_main.cpp)
+target_link_libraries(texfilter_spirv PRIVATE texfilter_shaderc)
+
+# --- Shaders: every GLSL entry point is compiled at build time, so a broken shader fails the
+# build, into spirv/<shader>.spv with a list of what it was compiled from; the program loads
+# those when the sources are unchanged and compiles the rest (src/vk/prebuilt_spirv.h), and hot
+# reload compiles. spirv/shader-files.txt, the shader folder's file list, is rewritten (when it
+# changed) on every build.
 set(TEXFILTER_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+set(TEXFILTER_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(GLOB_RECURSE SHADER_ENTRY_POINTS CONFIGURE_DEPENDS
   ${TEXFILTER_SHADER_DIR}/*.vert ${TEXFILTER_SHADER_DIR}/*.frag ${TEXFILTER_SHADER_DIR}/*.comp)
 file(GLOB_RECURSE SHADER_INCLUDES CONFIGURE_DEPENDS
   ${TEXFILTER_SHADER_DIR}/*.glsl ${TEXFILTER_SHADER_DIR}/*.h)
+# The sanitizer build's compiler runs here too; glslang keeps some allocations until exit.
+set(SPIRV_TOOL ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:texfilter_spirv>)
 set(SHADER_OUTPUTS)
 foreach(shader ${SHADER_ENTRY_POINTS})
   file(RELATIVE_PATH rel ${TEXFILTER_SHADER_DIR} ${shader})
-  set(spv ${CMAKE_CURRENT_BINARY_DIR}/spirv/${rel}.spv)
+  set(spv ${TEXFILTER_SPIRV_DIR}/${rel}.spv)
   add_custom_command(
-    OUTPUT ${spv}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/spirv
-    COMMAND glslang::glslangValidator --quiet --target-env vulkan1.3 -I${TEXFILTER_SHADER_DIR}/include
-            -o ${spv} ${shader}
-    DEPENDS ${shader} ${SHADER_INCLUDES}
+    OUTPUT ${spv} ${TEXFILTER_SPIRV_DIR}/${rel}.deps
+    COMMAND ${SPIRV_TOOL} ${TEXFILTER_SHADER_DIR} ${TEXFILTER_SPIRV_DIR} ${rel}
+    DEPENDS ${shader} ${SHADER_INCLUDES} texfilter_spirv
     COMMENT "glslang ${rel}"
     VERBATIM)
   list(APPEND SHADER_OUTPUTS ${spv})
 endforeach()
-add_custom_target(shaders ALL DEPENDS ${SHADER_OUTPUTS})
+add_custom_target(shaders ALL
+  COMMAND ${SPIRV_TOOL} --list ${TEXFILTER_SHADER_DIR} ${TEXFILTER_SPIRV_DIR}
+  DEPENDS ${SHADER_OUTPUTS}
+  BYPRODUCTS ${TEXFILTER_SPIRV_DIR}/shader-files.txt
+  VERBATIM)
 
 # --- The library: everything but main(), shared by the CLI and the tests.
 file(GLOB_RECURSE TEXFILTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER TEXFILTER_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$")
+list(FILTER TEXFILTER_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$|.*/src/prebuild/.*")
+foreach(source ${TEXFILTER_SHADERC_SOURCES})
+  list(REMOVE_ITEM TEXFILTER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+endforeach()
 add_library(texfilter_core STATIC ${TEXFILTER_SOURCES})
 add_dependencies(texfilter_core shaders)
 target_include_directories(texfilter_core PUBLIC src shaders/include)
@@ -76,7 +97,7 @@ set_property(SOURCE src/core/install_paths.cpp APPEND PROPERTY COMPILE_DEFINITIO
   TEXFILTER_DATA_FROM_BINDIR="${TEXFILTER_DATA_FROM_BINDIR}")
 target_compile_options(texfilter_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(texfilter_core PUBLIC
-  Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  texfilter_shaderc Vulkan::Vulkan
   glm::glm nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::OIIO Threads::Threads glfw)
 
 add_executable(texfilter src/cli/main.cpp)
@@ -86,15 +107,20 @@ target_link_libraries(texfilter PRIVATE texfilter_core)
 # says where (an installed copy has none, so it only ever reads its own share/texfilter).
 set(TEXFILTER_PATHS_MARKER "# Written by CMake: this is a texfilter build tree (src/core/install_paths.h).
 shaders=${TEXFILTER_SHADER_DIR}
-spirv=${CMAKE_CURRENT_BINARY_DIR}/spirv
+spirv=${TEXFILTER_SPIRV_DIR}
 tools=${CMAKE_CURRENT_SOURCE_DIR}/tools
 ")
 file(GENERATE OUTPUT $<TARGET_FILE_DIR:texfilter>/texfilter-paths.txt CONTENT "${TEXFILTER_PATHS_MARKER}")
 
 # --- Install: cmake --install build --prefix P gives P/bin/texfilter and P/share/texfilter/
-# (shaders, the plotting scripts, example scenes), the docs in P/share/doc/texfilter.
+# (shaders and the build's SPIR-V, the plotting scripts, example scenes), the docs in
+# P/share/doc/texfilter.
 install(TARGETS texfilter RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY shaders/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/shaders)
+# The shaders without hidden and editor files, as spirv/shader-files.txt lists them.
+install(DIRECTORY shaders/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/shaders
+        PATTERN ".*" EXCLUDE PATTERN "*~" EXCLUDE)
+install(DIRECTORY ${TEXFILTER_SPIRV_DIR}/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/spirv
+        PATTERN "*.partial" EXCLUDE)
 file(GLOB TEXFILTER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.py)
 install(PROGRAMS ${TEXFILTER_SCRIPTS} DESTINATION ${TEXFILTER_INSTALL_DATADIR}/tools)
 # Example scenes with the gallery's photographs when tools/gallery_textures.sh has copied them.

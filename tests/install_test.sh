@@ -13,12 +13,13 @@ fail() { echo "install_relocated: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$tmp/staged" >/dev/null
 mv "$tmp/staged" "$tmp/moved"
-prefix=$tmp/moved
+prefix=$(cd "$tmp/moved" && pwd -P)
 exe=$prefix/bin/texfilter
 data=$prefix/share/texfilter
 [[ -x $exe ]] || fail "no executable at $exe"
 [[ ! -e $prefix/bin/texfilter-paths.txt ]] || fail "the build tree's path marker was installed"
-for f in shaders/filters/trilinear.frag shaders/include/footprint.glsl tools/plot_error_vs_time.py \
+for f in shaders/filters/trilinear.frag shaders/include/footprint.glsl spirv/filters/trilinear.frag.spv \
+         spirv/shader-files.txt tools/plot_error_vs_time.py \
          scenes/default.json scenes/gallery/01_texture_1d.json; do
   [[ -f $data/$f ]] || fail "missing $data/$f"
 done
@@ -27,7 +28,12 @@ done
 
 mkdir "$tmp/work"
 cd "$tmp/work"
-"$exe" render "$data/scenes/default.json" --size 64x48 -o rendered >render.log 2>&1 || { cat render.log; fail "render failed"; }
+"$exe" --verbose render "$data/scenes/default.json" --size 64x48 -o rendered >render.log 2>&1 ||
+  { cat render.log; fail "render failed"; }
+# The installed shaders are unchanged, so the installed SPIR-V is used and nothing compiles.
+grep -qF "shader filters/hardware.frag: prebuilt SPIR-V ($data/spirv)" render.log ||
+  { cat render.log; fail "the installed SPIR-V was not used"; }
+! grep -q ": compiled (" render.log || { cat render.log; fail "a shader was compiled"; }
 for mode in hw-nearest hw-bilinear hw-trilinear hw-aniso-16; do
   [[ -s rendered/default-$mode.png ]] || { cat render.log; fail "render wrote no rendered/default-$mode.png"; }
 done

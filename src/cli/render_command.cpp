@@ -76,6 +76,7 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
   ContactSheet sheet;
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
+  if (global.verbose) shaders.setLog(&std::cerr);
   for (const auto& scene : scenes) {
     std::vector<FilterMode> modes = filterModesOf(scene);
     SceneRenderer renderer(device, shaders, scene, modes, args.rebuild_mips);

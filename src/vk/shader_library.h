@@ -1,13 +1,18 @@
-// Compiled shaders by path, compiled on first use from the shader directory. Hot reload either
-// drops the entries whose dependencies changed (the next get() recompiles them) or recompiles
-// them in place with recompile(), which keeps the last good SPIR-V when a compile fails.
+// Compiled shaders by path, loaded on first use: the build's SPIR-V when the shader and all it
+// includes are unchanged (vk/prebuilt_spirv.h), else compiled from the shader directory. Hot
+// reload either drops the entries whose dependencies changed (the next get() recompiles them) or
+// recompiles them in place with recompile(), which keeps the last good SPIR-V when a compile
+// fails; after either, every shader is compiled.
 #pragma once
 
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
+#include "vk/prebuilt_spirv.h"
 #include "vk/shader_compiler.h"
 
 namespace tf {
@@ -20,7 +25,10 @@ struct RecompileResult {
 
 class ShaderLibrary {
  public:
-  explicit ShaderLibrary(std::filesystem::path shader_dir) : compiler_(std::move(shader_dir)) {}
+  // The build's SPIR-V comes from the program's data paths (core/install_paths.h), when found.
+  explicit ShaderLibrary(std::filesystem::path shader_dir);
+  // ... or from `spirv_dir`; nullopt: always compile.
+  ShaderLibrary(std::filesystem::path shader_dir, std::optional<std::filesystem::path> spirv_dir);
 
   // `relative_path` is relative to the shader directory, e.g. "filters/hardware.frag".
   const CompiledShader& get(const std::string& relative_path);
@@ -40,9 +48,23 @@ class ShaderLibrary {
   const std::filesystem::path& shaderDir() const { return compiler_.shaderDir(); }
   const ShaderCompiler& compiler() const { return compiler_; }
 
+  // How get() found each shader so far: the build's SPIR-V, or compiled (recompile() counts too).
+  int prebuiltLoads() const { return prebuilt_loads_; }
+  int compiles() const { return compiles_; }
+
+  // Where get() prints one line per shader it loads (which way, and why it compiled); null: quiet.
+  void setLog(std::ostream* log) { log_ = log; }
+
  private:
   ShaderCompiler compiler_;
+  void dropPrebuilt();
+
+  std::optional<PrebuiltSpirv> prebuilt_;  // dropped at the first hot reload
+  std::string no_prebuilt_why_;           // why prebuilt_ is empty
   std::map<std::string, CompiledShader> cache_;
+  int prebuilt_loads_ = 0;
+  int compiles_ = 0;
+  std::ostream* log_ = nullptr;
 };
 
 }  // namespace tf
