@@ -116,6 +116,13 @@ file(GENERATE OUTPUT $<TARGET_FILE_DIR:texfilter>/texfilter-paths.txt CONTENT "$
 # (shaders and the build's SPIR-V, the plotting scripts, example scenes), the docs in
 # P/share/doc/texfilter.
 install(TARGETS texfilter RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The scene files' JSON Schema, made by the program from its parser's tables.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:texfilter> schema
+          -o ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json
+  DEPENDS texfilter VERBATIM)
+add_custom_target(scene_schema ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json DESTINATION ${TEXFILTER_INSTALL_DATADIR})
 # The shaders without hidden and editor files, as spirv/shader-files.txt lists them.
 install(DIRECTORY shaders/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/shaders
         PATTERN ".*" EXCLUDE PATTERN "*~" EXCLUDE)

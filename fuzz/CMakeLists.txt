@@ -35,6 +35,7 @@ function(add_fuzzer name)
   target_link_libraries(${name} PRIVATE Vulkan::Headers glm::glm nlohmann_json::nlohmann_json PkgConfig::OIIO)
 endfunction()
 
-add_fuzzer(fuzz_scene_parser scene_parser_fuzzer.cpp ${SRC}/scene/scene_parser.cpp ${SRC}/render/filter_modes.cpp)
+add_fuzzer(fuzz_scene_parser scene_parser_fuzzer.cpp ${SRC}/scene/scene_parser.cpp ${SRC}/scene/scene_keys.cpp
+           ${SRC}/render/filter_modes.cpp)
 add_fuzzer(fuzz_image_file image_file_fuzzer.cpp ${SRC}/texture/image_file.cpp ${SRC}/texture/header_size_guard.cpp
            ${SRC}/texture/texel_format.cpp)

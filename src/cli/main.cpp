@@ -13,6 +13,7 @@
 #include "cli/render_command.h"
 #include "cli/view_command.h"
 #include "cli/sat_command.h"
+#include "cli/schema_command.h"
 #include "cli/watch_command.h"
 #include "core/errors.h"
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   auto bench_build = addBenchBuildCommand(app, global);
   auto bench = addBenchCommand(app, global);
   auto sat = addSatCommands(app, global);
+  auto schema = addSchemaCommand(app);
   CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices the loader sees");
   try {
     app.parse(argc, argv);
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sat") || app.got_subcommand("sat-accuracy")) return sat();
     if (app.got_subcommand("watch")) return watch();
     if (app.got_subcommand("view")) return view();
+    if (app.got_subcommand("schema")) return schema();
     return render();
   } catch (const InputError& e) {
     std::cerr << "texfilter: " << e.what() << "\n";

@@ -17,6 +17,8 @@
 
 #include "core/errors.h"
 #include "render/filter_modes.h"
+#include "scene/scene_keys.h"
+#include "scene/scene_names.h"
 
 namespace tf {
 namespace {
@@ -144,15 +146,16 @@ class Node {
   const fs::path* file_;
 };
 
-using KeyList = std::vector<std::string_view>;
-
 class ObjectNode {
  public:
   // Fails unless `node` is an object whose keys are all in `allowed` (typo protection).
-  ObjectNode(const Node& node, const KeyList& allowed, const std::string& unknownWhat = "unknown key")
+  // `ignored` is accepted without being listed (the root's "$schema").
+  ObjectNode(const Node& node, const KeyList& allowed, const std::string& unknownWhat = "unknown key",
+             std::string_view ignored = {})
       : node_(node) {
     if (!node.value().is_object()) node.expected("an object");
     for (const auto& item : node.value().items()) {
+      if (!ignored.empty() && item.key() == ignored) continue;
       if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
         node.child(item.key(), item.value()).fail(unknownWhat + "; allowed here: " + join(allowed));
     }
@@ -238,12 +241,6 @@ const std::string& readString(const Node& n) {
   return n.value().get_ref<const std::string&>();
 }
 
-template <typename T>
-struct Named {
-  std::string_view name;
-  T value;
-};
-
 template <typename T, size_t N>
 T readEnum(const Node& n, const Named<T> (&table)[N]) {
   if (n.value().is_string()) {
@@ -255,40 +252,6 @@ T readEnum(const Node& n, const Named<T> (&table)[N]) {
   for (const auto& entry : table) names.push_back(entry.name);
   n.expected("one of " + join(names));
 }
-
-constexpr Named<ColorSpace> kColorSpaces[] = {{"srgb", ColorSpace::Srgb},
-                                              {"linear", ColorSpace::Linear}};
-constexpr Named<TextureSource> kTextureSources[] = {{"procedural", TextureSource::Procedural},
-                                                    {"file", TextureSource::File}};
-constexpr Named<ProceduralPattern> kPatterns[] = {{"checkerboard", ProceduralPattern::Checkerboard},
-                                                  {"grid", ProceduralPattern::GridLines},
-                                                  {"zone_plate", ProceduralPattern::ZonePlate},
-                                                  {"noise", ProceduralPattern::ValueNoise},
-                                                  {"ramp", ProceduralPattern::Ramp},
-                                                  {"reaction_diffusion", ProceduralPattern::ReactionDiffusion}};
-constexpr Named<TexelFormat> kFormats[] = {{"rgba8", TexelFormat::Rgba8},
-                                           {"rgba16", TexelFormat::Rgba16},
-                                           {"rgba16f", TexelFormat::Rgba16F},
-                                           {"rgba32f", TexelFormat::Rgba32F}};
-constexpr Named<WrapMode> kWrapModes[] = {{"repeat", WrapMode::Repeat},
-                                          {"mirrored_repeat", WrapMode::MirroredRepeat},
-                                          {"clamp_to_edge", WrapMode::ClampToEdge},
-                                          {"clamp_to_border", WrapMode::ClampToBorder}};
-constexpr Named<BorderColor> kBorderColors[] = {
-    {"transparent_black", BorderColor::TransparentBlack},
-    {"opaque_black", BorderColor::OpaqueBlack},
-    {"opaque_white", BorderColor::OpaqueWhite}};
-constexpr Named<ShapeType> kShapes[] = {{"plane", ShapeType::Plane},
-                                        {"quad", ShapeType::Quad},
-                                        {"cube", ShapeType::Cube},
-                                        {"sphere", ShapeType::Sphere},
-                                        {"cylinder", ShapeType::Cylinder}};
-constexpr Named<ShadingModel> kShadingModels[] = {{"unlit", ShadingModel::Unlit},
-                                                  {"lambert", ShadingModel::Lambert}};
-constexpr Named<Interpolation> kInterpolations[] = {{"perspective", Interpolation::Perspective},
-                                                    {"affine", Interpolation::Affine}};
-constexpr Named<DerivativeSource> kDerivativeSources[] = {{"screen", DerivativeSource::Screen},
-                                                          {"analytic", DerivativeSource::Analytic}};
 
 // ---------------------------------------------------------------------------------------------
 // Arrays, vectors, colours
@@ -324,7 +287,7 @@ double length(const glm::dvec3& v) { return std::sqrt(glm::dot(v, v)); }
 // Top-level sections
 
 void parseImage(const Node& n, SceneDesc& scene) {
-  ObjectNode obj(n, {"width", "height"});
+  ObjectNode obj(n, sceneKeys(SceneObject::Image));
   if (auto v = obj.get("width")) scene.width = static_cast<uint32_t>(readInteger(*v, 1, kMaxImageSize));
   if (auto v = obj.get("height")) scene.height = static_cast<uint32_t>(readInteger(*v, 1, kMaxImageSize));
   if (uint64_t{scene.width} * scene.height > kMaxPixels)
@@ -345,7 +308,7 @@ void checkCameraFrame(const ObjectNode& obj, const CameraDesc& camera) {
 }
 
 void parseCamera(const Node& n, CameraDesc& camera) {
-  ObjectNode obj(n, {"position", "target", "up", "fov_y", "near", "far"});
+  ObjectNode obj(n, sceneKeys(SceneObject::Camera));
   if (auto v = obj.get("position")) camera.position = readVec3(*v);
   if (auto v = obj.get("target")) camera.target = readVec3(*v);
   if (auto v = obj.get("up")) camera.up = readVec3(*v);
@@ -362,7 +325,7 @@ void parseCamera(const Node& n, CameraDesc& camera) {
 }
 
 void parseShading(const Node& n, ShadingDesc& shading) {
-  ObjectNode obj(n, {"model", "light_direction", "light_color", "ambient"});
+  ObjectNode obj(n, sceneKeys(SceneObject::Shading));
   if (auto v = obj.get("model")) shading.model = readEnum(*v, kShadingModels);
   if (auto v = obj.get("light_direction")) {
     shading.light_direction = readVec3(*v);
@@ -385,7 +348,7 @@ void parseWrap(const Node& n, std::array<WrapMode, 3>& wrap) {
 }
 
 void parseSampler(const Node& n, SamplerDesc& sampler) {
-  ObjectNode obj(n, {"wrap", "max_anisotropy", "lod_bias", "min_lod", "max_lod", "border_color"});
+  ObjectNode obj(n, sceneKeys(SceneObject::Sampler));
   if (auto v = obj.get("wrap")) parseWrap(*v, sampler.wrap);
   if (auto v = obj.get("max_anisotropy"))
     sampler.max_anisotropy = readFloatWhere(*v, [](float x) { return x >= 1.0f && x <= 16.0f; },
@@ -403,10 +366,6 @@ void parseSampler(const Node& n, SamplerDesc& sampler) {
 // ---------------------------------------------------------------------------------------------
 // Textures
 
-const KeyList kProceduralKeys = {"type",   "pattern",    "size",      "dimension", "color_space",
-                                 "format", "cells",      "line_width", "frequency", "octaves",
-                                 "seed",   "color_a",    "color_b",   "stops",     "reaction_diffusion"};
-const KeyList kFileKeys = {"type", "path", "color_space", "dimension", "format", "sanitize"};
 
 void checkTextureName(const Node& n, const std::string& name) {
   auto allowed = [](char c) { return isPlainKey(std::string(1, c)) || c == '.'; };
@@ -453,7 +412,7 @@ void checkPatternDimension(const ObjectNode& obj, const TextureDesc& tex) {
 }
 
 RampStop parseStop(const Node& n) {
-  ObjectNode obj(n, {"position", "color"});
+  ObjectNode obj(n, sceneKeys(SceneObject::RampStop));
   RampStop stop;
   stop.position = readUnit(obj.require("position"));
   stop.color = readColor(obj.require("color"), true);
@@ -476,7 +435,7 @@ constexpr uint32_t kMaxReactionDiffusionSize = 4096;
 constexpr uint64_t kMaxReactionDiffusionWork = uint64_t{1} << 32;  // steps * texels
 
 void parseReactionDiffusion(const Node& n, TextureDesc& tex) {
-  ObjectNode obj(n, {"steps", "feed", "kill", "diffusion", "time_step", "spots", "spot_radius"});
+  ObjectNode obj(n, sceneKeys(SceneObject::ReactionDiffusion));
   ReactionDiffusionDesc& rd = tex.procedural.reaction_diffusion;
   if (auto v = obj.get("steps")) rd.steps = static_cast<int>(readInteger(*v, 0, 100000));
   if (auto v = obj.get("feed")) rd.feed = readUnit(*v);
@@ -564,7 +523,7 @@ TextureDesc parseTexture(const Node& n, const std::string& name) {
   auto type = n.value().find("type");
   if (type != n.value().end()) tex.source = readEnum(n.child("type", *type), kTextureSources);
   bool file = tex.source == TextureSource::File;
-  ObjectNode obj(n, file ? kFileKeys : kProceduralKeys,
+  ObjectNode obj(n, sceneKeys(file ? SceneObject::FileTexture : SceneObject::ProceduralTexture),
                  file ? "unknown key for a file texture"
                       : "unknown key for a procedural texture (the default \"type\"; image files "
                         "need \"type\": \"file\")");
@@ -604,7 +563,7 @@ float readAxisScale(const Node& n) {
 }
 
 void parseTransform(const Node& n, TransformDesc& transform) {
-  ObjectNode obj(n, {"translate", "rotate", "scale"});
+  ObjectNode obj(n, sceneKeys(SceneObject::Transform));
   if (auto v = obj.get("translate")) transform.translate = readVec3(*v);
   if (auto v = obj.get("rotate")) transform.rotate_degrees = readVec3(*v);
   if (auto v = obj.get("scale")) {
@@ -638,7 +597,7 @@ void checkTextureDefined(const Node& n, const std::string& texture, const SceneD
 }
 
 ObjectDesc parseObject(const Node& n, const SceneDesc& scene) {
-  ObjectNode obj(n, {"shape", "texture", "transform", "uv_scale", "uv_offset", "segments", "rings"});
+  ObjectNode obj(n, sceneKeys(SceneObject::Object));
   ObjectDesc object;
   object.shape = readEnum(obj.require("shape"), kShapes);
   Node texNode = obj.require("texture", " (the name of a texture in \"textures\")");
@@ -719,7 +678,7 @@ void parseMaxRmse(const Node& n, BenchDesc& bench) {
 }
 
 void parseBench(const Node& n, BenchDesc& bench) {
-  ObjectNode obj(n, {"max_rmse", "reference_samples", "reference_density", "reference_max_axis"});
+  ObjectNode obj(n, sceneKeys(SceneObject::Bench));
   if (auto v = obj.get("max_rmse")) parseMaxRmse(*v, bench);
   if (auto v = obj.get("reference_samples")) bench.reference_samples = static_cast<uint32_t>(readInteger(*v, 1, 65025));
   if (auto v = obj.get("reference_density"))
@@ -861,11 +820,9 @@ std::string readSceneText(const fs::path& file) {
   return text;
 }
 
-const KeyList kRootKeys = {"description", "image",   "camera",   "background", "interpolation", "derivatives",
-                           "shading",     "sampler", "textures", "objects",    "filters",       "bench"};
 
 SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
-  ObjectNode obj(Node(root, "", file), kRootKeys);
+  ObjectNode obj(Node(root, "", file), sceneKeys(SceneObject::Root), "unknown key", kSchemaKey);
   SceneDesc scene;
   scene.name = file.stem().string();
   scene.file = file;
