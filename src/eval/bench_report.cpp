@@ -9,6 +9,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/errors.h"
+#include "core/install_paths.h"
+
 namespace tf {
 
 namespace {
@@ -82,8 +85,8 @@ nlohmann::json summaryJson(const BenchSummary& summary) {
 
 }  // namespace
 
-std::filesystem::path plotScriptPath() { return std::filesystem::path(TEXFILTER_SOURCE_DIR) / "tools" / "plot_error_vs_time.py"; }
-std::filesystem::path errorMapScriptPath() { return std::filesystem::path(TEXFILTER_SOURCE_DIR) / "tools" / "plot_error_maps.py"; }
+std::filesystem::path plotScriptPath() { return dataPaths().tools / "plot_error_vs_time.py"; }
+std::filesystem::path errorMapScriptPath() { return dataPaths().tools / "plot_error_maps.py"; }
 
 std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunInfo& info) {
   std::ostringstream md;
@@ -232,11 +235,17 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
 
 namespace {
 
-// Runs `script` with `args` under the plotting interpreter; "" on success, else why not and the
+// Runs the script `script_path` names with `args` under the plotting interpreter; "" on success, else why not and the
 // command to run by hand (the last line the script printed says what went wrong).
-std::string runPlotScript(const std::filesystem::path& script, const std::vector<std::string>& args) {
+std::string runPlotScript(std::filesystem::path (*script_path)(), const std::vector<std::string>& args) {
   const char* env = std::getenv("TEXFILTER_PLOT_PYTHON");
   const std::string python = env && *env ? env : kPlotPython;
+  std::filesystem::path script;
+  try {
+    script = script_path();  // throws when the installed data folder is missing
+  } catch (const InputError& e) {
+    return e.what();
+  }
   std::string command = python + " " + shellQuote(script.string());
   for (const auto& arg : args) command += " " + shellQuote(arg);
   std::error_code ec;
@@ -259,12 +268,12 @@ std::string runPlotScript(const std::filesystem::path& script, const std::vector
 }  // namespace
 
 std::string plotErrorVsTime(const std::filesystem::path& json_file, const std::filesystem::path& png_file) {
-  return runPlotScript(plotScriptPath(), {json_file.string(), png_file.string()});
+  return runPlotScript(plotScriptPath, {json_file.string(), png_file.string()});
 }
 
 std::string plotErrorMaps(const std::filesystem::path& json_file, const std::filesystem::path& exr_dir,
                           const std::filesystem::path& out_dir) {
-  return runPlotScript(errorMapScriptPath(), {json_file.string(), exr_dir.string(), out_dir.string()});
+  return runPlotScript(errorMapScriptPath, {json_file.string(), exr_dir.string(), out_dir.string()});
 }
 
 std::optional<ScenePictures> readScenePictures(const std::filesystem::path& report_dir, const std::filesystem::path& dir,
