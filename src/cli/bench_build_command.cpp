@@ -1,9 +1,6 @@
 // The bench-build command.
 #include "cli/bench_build_command.h"
 
-#include <unistd.h>
-
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -20,26 +17,6 @@ struct BenchBuildArgs {
   BenchBuildOptions options;
   std::string output_dir = "out";
 };
-
-// Writes `text` to `path` through a temporary file in the same folder and a rename.
-void writeTextAtomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path temp = path.parent_path() / ("." + path.filename().string() + ".partial-" + std::to_string(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out.flush()) {
-      std::error_code ec;
-      std::filesystem::remove(temp, ec);
-      throw InputError(path.string() + ": cannot write the file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw InputError(path.string() + ": cannot move the finished file into place: " + ec.message());
-  }
-}
 
 int run(const BenchBuildArgs& args, const GlobalOptions& global) {
   ensureWritableDirectory(args.output_dir);

@@ -1,5 +1,6 @@
 // texfilter's command-line front end: parses the command and maps errors to exit codes
-// (0 ok, 1 outside tolerance, 2 bad input or usage, 3 Vulkan or device failure).
+// (0 ok, 1 outside tolerance, 2 bad input or usage, 3 Vulkan or device failure, 4 an output file
+// could not be written).
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "cli/sat_command.h"
 #include "cli/watch_command.h"
 #include "core/errors.h"
+#include "core/output_error.h"
 
 int main(int argc, char** argv) {
   using namespace tf;
@@ -23,7 +25,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // global options may also follow the command
   app.footer("Exit codes: 0 success, 1 a comparison fell outside its tolerance, 2 bad input or usage, "
-             "3 Vulkan or device failure.");
+             "3 Vulkan or device failure, 4 an output file could not be written (full disk; the previous file is "
+             "kept).");
   GlobalOptions global;
   addGlobalOptions(app, global);
   std::function<int()> selected;
@@ -66,6 +69,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "texfilter: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "texfilter: " << e.what() << "\n";
+    return kExitWriteFailed;
   } catch (const DeviceError& e) {
     std::cerr << "texfilter: " << e.what() << "\n";
     return kExitDeviceFailure;

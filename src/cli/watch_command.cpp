@@ -9,6 +9,7 @@
 #include "cli/scene_overrides.h"
 #include "cli/stop_signal.h"
 #include "core/errors.h"
+#include "core/output_error.h"
 #include "eval/image_writer.h"
 #include "reload/reload_controller.h"
 #include "scene/scene_parser.h"
@@ -83,6 +84,9 @@ int run(const WatchArgs& args, const GlobalOptions& global) {
         images = renderAll(controller, args.output_dir);
         report->note = std::to_string(images) + " images written";
       } catch (const InputError& e) {
+        report->ok = false;
+        report->error = std::string(e.what()) + "\n";
+      } catch (const OutputError& e) {  // a full disk: the images of the last good write stay
         report->ok = false;
         report->error = std::string(e.what()) + "\n";
       }

@@ -8,10 +8,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 
 #include "core/color.h"
 #include "core/errors.h"
+#include "core/output_error.h"
+#include "eval/output_file.h"
 
 namespace tf {
 
@@ -37,22 +38,18 @@ void moveIntoPlace(const fs::path& temp, const fs::path& path) {
   if (ec) {
     std::error_code ignored;
     fs::remove(temp, ignored);
-    throw InputError(path.string() + ": cannot move the finished file into place: " + ec.message());
+    throw OutputError(path.string() + ": cannot move the finished file into place: " + ec.message() +
+                      "; the previous file, if any, is unchanged");
   }
 }
 
 void writeImageAtomically(const fs::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc data_type,
                           const void* data) {
-  fs::path temp = partialPathFor(path);
-  auto out = OIIO::ImageOutput::create(temp.string());
-  if (!out) throw InputError(path.string() + ": cannot write this image type: " + OIIO::geterror());
-  if (!out->open(temp.string(), spec) || !out->write_image(data_type, data) || !out->close()) {
-    std::string message = out->geterror();
-    std::error_code ec;
-    fs::remove(temp, ec);
-    throw InputError(path.string() + ": cannot write image: " + message);
-  }
-  moveIntoPlace(temp, path);
+  ImageEncoder encoder(path);
+  encoder.open(spec);
+  encoder.check(encoder.output().write_image(data_type, data));
+  std::vector<unsigned char> bytes = encoder.finish();
+  writeFileSafely(path, bytes.data(), bytes.size());
 }
 
 std::vector<uint8_t> encodeSrgb8(const std::vector<float>& rgba) {
@@ -78,19 +75,7 @@ void writeExrLinear(const fs::path& path, uint32_t width, uint32_t height, const
   writeAtomically(path, width, height, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT, rgba.data());
 }
 
-void writeTextAtomically(const fs::path& path, const std::string& text) {
-  fs::path temp = partialPathFor(path);
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out.flush()) {
-      std::error_code ec;
-      fs::remove(temp, ec);
-      throw InputError(path.string() + ": cannot write file");
-    }
-  }
-  moveIntoPlace(temp, path);
-}
+void writeTextAtomically(const fs::path& path, const std::string& text) { writeFileSafely(path, text); }
 
 void ensureWritableDirectory(const fs::path& dir) {
   std::error_code ec;

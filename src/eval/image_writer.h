@@ -25,7 +25,7 @@ void writeExrLinear(const std::filesystem::path& path, uint32_t width, uint32_t 
 // The pieces of write-then-rename, for writers of their own (several subimages): the temporary
 // name beside `path` (hidden, with this process's id, the same extension so OpenImageIO picks the
 // same format), and the rename into place (on failure the temporary file is removed and an
-// InputError naming `path` thrown).
+// OutputError naming `path` thrown). eval/output_file.h writes finished bytes with both.
 std::filesystem::path partialPathFor(const std::filesystem::path& path);
 void moveIntoPlace(const std::filesystem::path& temp, const std::filesystem::path& path);
 

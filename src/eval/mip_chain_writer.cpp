@@ -9,7 +9,7 @@
 
 #include "core/color.h"
 #include "core/errors.h"
-#include "eval/image_writer.h"
+#include "eval/output_file.h"
 #include "texture/texel_format.h"
 
 namespace tf {
@@ -73,19 +73,12 @@ void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& leve
   // EXR: linear values; 8/16-bit unorm become float (half cannot hold 16 bits).
   const OIIO::TypeDesc file_type = !exr || format == TexelFormat::Rgba16F ? storedType(format) : OIIO::TypeDesc::FLOAT;
 
-  fs::path temp = partialPathFor(path);
-  auto fail = [&](const std::string& message) {
-    std::error_code ec;
-    fs::remove(temp, ec);
-    throw InputError(path.string() + ": cannot write the mip chain: " + message);
-  };
-  auto out = OIIO::ImageOutput::create(temp.string());
-  if (!out) fail(OIIO::geterror());
+  ImageEncoder encoder(path);
   // OpenEXR has MIP levels proper. OIIO's TIFF writer appends them as subimages; its reader (and
   // maketx's) reads a "Plain Texture" TIFF's subimages of halving size back as MIP levels.
   OIIO::ImageOutput::OpenMode append = OIIO::ImageOutput::AppendMIPLevel;
-  if (!out->supports("mipmap")) {
-    if (!out->supports("appendsubimage")) fail("this file type cannot hold MIP levels");
+  if (!encoder.supports("mipmap")) {
+    if (!encoder.supports("appendsubimage")) encoder.fail("this file type cannot hold MIP levels");
     append = OIIO::ImageOutput::AppendSubimage;
   }
   for (size_t l = 0; l < levels.size(); ++l) {
@@ -97,19 +90,20 @@ void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& leve
     spec.attribute("textureformat", "Plain Texture");
     if (exr) spec.attribute("openexr:roundingmode", 0);  // ROUND_DOWN: level sizes floor(size/2), as in Vulkan
     if (uncompressed) spec.attribute("compression", "none");
-    if (!out->open(temp.string(), spec, l == 0 ? OIIO::ImageOutput::Create : append))
-      fail(out->geterror());
+    encoder.open(spec, l == 0 ? OIIO::ImageOutput::Create : append);
     bool ok;
     if (exr && !float_data) {
       std::vector<float> values = linearFloats(level, color_space);
-      ok = out->write_image(OIIO::TypeDesc::FLOAT, values.data());
+      ok = encoder.output().write_image(OIIO::TypeDesc::FLOAT, values.data());
     } else {
-      ok = out->write_image(storedType(format), level.bytes.data());
+      ok = encoder.output().write_image(storedType(format), level.bytes.data());
     }
-    if (!ok) fail(out->geterror());
+    encoder.check(ok);
   }
-  if (!out->close()) fail(out->geterror());
-  moveIntoPlace(temp, path);
+  // Encoded in memory first: OpenEXR's threaded tile writer never returns from writeTiles once a
+  // write to its file fails (OpenEXR 3.1.5), so it never writes to a file.
+  std::vector<unsigned char> bytes = encoder.finish();
+  writeFileSafely(path, bytes.data(), bytes.size());
 }
 
 }  // namespace tf

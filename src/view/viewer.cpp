@@ -13,6 +13,7 @@
 
 #include "cli/stop_signal.h"
 #include "core/errors.h"
+#include "core/output_error.h"
 #include "eval/image_writer.h"
 #include "reload/reload_controller.h"
 #include "render/scene_renderer.h"
@@ -447,6 +448,8 @@ void Viewer::saveScreenshot() {
     writePngSrgb(path, scene.width, scene.height, rgba);
     std::cout << "view: screenshot " << path.string() << std::endl;
   } catch (const InputError& e) {
+    std::cout << "view: screenshot failed: " << e.what() << std::endl;
+  } catch (const OutputError& e) {  // a full disk: the window keeps running
     std::cout << "view: screenshot failed: " << e.what() << std::endl;
   }
 }

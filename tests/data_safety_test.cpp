@@ -1,0 +1,262 @@
+// No data lost (issue 15): on a full disk every writer fails with exit 4 and one line naming the
+// file, keeps the previous file and leaves no temporary; mips on a full disk fails instead of
+// hanging. The full disk is a small tmpfs filled to the last page (root only), else a file size
+// limit (RLIMIT_FSIZE with SIGXFSZ ignored: write() fails with EFBIG, as with ENOSPC).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <future>
+#include <map>
+#include <set>
+
+#include "core/errors.h"
+#include "core/output_error.h"
+#include "eval/image_writer.h"
+#include "eval/mip_chain_writer.h"
+#include "test_util.h"
+
+namespace tf::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 256x256 noise: its PNG (tens of KB) does not fit in a 1 KB file size limit.
+const char* kNoiseScene = R"({
+  "image": {"width": 256, "height": 256},
+  "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0]},
+  "textures": {"t": {"type": "procedural", "pattern": "noise", "size": [128, 128], "seed": SEED}},
+  "objects": [{"shape": "quad", "texture": "t"}],
+  "filters": ["hw-nearest", "hw-bilinear"]
+})";
+
+std::string noiseScene(int seed) {
+  std::string text = kNoiseScene;
+  text.replace(text.find("SEED"), 4, std::to_string(seed));
+  return text;
+}
+
+// A folder whose file system is full once fill() has run: an 8 MiB tmpfs mounted on it when
+// this process may mount, else commands run under a 1 KiB file size limit.
+class FullFolder {
+ public:
+  explicit FullFolder(fs::path dir) : dir_(std::move(dir)) {
+    fs::create_directories(dir_);
+    // TEXFILTER_TEST_NO_TMPFS=1 exercises the file size limit where mounting works too.
+    mounted_ = std::getenv("TEXFILTER_TEST_NO_TMPFS") == nullptr &&
+               ::mount("tmpfs", dir_.c_str(), "tmpfs", MS_NOSUID | MS_NODEV, "size=8m") == 0;
+  }
+  ~FullFolder() {
+    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
+  }
+  const fs::path& path() const { return dir_; }
+  bool mounted() const { return mounted_; }
+
+  // Takes every free byte (tmpfs); nothing to do under a file size limit.
+  void fill() {
+    if (!mounted_) return;
+    std::ofstream filler(dir_ / "filler", std::ios::binary);
+    std::string chunk(4096, 'f');
+    while (filler.write(chunk.data(), std::streamsize(chunk.size()))) filler.flush();
+  }
+  // Shell words before a command that makes it see the full disk.
+  std::string shellPrefix() const { return mounted_ ? "" : "trap '' XFSZ; ulimit -f 1; "; }
+  // While it lives, this process's regular files cannot grow past 1 KiB when there is no tmpfs
+  // (the soft limit only, so it can be lifted again; SIGXFSZ ignored meanwhile).
+  class SizeLimit {
+   public:
+    explicit SizeLimit(bool active) : active_(active) {
+      if (!active_) return;
+      old_handler_ = ::signal(SIGXFSZ, SIG_IGN);
+      ::getrlimit(RLIMIT_FSIZE, &old_);
+      rlimit limit{1024, old_.rlim_max};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
+    ~SizeLimit() {
+      if (!active_) return;
+      ::setrlimit(RLIMIT_FSIZE, &old_);
+      ::signal(SIGXFSZ, old_handler_);
+    }
+
+   private:
+    bool active_;
+    rlimit old_{};
+    sighandler_t old_handler_ = SIG_DFL;
+  };
+  SizeLimit limitThisProcess() const { return SizeLimit(!mounted_); }
+  // Names in the folder other than the filler (hidden temporaries included).
+  std::set<std::string> names() const {
+    std::set<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir_))
+      if (e.path().filename() != "filler") out.insert(e.path().filename().string());
+    return out;
+  }
+
+ private:
+  fs::path dir_;
+  bool mounted_ = false;
+};
+
+// Runs `body` on a thread and returns what it returns; a body still running after `timeout` (a
+// writer that hangs) ends the whole test process with a message, since a thread cannot be killed.
+std::string runWithDeadline(const std::function<std::string()>& body, std::chrono::seconds timeout,
+                            const std::string& what) {
+  auto task = std::async(std::launch::async, body);
+  if (task.wait_for(timeout) != std::future_status::ready) {
+    std::fprintf(stderr, "FAILED: %s did not return within %lld s\n", what.c_str(), (long long)timeout.count());
+    std::_Exit(1);
+  }
+  return task.get();
+}
+
+CommandResult runShell(const std::string& command) {
+  CommandResult result;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
+  int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+
+// The contents of every file in `dir` but the filler.
+std::map<std::string, std::string> contents(const FullFolder& folder) {
+  std::map<std::string, std::string> out;
+  for (const auto& name : folder.names()) out[name] = readFile(folder.path() / name);
+  return out;
+}
+
+TEST(DataSafety, EveryWriterOnAFullDiskThrowsOutputErrorKeepsThePreviousFileAndLeavesNoTemporary) {
+  TempDir dir;
+  FullFolder full(dir / "full");
+  std::vector<float> rgba(size_t(128) * 128 * 4);
+  for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = float((i * 2654435761u) % 1000) / 1000.0f;  // incompressible
+  TexelImage level;
+  level.width = level.height = 128;
+  level.depth = 1;
+  level.format = TexelFormat::Rgba32F;
+  level.bytes.resize(rgba.size() * 4);
+  std::memcpy(level.bytes.data(), rgba.data(), level.bytes.size());
+  std::vector<TexelImage> chain{level};
+  for (uint32_t size = 64; size >= 1; size /= 2) {
+    TexelImage next = level;
+    next.width = next.height = size;
+    next.bytes.resize(size_t(size) * size * 16);
+    chain.push_back(next);
+  }
+  const std::map<std::string, std::function<void(const fs::path&)>> writers = {
+      {"image.png", [&](const fs::path& p) { writePngSrgb(p, 128, 128, rgba); }},
+      {"image.exr", [&](const fs::path& p) { writeExrLinear(p, 128, 128, rgba); }},
+      {"image.tif", [&](const fs::path& p) {
+         writeImageAtomically(p, OIIO::ImageSpec(128, 128, 4, OIIO::TypeDesc::FLOAT), OIIO::TypeDesc::FLOAT,
+                              rgba.data());
+       }},
+      {"report.json", [&](const fs::path& p) { writeTextAtomically(p, std::string(200000, 'j')); }},
+      {"report.md", [&](const fs::path& p) { writeTextAtomically(p, std::string(200000, 'm')); }},
+      {"chain.exr", [&](const fs::path& p) { writeMipChainFile(p, chain, ColorSpace::Linear); }},
+      {"chain-uncompressed.exr", [&](const fs::path& p) { writeMipChainFile(p, chain, ColorSpace::Linear, true); }},
+      {"chain.tif", [&](const fs::path& p) { writeMipChainFile(p, chain, ColorSpace::Linear); }},
+  };
+  // The previous files: small, so they fit before the disk is filled.
+  for (const auto& [name, write] : writers) std::ofstream(full.path() / name) << "previous " << name;
+  const auto before = contents(full);
+  full.fill();
+  for (const auto& [name, write] : writers) {
+    const fs::path target = full.path() / name;
+    std::string result = runWithDeadline(
+        [&]() -> std::string {
+          auto limit = full.limitThisProcess();
+          try {
+            write(target);
+          } catch (const OutputError& e) {
+            std::string message = e.what();
+            if (message.find('\n') != std::string::npos) return "a message of several lines: " + message;
+            if (message.find(target.string()) == std::string::npos)
+              return "the message does not name the file: " + message;
+            return "";
+          }
+          return "no OutputError";
+        },
+        std::chrono::seconds(60), "writing " + name);
+    EXPECT_EQ(result, "") << name;
+  }
+  EXPECT_EQ(contents(full), before) << "a previous file changed, or a temporary stayed";
+}
+
+TEST(DataSafety, RenderOnAFullDiskExits4AndKeepsTheImages) {
+  TempDir dir;
+  FullFolder full(dir / "out");
+  auto scene = dir.write("noise.json", noiseScene(1));
+  auto first = runCli("render " + quoted(scene) + " --exr -o " + quoted(full.path()));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const auto before = contents(full);
+  ASSERT_EQ(before.size(), 4u);
+  dir.write("noise.json", noiseScene(2));
+  full.fill();
+  auto second = runShell(full.shellPrefix() + TEXFILTER_CLI + " render " + quoted(scene) + " --exr -o " +
+                         quoted(full.path()));
+  EXPECT_EQ(second.exit_code, kExitWriteFailed) << second.output;
+  EXPECT_EQ(lineCount(second.output), 1u) << second.output;
+  EXPECT_NE(second.output.find("texfilter: " + (full.path() / "noise-hw-nearest.png").string()), std::string::npos)
+      << second.output;
+  EXPECT_EQ(contents(full), before) << "an image changed, or a temporary stayed";
+}
+
+TEST(DataSafety, CheckUpdateOnAFullDiskExits4ApprovesNothingAndKeepsTheGoldens) {
+  TempDir dir;
+  FullFolder golden(dir / "golden");
+  auto scene = dir.write("noise.json", noiseScene(1));
+  auto first = runCli("check " + quoted(scene) + " --update --golden " + quoted(golden.path()) + " -o " +
+                      quoted(dir / "check"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const fs::path folder = golden.path() / "noise";
+  const std::string nearest = readFile(folder / "hw-nearest.png");
+  ASSERT_FALSE(nearest.empty());
+  dir.write("noise.json", noiseScene(2));
+  golden.fill();
+  auto second = runShell(golden.shellPrefix() + TEXFILTER_CLI + " check " + quoted(scene) + " --update --golden " +
+                         quoted(golden.path()) + " -o " + quoted(dir / "check"));
+  EXPECT_EQ(second.exit_code, kExitWriteFailed) << second.output;
+  EXPECT_EQ(second.output.find("approved"), std::string::npos) << second.output;
+  EXPECT_NE(second.output.find("texfilter: " + (folder / "hw-nearest.png").string()), std::string::npos)
+      << second.output;
+  EXPECT_EQ(readFile(folder / "hw-nearest.png"), nearest);
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"hw-bilinear.png", "hw-nearest.png", "tolerance.json"}));
+}
+
+TEST(DataSafety, MipsOfATiledExrOnAFullDiskFailsInsteadOfHanging) {
+  TempDir dir;
+  FullFolder full(dir / "out");
+  // A noisy 512x512 PNG (about 1 MB as float EXR levels), from a render.
+  auto scene = dir.write("noise.json", noiseScene(3));
+  auto made = runCli("render " + quoted(scene) + " -o " + quoted(dir / "images"));
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  const fs::path image = dir / "images" / "noise-hw-bilinear.png";
+  std::ofstream(full.path() / "chain.exr") << "previous";
+  full.fill();
+  // `timeout` turns a hang into exit 124 instead of a stuck test.
+  auto r = runShell(full.shellPrefix() + "timeout 60 " + TEXFILTER_CLI + " mips " + quoted(image) + " -o " +
+                    quoted(full.path() / "chain.exr"));
+  EXPECT_EQ(r.exit_code, kExitWriteFailed) << r.output;
+  EXPECT_EQ(lineCount(r.output), 1u) << r.output;
+  EXPECT_EQ(readFile(full.path() / "chain.exr"), "previous");
+  EXPECT_EQ(full.names(), (std::set<std::string>{"chain.exr"}));
+}
+
+}  // namespace
+}  // namespace tf::test
