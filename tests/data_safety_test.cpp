@@ -258,5 +258,85 @@ TEST(DataSafety, MipsOfATiledExrOnAFullDiskFailsInsteadOfHanging) {
   EXPECT_EQ(full.names(), (std::set<std::string>{"chain.exr"}));
 }
 
+// A small scene of the given modes (a 32x32 checkerboard quad).
+std::string smallScene(const std::string& filters) {
+  return R"({"image": {"width": 32, "height": 32}, "textures": {"t": {"type": "procedural", "pattern": "checkerboard",
+    "size": [16, 16]}}, "objects": [{"shape": "quad", "texture": "t"}], "filters": [)" + filters + "]}";
+}
+
+std::set<std::string> namesIn(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
+  return out;
+}
+
+void writeSomePng(const fs::path& path) {
+  fs::create_directories(path.parent_path());
+  writePngRgba8(path, 4, 4, std::vector<uint8_t>(64, 200));
+}
+
+TEST(DataSafety, CheckRefusesScenesNamedDotOrDotDotAndWritesOrRemovesNothingOutsideTheGoldenFolder) {
+  TempDir dir;
+  const fs::path golden = dir / "parent" / "golden";
+  writeSomePng(dir / "parent" / "holiday.png");            // beside --golden: not texfilter's
+  writeSomePng(golden / "other" / "hw-nearest.png");       // another scene's golden
+  writeSomePng(golden / "hw-bilinear.png");                // a PNG directly in --golden
+  const auto parent_before = namesIn(dir / "parent");
+  const auto golden_before = namesIn(golden);
+  // "...json" is named ".." (GOLDEN/.. is the parent), "..json" is named "." (GOLDEN itself).
+  for (const std::string file : {"...json", "..json"}) {
+    auto scene = dir.write("scenes/" + file, smallScene(R"("hw-nearest")"));
+    auto r = runCli("check " + quoted(scene) + " --update --golden " + quoted(golden) + " -o " + quoted(dir / "check"));
+    EXPECT_EQ(r.exit_code, kExitBadInput) << file << ": " << r.output;
+    EXPECT_EQ(lineCount(r.output), 1u) << r.output;
+    EXPECT_NE(r.output.find(scene.string()), std::string::npos) << r.output;
+    EXPECT_EQ(namesIn(dir / "parent"), parent_before) << file;
+    EXPECT_EQ(namesIn(golden), golden_before) << file;
+    EXPECT_TRUE(fs::exists(dir / "parent" / "holiday.png"));
+  }
+}
+
+TEST(DataSafety, CheckUpdateRemovesOnlyGoldensOfModesItNoLongerRenders) {
+  TempDir dir;
+  const fs::path folder = dir / "golden" / "board";
+  writeSomePng(folder / "hw-trilinear.png");  // a golden of a mode the scene no longer lists
+  writeSomePng(folder / "notes.png");         // not a mode: the user's
+  writeSomePng(folder / "HW-NEAREST.png");    // not a mode's canonical name
+  std::ofstream(folder / "readme.txt") << "mine";
+  auto scene = dir.write("board.json", smallScene(R"("hw-nearest")"));
+  auto r = runCli("check " + quoted(scene) + " --update --golden " + quoted(dir / "golden") + " -o " +
+                  quoted(dir / "check") + " --size 32x32");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("removed 1 stale"), std::string::npos) << r.output;
+  EXPECT_EQ(namesIn(folder),
+            (std::set<std::string>{"HW-NEAREST.png", "hw-nearest.png", "notes.png", "readme.txt", "tolerance.json"}));
+  // And a plain check neither compares nor calls stale what is not a golden.
+  auto again = runCli("check " + quoted(scene) + " --golden " + quoted(dir / "golden") + " -o " + quoted(dir / "check"));
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output.find("STALE"), std::string::npos) << again.output;
+}
+
+TEST(DataSafety, ScenesWithTheSameNameAreRefusedNamingBothFiles) {
+  TempDir dir;
+  auto a = dir.write("a/x.json", smallScene(R"("hw-nearest", "trilinear")"));
+  auto b = dir.write("b/x.json", smallScene(R"("hw-nearest", "trilinear")"));
+  const std::string both = quoted(a) + " " + quoted(b);
+  const std::map<std::string, std::string> commands = {
+      {"render", "render " + both + " -o " + quoted(dir / "out")},
+      {"check", "check " + both + " --update --golden " + quoted(dir / "golden") + " -o " + quoted(dir / "out")},
+      {"compare", "compare " + both + " -o " + quoted(dir / "out")},
+      {"bench", "bench " + both + " --runs 1 -o " + quoted(dir / "out")},
+  };
+  for (const auto& [name, args] : commands) {
+    auto r = runCli(args);
+    EXPECT_EQ(r.exit_code, kExitBadInput) << name << ": " << r.output;
+    EXPECT_EQ(lineCount(r.output), 1u) << name << ": " << r.output;
+    EXPECT_NE(r.output.find(a.string()), std::string::npos) << name << ": " << r.output;
+    EXPECT_NE(r.output.find(b.string()), std::string::npos) << name << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out")) << name;
+    EXPECT_FALSE(fs::exists(dir / "golden")) << name;
+  }
+}
+
 }  // namespace
 }  // namespace tf::test

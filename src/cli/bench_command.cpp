@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "core/progress_bar.h"
@@ -45,6 +46,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   if (args.runs < 1) throw InputError("--runs: expected at least 1");
   std::vector<SceneDesc> scenes;
   for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
+  checkSceneNamesForOutput(scenes);  // images are DIR/<scene name>-<mode>: one set per scene
   const std::filesystem::path dir(args.output_dir);
   ensureWritableDirectory(dir);
   if (args.images) ensureWritableDirectory(dir / "images");

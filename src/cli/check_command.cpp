@@ -11,10 +11,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "eval/golden.h"
 #include "eval/image_writer.h"
+#include "render/filter_modes.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
 #include "vk/shader_library.h"
@@ -38,13 +40,21 @@ struct CheckArgs {
   std::string json;
 };
 
+// A golden is <mode>.png for a mode's canonical name: any other file in the folder is not ours,
+// so it is neither compared, nor reported stale, nor removed by --update.
+bool isGoldenName(const fs::path& file) {
+  if (file.extension() != ".png") return false;
+  auto mode = parseFilterMode(file.stem().string());
+  return mode && mode->name == file.stem().string();
+}
+
 // The golden PNGs of one scene: mode name -> file.
 std::map<std::string, fs::path> goldenFiles(const fs::path& folder) {
   std::map<std::string, fs::path> files;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return files;
   for (const auto& entry : fs::directory_iterator(folder, ec))
-    if (entry.is_regular_file() && entry.path().extension() == ".png") files[entry.path().stem().string()] = entry.path();
+    if (entry.is_regular_file() && isGoldenName(entry.path())) files[entry.path().stem().string()] = entry.path();
   if (ec) throw InputError(folder.string() + ": cannot list the golden images: " + ec.message());
   return files;
 }
@@ -78,14 +88,8 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   SceneOverrides overrides;
   overrides.size = args.size;
   std::vector<SceneDesc> scenes;
-  std::set<std::string> names;
-  for (const auto& file : args.scenes) {
-    SceneDesc scene = applyOverrides(loadSceneFile(file), overrides);
-    if (!names.insert(scene.name).second)
-      throw InputError(file + ": another scene given is also named '" + scene.name +
-                       "' (goldens are kept per scene name, the file's stem)");
-    scenes.push_back(std::move(scene));
-  }
+  for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), overrides));
+  checkSceneNamesForOutput(scenes);  // goldens live in GOLDEN/<scene name>: inside GOLDEN, one per scene
   // Sizes and tolerances are read (and so validated) before anything is rendered.
   std::vector<GoldenTolerance> tolerances;
   std::vector<std::map<std::string, fs::path>> goldens;

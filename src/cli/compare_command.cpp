@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "eval/compare.h"
@@ -38,6 +39,7 @@ std::string row(const std::string& scene, const PairResult& r) {
 int run(const CompareArgs& args, const GlobalOptions& global) {
   std::vector<SceneDesc> scenes;
   for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
+  checkSceneNamesForOutput(scenes);  // images are DIR/<scene name>-<mode>: one set per scene
   ensureWritableDirectory(args.output_dir);
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "eval/contact_sheet.h"
@@ -70,6 +71,7 @@ uint64_t nonFinitePixels(const std::vector<float>& rgba) {
 int run(const RenderArgs& args, const GlobalOptions& global) {
   std::vector<SceneDesc> scenes;
   for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
+  checkSceneNamesForOutput(scenes);  // images are DIR/<scene name>-<mode>: one set per scene
   ensureWritableDirectory(args.output_dir);
   const std::filesystem::path sheet_path = contactSheetPath(args);
   if (!sheet_path.empty() && sheet_path.has_parent_path()) ensureWritableDirectory(sheet_path.parent_path());
