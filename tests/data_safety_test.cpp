@@ -3,9 +3,12 @@
 // hanging. The full disk is a small tmpfs filled to the last page (root only), else a file size
 // limit (RLIMIT_FSIZE with SIGXFSZ ignored: write() fails with EFBIG, as with ENOSPC).
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/mount.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -336,6 +339,67 @@ TEST(DataSafety, ScenesWithTheSameNameAreRefusedNamingBothFiles) {
     EXPECT_FALSE(fs::exists(dir / "out")) << name;
     EXPECT_FALSE(fs::exists(dir / "golden")) << name;
   }
+}
+
+TEST(DataSafety, WritingThroughASymbolicLinkReplacesItsTargetAndKeepsTheLink) {
+  TempDir dir;
+  std::ofstream(dir / "real.json") << "old";
+  fs::create_symlink("real.json", dir / "link.json");
+  writeTextAtomically(dir / "link.json", "new");
+  EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
+  EXPECT_EQ(readFile(dir / "real.json"), "new");
+  EXPECT_EQ(namesIn(dir.path()), (std::set<std::string>{"link.json", "real.json"}));
+  // A link to nothing is refused (exit 2) and stays as it was.
+  fs::create_symlink("missing.json", dir / "dangling.json");
+  EXPECT_THROW(writeTextAtomically(dir / "dangling.json", "x"), InputError);
+  EXPECT_TRUE(fs::is_symlink(dir / "dangling.json"));
+  EXPECT_FALSE(fs::exists(dir / "missing.json"));
+  // A folder is no output file either.
+  fs::create_directories(dir / "folder.json");
+  EXPECT_THROW(writeTextAtomically(dir / "folder.json", "x"), InputError);
+  EXPECT_TRUE(fs::is_directory(dir / "folder.json"));
+}
+
+TEST(DataSafety, APipeIsWrittenIntoNotReplacedAndOneWithoutAReaderFailsAtOnce) {
+  TempDir dir;
+  const fs::path fifo = dir / "pipe.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // No reader: an error, not a write that blocks for ever.
+  EXPECT_THROW(writeTextAtomically(fifo, "nobody reads this"), OutputError);
+  // A reader (opened without waiting for a writer); the pipe holds the few bytes until read.
+  int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  EXPECT_NO_THROW(writeTextAtomically(fifo, "through the pipe"));
+  char buffer[64] = {};
+  ssize_t n = ::read(reader, buffer, sizeof(buffer) - 1);
+  ::close(reader);
+  EXPECT_EQ(std::string(buffer, n > 0 ? size_t(n) : 0), "through the pipe");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(namesIn(dir.path()), (std::set<std::string>{"pipe.json"}));
+}
+
+TEST(DataSafety, JsonToACharacterDeviceIsWrittenIntoAndTheDeviceNodeStays) {
+  TempDir dir;
+  auto scene = dir.write("board.json", smallScene(R"("hw-nearest")"));
+  const std::string check = "check " + quoted(scene) + " --update --golden " + quoted(dir / "golden") + " -o " +
+                            quoted(dir / "check") + " --json ";
+  // Private copies of /dev/null and /dev/full (root only), so a regression cannot replace the real ones.
+  const fs::path null_device = dir / "null";
+  const fs::path full_device = dir / "full";
+  if (::mknod(null_device.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0 ||
+      ::mknod(full_device.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0)
+    GTEST_SKIP() << "mknod is not allowed here (not root): no private device nodes to write into";
+  auto r = runCli(check + quoted(null_device));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::is_character_file(null_device));
+  // A device whose write fails (/dev/full: ENOSPC) is exit 4, and stays a device.
+  r = runCli(check + quoted(full_device));
+  EXPECT_EQ(r.exit_code, kExitWriteFailed) << r.output;
+  EXPECT_NE(r.output.find("texfilter: " + full_device.string() + ": cannot write the file (write): No space left"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::is_character_file(full_device));
+  EXPECT_EQ(namesIn(dir.path()), (std::set<std::string>{"board.json", "check", "full", "golden", "null"}));
 }
 
 }  // namespace

@@ -96,9 +96,55 @@ class MemoryFile final : public OIIO::Filesystem::IOProxy {
   std::vector<unsigned char> bytes_;
 };
 
+// Where the bytes go. A regular file (or none yet) is replaced by rename; through a symbolic
+// link that is its target, so the link stays a link. A character device or a pipe (/dev/null,
+// /dev/stdout, a FIFO) is written into: renaming onto it would replace the device node. Anything
+// else (a folder, a block device, a socket, a link to nothing) is refused: exit 2.
+struct OutputTarget {
+  fs::path path;
+  bool write_into = false;  // no temporary, no rename
+};
+
+OutputTarget resolveOutputTarget(const fs::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno != ENOENT) failWrite(path, "examine the output path", errno);
+    struct stat link {};
+    if (::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode))
+      throw InputError(path.string() + ": is a symbolic link to nothing (" + fs::read_symlink(path).string() +
+                       "); texfilter writes through a link only to a file that exists");
+    return {path, false};
+  }
+  if (S_ISREG(st.st_mode)) {
+    std::error_code ec;
+    fs::path real = fs::canonical(path, ec);
+    return {ec ? path : real, false};
+  }
+  if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return {path, true};
+  throw InputError(path.string() + ": is " +
+                   (S_ISDIR(st.st_mode) ? "a folder" : "neither a regular file nor a character device or pipe") +
+                   "; an output file must be a regular file (or /dev/null, a pipe)");
+}
+
+void writeInto(const fs::path& path, const void* data, size_t size) {
+  // O_NONBLOCK: a FIFO with no reader fails (ENXIO) instead of blocking for ever.
+  int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) failWrite(path, errno == ENXIO ? "no process reads this pipe" : "open", errno);
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  if (!writeAll(fd, data, size)) {
+    int error = errno;
+    ::close(fd);
+    failWrite(path, "write", error);
+  }
+  if (::close(fd) != 0) failWrite(path, "close", errno);
+}
+
 }  // namespace
 
-void writeFileSafely(const fs::path& path, const void* data, size_t size) {
+void writeFileSafely(const fs::path& requested, const void* data, size_t size) {
+  const OutputTarget target = resolveOutputTarget(requested);
+  if (target.write_into) return writeInto(target.path, data, size);
+  const fs::path& path = target.path;
   const fs::path temp = partialPathFor(path);
   int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) failWrite(path, "create a temporary beside it", errno);
