@@ -22,8 +22,10 @@
 
 #include "core/errors.h"
 #include "core/output_error.h"
+#include "core/temporary_files.h"
 #include "eval/image_writer.h"
 #include "eval/mip_chain_writer.h"
+#include "child_process.h"
 #include "test_util.h"
 
 namespace tf::test {
@@ -400,6 +402,62 @@ TEST(DataSafety, JsonToACharacterDeviceIsWrittenIntoAndTheDeviceNodeStays) {
       << r.output;
   EXPECT_TRUE(fs::is_character_file(full_device));
   EXPECT_EQ(namesIn(dir.path()), (std::set<std::string>{"board.json", "check", "full", "golden", "null"}));
+}
+
+TEST(DataSafety, SigtermRemovesRegisteredTemporariesAndTheProcessDiesOfIt) {
+  TempDir dir;
+  const fs::path partial = dir / ".image.partial-1.png";
+  const fs::path finished = dir / "image.png";
+  for (int signal_number : {SIGTERM, SIGINT, SIGHUP}) {
+    pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      installTemporaryFileCleanup();
+      std::ofstream(partial) << "half";
+      std::ofstream(finished) << "whole";
+      TemporaryFileRegistration registered(partial);
+      { TemporaryFileRegistration done(finished); }  // unregistered again: a finished file stays
+      ::kill(::getpid(), signal_number);
+      ::_exit(0);  // not reached: the handler dies of the signal
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << "status " << status;
+    EXPECT_FALSE(fs::exists(partial)) << "signal " << signal_number;
+    EXPECT_EQ(readFile(finished), "whole") << "signal " << signal_number;
+  }
+}
+
+TEST(DataSafety, BenchStoppedBySigintOrSigtermLeavesNoScratchFile) {
+  TempDir dir;
+  auto scene = dir.write("board.json", R"({
+    "image": {"width": 192, "height": 128},
+    "camera": {"position": [0, 0.5, 4], "target": [0, 0, -4], "fov_y": 60, "near": 0.05},
+    "textures": {"checker": {"pattern": "checkerboard", "size": [1024, 1024], "cells": 8}},
+    "objects": [{"shape": "plane", "texture": "checker", "transform": {"scale": [20, 1, 20]}, "uv_scale": [20, 20]}],
+    "filters": ["hw-trilinear", "trilinear"],
+    "bench": {"max_rmse": {"default": 0.5}}})");
+  for (int signal_number : {SIGINT, SIGTERM}) {
+    const fs::path out = dir / ("out-" + std::to_string(signal_number));
+    ChildProcess bench({TEXFILTER_CLI, "bench", scene.string(), "--runs", "50", "-o", out.string()},
+                       {"TEXFILTER_VALIDATE=1", "LP_NUM_THREADS=2"});
+    ASSERT_TRUE(bench.started());
+    // The OpenImageIO peer's mip chain (an uncompressed EXR, 22 MB here) lives while it filters.
+    bool seen = false;
+    for (int i = 0; i < 12000 && !seen && bench.running(); ++i) {
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(out, ec))
+        if (e.path().filename().string().rfind(".oiio-peer-", 0) == 0) seen = true;
+      if (!seen) ::usleep(5000);
+    }
+    ASSERT_TRUE(seen) << "the peer's scratch file never appeared: " << bench.output();
+    ::kill(bench.pid(), signal_number);
+    EXPECT_EQ(bench.wait(std::chrono::seconds(30)), 128 + signal_number) << bench.output();
+    std::set<std::string> hidden;
+    for (const auto& name : namesIn(out))
+      if (name[0] == '.') hidden.insert(name);
+    EXPECT_TRUE(hidden.empty()) << "left behind: " << *hidden.begin();
+  }
 }
 
 }  // namespace

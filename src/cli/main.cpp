@@ -16,10 +16,12 @@
 #include "cli/sat_command.h"
 #include "cli/watch_command.h"
 #include "core/errors.h"
+#include "core/temporary_files.h"
 #include "core/output_error.h"
 
 int main(int argc, char** argv) {
   using namespace tf;
+  installTemporaryFileCleanup();  // SIGINT/SIGTERM leave no hidden partial or scratch file
   CLI::App app{"texfilter: render, build and compare texture filters on Vulkan (lavapipe by default)"};
   app.set_version_flag("--version", "texfilter " TEXFILTER_VERSION);
   app.require_subcommand(1);

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/errors.h"
+#include "core/temporary_files.h"
 #include "eval/mip_chain_writer.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
@@ -46,6 +47,8 @@ struct OiioPeer::Impl {
   };
   std::vector<TextureFile> files;  // per object
   std::vector<std::filesystem::path> written;
+  // Scratch files of up to ~90 MB: removed by SIGINT/SIGTERM too, not only by the destructor.
+  std::vector<std::unique_ptr<TemporaryFileRegistration>> registrations;
   std::array<WrapMode, 3> wrap{};
   OIIO::TextureSystem* system = nullptr;
   uint32_t levels = 1;
@@ -73,6 +76,7 @@ OiioPeer::OiioPeer(const Device& device, const SceneRenderer& renderer, const st
                               fileSafe(texture.name) + ".exr");
       writeMipChainFile(path, levels, texture.color_space, /*uncompressed=*/true);
       impl_->written.push_back(path);
+      impl_->registrations.push_back(std::make_unique<TemporaryFileRegistration>(path));
       impl_->levels = texture.levels;
       it = by_texture.emplace(texture.name, path).first;
     }

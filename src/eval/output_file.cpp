@@ -13,6 +13,7 @@
 
 #include "core/errors.h"
 #include "core/output_error.h"
+#include "core/temporary_files.h"
 #include "eval/image_writer.h"
 
 namespace tf {
@@ -146,6 +147,7 @@ void writeFileSafely(const fs::path& requested, const void* data, size_t size) {
   if (target.write_into) return writeInto(target.path, data, size);
   const fs::path& path = target.path;
   const fs::path temp = partialPathFor(path);
+  TemporaryFileRegistration registration(temp);  // removed by SIGINT/SIGTERM until renamed
   int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) failWrite(path, "create a temporary beside it", errno);
   auto abandon = [&](const char* what) {
