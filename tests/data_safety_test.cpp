@@ -442,7 +442,7 @@ TEST(DataSafety, BenchStoppedBySigintOrSigtermLeavesNoScratchFile) {
     ChildProcess bench({TEXFILTER_CLI, "bench", scene.string(), "--runs", "50", "-o", out.string()},
                        {"TEXFILTER_VALIDATE=1", "LP_NUM_THREADS=2"});
     ASSERT_TRUE(bench.started());
-    // The OpenImageIO peer's mip chain (an uncompressed EXR, 22 MB here) lives while it filters.
+    // The OpenImageIO peer's mip chain (an uncompressed float EXR) lives while the peer filters.
     bool seen = false;
     for (int i = 0; i < 12000 && !seen && bench.running(); ++i) {
       std::error_code ec;
