@@ -1,7 +1,9 @@
-// No data lost (issue 15): on a full disk every writer fails with exit 4 and one line naming the
-// file, keeps the previous file and leaves no temporary; mips on a full disk fails instead of
-// hanging. The full disk is a small tmpfs filled to the last page (root only), else a file size
-// limit (RLIMIT_FSIZE with SIGXFSZ ignored: write() fails with EFBIG, as with ENOSPC).
+// No data lost (issue 15, docs/hardening-data.md): on a full disk every writer fails with exit 4
+// and one line naming the file, keeps the previous file and leaves no temporary, and mips fails
+// instead of hanging (the full disk: a small tmpfs filled to the last page as root, else a file
+// size limit, RLIMIT_FSIZE with SIGXFSZ ignored); scene names cannot lead outside the output or
+// golden folder nor collide; symbolic links, devices and pipes are written through or into, never
+// replaced; SIGINT/SIGTERM leave no hidden temporary or scratch file.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
