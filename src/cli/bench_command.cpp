@@ -7,10 +7,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
+#include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
-#include "core/errors.h"
+#include "core/temporary_files.h"
 #include "core/progress_bar.h"
+#include "core/temporary_files.h"
 #include "eval/bench_html.h"
 #include "eval/bench_report.h"
 #include "eval/bench_summary.h"
@@ -59,6 +62,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   if (!(args.error_budget > 0)) throw InputError("--error-budget: expected an RMSE above 0");
   std::vector<SceneDesc> scenes;
   for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
+  checkSceneNamesForOutput(scenes);  // images are DIR/<scene name>-<mode>: one set per scene
   const std::filesystem::path dir(args.output_dir);
   ensureWritableDirectory(dir);
   if (args.images) ensureWritableDirectory(dir / "images");
@@ -67,6 +71,8 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   const std::filesystem::path exr_dir = args.images ? dir / "images" : dir / (".exr-" + std::to_string(::getpid()));
   ensureWritableDirectory(exr_dir);
   const RemoveOnExit remove_exr_dir{args.images ? std::filesystem::path() : exr_dir};
+  std::optional<TemporaryFileRegistration> exr_dir_on_signal;  // SIGINT/SIGTERM remove it too
+  if (!args.images) exr_dir_on_signal.emplace(exr_dir, /*flat_folder=*/true);
   ensureWritableDirectory(dir / "pictures");
   // A previous run's pictures of these scenes must not stand in for this run's if drawing fails.
   for (const auto& scene : scenes)

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "eval/failure_index.h"
@@ -19,6 +20,7 @@
 #include "eval/golden_failure.h"
 #include "eval/image_writer.h"
 #include "eval/run_info.h"
+#include "render/filter_modes.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
 #include "vk/shader_library.h"
@@ -46,13 +48,21 @@ struct CheckArgs {
   std::string json;
 };
 
+// A golden is <mode>.png for a mode's canonical name: any other file in the folder is not ours,
+// so it is neither compared, nor reported stale, nor removed by --update.
+bool isGoldenName(const fs::path& file) {
+  if (file.extension() != ".png") return false;
+  auto mode = parseFilterMode(file.stem().string());
+  return mode && mode->name == file.stem().string();
+}
+
 // The golden PNGs of one scene: mode name -> file.
 std::map<std::string, fs::path> goldenFiles(const fs::path& folder) {
   std::map<std::string, fs::path> files;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return files;
   for (const auto& entry : fs::directory_iterator(folder, ec))
-    if (entry.is_regular_file() && entry.path().extension() == ".png") files[entry.path().stem().string()] = entry.path();
+    if (entry.is_regular_file() && isGoldenName(entry.path())) files[entry.path().stem().string()] = entry.path();
   if (ec) throw InputError(folder.string() + ": cannot list the golden images: " + ec.message());
   return files;
 }
@@ -117,14 +127,8 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   SceneOverrides overrides;
   overrides.size = args.size;
   std::vector<SceneDesc> scenes;
-  std::set<std::string> names;
-  for (const auto& file : args.scenes) {
-    SceneDesc scene = applyOverrides(loadSceneFile(file), overrides);
-    if (!names.insert(scene.name).second)
-      throw InputError(file + ": another scene given is also named '" + scene.name +
-                       "' (goldens are kept per scene name, the file's stem)");
-    scenes.push_back(std::move(scene));
-  }
+  for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), overrides));
+  checkSceneNamesForOutput(scenes);  // goldens live in GOLDEN/<scene name>: inside GOLDEN, one per scene
   // A mistyped --golden is bad input, not a "NO GOLDEN" row per image: the folder must exist and
   // hold at least one of the scenes' folders (--update creates them).
   if (!args.update) {

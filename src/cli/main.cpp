@@ -1,5 +1,6 @@
 // texfilter's command-line front end: parses the command and maps errors to exit codes
-// (0 ok, 1 outside tolerance, 2 bad input or usage, 3 Vulkan or device failure).
+// (0 ok, 1 outside tolerance, 2 bad input or usage, 3 Vulkan or device failure, 4 an output file
+// could not be written).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -19,6 +20,8 @@
 #include "cli/schema_command.h"
 #include "cli/watch_command.h"
 #include "core/errors.h"
+#include "core/output_error.h"
+#include "core/temporary_files.h"
 #include "eval/run_info.h"
 
 namespace {
@@ -44,12 +47,14 @@ bool asksForHelpOrVersion(int argc, char** argv) {
 int main(int argc, char** argv) {
   using namespace tf;
   recordCommandLine(argc, argv);
+  installTemporaryFileCleanup();  // SIGINT/SIGTERM leave no hidden partial or scratch file
   CLI::App app{"texfilter: render, build and compare texture filters on Vulkan (lavapipe by default)", "texfilter"};
   app.set_version_flag("--version", "texfilter " TEXFILTER_VERSION);
   app.require_subcommand(1);
   app.fallthrough();  // global options may also follow the command
   app.footer("Exit codes: 0 success, 1 a comparison fell outside its tolerance, 2 bad input or usage, "
-             "3 Vulkan or device failure.");
+             "3 Vulkan or device failure, 4 an output file could not be written (full disk; the previous file is "
+             "kept).");
   GlobalOptions global;
   addGlobalOptions(app, global);
   std::function<int()> selected;
@@ -130,6 +135,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "texfilter: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "texfilter: " << e.what() << "\n";
+    return kExitWriteFailed;
   } catch (const DeviceError& e) {
     std::cerr << "texfilter: " << e.what() << "\n";
     return kExitDeviceFailure;
