@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -144,6 +145,8 @@ class ChildProcess {
       if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
     return 0;
   }
+  // The descriptors open at this instant, transient ones included (a file a driver or layer
+  // thread opens for a moment); to compare counts use settledOpenFds.
   size_t openFds() const {
     std::error_code ec;
     size_t n = 0;
@@ -151,6 +154,17 @@ class ChildProcess {
          !ec && it != end; it.increment(ec))
       ++n;
     return n;
+  }
+  // The descriptors that stay open: the smallest of `samples` counts taken `interval` apart. A
+  // descriptor open only for a moment is missing from some sample, a leaked one from none, so a
+  // leak still raises the result while a transient descriptor cannot.
+  size_t settledOpenFds(int samples = 20, std::chrono::milliseconds interval = std::chrono::milliseconds(5)) {
+    size_t least = openFds();
+    for (int i = 1; i < samples; ++i) {
+      ::poll(nullptr, 0, int(interval.count()));  // a sleep
+      least = std::min(least, openFds());
+    }
+    return least;
   }
 
  private:

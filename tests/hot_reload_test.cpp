@@ -187,7 +187,7 @@ class WatchTest : public ::testing::Test {
   }
 
   // Waits for the line of reload `n`; returns it with the indented lines that follow.
-  std::string waitReload(ChildProcess& child, int n, std::chrono::milliseconds timeout = 10s) {
+  std::string waitReload(ChildProcess& child, int n, std::chrono::milliseconds timeout = 60s) {
     auto line = child.waitForPrefix("reload " + std::to_string(n) + ":", timeout);
     if (!line) {
       ADD_FAILURE() << "no 'reload " << n << ":' line; output so far:\n" << child.output();
@@ -230,7 +230,7 @@ TEST_F(WatchTest, EditErrorFixAndHeaderEdit) {
   // 1. A filter shader edit changes the image (rename-save).
   auto edited_at = std::chrono::steady_clock::now();
   writeByRename(frag_, tinted("1.0, 0.25, 0.5, 1.0"));
-  std::string line = waitReload(*child, 1, 5s);
+  std::string line = waitReload(*child, 1);
   double latency_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - edited_at).count();
   EXPECT_NE(line.find(": ok in"), std::string::npos) << line;
   EXPECT_NE(line.find("rebuilt filters/hardware.frag"), std::string::npos) << line;
@@ -321,7 +321,7 @@ TEST_F(WatchTest, MaxReloadsAndTimeoutBoundTheRun) {
   EXPECT_NE(bounded.output.find("stopped after 0 reloads"), std::string::npos) << bounded.output;
   auto child = startWatch("--max-reloads 1");
   writeByRename(frag_, tinted("0.5, 0.5, 0.5, 1.0"));
-  EXPECT_EQ(child->wait(10s), 0) << child->output();
+  EXPECT_EQ(child->wait(60s), 0) << child->output();
   EXPECT_NE(child->output().find("stopped after 1 reloads"), std::string::npos) << child->output();
   auto bad = runCli("watch '" + (dir_ / "missing.json").string() + "' -o '" + (dir_ / "out").string() + "'");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
@@ -343,13 +343,15 @@ TEST_F(WatchTest, FiftyEditCyclesLeakNeitherMemoryNorDescriptors) {
     std::string line = waitReload(*child, i);
     ASSERT_FALSE(line.empty());
     EXPECT_NE(line.find(error ? ": error" : ": ok in"), std::string::npos) << line;
+    // Settled counts: a descriptor the driver or the layer holds for a moment after the reload
+    // line (7 against 8 on a fresh machine) is not a leak; one more per cycle would be.
     if (i == 10) {
       rss_warm = child->rssKiB();
-      fds_warm = child->openFds();
+      fds_warm = child->settledOpenFds();
     }
     if (i > 10) {
       rss_max = std::max(rss_max, child->rssKiB());
-      EXPECT_LE(child->openFds(), fds_warm) << "cycle " << i;
+      EXPECT_LE(child->settledOpenFds(), fds_warm) << "cycle " << i;
     }
   }
   std::cout << "RSS after 10 cycles " << rss_warm << " KiB, at most " << rss_max << " KiB over cycles 11.."

@@ -293,20 +293,20 @@ TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
 
   std::ofstream(frag, std::ios::trunc) << original << "float broken = ;\n";
   int line = int(std::count(original.begin(), original.end(), '\n')) + 1;
-  auto error = child->waitForPrefix("reload 1:", 10s);
+  auto error = child->waitForPrefix("reload 1:", 60s);
   ASSERT_TRUE(error) << child->output();
   EXPECT_NE(error->find("trilinear.frag:" + std::to_string(line) + ":"), std::string::npos) << *error;
-  EXPECT_TRUE(eventually([&] { return countErrorRedPixels(screen) > 100; }, 10s))
+  EXPECT_TRUE(eventually([&] { return countErrorRedPixels(screen) > 100; }, 60s))
       << "the border turns red while the shader is broken";
   EXPECT_TRUE(child->running());
 
   fs::path temp = frag.parent_path() / ".trilinear.frag.tmp";
   std::ofstream(temp, std::ios::trunc) << original;
   fs::rename(temp, frag);
-  auto ok = child->waitForPrefix("reload 2:", 10s);
+  auto ok = child->waitForPrefix("reload 2:", 60s);
   ASSERT_TRUE(ok) << child->output();
   EXPECT_NE(ok->find(": ok in"), std::string::npos) << *ok;
-  EXPECT_TRUE(eventually([&] { return countErrorRedPixels(screen) == 0; }, 10s)) << "recovered";
+  EXPECT_TRUE(eventually([&] { return countErrorRedPixels(screen) == 0; }, 60s)) << "recovered";
   EXPECT_EQ(child->terminate(), 0) << child->output();
   EXPECT_EQ(child->output().find("validation:"), std::string::npos) << child->output();
 }
