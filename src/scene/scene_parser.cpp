@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/regular_file.h"
 #include "render/filter_modes.h"
 
 namespace tf {
@@ -537,6 +538,9 @@ void checkReadableFile(const Node& n, const fs::path& file) {
   if (status.type() == fs::file_type::not_found) n.fail("file not found: " + quote(file.string()));
   if (ec) n.fail("cannot access " + quote(file.string()) + ": " + ec.message());
   if (fs::is_directory(status)) n.fail(quote(file.string()) + " is a directory, expected an image file");
+  // Before opening it: opening a FIFO for reading would block until a writer came.
+  if (!fs::is_regular_file(status))
+    n.fail(quote(file.string()) + " " + notRegularFileReason(file) + ", expected an image file");
   std::ifstream in(file, std::ios::binary);
   if (!in) n.fail("cannot open " + quote(file.string()) + " for reading: " + std::strerror(errno));
 }

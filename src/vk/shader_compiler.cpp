@@ -1,6 +1,8 @@
 // glslang-based shader compilation with a file-system includer.
 #include "vk/shader_compiler.h"
 
+#include "core/regular_file.h"
+
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
@@ -9,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <utility>
 
 namespace tf {
 
@@ -20,11 +23,29 @@ std::mutex g_glslang_mutex;
 int g_glslang_users = 0;
 
 std::string readText(const fs::path& path) {
+  // Checked before opening: opening a FIFO for reading would block until a writer came.
+  if (std::string reason = notRegularFileReason(path); !reason.empty())
+    throw ShaderCompileError(path.string() + ": " + reason + ", expected a shader file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ShaderCompileError(path.string() + ": cannot read shader file");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// glslang's log as one line per error, without its closing lines, blank lines and trailing newline.
+std::string errorLines(const std::string& log) {
+  std::istringstream in(log);
+  std::string result;
+  for (std::string line; std::getline(in, line);) {
+    // glslang's closing lines: "N compilation errors.  No code generated." and, after a failed
+    // include, "file:line: '' : compilation terminated" (the same place again).
+    if (line.empty() || line.find("compilation errors.  No code generated.") != std::string::npos ||
+        line.find("'' : compilation terminated") != std::string::npos)
+      continue;
+    result += (result.empty() ? "" : "\n") + line;
+  }
+  return result.empty() ? "glslang failed without a message" : result;
 }
 
 EShLanguage stageFor(const fs::path& path) {
@@ -35,17 +56,24 @@ EShLanguage stageFor(const fs::path& path) {
   throw ShaderCompileError(path.string() + ": unknown shader stage (expected .vert, .frag or .comp)");
 }
 
-// Resolves #include "x" against the including file's folder, then the include folder.
+// Resolves #include "x" against the including file's folder, then the include folder. A
+// candidate that exists but is no regular file (a FIFO would block the read) is an error,
+// which glslang reports at the `#include` line (`file:line`).
 class FileIncluder : public glslang::TShader::Includer {
  public:
   FileIncluder(fs::path include_dir, std::vector<fs::path>* deps)
       : include_dir_(std::move(include_dir)), deps_(deps) {}
 
+  // glslang asks includeSystem whenever includeLocal fails, and reports only the second
+  // answer, so an error that is not "not found" is kept and given again.
   IncludeResult* includeLocal(const char* header, const char* includer, size_t) override {
     fs::path base = fs::path(includer).parent_path();
-    return resolve(header, {base / header, include_dir_ / header});
+    IncludeResult* result = resolve(header, {base / header, include_dir_ / header});
+    if (result->headerName.empty() && !not_found_) local_error_ = std::string(result->headerData, result->headerLength);
+    return result;
   }
   IncludeResult* includeSystem(const char* header, const char*, size_t) override {
+    if (!local_error_.empty()) return failure(std::exchange(local_error_, {}));
     return resolve(header, {include_dir_ / header});
   }
   void releaseInclude(IncludeResult* result) override {
@@ -55,21 +83,31 @@ class FileIncluder : public glslang::TShader::Includer {
   }
 
  private:
+  static IncludeResult* failure(const std::string& text) {
+    auto* message = new std::string(text);
+    return new IncludeResult("", message->data(), message->size(), message);
+  }
+
   IncludeResult* resolve(const char* header, std::initializer_list<fs::path> candidates) {
+    not_found_ = false;
     for (const auto& candidate : candidates) {
       std::error_code ec;
-      if (!fs::is_regular_file(candidate, ec)) continue;
+      if (!fs::exists(candidate, ec)) continue;
+      if (std::string reason = notRegularFileReason(candidate); !reason.empty())
+        return failure(candidate.string() + " " + reason);
       fs::path canonical = fs::weakly_canonical(candidate);
       auto* text = new std::string(readText(canonical));
       deps_->push_back(canonical);
       return new IncludeResult(canonical.string(), text->data(), text->size(), text);
     }
-    auto* message = new std::string(std::string("cannot find include file '") + header + "'");
-    return new IncludeResult("", message->data(), message->size(), message);
+    not_found_ = true;
+    return failure(std::string("cannot find include file '") + header + "'");
   }
 
   fs::path include_dir_;
   std::vector<fs::path>* deps_;
+  bool not_found_ = false;       // the last resolve found no candidate
+  std::string local_error_;      // includeLocal's error for the includeSystem call that follows
 };
 
 }  // namespace
@@ -105,11 +143,11 @@ CompiledShader ShaderCompiler::compile(const fs::path& relative_path) const {
   FileIncluder includer(shader_dir_ / "include", &result.dependencies);
   auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
   if (!shader.parse(GetDefaultResources(), 460, false, messages, includer)) {
-    throw ShaderCompileError(std::string(shader.getInfoLog()));
+    throw ShaderCompileError(errorLines(shader.getInfoLog()));
   }
   glslang::TProgram program;
   program.addShader(&shader);
-  if (!program.link(messages)) throw ShaderCompileError(name + ": link failed: " + program.getInfoLog());
+  if (!program.link(messages)) throw ShaderCompileError(name + ": link failed: " + errorLines(program.getInfoLog()));
   glslang::SpvOptions options;
   options.generateDebugInfo = false;
   options.validate = true;
