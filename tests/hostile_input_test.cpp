@@ -1,9 +1,12 @@
-// Hostile but realistic input that used to hang texfilter: files that are not files (a FIFO as
-// a texture, a shader, an include or the scene, also under `watch`). Each case must end with exit 2 and one
+// Hostile but realistic input that used to hang texfilter or grow without bound: files that are
+// not files (a FIFO as a texture, a shader, an include or the scene, also under `watch`) and
+// shaders whose includes form a cycle or nest too deep. Each case must end with exit 2 and one
 // line naming the file (and the scene field), within a bound (`timeout` turns a hang into a
 // failure instead of a stuck suite).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +15,7 @@
 
 #include "child_process.h"
 #include "test_util.h"
+#include "vk/shader_compiler.h"
 
 namespace tf::test {
 namespace {
@@ -145,6 +149,123 @@ TEST_F(HostileInputTest, WatchReportsAFifoSceneOrTextureAndKeepsGoing) {
   EXPECT_NE(line->find(": ok in"), std::string::npos) << *line;
   EXPECT_EQ(child.terminate(), 0) << child.output();
   EXPECT_EQ(child.output().find("validation:"), std::string::npos) << child.output();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Include cycles and depth
+
+struct CompileOutcome {
+  bool ok = false;
+  std::string message;  // the error, or why the child failed
+};
+
+// Compiles `name` from `shader_dir` in a child process limited to 1 GiB of address space and
+// 60 s, so that a compiler that expands includes without end fails the test instead of the machine.
+CompileOutcome compileInChild(const fs::path& shader_dir, const std::string& name) {
+  int fds[2];
+  if (::pipe(fds) != 0) return {false, "pipe failed"};
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    rlimit limit{1u << 30, 1u << 30};
+    ::setrlimit(RLIMIT_AS, &limit);
+    ::alarm(60);
+    std::string text;
+    try {
+      ShaderCompiler(shader_dir).compile(name);
+      text = "ok";
+    } catch (const ShaderCompileError& e) {
+      text = std::string("error:") + e.what();
+    } catch (const std::exception& e) {
+      text = std::string("crash:") + e.what();
+    }
+    if (::write(fds[1], text.data(), text.size()) < 0) ::_exit(2);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string text;
+  char buffer[4096];
+  ssize_t n;
+  while ((n = ::read(fds[0], buffer, sizeof(buffer))) > 0) text.append(buffer, size_t(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (!WIFEXITED(status)) return {false, "the compiling child died (signal " + std::to_string(WTERMSIG(status)) + ")"};
+  if (text == "ok") return {true, ""};
+  if (text.rfind("error:", 0) == 0) return {false, text.substr(6)};
+  return {false, "unexpected: " + text};
+}
+
+const char* kFragmentHead = "#version 460\n#extension GL_GOOGLE_include_directive : require\n";
+const char* kFragmentMain = "layout(location = 0) out vec4 color;\nvoid main() { color = vec4(0); }\n";
+
+TEST_F(HostileInputTest, AShaderIncludingItselfOrItsIncluderIsAnErrorAtTheIncludeLine) {
+  dir_.write("shaders/include/self.glsl", "float a() { return 1.0; }\n#include \"self.glsl\"\n");
+  dir_.write("shaders/include/ping.glsl", "// ping\n#include \"pong.glsl\"\n");
+  dir_.write("shaders/include/pong.glsl", "// pong\n\n#include \"ping.glsl\"\n");
+  dir_.write("shaders/self.frag", std::string(kFragmentHead) + "#include \"self.glsl\"\n" + kFragmentMain);
+  dir_.write("shaders/mutual.frag", std::string(kFragmentHead) + "#include \"ping.glsl\"\n" + kFragmentMain);
+  dir_.write("shaders/direct.frag", std::string(kFragmentHead) + "#include \"direct.frag\"\n" + kFragmentMain);
+
+  CompileOutcome self = compileInChild(dir_ / "shaders", "self.frag");
+  EXPECT_FALSE(self.ok);
+  EXPECT_NE(self.message.find("self.glsl:2:"), std::string::npos) << self.message;
+  EXPECT_NE(self.message.find("include cycle: self.glsl -> self.glsl"), std::string::npos) << self.message;
+  EXPECT_EQ(lineCount(self.message), 0u) << "one line: " << self.message;
+
+  CompileOutcome mutual = compileInChild(dir_ / "shaders", "mutual.frag");
+  EXPECT_FALSE(mutual.ok);
+  EXPECT_NE(mutual.message.find("pong.glsl:3:"), std::string::npos) << mutual.message;
+  EXPECT_NE(mutual.message.find("include cycle: ping.glsl -> pong.glsl -> ping.glsl"), std::string::npos)
+      << mutual.message;
+
+  CompileOutcome direct = compileInChild(dir_ / "shaders", "direct.frag");
+  EXPECT_FALSE(direct.ok);
+  EXPECT_NE(direct.message.find("direct.frag:3:"), std::string::npos) << direct.message;
+  EXPECT_NE(direct.message.find("include cycle: direct.frag -> direct.frag"), std::string::npos) << direct.message;
+}
+
+TEST_F(HostileInputTest, IncludesNestedDeeperThan32AreAnErrorAndRepeatsAreNot) {
+  // A chain d0 -> d1 -> ... -> d39 is too deep; d30 -> ... -> d39 (10 deep) is fine, and so is
+  // one header included twice side by side (not a cycle).
+  for (int i = 0; i < 40; ++i)
+    dir_.write("shaders/include/d" + std::to_string(i) + ".glsl",
+               i + 1 < 40 ? "#include \"d" + std::to_string(i + 1) + ".glsl\"\n" : "float deepest() { return 1.0; }\n");
+  dir_.write("shaders/include/twice.glsl", "// no declarations, so it may be included twice\n");
+  dir_.write("shaders/deep.frag", std::string(kFragmentHead) + "#include \"d0.glsl\"\n" + kFragmentMain);
+  dir_.write("shaders/shallow.frag", std::string(kFragmentHead) + "#include \"d30.glsl\"\n#include \"twice.glsl\"\n"
+                                                                  "#include \"twice.glsl\"\n" + kFragmentMain);
+  CompileOutcome deep = compileInChild(dir_ / "shaders", "deep.frag");
+  EXPECT_FALSE(deep.ok);
+  EXPECT_NE(deep.message.find("d31.glsl:1:"), std::string::npos) << deep.message;
+  EXPECT_NE(deep.message.find("includes nested deeper than 32 files"), std::string::npos) << deep.message;
+  CompileOutcome shallow = compileInChild(dir_ / "shaders", "shallow.frag");
+  EXPECT_TRUE(shallow.ok) << shallow.message;
+}
+
+// Under `watch`, a header edited into including itself is a reload error naming file and line,
+// the watcher keeps the last good shaders, and removing the include recovers.
+TEST_F(HostileInputTest, WatchReportsAnIncludeCycleAndRecovers) {
+  fs::path shaders = copyShaders();
+  fs::path scene = dir_.write("scene.json", sceneWith(kProceduralTexture));
+  ChildProcess child({TEXFILTER_CLI, "watch", scene.string(), "-o", (dir_ / "out").string(), "--shader-dir",
+                      shaders.string(), "--timeout", "120"},
+                     {"TEXFILTER_VALIDATE=1"});
+  ASSERT_TRUE(child.waitForPrefix("watch: wrote", 60s)) << child.output();
+  fs::path header = shaders / "include/fragment_common.glsl";
+  std::string original = readFile(header);
+  std::ofstream(header, std::ios::trunc) << original << "#include \"fragment_common.glsl\"\n";
+  auto line = child.waitForPrefix("reload 1:", 60s);
+  ASSERT_TRUE(line) << child.output();
+  EXPECT_NE(line->find("error"), std::string::npos) << *line;
+  EXPECT_NE(line->find("fragment_common.glsl:" + std::to_string(lineCount(original) + 1) + ":"), std::string::npos)
+      << *line;
+  EXPECT_NE(line->find("include cycle"), std::string::npos) << *line;
+  std::ofstream(header, std::ios::trunc) << original;
+  line = child.waitForPrefix("reload 2:", 60s);
+  ASSERT_TRUE(line) << child.output();
+  EXPECT_NE(line->find(": ok in"), std::string::npos) << *line;
+  EXPECT_EQ(child.terminate(), 0) << child.output();
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <mutex>
@@ -56,25 +57,29 @@ EShLanguage stageFor(const fs::path& path) {
   throw ShaderCompileError(path.string() + ": unknown shader stage (expected .vert, .frag or .comp)");
 }
 
-// Resolves #include "x" against the including file's folder, then the include folder. A
-// candidate that exists but is no regular file (a FIFO would block the read) is an error,
-// which glslang reports at the `#include` line (`file:line`).
+// Deeper nesting than any real shader needs; a chain this deep is a mistake.
+constexpr size_t kMaxIncludeDepth = 32;
+
+// Resolves #include "x" against the including file's folder, then the include folder. An
+// include of a file that is still being read (a cycle: a file that includes itself, or two that
+// include each other) and nesting deeper than kMaxIncludeDepth are errors: glslang itself would
+// expand a cycle without end. glslang reports the message at the `#include` line (`file:line`).
 class FileIncluder : public glslang::TShader::Includer {
  public:
-  FileIncluder(fs::path include_dir, std::vector<fs::path>* deps)
-      : include_dir_(std::move(include_dir)), deps_(deps) {}
+  FileIncluder(fs::path main_file, fs::path include_dir, std::vector<fs::path>* deps)
+      : include_dir_(std::move(include_dir)), deps_(deps), chain_{std::move(main_file)} {}
 
   // glslang asks includeSystem whenever includeLocal fails, and reports only the second
   // answer, so an error that is not "not found" is kept and given again.
-  IncludeResult* includeLocal(const char* header, const char* includer, size_t) override {
+  IncludeResult* includeLocal(const char* header, const char* includer, size_t depth) override {
     fs::path base = fs::path(includer).parent_path();
-    IncludeResult* result = resolve(header, {base / header, include_dir_ / header});
+    IncludeResult* result = resolve(header, depth, {base / header, include_dir_ / header});
     if (result->headerName.empty() && !not_found_) local_error_ = std::string(result->headerData, result->headerLength);
     return result;
   }
-  IncludeResult* includeSystem(const char* header, const char*, size_t) override {
+  IncludeResult* includeSystem(const char* header, const char*, size_t depth) override {
     if (!local_error_.empty()) return failure(std::exchange(local_error_, {}));
-    return resolve(header, {include_dir_ / header});
+    return resolve(header, depth, {include_dir_ / header});
   }
   void releaseInclude(IncludeResult* result) override {
     if (!result) return;
@@ -88,16 +93,29 @@ class FileIncluder : public glslang::TShader::Includer {
     return new IncludeResult("", message->data(), message->size(), message);
   }
 
-  IncludeResult* resolve(const char* header, std::initializer_list<fs::path> candidates) {
+  // `depth` is glslang's count of open includes plus one, so chain_[0..depth-1] (the main file
+  // and the includes being read) are the files this one would be nested in: glslang reads
+  // includes depth first, so every deeper entry left in chain_ is finished.
+  IncludeResult* resolve(const char* header, size_t depth, std::initializer_list<fs::path> candidates) {
     not_found_ = false;
+    chain_.resize(std::min(chain_.size(), std::max<size_t>(depth, 1)));
+    if (depth > kMaxIncludeDepth)
+      return failure("includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " files");
     for (const auto& candidate : candidates) {
       std::error_code ec;
       if (!fs::exists(candidate, ec)) continue;
       if (std::string reason = notRegularFileReason(candidate); !reason.empty())
         return failure(candidate.string() + " " + reason);
       fs::path canonical = fs::weakly_canonical(candidate);
+      if (std::find(chain_.begin(), chain_.end(), canonical) != chain_.end()) {
+        std::string cycle;
+        for (auto it = std::find(chain_.begin(), chain_.end(), canonical); it != chain_.end(); ++it)
+          cycle += it->filename().string() + " -> ";
+        return failure("include cycle: " + cycle + canonical.filename().string());
+      }
       auto* text = new std::string(readText(canonical));
-      deps_->push_back(canonical);
+      if (std::find(deps_->begin(), deps_->end(), canonical) == deps_->end()) deps_->push_back(canonical);
+      chain_.push_back(canonical);
       return new IncludeResult(canonical.string(), text->data(), text->size(), text);
     }
     not_found_ = true;
@@ -106,6 +124,7 @@ class FileIncluder : public glslang::TShader::Includer {
 
   fs::path include_dir_;
   std::vector<fs::path>* deps_;
+  std::vector<fs::path> chain_;  // the main file, then the includes open at the last request
   bool not_found_ = false;       // the last resolve found no candidate
   std::string local_error_;      // includeLocal's error for the includeSystem call that follows
 };
@@ -140,7 +159,7 @@ CompiledShader ShaderCompiler::compile(const fs::path& relative_path) const {
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
   shader.setEntryPoint("main");
-  FileIncluder includer(shader_dir_ / "include", &result.dependencies);
+  FileIncluder includer(path, shader_dir_ / "include", &result.dependencies);
   auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
   if (!shader.parse(GetDefaultResources(), 460, false, messages, includer)) {
     throw ShaderCompileError(errorLines(shader.getInfoLog()));
