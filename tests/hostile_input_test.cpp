@@ -1,8 +1,9 @@
-// Hostile but realistic input that used to hang texfilter or grow without bound: files that are
-// not files (a FIFO as a texture, a shader, an include or the scene, also under `watch`) and
-// shaders whose includes form a cycle or nest too deep. Each case must end with exit 2 and one
-// line naming the file (and the scene field), within a bound (`timeout` turns a hang into a
-// failure instead of a stuck suite).
+// Hostile but realistic input that used to hang texfilter, grow without bound or reach the
+// device out of its limits: files that are not files (a FIFO as a texture, a shader, an include
+// or the scene, also under `watch`), shaders whose includes form a cycle or nest too deep, and
+// scene values at device limits (a LOD bias beyond maxSamplerLodBias is clamped with a warning;
+// texture coordinates too large to stay finite are refused). A refusal is exit 2 and one line
+// naming the file (and the scene field); `timeout` turns a hang into a failure, not a stuck suite.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -266,6 +267,81 @@ TEST_F(HostileInputTest, WatchReportsAnIncludeCycleAndRecovers) {
   ASSERT_TRUE(line) << child.output();
   EXPECT_NE(line->find(": ok in"), std::string::npos) << *line;
   EXPECT_EQ(child.terminate(), 0) << child.output();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scene values at device limits
+
+const char* kBiasScene = R"({
+  "image": {"width": 48, "height": 32},
+  "camera": {"position": [0, 1, 3], "target": [0, 0, 0]},
+  "textures": {"t": {"type": "procedural", "pattern": "checkerboard", "size": [64, 64]}},
+  "objects": [{"shape": "plane", "texture": "t", "transform": {"scale": [4, 1, 4]}}],
+  "sampler": {"lod_bias": BIAS},
+  "filters": ["hw-trilinear", "trilinear"]
+})";
+
+std::string withBias(const std::string& bias) {
+  std::string text = kBiasScene;
+  text.replace(text.find("BIAS"), 4, bias);
+  return text;
+}
+
+// lavapipe's maxSamplerLodBias is 16: a bias of 100 is used as 16, with a warning that names the
+// scene and the field, and reaches vkCreateSampler within the limit (no validation message).
+TEST_F(HostileInputTest, ALodBiasBeyondTheDeviceLimitIsClampedWithAWarning) {
+  fs::path beyond = dir_.write("beyond.json", withBias("100"));
+  fs::path at_limit = dir_.write("limit.json", withBias("16"));
+  auto r = bounded("render " + q(beyond) + " " + q(at_limit) + " -o " + q(dir_ / "out") + " --no-contact-sheet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: " + beyond.string() + ": sampler.lod_bias 100 is beyond this device's "
+                          "maxSamplerLodBias (16); using 16"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("limit.json: sampler.lod_bias"), std::string::npos) << "16 is within the limit";
+  for (const std::string mode : {"hw-trilinear", "trilinear"}) {
+    std::string clamped = readFile(dir_ / ("out/beyond-" + mode + ".png"));
+    EXPECT_FALSE(clamped.empty()) << mode;
+    EXPECT_EQ(clamped, readFile(dir_ / ("out/limit-" + mode + ".png"))) << mode << ": 100 renders as 16";
+  }
+}
+
+const char* kUvScene = R"({
+  "image": {"width": 48, "height": 32},
+  "camera": {"position": [0, 1, 3], "target": [0, 0, 0]},
+  "textures": {"t": {"type": "procedural", "pattern": "checkerboard", "size": [1024, 1024]}},
+  "objects": [{"shape": "plane", "texture": "t", "transform": {"scale": [4, 1, 4]}, UV}],
+  "filters": ["aniso-16", "sat", "ewa", "trilinear"]
+})";
+
+std::string withUv(const std::string& uv) {
+  std::string text = kUvScene;
+  text.replace(text.find("UV"), 2, uv);
+  return text;
+}
+
+// uv_scale 1e30 gave NaN in 71% of the pixels of aniso and sat; texture coordinates are bounded
+// by 65536 (scenes/README.md), and at the bound the custom modes stay finite. (lavapipe's own
+// anisotropic sampler takes 40 s for this image at the bound, so hw-aniso is left out.)
+TEST_F(HostileInputTest, UvScaleAndOffsetBeyond65536AreRejectedAndTheBoundStaysFinite) {
+  for (const std::string uv : {"\"uv_scale\": 1e30", "\"uv_scale\": [2, -70000]", "\"uv_offset\": [1e9, 0]"}) {
+    fs::path scene = dir_.write("huge.json", withUv(uv));
+    auto r = bounded("render " + q(scene) + " -o " + q(dir_ / "out"));
+    EXPECT_EQ(r.exit_code, 2) << uv << ": " << r.output;
+    EXPECT_EQ(lineCount(r.output), 1u) << r.output;
+    EXPECT_NE(r.output.find("huge.json"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(uv.find("offset") != std::string::npos ? "objects[0].uv_offset" : "objects[0].uv_scale"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("65536"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out/huge-sat.png"));
+  fs::path bound = dir_.write("bound.json", withUv("\"uv_scale\": [65536, -65536], \"uv_offset\": [65536, -65536]"));
+  auto r = bounded("render " + q(bound) + " -o " + q(dir_ / "out"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("NaN"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "out/bound-sat.png")) << r.output;
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 // Offscreen scene rendering with dynamic rendering into an RGBA32F target.
 #include "render/scene_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 
 #include "core/errors.h"
 #include "render/camera.h"
@@ -100,6 +102,12 @@ ResourcePlan planResources(const std::vector<FilterMode>& modes) {
 SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const SceneDesc& scene,
                              const std::vector<FilterMode>& modes, bool rebuild_mips)
     : device_(device), shaders_(shaders), scene_(scene), plan_(planResources(modes)) {
+  if (float clamped = clampedLodBias(scene_.sampler.lod_bias); clamped != scene_.sampler.lod_bias) {
+    std::cerr << "texfilter: warning: " << scene_.file.string() << ": sampler.lod_bias " << scene_.sampler.lod_bias
+              << " is beyond this device's maxSamplerLodBias (" << device_.properties().limits.maxSamplerLodBias
+              << "); using " << clamped << "\n";
+    scene_.sampler.lod_bias = clamped;
+  }
   for (const auto& mode : modes)
     if (needsTwoDimensionalTexture(mode))
       for (const auto& object : scene_.objects)
@@ -172,8 +180,16 @@ void SceneRenderer::setCamera(const CameraDesc& camera) {
   updateSceneUniforms();
 }
 
+// Vulkan requires |mipLodBias| <= maxSamplerLodBias (VUID-VkSamplerCreateInfo-mipLodBias-01069)
+// and clamps the bias to that range in its level-of-detail formula anyway; the custom modes,
+// which read the bias from the scene uniforms, get the same clamped value as their twins.
+float SceneRenderer::clampedLodBias(float bias) const {
+  const float limit = device_.properties().limits.maxSamplerLodBias;
+  return std::clamp(bias, -limit, limit);
+}
+
 void SceneRenderer::setLodBias(float bias) {
-  scene_.sampler.lod_bias = bias;
+  scene_.sampler.lod_bias = clampedLodBias(bias);
   samplers_.clear();
   updateSceneUniforms();
 }

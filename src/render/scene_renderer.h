@@ -91,6 +91,7 @@ class SceneRenderer {
   // Interactive changes (viewer): camera, interpolation, LOD bias. Not while a draw is in flight.
   void setCamera(const CameraDesc& camera);
   void setInterpolation(Interpolation interpolation) { scene_.interpolation = interpolation; }
+  // Clamped to the device's maxSamplerLodBias, like the scene's own bias (with a warning).
   void setLodBias(float bias);
 
   const std::vector<BuildRecord>& buildRecords() const { return build_records_; }
@@ -128,6 +129,7 @@ class SceneRenderer {
   RenderedImage renderPass(const std::function<void(VkCommandBuffer)>& record);
   void createTargets();
   void updateSceneUniforms();
+  float clampedLodBias(float bias) const;
   void createDummyTextures();
   void buildSummedAreaTables();
 

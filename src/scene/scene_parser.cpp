@@ -203,9 +203,6 @@ float readPositive(const Node& n) {
 float readNonNegative(const Node& n) {
   return readFloatWhere(n, [](float x) { return x >= 0.0f; }, "a non-negative finite number");
 }
-float readNonZero(const Node& n) {
-  return readFloatWhere(n, [](float x) { return x != 0.0f; }, "a non-zero finite number");
-}
 float readUnit(const Node& n) {
   return readFloatWhere(n, [](float x) { return x >= 0.0f && x <= 1.0f; }, "a number from 0 to 1");
 }
@@ -622,15 +619,29 @@ void parseTransform(const Node& n, TransformDesc& transform) {
   }
 }
 
+// Texture coordinates are position * uv_scale + uv_offset, positions within the unit shapes.
+// Up to 2^16 (2^30 texel widths of a 16384-texel texture) they stay finite through every
+// filter's footprint arithmetic; far beyond it they do not (uv_scale 1e10 on a 256-texel
+// checker: NaN in two thirds of the pixels of aniso-16 and sat), and long before that a float
+// coordinate no longer resolves a texel.
+constexpr float kMaxUvMagnitude = 65536.0f;
+
+float readUvScaleComponent(const Node& n) {
+  return readFloatWhere(n, [](float x) { return x != 0.0f && std::fabs(x) <= kMaxUvMagnitude; },
+                        "a non-zero number from -65536 to 65536");
+}
+
 glm::vec3 readUvScale(const Node& n) {
-  if (n.value().is_number()) return glm::vec3(readNonZero(n));
+  if (n.value().is_number()) return glm::vec3(readUvScaleComponent(n));
   if (!n.value().is_array()) n.expected("a non-zero number or an array of 2 or 3 non-zero numbers");
-  auto s = readArray(n, 2, 3, "non-zero numbers", readNonZero);
+  auto s = readArray(n, 2, 3, "non-zero numbers from -65536 to 65536", readUvScaleComponent);
   return {s[0], s[1], s.size() == 3 ? s[2] : 1.0f};
 }
 
 glm::vec3 readUvOffset(const Node& n) {
-  auto o = readArray(n, 2, 3, "numbers", readFloat);
+  auto o = readArray(n, 2, 3, "numbers from -65536 to 65536", [](const Node& e) {
+    return readFloatWhere(e, [](float x) { return std::fabs(x) <= kMaxUvMagnitude; }, "a number from -65536 to 65536");
+  });
   return {o[0], o[1], o.size() == 3 ? o[2] : 0.0f};
 }
 
