@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/number_checks.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "core/progress_bar.h"
@@ -136,7 +137,7 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--reference-density", args->reference_density,
                   "Ground-truth strata per texel along each edge of a pixel's pre-image (default: the scene's "
                   "bench.reference_density, else 1)")
-      ->check(CLI::Range(0.0625f, 64.0f));
+      ->check(finiteRange(0.0625, 64.0));
   cmd->add_option("--reference-max-axis", args->reference_max_axis,
                   "Ground-truth strata per axis of a pixel at most (default: the scene's bench.reference_max_axis, "
                   "else 256; caps extreme minification)")

@@ -75,6 +75,9 @@ std::string row(const std::string& scene, const std::string& mode, const GoldenC
 
 int run(const CheckArgs& args, const GlobalOptions& global) {
   const fs::path golden_root(args.golden_dir);
+  std::error_code golden_ec;
+  if (fs::exists(golden_root, golden_ec) && !fs::is_directory(golden_root, golden_ec))
+    throw InputError(args.golden_dir + ": --golden: not a folder (goldens are kept as DIR/<scene>/<mode>.png)");
   SceneOverrides overrides;
   overrides.size = args.size;
   std::vector<SceneDesc> scenes;

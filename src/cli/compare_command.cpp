@@ -46,6 +46,10 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
   std::cout << "scene              custom               hardware                  max      rmse    psnr   outside   result\n";
   for (const auto& scene : scenes) {
     auto modes = comparedModes(scene);
+    if (modes.empty()) {
+      std::cout << scene.name << ": no listed filter mode has a hardware twin; nothing compared\n";
+      continue;
+    }
     auto results = compareScene(device, shaders, scene, modes, [&](const ComparedImages& images) {
       auto base = std::filesystem::path(args.output_dir) / (scene.name + "-" + images.result.custom);
       writePngSrgb(base.string() + ".png", images.custom.width, images.custom.height, images.custom.rgba);

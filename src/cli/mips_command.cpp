@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/output_file_check.h"
 #include "core/errors.h"
 #include "eval/mip_chain_writer.h"
 #include "texture/gpu_texture.h"
@@ -36,6 +37,7 @@ int run(const MipsArgs& args, const GlobalOptions& global) {
   if (!isMipChainFileType(output))
     throw InputError(args.output + ": -o: a mip chain is written as .tif or .exr, not '" +
                      output.extension().string() + "'");
+  checkOutputFileFolder(output, "-o");
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
 

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/output_file_check.h"
 #include "core/errors.h"
 #include "eval/image_writer.h"
 #include "eval/sat_accuracy.h"
@@ -71,6 +72,7 @@ int runSat(const SatArgs& args, const GlobalOptions& global) {
   const fs::path output(args.output);
   if (!args.output.empty() && output.extension() != ".exr")
     throw InputError(args.output + ": -o: the table is written as .exr, not '" + output.extension().string() + "'");
+  if (!args.output.empty()) checkOutputFileFolder(output, "-o");
   Device device(global.deviceOptions());
   ShaderLibrary shaders = makeShaders(global);
   SatPipelines pipelines(device, shaders);

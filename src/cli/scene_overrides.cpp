@@ -1,6 +1,7 @@
 // --filter, --size and --interp.
 #include "cli/scene_overrides.h"
 
+#include <algorithm>
 #include <charconv>
 
 #include "core/errors.h"
@@ -38,6 +39,9 @@ SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides) {
       auto mode = parseFilterMode(name);
       if (!mode || !isFilterModeAvailable(*mode))
         throw InputError("--filter: unknown filter mode '" + name + "'; expected one of " + describeFilterModes());
+      if (std::find(scene.filters.begin(), scene.filters.end(), mode->name) != scene.filters.end())
+        throw InputError("--filter: filter mode '" + name + "'" + (name == mode->name ? "" : " (" + mode->name + ")") +
+                         " is listed twice");
       scene.filters.push_back(mode->name);
     }
   }

@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "cli/number_checks.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "scene/scene_parser.h"
@@ -59,7 +60,7 @@ std::function<int()> addViewCommand(CLI::App& app, const GlobalOptions& global) 
       ->capture_default_str();
   cmd->add_option("--diff-gain", args->diff_gain, "Amplification of the D key's difference image")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finitePositive());
   cmd->add_option("--frames", args->frames, "Exit (0) after N presented frames (tests, timing)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--resize-test", args->resize_test, "Resize the window every few frames (tests the swapchain)");

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/number_checks.h"
 #include "cli/scene_overrides.h"
 #include "cli/stop_signal.h"
 #include "core/errors.h"
@@ -114,7 +115,7 @@ std::function<int()> addWatchCommand(CLI::App& app, const GlobalOptions& global)
       ->check(CLI::PositiveNumber);
   cmd->add_option("--timeout", args->timeout_s,
                   "Exit (0) after watching for S seconds (default: until Ctrl-C or SIGTERM)")
-      ->check(CLI::PositiveNumber);
+      ->check(finitePositive());
   return [args, &global]() { return run(*args, global); };
 }
 

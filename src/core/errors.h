@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/printable_text.h"
+
 namespace tf {
 
 enum ExitCode : int {
@@ -15,16 +17,17 @@ enum ExitCode : int {
 };
 
 // Bad user input: a scene file, an image, a command-line value. The message names the file and
-// the field (a JSON path such as `objects[2].transform.scale`) and what was expected.
+// the field (a JSON path such as `objects[2].transform.scale`) and what was expected. Invalid
+// UTF-8 and control characters in it are escaped and each line is bounded (printable_text.h).
 class InputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit InputError(const std::string& message) : std::runtime_error(printableText(message)) {}
 };
 
 // A Vulkan call failed, or no suitable device exists.
 class DeviceError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit DeviceError(const std::string& message) : std::runtime_error(printableText(message)) {}
 };
 
 }  // namespace tf

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 
 #include "core/errors.h"
@@ -18,15 +19,18 @@ bool allFinite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) &&
 
 std::vector<FilterMode> comparedModes(const SceneDesc& scene) {
   std::vector<FilterMode> modes;
+  auto add = [&](const std::optional<FilterMode>& mode) {
+    if (!mode || !hardwareTwin(*mode)) return;
+    for (const auto& m : modes)
+      if (m.name == mode->name) return;
+    modes.push_back(*mode);
+  };
   for (const auto& name : scene.filters) {
     auto mode = parseFilterMode(name);
-    if (mode && hardwareTwin(*mode)) modes.push_back(*mode);
+    if (!mode) continue;
+    // A listed hardware mode stands for its pair: the custom mode of the same name without "hw-".
+    add(mode->family == FilterFamily::Hardware ? parseFilterMode(mode->name.substr(3)) : mode);
   }
-  if (!modes.empty()) return modes;
-  int n = std::clamp(int(scene.sampler.max_anisotropy), 2, 16);
-  for (std::string name : {"nearest", "bilinear", "nearest-mip-nearest", "linear-mip-nearest", "trilinear"})
-    modes.push_back(*parseFilterMode(name));
-  modes.push_back(*parseFilterMode("aniso-" + std::to_string(n)));
   return modes;
 }
 

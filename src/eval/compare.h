@@ -38,8 +38,8 @@ struct ComparedImages {
 };
 
 // The custom modes compared for a scene: those of its filter list that have a hardware twin,
-// or, when it lists none, nearest, bilinear, the mip-nearest pair, trilinear and aniso-N
-// (N = the sampler's max_anisotropy).
+// and the custom twins of the hardware modes it lists (each pair once, in list order); none
+// when it lists neither (only sat, line or ewa).
 std::vector<FilterMode> comparedModes(const SceneDesc& scene);
 
 // Renders and compares; `on_images` receives each pair's images (for writing).

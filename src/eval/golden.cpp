@@ -8,26 +8,52 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/regular_file.h"
 
 namespace tf {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// OpenImageIO's message (often several lines) as one bounded line.
+std::string oneLine(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return printableText(text, 300);
+}
+
+}  // namespace
+
 GoldenTolerance loadTolerance(const fs::path& file) {
+  if (std::string reason = notRegularFileReason(file); !reason.empty())
+    throw InputError(file.string() + ": the tolerance file " + reason);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open the tolerance file");
   std::stringstream text;
   text << in.rdbuf();
   nlohmann::json json;
+  std::set<std::string> keys;
+  std::string duplicate;
+  // nlohmann keeps the last of two equal keys without a word; the scene parser refuses them too.
+  auto seeKey = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    if (event == nlohmann::json::parse_event_t::key && depth == 1 && !keys.insert(parsed.get<std::string>()).second &&
+        duplicate.empty())
+      duplicate = parsed.get<std::string>();
+    return true;
+  };
   try {
-    json = nlohmann::json::parse(text.str());
+    json = nlohmann::json::parse(text.str(), seeKey);
   } catch (const nlohmann::json::exception&) {
     throw InputError(file.string() + ": malformed JSON (expected {\"max_channel_difference\": 5, "
                      "\"max_fraction_beyond\": 0.001})");
   }
+  if (!duplicate.empty()) throw InputError(file.string() + ": " + duplicate + ": duplicate key");
   if (!json.is_object()) throw InputError(file.string() + ": expected a JSON object");
   GoldenTolerance tolerance;
   for (const auto& item : json.items()) {
@@ -59,7 +85,7 @@ Png8 readPng8(const fs::path& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": golden image not found");
   auto in = OIIO::ImageInput::open(file.string());
-  if (!in) throw InputError(file.string() + ": cannot read the golden image: " + OIIO::geterror());
+  if (!in) throw InputError(file.string() + ": cannot read the golden image: " + oneLine(OIIO::geterror()));
   const OIIO::ImageSpec spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > 16384 || spec.nchannels < 1)
     throw InputError(file.string() + ": the golden image is " + std::to_string(spec.width) + "x" +
@@ -70,7 +96,7 @@ Png8 readPng8(const fs::path& file) {
   const int channels = std::min(spec.nchannels, 4);
   std::vector<uint8_t> raw(size_t(png.width) * png.height * channels);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
-    throw InputError(file.string() + ": cannot decode the golden image: " + in->geterror());
+    throw InputError(file.string() + ": cannot decode the golden image: " + oneLine(in->geterror()));
   png.rgba.resize(size_t(png.width) * png.height * 4);
   for (size_t p = 0; p < size_t(png.width) * png.height; ++p) {
     const uint8_t* s = &raw[p * channels];

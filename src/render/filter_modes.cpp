@@ -66,6 +66,8 @@ std::optional<FilterMode> parseFilterMode(const std::string& name) {
     if (!n) return {};
     mode.kind = FilterKind::Aniso;
     mode.max_anisotropy = *n;
+    // One name per mode: "hw-aniso-02" is hw-aniso-2 (for the no-duplicates rule and file names).
+    mode.name = name.substr(0, name.size() - rest.size()) + "aniso-" + std::to_string(*n);
     return mode;
   }
   return {};

@@ -126,7 +126,14 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
     const std::string& name = scene_.objects[i].texture;
     if (textures_.count(name)) continue;
     const TextureDesc& desc = scene_.textures.at(name);
-    textures_.emplace(name, buildTexture(device, shaders, desc, options, "textures." + name, &build_records_));
+    try {
+      textures_.emplace(name, buildTexture(device, shaders, desc, options, "textures." + name, &build_records_));
+    } catch (const ShaderCompileError&) {
+      throw;  // names its shader file and line
+    } catch (const InputError& e) {
+      // The image and the field are named; the scene is named too, as several scenes may share an image.
+      throw InputError(scene_.file.string() + ": " + e.what());
+    }
   }
   if (plan_.sat) buildSummedAreaTables();
   createDummyTextures();

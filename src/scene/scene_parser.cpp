@@ -700,7 +700,7 @@ void parseFilters(const Node& n, SceneDesc& scene) {
       e.fail("filter mode " + quote(name) + " is not available in this build; available: " +
              describeFilterModes());
     if (std::find(scene.filters.begin(), scene.filters.end(), mode->name) != scene.filters.end())
-      e.fail("filter mode " + quote(name) + " is listed twice");
+      e.fail("filter mode " + quote(name) + (name == mode->name ? "" : " (" + mode->name + ")") + " is listed twice");
     scene.filters.push_back(mode->name);
   }
 }

@@ -47,10 +47,15 @@ void writeOne(uint8_t* dst, TexelFormat format) {
   }
 }
 
+// A decoder's message as one line of at most kMaxDecoderMessageBytes (a crafted PSD made
+// OpenImageIO's 738 KB long); the rest of the error names the file and field.
+constexpr size_t kMaxDecoderMessageBytes = 300;
+
 std::string oneLine(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
   while (!s.empty() && s.back() == ' ') s.pop_back();
+  if (s.size() > kMaxDecoderMessageBytes) s = printableText(s, kMaxDecoderMessageBytes);
   return s.empty() ? "unknown error" : s;
 }
 
