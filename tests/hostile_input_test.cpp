@@ -4,6 +4,7 @@
 // scene values at device limits (a LOD bias beyond maxSamplerLodBias is clamped with a warning;
 // texture coordinates too large to stay finite are refused). A refusal is exit 2 and one line
 // naming the file (and the scene field); `timeout` turns a hang into a failure, not a stuck suite.
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -342,6 +343,56 @@ TEST_F(HostileInputTest, UvScaleAndOffsetBeyond65536AreRejectedAndTheBoundStaysF
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("NaN"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "out/bound-sat.png")) << r.output;
+}
+
+// ---------------------------------------------------------------------------------------------
+// A progressive JPEG with thousands of scans
+
+// A progressive JPEG written by OpenImageIO, then its last scan (marker, header and coded data)
+// repeated `copies` times before the end-of-image marker: each copy is one more pass for libjpeg.
+std::string progressiveJpegWithRepeatedScans(const fs::path& path, int copies) {
+  {
+    auto out = OIIO::ImageOutput::create(path.string());
+    OIIO::ImageSpec spec(64, 64, 3, OIIO::TypeDesc::UINT8);
+    spec.attribute("jpeg:progressive", 1);
+    std::vector<uint8_t> pixels(64 * 64 * 3);
+    for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = uint8_t(i * 7 % 251);
+    if (!out || !out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data())) return "";
+    out->close();
+  }
+  std::string bytes = readFile(path);
+  size_t last_scan = bytes.rfind("\xFF\xDA");
+  size_t end = bytes.rfind("\xFF\xD9");
+  if (last_scan == std::string::npos || end == std::string::npos || end < last_scan) return "";
+  std::string scan = bytes.substr(last_scan, end - last_scan);
+  std::string repeated;
+  for (int i = 0; i < copies; ++i) repeated += scan;
+  bytes.insert(end, repeated);
+  return bytes;
+}
+
+size_t scanCount(const std::string& bytes) {
+  size_t n = 0;
+  for (size_t at = bytes.find("\xFF\xDA"); at != std::string::npos; at = bytes.find("\xFF\xDA", at + 2)) ++n;
+  return n;
+}
+
+TEST_F(HostileInputTest, AJpegWithThousandsOfScansIsRejectedAndAProgressiveOneIsNot) {
+  std::string normal = progressiveJpegWithRepeatedScans(dir_ / "normal.jpg", 0);
+  ASSERT_FALSE(normal.empty());
+  ASSERT_GT(scanCount(normal), 1u) << "OpenImageIO wrote a progressive file";
+  std::string crafted = progressiveJpegWithRepeatedScans(dir_ / "scans.jpg", 3000);
+  ASSERT_GT(scanCount(crafted), 3000u);
+  dir_.write("scans.jpg", crafted);
+  fs::path good = dir_.write("good.json", sceneWith(R"({"type": "file", "path": "normal.jpg"})"));
+  auto r = bounded("render " + q(good) + " -o " + q(dir_ / "out"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  fs::path bad = dir_.write("bad.json", sceneWith(R"({"type": "file", "path": "scans.jpg"})"));
+  r = bounded("render " + q(bad) + " -o " + q(dir_ / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(lineCount(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find("scans.jpg"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("more than 256 scans"), std::string::npos) << r.output;
 }
 
 }  // namespace

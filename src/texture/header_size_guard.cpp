@@ -139,6 +139,11 @@ std::optional<std::string> jpegProblem(std::ifstream& in, uint64_t file_size) {
   uint32_t width = 0, height = 0;
   bool huffman = false;       // arithmetic coding can spend less than a bit on a block
   uint64_t coded_bytes = 0;   // entropy-coded data, all scans
+  // Each scan is a pass over the whole image: libjpeg decoded a progressive file of thousands
+  // of repeated scans for 56 s. libjpeg's own progressive script has 10 scans for three
+  // components (jpeg_simple_progression); a file needs far fewer than this bound.
+  constexpr uint32_t kMaxScans = 256;
+  uint32_t scans = 0;
   int c = buf.sbumpc();
   for (;;) {
     if (c == kEof) return truncated;
@@ -180,6 +185,9 @@ std::optional<std::string> jpegProblem(std::ifstream& in, uint64_t file_size) {
     in.seekg(std::streamoff(at + length));
     c = buf.sbumpc();
     if (code != 0xDA) continue;
+    if (++scans > kMaxScans)
+      return "not a valid JPEG file: more than " + std::to_string(kMaxScans) +
+             " scans (each one a pass over the whole image; a progressive file needs about 10)";
     // Entropy-coded data up to the next marker that is not a restart.
     for (;;) {
       if (c == kEof) return truncated;
