@@ -100,6 +100,41 @@ TEST(FileWatcher, AFileWatchReportsOnlyThatFileAndCoalescesBursts) {
   EXPECT_TRUE(watcher.poll(300ms).empty()) << "five writes in a burst are one change";
 }
 
+// A watched folder removed and made again (a checkout, `rm -r` and a copy, a folder moved away
+// and back) is watched again, and what it then holds is reported.
+TEST(FileWatcher, AWatchedFolderRemovedOrMovedAndMadeAgainIsWatchedAgain) {
+  TempDir dir;
+  dir.write("shaders/include/a.glsl", "1");
+  dir.write("scenes/scene.json", "{}");
+  FileWatcher watcher(20ms);
+  watcher.watchTree(dir / "shaders");
+  watcher.watchFile(dir / "scenes/scene.json");
+  const fs::path shaders = fs::canonical(dir / "shaders"), scenes = fs::canonical(dir / "scenes");
+
+  fs::remove_all(shaders);
+  watcher.poll(200ms);  // the deletions
+  dir.write("shaders/include/a.glsl", "2");
+  auto changed = watcher.poll(2000ms);
+  EXPECT_NE(std::find(changed.begin(), changed.end(), shaders / "include/a.glsl"), changed.end());
+  writeInPlace(shaders / "include/a.glsl", "3");
+  changed = watcher.poll(2000ms);
+  ASSERT_EQ(changed.size(), 1u) << "an edit in the new folder is seen";
+  EXPECT_EQ(changed[0], shaders / "include/a.glsl");
+
+  fs::rename(scenes, dir / "scenes.old");
+  watcher.poll(200ms);
+  dir.write("scenes/scene.json", "{\"x\": 1}");
+  changed = watcher.poll(2000ms);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0], scenes / "scene.json");
+  writeInPlace(dir / "scenes.old/scene.json", "{}");  // the old folder is no longer watched
+  EXPECT_TRUE(watcher.poll(200ms).empty());
+  writeByRename(scenes / "scene.json", "{\"x\": 2}");
+  changed = watcher.poll(2000ms);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0], scenes / "scene.json");
+}
+
 // ---------------------------------------------------------------------------------------------
 // ShaderLibrary: dependants through includes, recompile that keeps the last good SPIR-V
 
@@ -312,6 +347,33 @@ TEST_F(WatchTest, ABadSceneKeepsTheOldOneAndNamesTheField) {
   EXPECT_NE(line.find(": ok in"), std::string::npos) << line;
   EXPECT_NE(line.find("scene reloaded"), std::string::npos) << line;
   EXPECT_NE(readPixels(image_), original);
+  expectCleanExit(*child);
+}
+
+// `watch` keeps reloading after the shader folder is removed and copied back with an edit.
+TEST_F(WatchTest, KeepsReloadingAfterTheShaderFolderIsRemovedAndMadeAgain) {
+  auto child = startWatch();
+  const auto original = readPixels(image_);
+  ASSERT_FALSE(original.empty());
+  fs::path saved = dir_ / "shaders.saved";
+  fs::copy(dir_ / "shaders", saved, fs::copy_options::recursive);
+  fs::remove_all(dir_ / "shaders");
+  // A scene edit after the removal: once its reload line is out, the watcher has read the
+  // removal too (one queue, in order), so the folder below is new to it, not a race.
+  writeInPlace(scene_, readText(scene_));
+  ASSERT_FALSE(waitReload(*child, 1).empty());
+  std::ofstream(saved / "filters/hardware.frag", std::ios::trunc) << tinted("1.0, 0.25, 0.5, 1.0");
+  fs::copy(saved, dir_ / "shaders", fs::copy_options::recursive);
+  // The copy may be seen in several reloads (some failing while includes are missing); one of
+  // them must be ok and show the edit.
+  bool edited = false;
+  auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (!edited && std::chrono::steady_clock::now() < deadline) {
+    auto ok = child->waitForLine(
+        [](const std::string& l) { return l.rfind("reload ", 0) == 0 && l.find(": ok in") != std::string::npos; }, 5s);
+    edited = ok && readPixels(image_) != original;
+  }
+  EXPECT_TRUE(edited) << child->output();
   expectCleanExit(*child);
 }
 

@@ -5,6 +5,7 @@
 #include <sys/inotify.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -59,11 +60,61 @@ void FileWatcher::addTree(const fs::path& dir) {
     if (it->is_directory(ec)) addWatch(it->path(), true, "");
 }
 
-void FileWatcher::watchTree(const fs::path& dir) { addTree(canonicalDir(dir)); }
+void FileWatcher::addRoot(const fs::path& dir, bool recursive, const std::string& file) {
+  auto it = std::find_if(roots_.begin(), roots_.end(), [&](const Root& r) { return r.path == dir; });
+  if (it == roots_.end()) it = roots_.insert(roots_.end(), Root{dir, false, {}});
+  it->recursive = it->recursive || recursive;
+  if (!file.empty()) it->files.insert(file);
+  // The parent, for the folder's own removal and return (nothing in it is reported).
+  if (dir.has_parent_path() && dir.parent_path() != dir) {
+    int wd = inotify_add_watch(fd_, dir.parent_path().c_str(), kEvents);
+    if (wd >= 0 && !dirs_.count(wd)) dirs_[wd].path = dir.parent_path();
+  }
+}
+
+void FileWatcher::forget(const fs::path& dir) {
+  for (auto it = dirs_.begin(); it != dirs_.end();) {
+    auto rel = it->second.path.lexically_relative(dir);
+    if (!rel.empty() && *rel.begin() != "..") {
+      inotify_rm_watch(fd_, it->first);
+      it = dirs_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+bool FileWatcher::isWatched(const fs::path& dir) const {
+  return std::any_of(dirs_.begin(), dirs_.end(), [&](const auto& entry) { return entry.second.path == dir; });
+}
+
+void FileWatcher::rearm(const fs::path& dir) {
+  for (const Root& root : roots_) {
+    if (root.path != dir) continue;
+    std::error_code ec;
+    if (root.recursive) {
+      addTree(dir);
+      for (fs::recursive_directory_iterator f(dir, ec), end; !ec && f != end; f.increment(ec))
+        if (f->is_regular_file(ec)) pending_.insert(f->path());
+    }
+    for (const auto& name : root.files) {
+      addWatch(dir, false, name);
+      if (fs::exists(dir / name, ec)) pending_.insert(dir / name);
+    }
+  }
+}
+
+void FileWatcher::watchTree(const fs::path& dir) {
+  fs::path canonical = canonicalDir(dir);
+  addTree(canonical);
+  addRoot(canonical, true, "");
+}
 
 void FileWatcher::watchFile(const fs::path& file) {
   fs::path absolute = fs::absolute(file);
-  addWatch(canonicalDir(absolute.parent_path()), false, absolute.filename().string());
+  fs::path dir = canonicalDir(absolute.parent_path());
+  addWatch(dir, false, absolute.filename().string());
+  addRoot(dir, false, absolute.filename().string());
 }
 
 bool FileWatcher::readEvents() {
@@ -104,6 +155,8 @@ bool FileWatcher::readEvents() {
       std::string name = event->name;
       fs::path path = dir.path / name;
       if (event->mask & IN_ISDIR) {
+        if (event->mask & (IN_MOVED_FROM | IN_DELETE)) forget(path);  // a moved folder keeps its watch
+        if ((event->mask & (IN_CREATE | IN_MOVED_TO)) && !isWatched(path)) rearm(path);
         if (dir.recursive && (event->mask & (IN_CREATE | IN_MOVED_TO))) {
           std::error_code ec;
           addTree(path);

@@ -42,13 +42,26 @@ class FileWatcher {
     bool recursive = false;
     std::set<std::string> files;  // for a non-recursive watch: the only names of interest
   };
+  // A folder watchTree or watchFile was asked for. Its parent is watched as well, so that when
+  // the folder is removed and made again (a checkout, `rm -r` and a copy) the watch is re-armed
+  // and what the new folder holds is reported as changed.
+  struct Root {
+    std::filesystem::path path;
+    bool recursive = false;
+    std::set<std::string> files;
+  };
   void addWatch(const std::filesystem::path& dir, bool recursive, const std::string& file);
   void addTree(const std::filesystem::path& dir);
+  void addRoot(const std::filesystem::path& dir, bool recursive, const std::string& file);
+  void rearm(const std::filesystem::path& dir);  // a folder appeared: re-watch the roots it is
+  void forget(const std::filesystem::path& dir);  // a folder went away: drop it and those below
+  bool isWatched(const std::filesystem::path& dir) const;
   bool readEvents();  // false when nothing was there to read
 
   int fd_ = -1;
   std::chrono::milliseconds settle_;
   std::map<int, WatchedDir> dirs_;  // by inotify watch descriptor
+  std::vector<Root> roots_;
   std::set<std::filesystem::path> pending_;
   std::chrono::steady_clock::time_point last_event_{};
 };
