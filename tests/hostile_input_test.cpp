@@ -322,27 +322,32 @@ std::string withUv(const std::string& uv) {
   return text;
 }
 
-// uv_scale 1e30 gave NaN in 71% of the pixels of aniso and sat; texture coordinates are bounded
-// by 65536 (scenes/README.md), and at the bound the custom modes stay finite. (lavapipe's own
-// anisotropic sampler takes 40 s for this image at the bound, so hw-aniso is left out.)
-TEST_F(HostileInputTest, UvScaleAndOffsetBeyond65536AreRejectedAndTheBoundStaysFinite) {
-  for (const std::string uv : {"\"uv_scale\": 1e30", "\"uv_scale\": [2, -70000]", "\"uv_offset\": [1e9, 0]"}) {
+// uv_scale 1e30 gave NaN in 71% of the pixels of aniso and sat, and so did uv_offset 1e30 under
+// clamping; uv_scale is bounded by 65536 and uv_offset by 1048576 (scenes/README.md), and at the
+// bounds the custom modes stay finite under repeat and under clamping. (lavapipe's own anisotropic sampler takes 40 s for this image at the bound, so
+// hw-aniso is left out.)
+TEST_F(HostileInputTest, UvScaleAndOffsetBeyondTheirBoundsAreRejectedAndTheBoundsStayFinite) {
+  for (const std::string uv : {"\"uv_scale\": 1e30", "\"uv_scale\": [2, -70000]", "\"uv_offset\": [1e30, 0]"}) {
     fs::path scene = dir_.write("huge.json", withUv(uv));
     auto r = bounded("render " + q(scene) + " -o " + q(dir_ / "out"));
     EXPECT_EQ(r.exit_code, 2) << uv << ": " << r.output;
     EXPECT_EQ(lineCount(r.output), 1u) << r.output;
     EXPECT_NE(r.output.find("huge.json"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(uv.find("offset") != std::string::npos ? "objects[0].uv_offset" : "objects[0].uv_scale"),
-              std::string::npos)
-        << r.output;
-    EXPECT_NE(r.output.find("65536"), std::string::npos) << r.output;
+    bool offset = uv.find("offset") != std::string::npos;
+    EXPECT_NE(r.output.find(offset ? "objects[0].uv_offset" : "objects[0].uv_scale"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(offset ? "1048576" : "65536"), std::string::npos) << r.output;
   }
   EXPECT_FALSE(fs::exists(dir_ / "out/huge-sat.png"));
-  fs::path bound = dir_.write("bound.json", withUv("\"uv_scale\": [65536, -65536], \"uv_offset\": [65536, -65536]"));
-  auto r = bounded("render " + q(bound) + " -o " + q(dir_ / "out"));
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output.find("NaN"), std::string::npos) << r.output;
-  EXPECT_TRUE(fs::exists(dir_ / "out/bound-sat.png")) << r.output;
+  for (const std::string wrap : {"repeat", "clamp_to_edge"}) {
+    SCOPED_TRACE(wrap);
+    std::string text = withUv("\"uv_scale\": [65536, -65536], \"uv_offset\": [1048576, -1048576]");
+    text.replace(text.find("\"objects\""), 0, "\"sampler\": {\"wrap\": \"" + wrap + "\"},\n  ");
+    fs::path bound = dir_.write("bound.json", text);
+    auto r = bounded("render " + q(bound) + " -o " + q(dir_ / "out"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("NaN"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(dir_ / "out/bound-sat.png")) << r.output;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -620,7 +620,7 @@ void parseTransform(const Node& n, TransformDesc& transform) {
 }
 
 // Texture coordinates are position * uv_scale + uv_offset, positions within the unit shapes.
-// Up to 2^16 (2^30 texel widths of a 16384-texel texture) they stay finite through every
+// With uv_scale up to 2^16 (2^30 texel widths of a 16384-texel texture) they stay finite through every
 // filter's footprint arithmetic; far beyond it they do not (uv_scale 1e10 on a 256-texel
 // checker: NaN in two thirds of the pixels of aniso-16 and sat), and long before that a float
 // coordinate no longer resolves a texel.
@@ -638,9 +638,14 @@ glm::vec3 readUvScale(const Node& n) {
   return {s[0], s[1], s.size() == 3 ? s[2] : 1.0f};
 }
 
+// Under repeat the renderer takes whole periods off an offset in double precision (the stress
+// scene offset_1e5.json); under clamping it does not, and an offset of 1e30 gave NaN in aniso-16
+// and sat like a huge uv_scale, so offsets are bounded too, more loosely (2^20).
+constexpr float kMaxUvOffset = 1048576.0f;
+
 glm::vec3 readUvOffset(const Node& n) {
-  auto o = readArray(n, 2, 3, "numbers from -65536 to 65536", [](const Node& e) {
-    return readFloatWhere(e, [](float x) { return std::fabs(x) <= kMaxUvMagnitude; }, "a number from -65536 to 65536");
+  auto o = readArray(n, 2, 3, "numbers from -1048576 to 1048576", [](const Node& e) {
+    return readFloatWhere(e, [](float x) { return std::fabs(x) <= kMaxUvOffset; }, "a number from -1048576 to 1048576");
   });
   return {o[0], o[1], o.size() == 3 ? o[2] : 0.0f};
 }
