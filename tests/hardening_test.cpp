@@ -103,7 +103,8 @@ TEST_F(HardeningTest, PngHeaderWithinTheLimitButNoPixelsIsACorruptFile) {
   dir_.write("short.png", pngClaiming(2048, 2048));
   auto r = render(fileScene("short.png"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("texfilter: " + (dir_ / "short.png").string() + ": textures.t.path: cannot decode image"),
+  EXPECT_NE(r.output.find("texfilter: " + (dir_ / "scene.json").string() + ": " + (dir_ / "short.png").string() +
+                          ": textures.t.path: cannot decode image"),
             std::string::npos) << r.output;
   // libpng itself may print "libpng error: Not enough image data" before our one line.
   EXPECT_EQ(lines(r.output.substr(r.output.find("texfilter: "))), 1u) << r.output;
