@@ -377,6 +377,22 @@ TEST_F(WatchTest, KeepsReloadingAfterTheShaderFolderIsRemovedAndMadeAgain) {
   expectCleanExit(*child);
 }
 
+// --timeout holds while a reload is still running: a scene edited into a long simulation
+// (a reaction-diffusion texture near its work limit, a minute or more on lavapipe) does not keep
+// `watch --timeout 3` alive until the simulation ends.
+TEST_F(WatchTest, TimeoutHoldsWhileAReloadIsStillRunning) {
+  std::vector<std::string> argv = {TEXFILTER_CLI, "watch", scene_.string(), "-o", (dir_ / "out").string(),
+                                   "--shader-dir", (dir_ / "shaders").string(), "--timeout", "3"};
+  ChildProcess child(argv, {"TEXFILTER_VALIDATE=1"});
+  ASSERT_TRUE(child.waitForPrefix("watch: wrote", 60s)) << child.output();
+  writeByRename(scene_, replaced(readText(scene_), R"("pattern": "checkerboard", "size": [64, 64],)",
+                                 R"("pattern": "reaction_diffusion", "size": [2048, 2048],
+                                    "reaction_diffusion": {"steps": 1000},)"));
+  EXPECT_EQ(child.wait(60s), 0) << child.output();
+  EXPECT_NE(child.output().find("watch: --timeout passed while a reload was still running"), std::string::npos)
+      << child.output();
+}
+
 TEST_F(WatchTest, MaxReloadsAndTimeoutBoundTheRun) {
   auto bounded = runCli("watch '" + scene_.string() + "' -o '" + (dir_ / "out").string() + "' --timeout 0.5");
   EXPECT_EQ(bounded.exit_code, 0) << bounded.output;

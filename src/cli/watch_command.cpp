@@ -2,9 +2,14 @@
 #include "cli/watch_command.h"
 
 #include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "cli/number_checks.h"
 #include "cli/scene_overrides.h"
@@ -41,6 +46,9 @@ size_t renderAll(ReloadController& controller, const std::string& output_dir) {
   return count;
 }
 
+// How long past --timeout a reload may still finish before the process is ended without it.
+constexpr std::chrono::seconds kTimeoutGrace{2};
+
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -67,6 +75,34 @@ int run(const WatchArgs& args, const GlobalOptions& global) {
   installStopSignalHandlers();
   const auto watch_start = clock::now();
   const auto limit = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(args.timeout_s));
+  // The loop looks at --timeout between reloads; a reload that takes longer (a long simulation,
+  // a slow decoder) must not hold the process past it. A moment after the limit this thread
+  // ends the process (exit 0, as the timeout promises) with a line saying a reload was cut.
+  std::mutex watchdog_mutex;
+  std::condition_variable watchdog_wake;
+  bool loop_done = false;
+  std::thread watchdog;
+  if (args.timeout_s > 0)
+    watchdog = std::thread([&] {
+      std::unique_lock lock(watchdog_mutex);
+      if (watchdog_wake.wait_until(lock, watch_start + limit + kTimeoutGrace, [&] { return loop_done; })) return;
+      std::cout << std::flush;
+      std::cerr << "watch: --timeout passed while a reload was still running; stopped without waiting for it\n";
+      std::_Exit(kExitOk);
+    });
+  auto stop_watchdog = [&] {
+    if (!watchdog.joinable()) return;
+    {
+      std::lock_guard lock(watchdog_mutex);
+      loop_done = true;
+    }
+    watchdog_wake.notify_one();
+    watchdog.join();
+  };
+  struct OnExit {
+    std::function<void()> run;
+    ~OnExit() { run(); }
+  } stop_watchdog_on_exception{stop_watchdog};
   uint64_t reloads = 0;
   while (!stopRequested() && (args.max_reloads == 0 || reloads < args.max_reloads)) {
     auto wait = std::chrono::milliseconds(250);
@@ -91,6 +127,7 @@ int run(const WatchArgs& args, const GlobalOptions& global) {
     }
     std::cout << formatReloadReport(*report, reloads) << std::flush;
   }
+  stop_watchdog();
   std::cout << "watch: stopped after " << reloads << " reloads" << std::endl;
   checkValidationClean(device);
   return kExitOk;
