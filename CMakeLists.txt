@@ -37,7 +37,8 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 # --- Shader compilation (glslang), a library of its own: the build runs it (texfilter_spirv) on
 # every entry point before the program is linked.
-set(TEXFILTER_SHADERC_SOURCES src/vk/shader_compiler.cpp src/vk/prebuilt_spirv.cpp src/core/install_paths.cpp)
+set(TEXFILTER_SHADERC_SOURCES src/vk/shader_compiler.cpp src/vk/prebuilt_spirv.cpp src/core/install_paths.cpp
+  src/core/regular_file.cpp src/core/printable_text.cpp)
 add_library(texfilter_shaderc STATIC ${TEXFILTER_SHADERC_SOURCES})
 target_include_directories(texfilter_shaderc PUBLIC src)
 target_compile_options(texfilter_shaderc PRIVATE -Wall -Wextra)

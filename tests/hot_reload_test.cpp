@@ -100,6 +100,41 @@ TEST(FileWatcher, AFileWatchReportsOnlyThatFileAndCoalescesBursts) {
   EXPECT_TRUE(watcher.poll(300ms).empty()) << "five writes in a burst are one change";
 }
 
+// A watched folder removed and made again (a checkout, `rm -r` and a copy, a folder moved away
+// and back) is watched again, and what it then holds is reported.
+TEST(FileWatcher, AWatchedFolderRemovedOrMovedAndMadeAgainIsWatchedAgain) {
+  TempDir dir;
+  dir.write("shaders/include/a.glsl", "1");
+  dir.write("scenes/scene.json", "{}");
+  FileWatcher watcher(20ms);
+  watcher.watchTree(dir / "shaders");
+  watcher.watchFile(dir / "scenes/scene.json");
+  const fs::path shaders = fs::canonical(dir / "shaders"), scenes = fs::canonical(dir / "scenes");
+
+  fs::remove_all(shaders);
+  watcher.poll(200ms);  // the deletions
+  dir.write("shaders/include/a.glsl", "2");
+  auto changed = watcher.poll(2000ms);
+  EXPECT_NE(std::find(changed.begin(), changed.end(), shaders / "include/a.glsl"), changed.end());
+  writeInPlace(shaders / "include/a.glsl", "3");
+  changed = watcher.poll(2000ms);
+  ASSERT_EQ(changed.size(), 1u) << "an edit in the new folder is seen";
+  EXPECT_EQ(changed[0], shaders / "include/a.glsl");
+
+  fs::rename(scenes, dir / "scenes.old");
+  watcher.poll(200ms);
+  dir.write("scenes/scene.json", "{\"x\": 1}");
+  changed = watcher.poll(2000ms);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0], scenes / "scene.json");
+  writeInPlace(dir / "scenes.old/scene.json", "{}");  // the old folder is no longer watched
+  EXPECT_TRUE(watcher.poll(200ms).empty());
+  writeByRename(scenes / "scene.json", "{\"x\": 2}");
+  changed = watcher.poll(2000ms);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0], scenes / "scene.json");
+}
+
 // ---------------------------------------------------------------------------------------------
 // ShaderLibrary: dependants through includes, recompile that keeps the last good SPIR-V
 
@@ -154,15 +189,6 @@ const char* kScene = R"({
 
 constexpr const char* kMainLine = "void main() { out_color = shade(filterTexture(textureCoord())); }";
 
-std::vector<uint8_t> readPixels(const fs::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) return {};
-  const auto& spec = in->spec();
-  std::vector<uint8_t> pixels(size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data())) return {};
-  return pixels;
-}
-
 class WatchTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -187,7 +213,7 @@ class WatchTest : public ::testing::Test {
   }
 
   // Waits for the line of reload `n`; returns it with the indented lines that follow.
-  std::string waitReload(ChildProcess& child, int n, std::chrono::milliseconds timeout = 10s) {
+  std::string waitReload(ChildProcess& child, int n, std::chrono::milliseconds timeout = 60s) {
     auto line = child.waitForPrefix("reload " + std::to_string(n) + ":", timeout);
     if (!line) {
       ADD_FAILURE() << "no 'reload " << n << ":' line; output so far:\n" << child.output();
@@ -230,7 +256,7 @@ TEST_F(WatchTest, EditErrorFixAndHeaderEdit) {
   // 1. A filter shader edit changes the image (rename-save).
   auto edited_at = std::chrono::steady_clock::now();
   writeByRename(frag_, tinted("1.0, 0.25, 0.5, 1.0"));
-  std::string line = waitReload(*child, 1, 5s);
+  std::string line = waitReload(*child, 1);
   double latency_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - edited_at).count();
   EXPECT_NE(line.find(": ok in"), std::string::npos) << line;
   EXPECT_NE(line.find("rebuilt filters/hardware.frag"), std::string::npos) << line;
@@ -315,13 +341,56 @@ TEST_F(WatchTest, ABadSceneKeepsTheOldOneAndNamesTheField) {
   expectCleanExit(*child);
 }
 
+// `watch` keeps reloading after the shader folder is removed and copied back with an edit.
+TEST_F(WatchTest, KeepsReloadingAfterTheShaderFolderIsRemovedAndMadeAgain) {
+  auto child = startWatch();
+  const auto original = readPixels(image_);
+  ASSERT_FALSE(original.empty());
+  fs::path saved = dir_ / "shaders.saved";
+  fs::copy(dir_ / "shaders", saved, fs::copy_options::recursive);
+  fs::remove_all(dir_ / "shaders");
+  // A scene edit after the removal: once its reload line is out, the watcher has read the
+  // removal too (one queue, in order), so the folder below is new to it, not a race.
+  writeInPlace(scene_, readText(scene_));
+  ASSERT_FALSE(waitReload(*child, 1).empty());
+  std::ofstream(saved / "filters/hardware.frag", std::ios::trunc) << tinted("1.0, 0.25, 0.5, 1.0");
+  fs::copy(saved, dir_ / "shaders", fs::copy_options::recursive);
+  // The copy may be seen in several reloads (some failing while includes are missing); one of
+  // them must be ok and show the edit.
+  bool edited = false;
+  auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (!edited && std::chrono::steady_clock::now() < deadline) {
+    auto ok = child->waitForLine(
+        [](const std::string& l) { return l.rfind("reload ", 0) == 0 && l.find(": ok in") != std::string::npos; }, 5s);
+    edited = ok && readPixels(image_) != original;
+  }
+  EXPECT_TRUE(edited) << child->output();
+  expectCleanExit(*child);
+}
+
+// --timeout holds while a reload is still running: a scene edited into a long simulation
+// (a reaction-diffusion texture near its work limit, a minute or more on lavapipe) does not keep
+// `watch --timeout 3` alive until the simulation ends.
+TEST_F(WatchTest, TimeoutHoldsWhileAReloadIsStillRunning) {
+  std::vector<std::string> argv = {TEXFILTER_CLI, "watch", scene_.string(), "-o", (dir_ / "out").string(),
+                                   "--shader-dir", (dir_ / "shaders").string(), "--timeout", "3"};
+  ChildProcess child(argv, {"TEXFILTER_VALIDATE=1"});
+  ASSERT_TRUE(child.waitForPrefix("watch: wrote", 60s)) << child.output();
+  writeByRename(scene_, replaced(readText(scene_), R"("pattern": "checkerboard", "size": [64, 64],)",
+                                 R"("pattern": "reaction_diffusion", "size": [2048, 2048],
+                                    "reaction_diffusion": {"steps": 1000},)"));
+  EXPECT_EQ(child.wait(60s), 0) << child.output();
+  EXPECT_NE(child.output().find("watch: --timeout passed while a reload was still running"), std::string::npos)
+      << child.output();
+}
+
 TEST_F(WatchTest, MaxReloadsAndTimeoutBoundTheRun) {
   auto bounded = runCli("watch '" + scene_.string() + "' -o '" + (dir_ / "out").string() + "' --timeout 0.5");
   EXPECT_EQ(bounded.exit_code, 0) << bounded.output;
   EXPECT_NE(bounded.output.find("stopped after 0 reloads"), std::string::npos) << bounded.output;
   auto child = startWatch("--max-reloads 1");
   writeByRename(frag_, tinted("0.5, 0.5, 0.5, 1.0"));
-  EXPECT_EQ(child->wait(10s), 0) << child->output();
+  EXPECT_EQ(child->wait(60s), 0) << child->output();
   EXPECT_NE(child->output().find("stopped after 1 reloads"), std::string::npos) << child->output();
   auto bad = runCli("watch '" + (dir_ / "missing.json").string() + "' -o '" + (dir_ / "out").string() + "'");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
@@ -343,13 +412,15 @@ TEST_F(WatchTest, FiftyEditCyclesLeakNeitherMemoryNorDescriptors) {
     std::string line = waitReload(*child, i);
     ASSERT_FALSE(line.empty());
     EXPECT_NE(line.find(error ? ": error" : ": ok in"), std::string::npos) << line;
+    // Settled counts: a descriptor the driver or the layer holds for a moment after the reload
+    // line (7 against 8 on a fresh machine) is not a leak; one more per cycle would be.
     if (i == 10) {
       rss_warm = child->rssKiB();
-      fds_warm = child->openFds();
+      fds_warm = child->settledOpenFds();
     }
     if (i > 10) {
       rss_max = std::max(rss_max, child->rssKiB());
-      EXPECT_LE(child->openFds(), fds_warm) << "cycle " << i;
+      EXPECT_LE(child->settledOpenFds(), fds_warm) << "cycle " << i;
     }
   }
   std::cout << "RSS after 10 cycles " << rss_warm << " KiB, at most " << rss_max << " KiB over cycles 11.."

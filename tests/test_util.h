@@ -13,6 +13,9 @@
 #include <iterator>
 #include <random>
 #include <string>
+#include <vector>
+
+#include <OpenImageIO/imageio.h>
 
 namespace tf::test {
 
@@ -51,6 +54,17 @@ inline std::string readFile(const std::filesystem::path& path) {
 // Runs `body` as the unprivileged user nobody (uid/gid 65534) in a child process when this one is
 // root, since root passes every permission check; directly otherwise. Returns what `body` returns
 // ("" for success, else what went wrong), or why the child could not run it.
+// An image file's pixels as 8-bit values (all channels), empty when it cannot be read: what a
+// comparison of renders should look at (the files also carry metadata such as the scene's name).
+inline std::vector<uint8_t> readPixels(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) return {};
+  const auto& spec = in->spec();
+  std::vector<uint8_t> pixels(size_t(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data())) return {};
+  return pixels;
+}
+
 inline std::string runUnprivileged(const std::function<std::string()>& body) {
   if (::geteuid() != 0) return body();
   int fds[2];

@@ -9,9 +9,10 @@
 #include <memory>
 #include <optional>
 
+#include "cli/number_checks.h"
 #include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
-#include "core/temporary_files.h"
+#include "core/errors.h"
 #include "core/progress_bar.h"
 #include "core/temporary_files.h"
 #include "eval/bench_html.h"
@@ -184,7 +185,7 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--reference-density", args->reference_density,
                   "Ground-truth strata per texel along each edge of a pixel's pre-image (default: the scene's "
                   "bench.reference_density, else 1)")
-      ->check(CLI::Range(0.0625f, 64.0f));
+      ->check(finiteRange(0.0625, 64.0));
   cmd->add_option("--reference-max-axis", args->reference_max_axis,
                   "Ground-truth strata per axis of a pixel at most (default: the scene's bench.reference_max_axis, "
                   "else 256; caps extreme minification)")

@@ -74,9 +74,11 @@ OiioPeer::OiioPeer(const Device& device, const SceneRenderer& renderer, const st
       std::vector<TexelImage> levels = readBackLevels(device, texture);
       auto path = work_dir / (".oiio-peer-" + std::to_string(::getpid()) + "-" + fileSafe(scene.name) + "-" +
                               fileSafe(texture.name) + ".exr");
+      // Registered before it exists: a signal between the write's rename and a later registration
+      // would leave the file behind.
+      impl_->registrations.push_back(std::make_unique<TemporaryFileRegistration>(path));
       writeMipChainFile(path, levels, texture.color_space, /*uncompressed=*/true);
       impl_->written.push_back(path);
-      impl_->registrations.push_back(std::make_unique<TemporaryFileRegistration>(path));
       impl_->levels = texture.levels;
       it = by_texture.emplace(texture.name, path).first;
     }

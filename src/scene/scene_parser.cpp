@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/regular_file.h"
 #include "render/filter_modes.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_names.h"
@@ -204,9 +205,6 @@ float readPositive(const Node& n) {
 }
 float readNonNegative(const Node& n) {
   return readFloatWhere(n, [](float x) { return x >= 0.0f; }, "a non-negative finite number");
-}
-float readNonZero(const Node& n) {
-  return readFloatWhere(n, [](float x) { return x != 0.0f; }, "a non-zero finite number");
 }
 float readUnit(const Node& n) {
   return readFloatWhere(n, [](float x) { return x >= 0.0f && x <= 1.0f; }, "a number from 0 to 1");
@@ -496,6 +494,9 @@ void checkReadableFile(const Node& n, const fs::path& file) {
   if (status.type() == fs::file_type::not_found) n.fail("file not found: " + quote(file.string()));
   if (ec) n.fail("cannot access " + quote(file.string()) + ": " + ec.message());
   if (fs::is_directory(status)) n.fail(quote(file.string()) + " is a directory, expected an image file");
+  // Before opening it: opening a FIFO for reading would block until a writer came.
+  if (!fs::is_regular_file(status))
+    n.fail(quote(file.string()) + " " + notRegularFileReason(file) + ", expected an image file");
   std::ifstream in(file, std::ios::binary);
   if (!in) n.fail("cannot open " + quote(file.string()) + " for reading: " + std::strerror(errno));
 }
@@ -577,15 +578,34 @@ void parseTransform(const Node& n, TransformDesc& transform) {
   }
 }
 
+// Texture coordinates are position * uv_scale + uv_offset, positions within the unit shapes.
+// With uv_scale up to 2^16 (2^30 texel widths of a 16384-texel texture) they stay finite through every
+// filter's footprint arithmetic; far beyond it they do not (uv_scale 1e10 on a 256-texel
+// checker: NaN in two thirds of the pixels of aniso-16 and sat), and long before that a float
+// coordinate no longer resolves a texel.
+constexpr float kMaxUvMagnitude = 65536.0f;
+
+float readUvScaleComponent(const Node& n) {
+  return readFloatWhere(n, [](float x) { return x != 0.0f && std::fabs(x) <= kMaxUvMagnitude; },
+                        "a non-zero number from -65536 to 65536");
+}
+
 glm::vec3 readUvScale(const Node& n) {
-  if (n.value().is_number()) return glm::vec3(readNonZero(n));
+  if (n.value().is_number()) return glm::vec3(readUvScaleComponent(n));
   if (!n.value().is_array()) n.expected("a non-zero number or an array of 2 or 3 non-zero numbers");
-  auto s = readArray(n, 2, 3, "non-zero numbers", readNonZero);
+  auto s = readArray(n, 2, 3, "non-zero numbers from -65536 to 65536", readUvScaleComponent);
   return {s[0], s[1], s.size() == 3 ? s[2] : 1.0f};
 }
 
+// Under repeat the renderer takes whole periods off an offset in double precision (the stress
+// scene offset_1e5.json); under clamping it does not, and an offset of 1e30 gave NaN in aniso-16
+// and sat like a huge uv_scale, so offsets are bounded too, more loosely (2^20).
+constexpr float kMaxUvOffset = 1048576.0f;
+
 glm::vec3 readUvOffset(const Node& n) {
-  auto o = readArray(n, 2, 3, "numbers", readFloat);
+  auto o = readArray(n, 2, 3, "numbers from -1048576 to 1048576", [](const Node& e) {
+    return readFloatWhere(e, [](float x) { return std::fabs(x) <= kMaxUvOffset; }, "a number from -1048576 to 1048576");
+  });
   return {o[0], o[1], o.size() == 3 ? o[2] : 0.0f};
 }
 
@@ -644,7 +664,7 @@ void parseFilters(const Node& n, SceneDesc& scene) {
       e.fail("filter mode " + quote(name) + " is not available in this build; available: " +
              describeFilterModes());
     if (std::find(scene.filters.begin(), scene.filters.end(), mode->name) != scene.filters.end())
-      e.fail("filter mode " + quote(name) + " is listed twice");
+      e.fail("filter mode " + quote(name) + (name == mode->name ? "" : " (" + mode->name + ")") + " is listed twice");
     scene.filters.push_back(mode->name);
   }
 }
