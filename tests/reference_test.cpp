@@ -2,8 +2,12 @@
 // constant; a magnified checker gives the texel colours at their centres (exactly the box
 // integral of the bilinear reconstruction); a tilted quad matches a CPU integral through the
 // camera's exact inverse projection; K and 4K samples agree far better than a filter does; and an
-// offset of whole wrap periods changes nothing.
+// offset of whole wrap periods changes nothing; and at magnification, minification and a grazing
+// angle the error against an exact fp64 integral is within the sampling noise (unbiased).
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -137,6 +141,130 @@ TEST_F(ReferenceTest, TiltedQuadMatchesTheCpuIntegralThroughTheInverseProjection
     }
   EXPECT_GT(checked, 20);
   EXPECT_LT(worst, 2e-3);  // measured 4e-4 with K >= 256
+}
+
+// The exact box integral of the bilinear reconstruction over a pixel, in fp64, for a quad whose
+// u axis is the camera's x axis (a tilt about x only): then each window row maps to one texture
+// row v(y) and u is affine in x along it, so the integral over x is the mean of a function that
+// is linear in u between texel centres (summed exactly, piece by piece), and the integral over y
+// is split where v crosses a texel centre and done by Gauss-Legendre on each smooth piece.
+class ExactPixelIntegral {
+ public:
+  ExactPixelIntegral(const SceneDesc& scene, const CpuTexture& texture) : scene_(scene), texture_(texture) {}
+
+  glm::dvec3 at(uint32_t px, uint32_t py) const {
+    const double height = texture_.sizes[0].y;
+    std::vector<double> cuts = {double(py)};  // window y where v crosses a texel centre
+    double v0 = coord(px + 0.5, py).y, v1 = coord(px + 0.5, py + 1.0).y;
+    double lo = std::min(v0, v1) * height - 0.5, hi = std::max(v0, v1) * height - 0.5;
+    for (double k = std::floor(lo) + 1; k < hi; ++k) cuts.push_back(windowYOfV((k + 0.5) / height, px, py, v0, v1));
+    cuts.push_back(py + 1.0);
+    std::sort(cuts.begin(), cuts.end());
+    // Three-point Gauss-Legendre on each piece, cut in four (the row mean has kinks where the
+    // segment's ends cross texel centres, so the pieces are cut once more).
+    const double nodes[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)}, weights[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+    glm::dvec3 sum(0.0);
+    for (size_t c = 0; c + 1 < cuts.size(); ++c)
+      for (int part = 0; part < 4; ++part) {
+        double a = cuts[c] + (cuts[c + 1] - cuts[c]) * part / 4, b = cuts[c] + (cuts[c + 1] - cuts[c]) * (part + 1) / 4;
+        for (int n = 0; n < 3; ++n) sum += 0.5 * (b - a) * weights[n] * rowMean(px, 0.5 * (a + b) + 0.5 * (b - a) * nodes[n]);
+      }
+    return sum;
+  }
+
+ private:
+  glm::dvec3 coord(double wx, double wy) const { return quadCoordAt(scene_, scene_.objects[0], wx, wy); }
+
+  // v is monotonic in window y on a plane: bisect.
+  double windowYOfV(double v, uint32_t px, uint32_t py, double v0, double v1) const {
+    double a = py, b = py + 1.0;
+    for (int i = 0; i < 60; ++i) {
+      double m = 0.5 * (a + b);
+      ((coord(px + 0.5, m).y < v) == (v0 < v1) ? a : b) = m;
+    }
+    return 0.5 * (a + b);
+  }
+
+  // The mean over x in [px, px + 1) of the texture along window row wy.
+  glm::dvec3 rowMean(uint32_t px, double wy) const {
+    glm::dvec3 c0 = coord(px, wy), c1 = coord(px + 1.0, wy);
+    EXPECT_NEAR(c0.y, c1.y, 1e-9) << "the quad's u axis must be the camera's x axis";
+    const double width = texture_.sizes[0].x, v = 0.5 * (c0.y + c1.y);
+    double u0 = std::min(c0.x, c1.x), u1 = std::max(c0.x, c1.x);
+    auto f = [&](double u) { return glm::dvec3(texture_.linear({u, v, 0.0}, 0)); };
+    glm::dvec3 sum(0.0), prev = f(u0);
+    double prev_u = u0;
+    for (double k = std::floor(u0 * width - 0.5) + 1; (k + 0.5) / width < u1; ++k) {
+      double u = (k + 0.5) / width;
+      glm::dvec3 next = f(u);
+      sum += 0.5 * (prev + next) * (u - prev_u);
+      prev = next;
+      prev_u = u;
+    }
+    sum += 0.5 * (prev + f(u1)) * (u1 - prev_u);
+    return sum / (u1 - u0);
+  }
+
+  const SceneDesc& scene_;
+  const CpuTexture& texture_;
+};
+
+// Unbiased at magnification, minification and a grazing angle: over the interior pixels the
+// reference's error against the exact integral is no larger than its own sampling noise (the
+// 4K estimate's error is about 0.58x the K vs 4K difference; a bias adds to it), and its mean
+// signed error is within the noise of a mean.
+TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazing) {
+  struct Case {
+    const char* name;
+    const char* camera;
+    const char* texture;
+    const char* object;
+  };
+  const Case cases[] = {
+      {"magnification", R"({"position": [0, 0, 1.2], "target": [0, 0, 0], "fov_y": 60, "near": 0.05})",
+       R"({"pattern": "noise", "size": [12, 10], "cells": 4, "format": "rgba32f", "color_space": "linear"})",
+       R"({"shape": "quad", "texture": "n", "uv_offset": [0.3, 0.1]})"},
+      {"minification", R"({"position": [0, 0, 1.2], "target": [0, 0, 0], "fov_y": 60, "near": 0.05})",
+       R"({"pattern": "noise", "size": [256, 256], "cells": 32, "format": "rgba32f", "color_space": "linear"})",
+       R"({"shape": "quad", "texture": "n", "uv_scale": [9, 7], "uv_offset": [0.3, 0.1]})"},
+      {"grazing", R"({"position": [0, 0.25, 2.0], "target": [0, 0, 0], "fov_y": 60, "near": 0.05})",
+       R"({"pattern": "noise", "size": [64, 64], "cells": 8, "format": "rgba32f", "color_space": "linear"})",
+       R"({"shape": "quad", "texture": "n", "transform": {"rotate": [-82, 0, 0], "scale": [2, 3, 1]},
+           "uv_scale": [3, 12], "uv_offset": [0.3, 0.1]})"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    SceneDesc scene = sceneFrom(std::string(R"({"image": {"width": 40, "height": 30}, "camera": )") + c.camera +
+                                R"(, "textures": {"n": )" + c.texture + R"(}, "objects": [)" + c.object +
+                                R"(], "filters": ["hw-trilinear"]})");
+    SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+    GBuffer g = renderer.renderGBuffer();
+    ReferenceImage ref = reference(renderer);
+    CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
+    ExactPixelIntegral exact(scene, texture);
+    double error_sq = 0, noise_sq = 0, signed_sum = 0, max_texels = 0;
+    int checked = 0;
+    for (uint32_t y = 1; y + 1 < scene.height; y += 2)
+      for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
+        bool interior = true;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) interior = interior && g.object(x + dx, y + dy) == 0;
+        if (!interior) continue;
+        glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
+        glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
+        error_sq += glm::dot(e, e);
+        noise_sq += glm::dot(n, n);
+        signed_sum += e.x + e.y + e.z;
+        max_texels = std::max(max_texels, double(glm::length(glm::dvec3(g.at(g.dy, x, y)))));
+        ++checked;
+      }
+    ASSERT_GT(checked, 40);
+    double rms = std::sqrt(error_sq / (3.0 * checked)), noise = std::sqrt(noise_sq / (3.0 * checked));
+    EXPECT_LT(rms, noise + 1e-5) << "error " << rms << " against K vs 4K " << noise;
+    EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
+    if (std::string(c.name) == "magnification") EXPECT_LT(max_texels, 0.5);
+    else EXPECT_GT(max_texels, 20.0) << "the pixels' pre-images span many texels";
+  }
 }
 
 TEST_F(ReferenceTest, KAndFourKAgreeFarBetterThanTrilinear) {
