@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -98,6 +99,51 @@ TEST(FileWatcher, AFileWatchReportsOnlyThatFileAndCoalescesBursts) {
   ASSERT_EQ(changed.size(), 1u);
   EXPECT_EQ(changed[0].filename(), "scene.json");
   EXPECT_TRUE(watcher.poll(300ms).empty()) << "five writes in a burst are one change";
+}
+
+// Writes `path` every 10 ms until `stop` is set (a log or an editor's swap file next to a scene).
+void rewriteUntil(const fs::path& path, const std::atomic<bool>& stop) {
+  for (int i = 0; !stop; ++i) {
+    writeInPlace(path, std::to_string(i));
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
+// A file nobody watches, rewritten 100 times a second in the watched file's folder, used to hold
+// the change back for as long as the writes went on.
+TEST(FileWatcher, WritesToAnUnwatchedFileNeverHoldBackAChange) {
+  TempDir dir;
+  dir.write("scene.json", "{}");
+  dir.write("log.txt", "");
+  FileWatcher watcher(100ms);
+  watcher.watchFile(dir / "scene.json");
+  std::atomic<bool> stop{false};
+  std::thread noise([&] { rewriteUntil(dir / "log.txt", stop); });
+  std::this_thread::sleep_for(200ms);
+  writeInPlace(dir / "scene.json", "1");
+  // The writes go on until poll returns: it must report the change (after the 0.1 s settle),
+  // not time out empty after 20 s.
+  auto changed = watcher.poll(20000ms);
+  stop = true;
+  noise.join();
+  ASSERT_EQ(changed.size(), 1u) << "the change waited for the unrelated writes to stop";
+  EXPECT_EQ(changed[0].filename(), "scene.json");
+}
+
+// A watched file rewritten 100 times a second: its change is reported after at most the hold
+// (1 s for a 100 ms settle), not once the writes stop.
+TEST(FileWatcher, AFileRewrittenWithoutPauseIsReportedWhileTheWritesGoOn) {
+  TempDir dir;
+  dir.write("shaders/a.frag", "1");
+  FileWatcher watcher(100ms);
+  watcher.watchTree(dir / "shaders");
+  std::atomic<bool> stop{false};
+  std::thread writer([&] { rewriteUntil(dir / "shaders/a.frag", stop); });
+  auto changed = watcher.poll(20000ms);  // the writes go on until poll returns
+  stop = true;
+  writer.join();
+  ASSERT_FALSE(changed.empty()) << "the change waited for the writes to stop";
+  EXPECT_EQ(changed[0].filename(), "a.frag");
 }
 
 // A watched folder removed and made again (a checkout, `rm -r` and a copy, a folder moved away

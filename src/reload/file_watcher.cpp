@@ -35,7 +35,8 @@ fs::path canonicalDir(const fs::path& dir) {
 
 }  // namespace
 
-FileWatcher::FileWatcher(std::chrono::milliseconds settle) : settle_(settle) {
+FileWatcher::FileWatcher(std::chrono::milliseconds settle)
+    : settle_(settle), max_hold_(std::max(settle * 10, std::chrono::milliseconds(500))) {
   fd_ = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
   if (fd_ < 0) throw systemError("inotify_init1");
 }
@@ -95,11 +96,11 @@ void FileWatcher::rearm(const fs::path& dir) {
     if (root.recursive) {
       addTree(dir);
       for (fs::recursive_directory_iterator f(dir, ec), end; !ec && f != end; f.increment(ec))
-        if (f->is_regular_file(ec)) pending_.insert(f->path());
+        if (f->is_regular_file(ec)) markChanged(f->path());
     }
     for (const auto& name : root.files) {
       addWatch(dir, false, name);
-      if (fs::exists(dir / name, ec)) pending_.insert(dir / name);
+      if (fs::exists(dir / name, ec)) markChanged(dir / name);
     }
   }
 }
@@ -130,16 +131,15 @@ bool FileWatcher::readEvents() {
       const auto* event = reinterpret_cast<const inotify_event*>(buffer + offset);
       offset += sizeof(inotify_event) + event->len;
       any = true;
-      last_event_ = std::chrono::steady_clock::now();
       if (event->mask & IN_Q_OVERFLOW) {
         // Events were lost: report everything watched as changed.
         for (const auto& [wd, dir] : dirs_) {
           std::error_code ec;
           if (dir.recursive) {
             for (fs::directory_iterator it(dir.path, ec), end; !ec && it != end; it.increment(ec))
-              if (it->is_regular_file(ec)) pending_.insert(it->path());
+              if (it->is_regular_file(ec)) markChanged(it->path());
           } else {
-            for (const auto& name : dir.files) pending_.insert(dir.path / name);
+            for (const auto& name : dir.files) markChanged(dir.path / name);
           }
         }
         continue;
@@ -161,14 +161,21 @@ bool FileWatcher::readEvents() {
           std::error_code ec;
           addTree(path);
           for (fs::recursive_directory_iterator f(path, ec), end; !ec && f != end; f.increment(ec))
-            if (f->is_regular_file(ec)) pending_.insert(f->path());
+            if (f->is_regular_file(ec)) markChanged(f->path());
         }
         continue;
       }
       if (event->mask & IN_CREATE) continue;
-      if (dir.recursive || dir.files.count(name)) pending_.insert(path);
+      if (dir.recursive || dir.files.count(name)) markChanged(path);
     }
   }
+}
+
+void FileWatcher::markChanged(const fs::path& path) {
+  const auto now = std::chrono::steady_clock::now();
+  if (pending_.empty()) first_pending_ = now;
+  pending_.insert(path);
+  last_event_ = now;
 }
 
 std::vector<fs::path> FileWatcher::poll(std::chrono::milliseconds timeout) {
@@ -177,13 +184,15 @@ std::vector<fs::path> FileWatcher::poll(std::chrono::milliseconds timeout) {
   for (;;) {
     readEvents();
     auto now = clock::now();
-    if (!pending_.empty() && now - last_event_ >= settle_) {
+    // Settled, or held back for max_hold_ by writes that go on (a file rewritten 100 times a
+    // second): report what is pending now rather than wait for the writes to stop.
+    if (!pending_.empty() && (now - last_event_ >= settle_ || now - first_pending_ >= max_hold_)) {
       std::vector<fs::path> changed(pending_.begin(), pending_.end());
       pending_.clear();
       return changed;
     }
     if (now >= deadline) return {};  // unsettled changes stay pending for the next call
-    auto until = pending_.empty() ? deadline : std::min(deadline, last_event_ + settle_);
+    auto until = pending_.empty() ? deadline : std::min({deadline, last_event_ + settle_, first_pending_ + max_hold_});
     auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(until - now).count() + 1;
     pollfd pfd{fd_, POLLIN, 0};
     if (::poll(&pfd, 1, int(std::max<long long>(wait, 0))) < 0) {

@@ -29,7 +29,9 @@ class FileWatcher {
 
   // Waits up to `timeout` for changes and returns the files (canonical absolute paths, sorted)
   // that were written, created, renamed into place or deleted, once no event has come for the
-  // settle time. Returns an empty list when nothing settled within the timeout.
+  // settle time, or once the first of them has waited max(10 x settle, 500 ms) while events for
+  // watched files go on. Events for files nobody watches (a log written beside the scene) never
+  // hold a change back. Returns an empty list when nothing settled within the timeout.
   std::vector<std::filesystem::path> poll(std::chrono::milliseconds timeout);
 
   // The inotify descriptor (to wait on it together with other descriptors).
@@ -57,13 +59,16 @@ class FileWatcher {
   void forget(const std::filesystem::path& dir);  // a folder went away: drop it and those below
   bool isWatched(const std::filesystem::path& dir) const;
   bool readEvents();  // false when nothing was there to read
+  void markChanged(const std::filesystem::path& path);  // pending, and the settle clock restarts
 
   int fd_ = -1;
   std::chrono::milliseconds settle_;
+  std::chrono::milliseconds max_hold_;  // the longest a pending change waits for writes to stop
   std::map<int, WatchedDir> dirs_;  // by inotify watch descriptor
   std::vector<Root> roots_;
   std::set<std::filesystem::path> pending_;
-  std::chrono::steady_clock::time_point last_event_{};
+  std::chrono::steady_clock::time_point last_event_{};     // the last event for a watched file
+  std::chrono::steady_clock::time_point first_pending_{};  // when pending_ last became non-empty
 };
 
 }  // namespace tf
