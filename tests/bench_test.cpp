@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "core/errors.h"
 #include "eval/filter_bench.h"
@@ -144,6 +145,48 @@ TEST(BenchCli, StressSuiteAtASmallSizeHasNoNanAndMeetsItsBounds) {
       EXPECT_EQ(m["pass"], true);
     }
   }
+}
+
+// Scene and mode names longer than any fixed width: every row's columns start where the header's do.
+TEST(BenchCli, ConsoleTableColumnsAreAsWideAsTheLongestNames) {
+  TempDir dir;
+  auto scene = dir.write("a-scene-with-a-rather-long-name.json", R"({
+    "image": {"width": 32, "height": 24},
+    "camera": {"position": [0, 0.5, 4], "target": [0, 0, -4]},
+    "textures": {"checker": {"pattern": "checkerboard", "size": [64, 64], "cells": 8}},
+    "objects": [{"shape": "plane", "texture": "checker", "transform": {"scale": [20, 1, 20]}, "uv_scale": [8, 8]}],
+    "filters": ["hw-nearest-mip-nearest", "hw-trilinear"]})");
+  CommandResult r = runCli("bench " + scene.string() + " -o " + (dir / "out").string() +
+                           " --runs 1 --no-peer --reference-samples 16");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::string header;
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("scene ", 0) == 0) header = line;
+    if (line.rfind("a-scene-with-a-rather-long-name ", 0) == 0 && line.find("reference:") == std::string::npos)
+      rows.push_back(line);
+  }
+  ASSERT_FALSE(header.empty()) << r.output;
+  ASSERT_EQ(rows.size(), 2u) << r.output;
+  // Where each column starts in a line: after a run of spaces (the first at 0).
+  auto starts = [](const std::string& line) {
+    std::vector<size_t> at = {0};
+    for (size_t i = 1; i < line.size(); ++i)
+      if (line[i] != ' ' && line[i - 1] == ' ') at.push_back(i);
+    return at;
+  };
+  const size_t mode = header.find(" mode ") + 1, kind = header.find(" kind ") + 1, result = header.find("result");
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row);
+    std::vector<size_t> at = starts(row);
+    ASSERT_GE(at.size(), 3u);
+    EXPECT_EQ(at[1], mode) << header;
+    EXPECT_EQ(at[2], kind) << header;
+    EXPECT_EQ(at.back(), result) << header;  // pass/FAIL under "result": every number column in between lines up
+  }
+  EXPECT_TRUE(rows[0].find(" hw-nearest-mip-nearest ") != std::string::npos ||
+              rows[1].find(" hw-nearest-mip-nearest ") != std::string::npos);
 }
 
 // A reference whose pixels have all the strata the cap allows and still disagrees between K and

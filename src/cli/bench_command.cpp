@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -20,6 +21,8 @@
 #include "eval/bench_summary.h"
 #include "eval/filter_bench.h"
 #include "eval/image_writer.h"
+#include "eval/oiio_peer.h"
+#include "render/filter_modes.h"
 #include "scene/scene_parser.h"
 #include "vk/shader_library.h"
 
@@ -50,11 +53,38 @@ struct RemoveOnExit {
   }
 };
 
-std::string row(const SceneBench& s, const ModeResult& r) {
-  char line[512];
-  std::snprintf(line, sizeof(line), "%-22s %-20s %-8s %10.3f %10.3f %9.5f %7.2f %8.4f %7llu  %s", s.scene.c_str(),
-                r.name.c_str(), r.family.c_str(), r.time_ms(), r.wall_ms, r.metrics.rmse, r.metrics.psnr,
-                r.metrics.max_abs, static_cast<unsigned long long>(r.metrics.non_finite), r.pass ? "pass" : "FAIL");
+// The table's name columns, as wide as the longest name in them (as compare's and check's tables).
+struct Columns {
+  int scene = 5, mode = 4;  // "scene", "mode"
+};
+
+Columns columnsFor(const std::vector<SceneDesc>& scenes, bool peer) {
+  Columns w;
+  for (const auto& scene : scenes) {
+    w.scene = std::max(w.scene, int(scene.name.size()));
+    for (const auto& name : scene.filters) {  // rows carry the canonical name; an unknown one fails later
+      const auto mode = parseFilterMode(name);
+      w.mode = std::max(w.mode, int((mode ? mode->name : name).size()));
+    }
+  }
+  if (peer)
+    for (const auto& peer_mode : kOiioPeerModes) w.mode = std::max(w.mode, int(std::string(peer_mode.name).size()));
+  return w;
+}
+
+std::string header(const Columns& w) {
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10s %10s %9s %7s %8s %7s  %s", w.scene, "scene", w.mode, "mode",
+                "kind", "time ms", "wall ms", "rmse", "psnr", "max", "NaN/Inf", "result");
+  return line;
+}
+
+std::string row(const Columns& w, const SceneBench& s, const ModeResult& r) {
+  char line[1024];
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10.3f %10.3f %9.5f %7.2f %8.4f %7llu  %s", w.scene,
+                s.scene.c_str(), w.mode, r.name.c_str(), r.family.c_str(), r.time_ms(), r.wall_ms, r.metrics.rmse,
+                r.metrics.psnr, r.metrics.max_abs, static_cast<unsigned long long>(r.metrics.non_finite),
+                r.pass ? "pass" : "FAIL");
   return line;
 }
 
@@ -97,8 +127,8 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
 
   std::vector<SceneBench> results;
   bool all_pass = true;
-  std::cout << "scene                  mode                 kind        time ms    wall ms      rmse    psnr      max "
-               "NaN/Inf  result\n";
+  const Columns columns = columnsFor(scenes, !args.no_peer);
+  std::cout << header(columns) << "\n";
   for (const auto& scene : scenes) {
     options.on_image = [&](const std::string& name, uint32_t w, uint32_t h, const std::vector<float>& rgba) {
       const std::string base = (exr_dir / (scene.name + "-" + name)).string();
@@ -106,9 +136,9 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
       if (args.images) writePngSrgb(base + ".png", w, h, rgba);
     };
     SceneBench s = benchScene(device, shaders, scene, options);
-    for (const auto& r : s.modes) std::cout << row(s, r) << "\n";
-    std::printf("%-22s reference: K >= %u (mean %.0f, max %.0f), K vs 4K RMSE %.6f, best RMSE %.5f: %s\n",
-                s.scene.c_str(), s.reference.min_axis * s.reference.min_axis, s.reference.mean_samples,
+    for (const auto& r : s.modes) std::cout << row(columns, s, r) << "\n";
+    std::printf("%-*s reference: K >= %u (mean %.0f, max %.0f), K vs 4K RMSE %.6f, best RMSE %.5f: %s\n",
+                columns.scene, s.scene.c_str(), s.reference.min_axis * s.reference.min_axis, s.reference.mean_samples,
                 s.reference.max_samples, s.reference.k_vs_4k.rmse, s.best_rmse,
                 s.converged ? "converged" : "NOT converged");
     std::fflush(stdout);
