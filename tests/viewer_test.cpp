@@ -1,11 +1,13 @@
 // The viewer: orbit-camera maths without a display, then `texfilter view` under an Xvfb started
 // by the test (it fails, not skips, when no X server can be started): frames with zero validation
-// messages, resizes, every comparison key (checked through screenshots), hot reload with the error
-// shown in the window (read back from Xvfb's framebuffer file), and the exit codes without a
+// messages, resizes, every comparison key (checked through screenshots), the mode names drawn
+// into the image (both halves in split screen), hot reload with the error shown in the window
+// (border and error box, read back from Xvfb's framebuffer file), and the exit codes without a
 // display or with a bad scene.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -182,6 +184,28 @@ size_t countGreyBorderPixels(const fs::path& xwd) {
   return countPixels(xwd, [](int r, int g, int b) { return r == g && g == b && r > 30 && r < 50; });
 }
 
+// The label boxes (mode names) cover the top rows of the image: 3 pixels in, a 12-pixel glyph
+// row and the box's padding.
+constexpr int kLabelRows = 17;
+
+// Where a label's text is in an image's top rows between x0 and x1: its white pixels (the image
+// under the box is darkened to a fifth, no brighter than sRGB 124).
+std::vector<bool> labelInk(const Rgb8Image& image, int x0, int x1) {
+  std::vector<bool> ink;
+  for (int y = 0; y < kLabelRows; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const uint8_t* p = image.at(x, y);
+      ink.push_back(p[0] > 230 && p[1] > 230 && p[2] > 230);
+    }
+  return ink;
+}
+size_t inkCount(const std::vector<bool>& ink) { return size_t(std::count(ink.begin(), ink.end(), true)); }
+
+// The error box of a failed reload: opaque dark red (linear 0.25: sRGB 137, or 64 unencoded).
+size_t countErrorBoxPixels(const fs::path& xwd) {
+  return countPixels(xwd, [](int r, int g, int b) { return r >= 50 && r <= 145 && g < 12 && b < 12; });
+}
+
 class ViewerTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -264,7 +288,7 @@ TEST_F(ViewerTest, KeysSwitchTwinSplitAndDifferenceAndScreenshotsShowThem) {
   ASSERT_EQ(split.width, 96) << output;
   ASSERT_EQ(diff.width, 96) << output;
   EXPECT_NE(custom.pixels, hardware.pixels) << "a custom mode and its hardware twin differ somewhere";
-  for (int y = 0; y < 64; ++y)
+  for (int y = kLabelRows; y < 64; ++y)  // the labels above differ (ScreenshotsAreLabelled...)
     for (int x = 0; x < 96; ++x) {
       const uint8_t* expected = x < 48 ? custom.at(x, y) : hardware.at(x, y);
       if (x != 48) {
@@ -280,6 +304,35 @@ TEST_F(ViewerTest, KeysSwitchTwinSplitAndDifferenceAndScreenshotsShowThem) {
   EXPECT_GT(split.at(48, 32)[0], 200) << "the divider";
 }
 
+TEST_F(ViewerTest, ScreenshotsAreLabelledWithTheModeNamesInBothHalvesOfTheSplit) {
+  std::string output;
+  fs::path shots = dir_ / "shots";
+  ASSERT_EQ(runView("--frames 8 --screenshot-dir " + shots.string() + " --keys c,t,c,s,c", &output), 0) << output;
+  Rgb8Image custom = readPng(shots / "scene-trilinear-1.png");
+  Rgb8Image hardware = readPng(shots / "scene-hw-trilinear-2.png");
+  Rgb8Image split = readPng(shots / "scene-split-hw-trilinear-3.png");
+  ASSERT_EQ(custom.width, 96) << output;
+  ASSERT_EQ(hardware.width, 96) << output;
+  ASSERT_EQ(split.width, 96) << output;
+  std::vector<bool> custom_ink = labelInk(custom, 0, 96), hardware_ink = labelInk(hardware, 0, 96);
+  EXPECT_GE(inkCount(custom_ink), 30u) << "'trilinear' is written in the top left";
+  EXPECT_GE(inkCount(hardware_ink), 30u);
+  EXPECT_NE(custom_ink, hardware_ink) << "another mode, another text";
+  // Below the labels the image has no white: the sky and a checker seen from afar.
+  Rgb8Image below = custom;
+  below.pixels.erase(below.pixels.begin(), below.pixels.begin() + size_t(kLabelRows) * 96 * below.channels);
+  below.height -= kLabelRows;
+  EXPECT_LT(inkCount(labelInk(below, 0, 96)), inkCount(custom_ink)) << "the white in the label is its text";
+  // Split: each half has its own label, the custom one's as in the custom mode's screenshot.
+  std::vector<bool> left = labelInk(split, 0, 48), right = labelInk(split, 49, 96);
+  EXPECT_GE(inkCount(left), 20u);
+  EXPECT_GE(inkCount(right), 20u);
+  EXPECT_EQ(left, labelInk(custom, 0, 48)) << "the left half reads 'trilinear', cut at the divider";
+  std::vector<bool> hw_from_left = labelInk(hardware, 0, 47);
+  std::vector<bool> right_from_start = labelInk(split, 49, 96);
+  EXPECT_EQ(right_from_start, hw_from_left) << "the right half reads 'hw-trilinear' from its own left edge";
+}
+
 TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
   auto child = startView("");
   fs::path frag = dir_ / "shaders/filters/trilinear.frag";
@@ -290,6 +343,7 @@ TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
       << "the window never showed its border: " << child->output();
   ASSERT_TRUE(child->running()) << child->output();
   EXPECT_EQ(countErrorRedPixels(screen), 0u);
+  EXPECT_EQ(countErrorBoxPixels(screen), 0u);
 
   std::ofstream(frag, std::ios::trunc) << original << "float broken = ;\n";
   int line = int(std::count(original.begin(), original.end(), '\n')) + 1;
@@ -298,6 +352,8 @@ TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
   EXPECT_NE(error->find("trilinear.frag:" + std::to_string(line) + ":"), std::string::npos) << *error;
   EXPECT_TRUE(eventually([&] { return countErrorRedPixels(screen) > 100; }, 60s))
       << "the border turns red while the shader is broken";
+  EXPECT_TRUE(eventually([&] { return countErrorBoxPixels(screen) > 400; }, 60s))
+      << "the image shows the error in a dark red box";
   EXPECT_TRUE(child->running());
 
   fs::path temp = frag.parent_path() / ".trilinear.frag.tmp";
@@ -307,6 +363,7 @@ TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
   ASSERT_TRUE(ok) << child->output();
   EXPECT_NE(ok->find(": ok in"), std::string::npos) << *ok;
   EXPECT_TRUE(eventually([&] { return countErrorRedPixels(screen) == 0; }, 60s)) << "recovered";
+  EXPECT_TRUE(eventually([&] { return countErrorBoxPixels(screen) == 0; }, 60s)) << "the error box is gone";
   EXPECT_EQ(child->terminate(), 0) << child->output();
   EXPECT_EQ(child->output().find("validation:"), std::string::npos) << child->output();
 }

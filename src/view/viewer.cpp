@@ -1,4 +1,4 @@
-// The viewer's frame loop, input and window title.
+// The viewer's frame loop, input, window title and the text drawn into the image.
 #include "view/viewer.h"
 
 #define GLFW_INCLUDE_VULKAN
@@ -80,7 +80,8 @@ std::string viewerKeyHelp() {
          "  H              print these keys\n"
          "  Q / Escape     quit\n"
          "Shaders (--shader-dir) and the scene file are watched: a saved change is recompiled and shown; "
-         "on an error the last good state stays, the border turns red and the title names the error.";
+         "on an error the last good state stays, the border turns red, and the title and a box in the image name the "
+         "error.";
 }
 
 int viewerKeyByName(const std::string& name) {
@@ -200,6 +201,11 @@ bool Viewer::tryShow(ViewState state) {
     SceneRenderer& renderer = controller_->renderer();
     if (state.layout == Layout::Single) {
       renderer.prepare(modes_[state.mode]);
+      try {
+        compositor_->prepare();  // for the label; without it the mode is shown unlabelled
+      } catch (const InputError& e) {
+        std::cout << "view: no label: " << e.what() << std::endl;
+      }
     } else {
       auto pair = twinPair(state.mode);
       if (!pair) {
@@ -329,13 +335,58 @@ void Viewer::applyReload(const ReloadReport& report) {
 }
 
 const Image& Viewer::sourceImage() const {
-  return state_.layout == Layout::Single ? controller_->renderer().colorTarget() : compositor_->output();
+  return state_.layout == Layout::Single && !compositor_->ready() ? controller_->renderer().colorTarget()
+                                                                   : compositor_->output();
+}
+
+// Lines of at most `columns` characters: the text's own lines, the long ones cut into pieces.
+static std::vector<std::string> wrapLines(const std::string& text, size_t columns, size_t max_rows) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line) && lines.size() < max_rows;)
+    for (size_t at = 0; (at < line.size() || at == 0) && lines.size() < max_rows; at += columns)
+      lines.push_back(line.substr(at, columns));
+  return lines;
+}
+
+std::vector<TextBox> Viewer::textBoxes() const {
+  const SceneDesc& scene = controller_->scene();
+  const int width = int(scene.width), height = int(scene.height);
+  constexpr int kInset = 3;  // the box's padding (2) and a pixel of the image around it
+  std::vector<TextBox> boxes;
+  auto pair = twinPair(state_.mode);
+  if (state_.layout == Layout::Single || !pair) {
+    boxes.push_back({kInset, kInset, 0, width, {modes_[state_.mode].name}, COMPOSE_TEXT_LABEL});
+  } else if (state_.layout == Layout::Split) {
+    const int split = width / 2;  // the compositor's divider
+    boxes.push_back({kInset, kInset, 0, split, {modes_[pair->first].name}, COMPOSE_TEXT_LABEL});
+    boxes.push_back({split + 1 + kInset, kInset, split + 1, width, {modes_[pair->second].name}, COMPOSE_TEXT_LABEL});
+  } else {
+    std::ostringstream label;
+    label << "|" << modes_[pair->first].name << " - " << modes_[pair->second].name << "| x" << options_.diff_gain;
+    boxes.push_back({kInset, kInset, 0, width, {label.str()}, COMPOSE_TEXT_LABEL});
+  }
+  const std::string& error = controller_->errorState();
+  if (!error.empty()) {
+    // At the bottom, under the label, as many lines as fit (at least one).
+    const size_t columns = size_t(std::max(1, (width - 2 * kInset) / COMPOSE_GLYPH_WIDTH));
+    const size_t rows = size_t(std::max(1, (height - 2 * kInset - COMPOSE_GLYPH_HEIGHT - 4) / COMPOSE_GLYPH_HEIGHT));
+    std::vector<std::string> lines = wrapLines(error, columns, rows);
+    const int y = std::max(0, height - kInset - int(lines.size()) * COMPOSE_GLYPH_HEIGHT);
+    boxes.push_back({kInset, y, 0, width, std::move(lines), COMPOSE_TEXT_ERROR});
+  }
+  return boxes;
 }
 
 void Viewer::recordScene(VkCommandBuffer cmd) {
   SceneRenderer& renderer = controller_->renderer();
+  if (compositor_->ready()) compositor_->setText(textBoxes());  // the previous frame is done (fence)
   if (state_.layout == Layout::Single) {
     renderer.recordDraw(cmd, modes_[state_.mode]);
+    if (!compositor_->ready()) return;
+    compositor_->recordCapture(cmd, renderer.colorTarget(), false);
+    compositor_->recordCapture(cmd, renderer.colorTarget(), true);  // bound, not read: its layout must be valid
+    compositor_->recordCompose(cmd, COMPOSE_SINGLE, options_.diff_gain);
     return;
   }
   auto pair = twinPair(state_.mode);
@@ -394,7 +445,9 @@ bool Viewer::drawFrame() {
     recreate_swapchain_ = true;
     return false;
   }
+  if (controller_->errorState() != drawn_error_) dirty_ = true;  // the error is drawn into the image
   bool draw = dirty_;
+  if (draw) drawn_error_ = controller_->errorState();
   frame_start_ = std::chrono::steady_clock::now();
   VK_CHECK(vkResetCommandBuffer(cmd_, 0));
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};

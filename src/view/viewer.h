@@ -21,12 +21,12 @@
 
 #include "render/filter_modes.h"
 #include "scene/scene.h"
+#include "view/compositor.h"
 #include "view/orbit_camera.h"
 #include "vk/device.h"
 
 namespace tf {
 
-class Compositor;
 class Image;
 class ReloadController;
 class ShaderLibrary;
@@ -80,6 +80,7 @@ class Viewer {
   void applyReload(const ReloadReport& report);
   bool drawFrame();
   void recordScene(VkCommandBuffer cmd);
+  std::vector<TextBox> textBoxes() const;  // the mode names and the error, drawn into the image
   const Image& sourceImage() const;
   void recordBlit(VkCommandBuffer cmd, uint32_t image_index);
   void saveScreenshot();
@@ -104,6 +105,7 @@ class Viewer {
   Interpolation interpolation_ = Interpolation::Perspective;
   float lod_bias_ = 0.0f;
   bool dirty_ = true;             // the scene image must be redrawn
+  std::string drawn_error_;       // the error text in the image drawn last
   bool drew_last_frame_ = false;  // for the frame time, measured when its fence signals
   std::chrono::steady_clock::time_point frame_start_{};
   double frame_ms_ = 0;
