@@ -255,7 +255,8 @@ TEST_F(CliTest, TextureLargerThanTheDeviceLimitIsABadInput) {
                            "objects": [{"shape": "cube", "texture": "vol"}], "filters": ["hw-bilinear"]})");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("textures.vol.size[0]"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("device limit"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("textures.vol.size[0] 8192 exceeds this device's maxImageDimension3D"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(CliTest, SceneThatIsADirectoryIsABadInput) {

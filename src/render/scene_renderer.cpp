@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "render/camera.h"
+#include "render/device_fit.h"
 #include "render/sampler_factory.h"
 #include "sat_types.h"
 #include "shared_types.h"
@@ -128,6 +129,8 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
     if (mode.family == FilterFamily::Hardware && mode.kind == FilterKind::Aniso && !device.features().samplerAnisotropy)
       throw DeviceError(device.name() + " does not support samplerAnisotropy, needed by " + mode.name +
                         "; lavapipe (apt-get install mesa-vulkan-drivers) supports it");
+  // Before anything is allocated: a scene past the device's limits is bad input naming its field.
+  checkSceneFitsDevice(scene_, deviceCapacity(device), plan_.mip_chain);
   // Only the textures an object uses are built.
   TextureBuildOptions options;
   options.mip_chain = plan_.mip_chain;

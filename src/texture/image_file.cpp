@@ -66,7 +66,14 @@ std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path, c
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(where + "the file is empty");
   // OpenImageIO picks readers by content too, so the formats are recognised by their signatures.
   if (auto problem = headerSizeProblem(path)) throw InputError(where + *problem);
-  auto input = OIIO::ImageInput::open(path.string());
+  std::unique_ptr<OIIO::ImageInput> input;
+  try {
+    input = OIIO::ImageInput::open(path.string());
+  } catch (const std::exception& e) {
+    // A decoder that throws instead of reporting an error (header_size_guard.h keeps the GIF
+    // case that did away from here): one line naming the file, not an "internal error".
+    throw InputError(where + "cannot read image: the decoder failed (" + oneLine(e.what()) + ")");
+  }
   if (!input) throw InputError(where + "cannot read image: " + oneLine(OIIO::geterror()));
   return input;
 }
@@ -161,6 +168,21 @@ TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimensi
   TexelImage image = readCurrentLevel(*input, max_dimension, where, format);
   input->close();
   return image;
+}
+
+ImageFileHeader readImageFileHeader(const std::filesystem::path& path, const std::string& field,
+                                    std::optional<TexelFormat> format) {
+  std::string where = path.string() + ": " + field + ": ";
+  auto input = openImage(path, where);
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    throw InputError(where + "the image header has no pixels");
+  ImageFileHeader header;
+  header.width = uint32_t(spec.width);
+  header.height = uint32_t(spec.height);
+  header.format = format ? *format : formatFor(spec.format);
+  input->close();
+  return header;
 }
 
 std::vector<TexelImage> loadImageFileLevels(const std::filesystem::path& path, uint32_t max_dimension,

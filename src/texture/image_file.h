@@ -26,6 +26,16 @@ struct TexelImage {
 TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimension, const std::string& field,
                          std::optional<TexelFormat> format = std::nullopt);
 
+// What an image file's header states, read without decoding a pixel (texture sizes are checked
+// against the device before a file of gigabytes is decoded). Throws InputError as loadImageFile.
+struct ImageFileHeader {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  TexelFormat format = TexelFormat::Rgba8;  // the device format the pixels would be loaded as
+};
+ImageFileHeader readImageFileHeader(const std::filesystem::path& path, const std::string& field,
+                                    std::optional<TexelFormat> format = std::nullopt);
+
 // Texels with a NaN or Inf channel (RGBA16F and RGBA32F images; integer formats have none).
 uint64_t countNonFiniteTexels(const TexelImage& image);
 // Sets every NaN or Inf channel to 0 (a texture's `sanitize: true`); returns the texels changed.

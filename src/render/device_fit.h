@@ -1,0 +1,35 @@
+// Checks a scene against the device's limits before anything is built: the image and every
+// texture an object uses (size per axis against maxImageDimension1D/2D/3D, bytes against
+// maxMemoryAllocationSize, maxStorageBufferRange and the largest device-local heap). Without it
+// a scene past a limit ended in a raw Vulkan allocation failure (exit 3) that named no scene, or
+// after decoding gigabytes of an image file; with it the scene file, the field and the limit are
+// named (exit 2) and nothing large has been allocated. Image files are checked from their header.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "scene/scene.h"
+
+namespace tf {
+
+class Device;
+
+// The limits checkSceneFitsDevice compares against (a struct, so that tests can state them).
+struct DeviceCapacity {
+  std::string device_name;
+  uint32_t max_image_1d = 0;
+  uint32_t max_image_2d = 0;
+  uint32_t max_image_3d = 0;
+  uint64_t max_allocation = 0;            // maxMemoryAllocationSize (Vulkan 1.1)
+  uint64_t max_storage_buffer_range = 0;  // maxStorageBufferRange
+  uint64_t largest_device_heap = 0;       // the largest DEVICE_LOCAL heap, bytes
+};
+
+DeviceCapacity deviceCapacity(const Device& device);
+
+// Throws InputError "<scene file>: <field> ... exceeds this device's <limit> <value>" for the
+// first thing that does not fit. `mip_chain`: the textures get their full mip chain.
+void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain);
+
+}  // namespace tf
