@@ -191,5 +191,56 @@ TEST_F(DeviceLimitsTest, ATextureUnderTheLimitsStillRenders) {
   EXPECT_TRUE(fs::exists(dir_ / "out/edge-hw-bilinear.png")) << r.output;
 }
 
+// One budget per scene: what the scene needs on the device all together (an estimate from the
+// image, the textures with their mip chains and tables, and the meshes' segment counts) may not
+// exceed the largest device-local heap (2 GiB on lavapipe). 256 spheres of 1024x1024 segments and
+// 64 procedural 8192^2 textures ended in a raw vkAllocateMemory failure (exit 3).
+std::string manyObjects(const std::string& textures, const std::string& object, int count) {
+  std::string objects;
+  for (int i = 0; i < count; ++i) {
+    std::string o = object;
+    for (size_t at; (at = o.find("INDEX")) != std::string::npos;) o.replace(at, 5, std::to_string(i));
+    objects += (i ? ", " : "") + o;
+  }
+  return R"({"image": {"width": 32, "height": 32}, "camera": {"position": [0, 0, 3]}, "textures": {)" + textures +
+         R"(}, "objects": [)" + objects + R"(], "filters": ["hw-bilinear"]})";
+}
+
+TEST_F(DeviceLimitsTest, SpheresWhoseMeshesExceedTheHeapAreRefusedBeforeAnyIsBuilt) {
+  fs::path file = dir_.write("spheres.json", manyObjects(R"("t": {"pattern": "checkerboard", "size": [16, 16]})",
+                                                         R"({"shape": "sphere", "texture": "t", "segments": 1024, "rings": 1024})", 64));
+  expectRefused(render(file), file.string() + ": the scene needs about ");
+  EXPECT_NE(render(file).output.find("more than this device's largest memory heap"), std::string::npos);
+}
+
+TEST_F(DeviceLimitsTest, TexturesThatTogetherExceedTheHeapAreRefused) {
+  std::string textures;
+  for (int i = 0; i < 48; ++i)
+    textures += (i ? ", " : "") + ("\"t" + std::to_string(i) + "\": {\"pattern\": \"noise\", \"size\": [4096, 4096]}");
+  fs::path file = dir_.write("textures.json", manyObjects(textures, R"({"shape": "quad", "texture": "tINDEX"})", 48));
+  expectRefused(render(file), file.string() + ": the scene needs about ");
+}
+
+// Each texture within its own steps * texels bound, two together past the scene's.
+TEST_F(DeviceLimitsTest, ReactionDiffusionStepsHaveOneBudgetPerScene) {
+  std::string rd = R"({"pattern": "reaction_diffusion", "size": [4096, 4096], "reaction_diffusion": {"steps": 200}})";
+  fs::path two = dir_.write("two.json", manyObjects("\"a\": " + rd + ", \"b\": " + rd,
+                                                    R"({"shape": "quad", "texture": "a"}, {"shape": "quad", "texture": "b"})", 1));
+  expectRefused(render(two), two.string() + ": textures: the reaction_diffusion textures the objects use need 6710886400 "
+                                            "steps * texels together; the limit per scene is 4294967296");
+}
+
+// A 300 KB description took 96 s and 3.4 GB in the contact sheet.
+TEST_F(DeviceLimitsTest, ADescriptionLongerThanItsBoundIsRefused) {
+  std::string text = scene(kSmallTexture);
+  text.insert(1, "\"description\": \"" + std::string(5000, 'x') + "\", ");
+  fs::path file = dir_.write("long.json", text);
+  expectRefused(render(file), file.string() + ": description: is 5000 bytes; at most 4096");
+  text = scene(kSmallTexture);
+  text.insert(1, "\"description\": \"" + std::string(4096, 'x') + "\", ");
+  fs::path at_bound = dir_.write("bound.json", text);
+  EXPECT_EQ(render(at_bound).exit_code, 0);
+}
+
 }  // namespace
 }  // namespace tf::test

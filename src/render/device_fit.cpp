@@ -11,7 +11,9 @@
 #include <vulkan/vulkan.h>
 
 #include "core/errors.h"
+#include "render/mesh.h"
 #include "texture/image_file.h"
+#include "texture/sat_builder.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
 
@@ -20,6 +22,7 @@ namespace tf {
 namespace {
 
 constexpr uint64_t kColorTargetBytesPerPixel = 16;  // VK_FORMAT_R32G32B32A32_SFLOAT
+constexpr uint64_t kDepthBytesPerPixel = 4;         // VK_FORMAT_D32_SFLOAT
 constexpr uint64_t kReactionDiffusionStateBytes = 8;  // (u, v) floats per texel
 
 // Bytes of an image of `extent` with (when `mip_chain`) every level down to 1 texel.
@@ -64,7 +67,9 @@ class Checker {
   const DeviceCapacity& device_;
 };
 
-void checkTexture(const Checker& check, const DeviceCapacity& device, const TextureDesc& desc, bool mip_chain) {
+// Returns the device bytes the texture takes (its image, and its summed-area table when `sat`).
+uint64_t checkTexture(const Checker& check, const DeviceCapacity& device, const TextureDesc& desc, bool mip_chain,
+                      bool sat) {
   const std::string field = "textures." + desc.name;
   std::array<uint64_t, 3> extent{desc.size[0], desc.size[1], desc.size[2]};
   TexelFormat format = desc.format;
@@ -97,8 +102,8 @@ void checkTexture(const Checker& check, const DeviceCapacity& device, const Text
   const std::string shape = std::to_string(extent[0]) + "x" + std::to_string(extent[1]) +
                             (desc.dimension == 3 ? "x" + std::to_string(extent[2]) : "") + " " +
                             texelFormatName(format) + " texture";
-  check.allocation(where, "a " + shape + (mip_chain ? " with its mip chain" : ""),
-                   imageBytes(extent, texel_bytes, mip_chain));
+  const uint64_t image = imageBytes(extent, texel_bytes, mip_chain);
+  check.allocation(where, "a " + shape + (mip_chain ? " with its mip chain" : ""), image);
   const uint64_t level0 = imageBytes(extent, texel_bytes, false);
   check.allocation(where, "the upload buffer of a " + shape, level0);
   if (desc.source == TextureSource::Procedural) {
@@ -107,20 +112,56 @@ void checkTexture(const Checker& check, const DeviceCapacity& device, const Text
       check.storageBuffer(where, "the reaction-diffusion state of a " + shape,
                           extent[0] * extent[1] * kReactionDiffusionStateBytes);
   }
+  // The smallest table encoding (u32, 16 bytes an entry): the estimate stays a lower bound.
+  return image + (sat ? satTableBytes(uint32_t(extent[0]), uint32_t(extent[1]), SatEncoding::U32) : 0);
+}
+
+// Vertices and indices of one object's mesh (render/mesh.cpp), at most.
+uint64_t meshBytes(const ObjectDesc& object) {
+  const uint64_t segments = uint64_t(std::max(3, object.segments)), rings = uint64_t(std::max(2, object.rings));
+  uint64_t vertices = 4, indices = 6;  // quad, plane
+  switch (object.shape) {
+    case ShapeType::Plane:
+    case ShapeType::Quad: break;
+    case ShapeType::Cube: vertices = 24, indices = 36; break;
+    case ShapeType::Sphere: vertices = (segments + 1) * (rings + 1), indices = 6 * segments * rings; break;
+    case ShapeType::Cylinder: vertices = 4 * (segments + 1), indices = 12 * segments; break;
+  }
+  return vertices * sizeof(Vertex) + indices * sizeof(uint32_t);
 }
 
 }  // namespace
 
-void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain) {
+void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain, bool sat) {
   Checker check(scene, device);
   check.axis("image.width", scene.width, device.max_image_2d, "maxImageDimension2D");
   check.axis("image.height", scene.height, device.max_image_2d, "maxImageDimension2D");
   // The colour target and the buffer it is read back into are one allocation each.
   check.allocation("image", "a " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
                                 " RGBA32F colour target", uint64_t(scene.width) * scene.height * kColorTargetBytesPerPixel);
+  const uint64_t pixels = uint64_t(scene.width) * scene.height;
+  uint64_t total = pixels * (kColorTargetBytesPerPixel + kDepthBytesPerPixel);
   std::set<std::string> used;
   for (const auto& object : scene.objects) used.insert(object.texture);
-  for (const auto& name : used) checkTexture(check, device, scene.textures.at(name), mip_chain);
+  for (const auto& name : used) total += checkTexture(check, device, scene.textures.at(name), mip_chain, sat);
+  // The scene's budget: the largest device-local heap. 256 spheres of 1024x1024 segments (15 GB
+  // of meshes) or 64 procedural 8192^2 textures ended in a raw vkAllocateMemory failure.
+  std::string largest = "the image (" + std::to_string(pixels * (kColorTargetBytesPerPixel + kDepthBytesPerPixel)) +
+                        " bytes)";
+  uint64_t largest_bytes = 0;
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const uint64_t bytes = meshBytes(scene.objects[i]);
+    total += bytes;
+    if (bytes > largest_bytes) {
+      largest_bytes = bytes;
+      largest = "objects[" + std::to_string(i) + "] (" + std::to_string(bytes) + " bytes of mesh)";
+    }
+  }
+  if (device.largest_device_heap && total > device.largest_device_heap)
+    check.fail("the scene needs about " + std::to_string(total) + " bytes on the device (image, textures" +
+               std::string(mip_chain ? " with mip chains" : "") + (sat ? ", summed-area tables" : "") +
+               ", meshes), more than this device's largest memory heap " +
+               std::to_string(device.largest_device_heap) + "; the largest mesh is " + largest);
 }
 
 DeviceCapacity deviceCapacity(const Device& device) {

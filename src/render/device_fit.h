@@ -29,7 +29,9 @@ struct DeviceCapacity {
 DeviceCapacity deviceCapacity(const Device& device);
 
 // Throws InputError "<scene file>: <field> ... exceeds this device's <limit> <value>" for the
-// first thing that does not fit. `mip_chain`: the textures get their full mip chain.
-void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain);
+// first thing that does not fit. `mip_chain`: the textures get their full mip chain; `sat`: a
+// summed-area table each. Then the scene's budget: what it needs on the device all together
+// (image, textures, tables, meshes; an estimate) may not exceed the largest device-local heap.
+void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain, bool sat);
 
 }  // namespace tf

@@ -130,7 +130,7 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
       throw DeviceError(device.name() + " does not support samplerAnisotropy, needed by " + mode.name +
                         "; lavapipe (apt-get install mesa-vulkan-drivers) supports it");
   // Before anything is allocated: a scene past the device's limits is bad input naming its field.
-  checkSceneFitsDevice(scene_, deviceCapacity(device), plan_.mip_chain);
+  checkSceneFitsDevice(scene_, deviceCapacity(device), plan_.mip_chain, plan_.sat);
   // Only the textures an object uses are built.
   TextureBuildOptions options;
   options.mip_chain = plan_.mip_chain;

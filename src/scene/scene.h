@@ -158,5 +158,6 @@ inline constexpr size_t kMaxObjects = 4096;
 inline constexpr size_t kMaxTextures = 64;
 inline constexpr uint32_t kMaxImageSize = 16384;
 inline constexpr int kMaxSegments = 1024;
+inline constexpr size_t kMaxDescriptionBytes = 4096;  // `description`, drawn in the contact sheet
 
 }  // namespace tf

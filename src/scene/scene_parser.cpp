@@ -461,6 +461,24 @@ void checkReactionDiffusionSize(const ObjectNode& obj, const TextureDesc& tex) {
                                          std::to_string(kMaxReactionDiffusionWork) + " (fewer steps or a smaller size)");
 }
 
+// One budget for the whole scene: each texture within kMaxReactionDiffusionWork still let 64 of
+// them ask for hours (one at the limit takes 140 s on lavapipe). Only textures an object uses are
+// simulated, so only those count.
+void checkReactionDiffusionBudget(const ObjectNode& obj, const SceneDesc& scene) {
+  std::set<std::string> used;
+  for (const auto& object : scene.objects) used.insert(object.texture);
+  uint64_t work = 0;
+  for (const auto& name : used) {
+    const TextureDesc& tex = scene.textures.at(name);
+    if (tex.source == TextureSource::Procedural && tex.procedural.pattern == ProceduralPattern::ReactionDiffusion)
+      work += uint64_t(tex.size[0]) * tex.size[1] * uint64_t(tex.procedural.reaction_diffusion.steps);
+  }
+  if (work > kMaxReactionDiffusionWork)
+    obj.failAt("textures", "the reaction_diffusion textures the objects use need " + std::to_string(work) +
+                               " steps * texels together; the limit per scene is " +
+                               std::to_string(kMaxReactionDiffusionWork));
+}
+
 void parseProcedural(const ObjectNode& obj, TextureDesc& tex) {
   ProceduralDesc& p = tex.procedural;
   if (auto v = obj.get("pattern")) p.pattern = readEnum(*v, kPatterns);
@@ -847,6 +865,9 @@ SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
   scene.name = file.stem().string();
   scene.file = file;
   if (auto v = obj.get("description")) scene.description = readString(*v);
+  if (scene.description.size() > kMaxDescriptionBytes)  // a 300 KB one took 96 s and 3.4 GB in the contact sheet
+    obj.failAt("description", "is " + std::to_string(scene.description.size()) + " bytes; at most " +
+                                  std::to_string(kMaxDescriptionBytes) + " (it is drawn in the contact sheet)");
   if (auto v = obj.get("image")) parseImage(*v, scene);
   if (auto v = obj.get("camera")) parseCamera(*v, scene.camera);
   if (auto v = obj.get("background")) scene.background = readColor(*v, true);
@@ -856,6 +877,7 @@ SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
   if (auto v = obj.get("sampler")) parseSampler(*v, scene.sampler);
   parseTextures(obj.require("textures", " (an object mapping texture names to textures)"), scene);
   parseObjects(obj.require("objects", " (an array of objects)"), scene);
+  checkReactionDiffusionBudget(obj, scene);
   parseFilters(obj.require("filters", " (an array of filter mode names)"), scene);
   if (auto v = obj.get("bench")) parseBench(*v, scene.bench);
   return scene;
