@@ -46,7 +46,7 @@ std::map<std::string, json> propertiesOf(SceneObject object) {
   const int64_t size = kMaxImageSize;
   switch (object) {
     case SceneObject::Root:
-      return {{"description", {{"type", "string"}}},
+      return {{"description", {{"type", "string"}, {"maxLength", int64_t(kMaxDescriptionBytes)}}},  // bytes in the parser
               {"image", ref(SceneObject::Image)},
               {"camera", ref(SceneObject::Camera)},
               {"background", color(true)},
