@@ -93,7 +93,7 @@ TEST_F(HardeningTest, PngHeaderClaiming100000By100000IsRejectedFromTheHeader) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("huge.png"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("100000x100000"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("device limit"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("exceeds this device's maxImageDimension2D"), std::string::npos) << r.output;
   EXPECT_EQ(lines(r.output), 1u) << r.output;
   EXPECT_TRUE(files(dir_ / "out").empty());
   EXPECT_LT(seconds, 20.0) << "no pixel was decoded";
@@ -266,16 +266,18 @@ std::pair<int, long> runMeasured(const std::string& command) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss};
 }
 
-// A Radiance HDR header stating 16000x16000 (under the device limit of 16384 per axis) and 16
-// bytes of pixels: read as float RGB that is 3.07 GB. The buffer is not filled before decoding,
-// so the read fails at the first scanline having touched almost none of it (before: 3.2 GB
-// resident and 7 s).
+// A Radiance HDR header stating 8000x8000 and 16 bytes of pixels: read as float RGB that is
+// 768 MB. The buffer is not filled before decoding, so the read fails at the first scanline
+// having touched almost none of it (at 16000x16000, before the device check refused such a file
+// from its header: 3.2 GB resident and 7 s when filled, 190 MB and 0.3 s without).
 TEST_F(HardeningTest, HeaderPromisingMorePixelsThanTheFileHoldsFailsWithoutFillingMemory) {
   ASSERT_FALSE(validExr(dir_ / "ok.exr").empty());
   auto [ok_code, ok_peak] = runMeasured(std::string(TEXFILTER_CLI) + " render " + quoted(fileScene("ok.exr")) +
                                         " -o " + quoted(dir_ / "ok-out") + " >/dev/null 2>&1");
   ASSERT_EQ(ok_code, 0);
-  dir_.write("short.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 16000 +X 16000\n" + std::string(16, '\0'));
+  // 8000x8000 rgba32f (1 GB) passes the device's limits (a 16000x16000 one, 4.1 GB, is refused from
+  // its header before any decoding), so this reaches the decoder with a buffer of 1 GB.
+  dir_.write("short.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8000 +X 8000\n" + std::string(16, '\0'));
   auto [code, peak] = runMeasured(std::string(TEXFILTER_CLI) + " render " + quoted(fileScene("short.hdr")) + " -o " +
                                   quoted(dir_ / "out") + " >" + quoted(dir_ / "log") + " 2>&1");
   const std::string output = readFile(dir_ / "log");

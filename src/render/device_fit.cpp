@@ -85,7 +85,8 @@ uint64_t checkTexture(const Checker& check, const DeviceCapacity& device, const 
     }
     extent = {header.width, header.height, 1};
     format = header.format;
-    const std::string file = field + ".path (" + desc.path.filename().string() + ")";
+    const std::string file = field + ".path (" + desc.path.filename().string() + ", " + std::to_string(extent[0]) +
+                             "x" + std::to_string(extent[1]) + ")";
     axis_fields = {file + " width", file + " height"};
   } else {
     axis_fields = {field + ".size[0]", field + ".size[1]", field + ".size[2]"};
