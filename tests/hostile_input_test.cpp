@@ -48,16 +48,7 @@ class HostileInputTest : public ::testing::Test {
   // `texfilter ARGS` under a 60 s bound: a process that blocks is killed (exit 124), not waited for.
   CommandResult bounded(const std::string& args) { return runCli(args, "timeout 60"); }
   static CommandResult runCli(const std::string& args, const std::string& prefix) {
-    std::string command = prefix + " " + std::string(TEXFILTER_CLI) + " " + args + " 2>&1";
-    CommandResult result;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return result;
-    char buffer[4096];
-    size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
-    int status = ::pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
+    return runShell(prefix + " " + std::string(TEXFILTER_CLI) + " " + args);
   }
   fs::path fifo(const std::string& name) {
     fs::path path = dir_ / name;

@@ -31,16 +31,7 @@ class MessagesAndValuesTest : public ::testing::Test {
  protected:
   // `texfilter ARGS` under a 60 s bound: before the fixes `watch --timeout nan` ran for ever.
   static CommandResult runCli(const std::string& args) {
-    std::string command = "timeout 60 " + std::string(TEXFILTER_CLI) + " " + args + " 2>&1";
-    CommandResult result;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return result;
-    char buffer[4096];
-    size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
-    int status = ::pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
+    return runShell("timeout 60 " + std::string(TEXFILTER_CLI) + " " + args);
   }
   std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
   void writePng(const fs::path& path, int w, int h) {

@@ -103,11 +103,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs `texfilter <args>` (args are passed to the shell as written).
-inline CommandResult runCli(const std::string& args) {
-  std::string command = std::string(TEXFILTER_CLI) + " " + args + " 2>&1";
+// Runs a shell command line, stdout and stderr together.
+inline CommandResult runShell(const std::string& command) {
   CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return result;
   char buffer[4096];
   size_t n = 0;
@@ -116,5 +115,8 @@ inline CommandResult runCli(const std::string& args) {
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
+
+// Runs `texfilter <args>` (args are passed to the shell as written).
+inline CommandResult runCli(const std::string& args) { return runShell(std::string(TEXFILTER_CLI) + " " + args); }
 
 }  // namespace tf::test
