@@ -31,7 +31,7 @@ gtest_discover_tests(texfilter_tests
 # within tests/golden/<scene>/tolerance.json; `texfilter check ... --update` approves changes), one test per scene
 # (golden.<scene>) so that a failure names its scene, and the same comparisons by OpenImageIO's idiff
 # (golden_idiff.<scene>), which must agree with ours. All write into one folder, whose index.html lists every failure.
-file(GLOB GOLDEN_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/gallery/*.json
+file(GLOB GOLDEN_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/gallery/*.json ${CMAKE_SOURCE_DIR}/scenes/examples/*.json
      ${CMAKE_SOURCE_DIR}/scenes/stress/*.json)
 set(GOLDEN_OUT ${CMAKE_BINARY_DIR}/golden-check)
 foreach(scene_file ${GOLDEN_SCENES})

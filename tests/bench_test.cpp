@@ -214,7 +214,7 @@ class BenchTest : public VulkanTest {};
 // close to the hardware's score but not equal: within 20% + 0.005 (measured: 7% on the default scene).
 TEST_F(BenchTest, OiioTrilinearScoresCloseToHardwareTrilinearOnAMinifiedChecker) {
   SceneDesc scene = parseScene(nlohmann::json::parse(kMinifiedChecker), "checker.json");
-  scene.filters = {"hw-trilinear"};
+  scene.filters = {*parseFilterMode("hw-trilinear")};
   BenchOptions options;
   options.runs = 1;
   SceneBench s = benchScene(device(), shaders(), scene, options);

@@ -47,7 +47,7 @@ TEST_P(CompareTest, EveryPairPasses) {
   SceneDesc s = loadSceneFile(dir.write("s.json", GetParam().json));
   auto modes = comparedModes(s);
   if (s.textures.begin()->second.dimension != 2)
-    modes.erase(std::remove_if(modes.begin(), modes.end(), [](const FilterMode& m) { return needsTwoDimensionalTexture(m); }),
+    modes.erase(std::remove_if(modes.begin(), modes.end(), [](const FilterMode& m) { return m.twoDimensionalOnly(); }),
                 modes.end());
   auto results = compareScene(device(), shaders(), s, modes, nullptr);
   ASSERT_EQ(results.size(), modes.size());

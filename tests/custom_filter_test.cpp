@@ -28,10 +28,24 @@ const std::string kNoise = R"({"pattern": "noise", "size": [61, 37], "cells": 4,
 const std::string kPlane = R"([{"shape": "plane", "texture": "t", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8]}])";
 const std::string kHorizonCamera = R"({"position": [0, 0.4, 3], "target": [0, 0, -10], "fov_y": 60, "near": 0.05})";
 const std::string kQuadCamera = R"({"position": [0, 0, 2.2], "target": [0, 0, 0], "fov_y": 60})";
-const std::vector<std::string> k2dModes = {"nearest", "bilinear", "nearest-mip-nearest", "linear-mip-nearest",
-                                           "trilinear", "aniso-4", "aniso-16", "line", "ewa", "sat"};
-const std::vector<std::string> kAnyDimModes = {"nearest", "bilinear", "nearest-mip-nearest", "linear-mip-nearest",
-                                               "trilinear"};
+// The registry's texel-fetch custom modes (each aniso row at N = 4 and 16): a new row is
+// checked against its twin here without being named.
+std::vector<std::string> twinModes(bool two_dimensional) {
+  std::vector<std::string> names;
+  for (const auto& row : builtInFilterModeRows()) {
+    if (row->family != FilterFamily::Custom || row->sampler.levels == SamplerLevels::Unclamped) continue;
+    if (row->two_dimensional_only && !two_dimensional) continue;
+    if (row->takes_anisotropy) {
+      names.push_back(row->name + "-4");
+      names.push_back(row->name + "-16");
+    } else {
+      names.push_back(row->name);
+    }
+  }
+  return names;
+}
+const std::vector<std::string> k2dModes = twinModes(true);
+const std::vector<std::string> kAnyDimModes = twinModes(false);
 
 std::vector<TwinCase> cases() {
   return {

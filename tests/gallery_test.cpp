@@ -7,7 +7,7 @@
 #include <set>
 
 #include "core/errors.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "scene/scene_parser.h"
 #include "test_util.h"
 
@@ -37,7 +37,7 @@ TEST(Gallery, EverySceneParsesWithADescriptionAndItsTopicsModes) {
       FAIL() << e.what() << " (photographs missing? run tools/gallery_textures.sh)";
     }
     EXPECT_GE(scene.description.size(), 40u) << "each gallery scene explains what it shows";
-    modes.insert(scene.filters.begin(), scene.filters.end());
+    for (const auto& mode : scene.filters) modes.insert(mode.name);
   }
   // Between them the scenes use every family of filter the lecture covers.
   for (const char* mode : {"hw-nearest", "hw-bilinear", "hw-nearest-mip-nearest", "hw-linear-mip-nearest",

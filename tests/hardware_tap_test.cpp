@@ -100,14 +100,15 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HardwareTapTwinTest, ::testing::ValuesIn(cases(
 TEST(HardwareTapModes, NamesParseToCustomModesWithHardwareTaps) {
   auto aniso = parseFilterMode("hwtap-aniso-8");
   ASSERT_TRUE(aniso);
-  EXPECT_EQ(aniso->family, FilterFamily::Custom);
-  EXPECT_TRUE(aniso->hardware_taps);
-  EXPECT_EQ(aniso->kind, FilterKind::Aniso);
+  EXPECT_EQ(aniso->family(), FilterFamily::Custom);
+  EXPECT_EQ(aniso->kind(), FilterKind::HwTapAniso);
+  EXPECT_EQ(aniso->traits().sampler.levels, SamplerLevels::Unclamped);
   EXPECT_EQ(aniso->max_anisotropy, 8);
-  EXPECT_FALSE(parseFilterMode("aniso-8")->hardware_taps);
-  EXPECT_EQ(hardwareTwin(*parseFilterMode("hwtap-trilinear")), "hw-trilinear");
-  EXPECT_EQ(hardwareTwin(*aniso), "hw-aniso-8");
-  EXPECT_FALSE(hardwareTwin(*parseFilterMode("hwtap-line")));
+  EXPECT_EQ(parseFilterMode("aniso-8")->kind(), FilterKind::Aniso);
+  EXPECT_EQ(parseFilterMode("aniso-8")->traits().sampler.levels, SamplerLevels::Level0);
+  EXPECT_EQ(hardwarePartner(*parseFilterMode("hwtap-trilinear"))->name, "hw-trilinear");
+  EXPECT_EQ(hardwarePartner(*aniso)->name, "hw-aniso-8");
+  EXPECT_FALSE(hardwarePartner(*parseFilterMode("hwtap-line")));
   for (const char* name : {"hwtap-nearest", "hwtap-sat", "hwtap-aniso-1", "hwtap-aniso-17", "hwtap-", "hw-hwtap-line"})
     EXPECT_FALSE(parseFilterMode(name)) << name;
 }

@@ -48,7 +48,7 @@ TEST_F(ReferenceTest, ConstantTextureGivesTheConstant) {
                        "color_a": [0.25, 0.5, 0.75], "color_b": [0.25, 0.5, 0.75]}},
     "objects": [{"shape": "plane", "texture": "c", "transform": {"scale": [30, 1, 30]}, "uv_scale": [40, 40]}],
     "filters": ["hw-trilinear"]})");
-  SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
   ReferenceImage ref = reference(renderer);
   ASSERT_GT(ref.covered_pixels, 1000u);
   EXPECT_EQ(ref.non_finite, 0u);
@@ -75,7 +75,7 @@ TEST_F(ReferenceTest, MagnifiedCheckerGivesTheTexelColoursAtTheirCentres) {
                        "color_space": "linear", "color_a": [1, 1, 1], "color_b": [0, 0, 0]}},
     "objects": [{"shape": "quad", "texture": "c"}],
     "filters": ["hw-nearest"]})");
-  SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
   ReferenceImage ref = reference(renderer);
   EXPECT_EQ(ref.covered_pixels, 68u * 68u);
   CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
@@ -116,7 +116,7 @@ TEST_F(ReferenceTest, TiltedQuadMatchesTheCpuIntegralThroughTheInverseProjection
     "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-60, 25, 0]}, "uv_scale": [3, 2],
                  "uv_offset": [0.3, 0.1]}],
     "filters": ["hw-trilinear"]})");
-  SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
   GBuffer g = renderer.renderGBuffer();
   ReferenceImage ref = reference(renderer, 256);
   CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
@@ -237,7 +237,7 @@ TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazi
     SceneDesc scene = sceneFrom(std::string(R"({"image": {"width": 40, "height": 30}, "camera": )") + c.camera +
                                 R"(, "textures": {"n": )" + c.texture + R"(}, "objects": [)" + c.object +
                                 R"(], "filters": ["hw-trilinear"]})");
-    SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+    SceneRenderer renderer(device(), shaders(), scene, scene.filters);
     GBuffer g = renderer.renderGBuffer();
     ReferenceImage ref = reference(renderer);
     CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
@@ -274,7 +274,7 @@ TEST_F(ReferenceTest, KAndFourKAgreeFarBetterThanTrilinear) {
     "textures": {"c": {"pattern": "checkerboard", "size": [128, 128], "cells": 8}},
     "objects": [{"shape": "plane", "texture": "c", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8]}],
     "filters": ["hw-trilinear"]})");
-  SceneRenderer renderer(device(), shaders(), scene, filterModesOf(scene));
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
   GBuffer g = renderer.renderGBuffer();
   ReferenceImage ref = reference(renderer);
   std::vector<bool> mask = coverageMask(g);
@@ -296,10 +296,10 @@ TEST_F(ReferenceTest, OffsetByWholePeriodsChangesNothing) {
       "filters": ["hw-trilinear", "aniso-16"]})");
   };
   SceneDesc near_origin = scene("[0.25, 0.25]"), far = scene("[100000.25, 100000.25]");
-  SceneRenderer a(device(), shaders(), near_origin, filterModesOf(near_origin));
-  SceneRenderer b(device(), shaders(), far, filterModesOf(far));
+  SceneRenderer a(device(), shaders(), near_origin, near_origin.filters);
+  SceneRenderer b(device(), shaders(), far, far.filters);
   EXPECT_EQ(reference(a).rgba, reference(b).rgba);
-  for (const auto& mode : filterModesOf(far)) EXPECT_EQ(a.render(mode).rgba, b.render(mode).rgba) << mode.name;
+  for (const auto& mode : far.filters) EXPECT_EQ(a.render(mode).rgba, b.render(mode).rgba) << mode.name;
 }
 
 }  // namespace

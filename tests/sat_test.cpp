@@ -10,7 +10,7 @@
 
 #include "core/errors.h"
 #include "eval/sat_accuracy.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "render/scene_renderer.h"
 #include "texture/sat_builder.h"
 #include "texture/sat_query.h"
@@ -196,6 +196,16 @@ TEST_F(SatTest, HdrStripsStayWithinBound) {
 }
 
 // Scene level: a SAT is built only when a filter mode needs one, for 2D textures only.
+std::vector<FilterMode> modesOf(const std::vector<std::string>& names) {
+  std::vector<FilterMode> modes;
+  for (const auto& name : names) {
+    auto mode = parseFilterMode(name);
+    EXPECT_TRUE(mode.has_value()) << name;
+    if (mode) modes.push_back(*mode);
+  }
+  return modes;
+}
+
 SceneDesc satScene(const std::vector<std::string>& filters, int dimension = 2) {
   SceneDesc scene;
   scene.name = "sat-plan";
@@ -210,19 +220,10 @@ SceneDesc satScene(const std::vector<std::string>& filters, int dimension = 2) {
   ObjectDesc object;
   object.texture = texture.name;
   scene.objects.push_back(object);
-  scene.filters = filters;
+  scene.filters = modesOf(filters);
   return scene;
 }
 
-std::vector<FilterMode> modesOf(const std::vector<std::string>& names) {
-  std::vector<FilterMode> modes;
-  for (const auto& name : names) {
-    auto mode = parseFilterMode(name);
-    EXPECT_TRUE(mode.has_value()) << name;
-    if (mode) modes.push_back(*mode);
-  }
-  return modes;
-}
 
 bool built(const SceneRenderer& renderer, const std::string& what) {
   for (const auto& r : renderer.buildRecords())
@@ -232,7 +233,7 @@ bool built(const SceneRenderer& renderer, const std::string& what) {
 
 TEST_F(SatTest, HardwareBilinearSceneBuildsNoSatAndNoMipChain) {
   SceneDesc scene = satScene({"hw-bilinear"});
-  SceneRenderer renderer(device(), shaders(), scene, modesOf(scene.filters));
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
   EXPECT_FALSE(built(renderer, "summed-area table"));
   EXPECT_FALSE(built(renderer, "mip chain"));
   EXPECT_EQ(renderer.satFor("checker"), nullptr);
@@ -240,7 +241,7 @@ TEST_F(SatTest, HardwareBilinearSceneBuildsNoSatAndNoMipChain) {
 
 TEST_F(SatTest, SatSceneBuildsASatAndNoMipChain) {
   SceneDesc scene = satScene({"sat", "hw-bilinear"});
-  SceneRenderer renderer(device(), shaders(), scene, modesOf(scene.filters));
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
   EXPECT_TRUE(built(renderer, "summed-area table (u32)"));
   EXPECT_FALSE(built(renderer, "mip chain"));
   const SatTable* table = renderer.satFor("checker");
@@ -262,7 +263,7 @@ TEST_F(SatTest, SatSceneBuildsASatAndNoMipChain) {
 TEST_F(SatTest, SatOfA3dTextureIsAnInputErrorNamingIt) {
   SceneDesc scene = satScene({"sat"}, 3);
   try {
-    SceneRenderer renderer(device(), shaders(), scene, modesOf(scene.filters));
+    SceneRenderer renderer(device(), shaders(), scene, scene.filters);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("checker"), std::string::npos) << e.what();

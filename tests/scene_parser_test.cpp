@@ -13,7 +13,7 @@
 #include <string>
 
 #include "core/errors.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "test_util.h"
 
 namespace tf {
@@ -230,7 +230,9 @@ TEST(SceneParser, FullSceneParsesEveryField) {
   EXPECT_EQ(scene.objects[3].shape, ShapeType::Cube);
   EXPECT_EQ(scene.objects[4].shape, ShapeType::Quad);
 
-  EXPECT_EQ(scene.filters, (std::vector<std::string>{"hw-nearest", "hw-aniso", "hw-aniso-4"}));
+  std::vector<std::string> names;
+  for (const auto& mode : scene.filters) names.push_back(mode.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"hw-nearest", "hw-aniso", "hw-aniso-4"}));
 }
 
 TEST(SceneParser, MinimalSceneGetsDefaults) {
@@ -741,13 +743,6 @@ TEST(SceneParser, UndefinedTexture) {
 TEST(SceneParser, Filters) {
   expectContains(errorWith("/filters/0", "hw-bicubic", "filters[0]"), "hw-trilinear");
   expectContains(errorWith("/filters/0", "hw-aniso-32", "filters[0]"), "unknown filter mode");
-  // A mode that parses but is not implemented in this build (custom modes land over time).
-  for (const char* name : {"sat", "ewa", "line", "trilinear", "aniso-8", "nearest"}) {
-    auto mode = parseFilterMode(name);
-    if (!mode || isFilterModeAvailable(*mode)) continue;
-    expectContains(errorWith("/filters/0", name, "filters[0]"), "not available");
-    break;
-  }
   expectContains(errorWith("/filters", {"hw-nearest", "hw-bilinear", "hw-nearest"}, "filters[2]"),
                  "listed twice");
   expectContains(errorWith("/filters", "hw-nearest", "filters"), "array");

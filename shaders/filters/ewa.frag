@@ -9,7 +9,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "footprint.glsl"
 
-layout(constant_id = SPEC_MAX_ANISO) const int MAX_ECCENTRICITY = 16;
+layout(constant_id = SPEC_MAX_ANISO) const int MAX_ECCENTRICITY = EWA_MAX_ECCENTRICITY;
 
 struct EwaSetup {
   float A, B, C;

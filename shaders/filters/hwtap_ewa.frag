@@ -11,7 +11,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "hardware_taps.glsl"
 
-layout(constant_id = SPEC_MAX_ANISO) const int MAX_ECCENTRICITY = 16;
+layout(constant_id = SPEC_MAX_ANISO) const int MAX_ECCENTRICITY = EWA_MAX_ECCENTRICITY;
 
 void main() {
   Footprint f = pixelFootprint();

@@ -14,11 +14,12 @@ struct Footprint {
   vec3 dy;     // d coord / d y_screen, in texels of level 0
 };
 
-Footprint pixelFootprint() {
+// `analytic`: the exact per-pixel Jacobian (perspective interpolation), else per 2x2 quad.
+Footprint pixelFootprintFrom(bool analytic) {
   Footprint f;
   f.coord = textureCoord();
   vec3 dcx, dcy;
-  if (DERIVATIVES == DERIVATIVES_ANALYTIC && !AFFINE) {
+  if (analytic && !AFFINE) {
     // coord = q / r with q = coord/w and r = 1/w linear in screen space (r is gl_FragCoord.w),
     // so their screen derivatives are exact and so is the quotient rule: exact per pixel.
     float r = gl_FragCoord.w;
@@ -46,6 +47,9 @@ Footprint pixelFootprint() {
   if (TEXTURE_DIM < 2) { f.dx.y = 0.0; f.dy.y = 0.0; }
   return f;
 }
+
+// The footprint as the scene's `derivatives` asks for it.
+Footprint pixelFootprint() { return pixelFootprintFrom(DERIVATIVES == DERIVATIVES_ANALYTIC); }
 
 // The sampler's bias and clamps, then the level range of the texture (Vulkan's lambda').
 float clampLod(float lambda) {

@@ -39,6 +39,7 @@ using uint = uint32_t;
 // Caps of the custom modes (documented in shaders/filters/*.frag and README).
 #define LINE_MAX_PROBES 32
 #define EWA_MAX_TEXELS 1024
+#define EWA_MAX_ECCENTRICITY 16  // ewa, hwtap-ewa: the major/minor clamp (SPEC_MAX_ANISO)
 // hwtap-aniso / hwtap-ewa (shaders/include/hardware_taps.glsl): the end probes of the segment
 // enter once it reaches this fraction of the probe spacing past the last lattice point, their
 // weight rising from 0; below it on the first lattice point a pixel takes one probe (hwtap-aniso:

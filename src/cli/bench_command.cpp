@@ -22,7 +22,7 @@
 #include "eval/filter_bench.h"
 #include "eval/image_writer.h"
 #include "eval/oiio_peer.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "scene/scene_parser.h"
 #include "vk/shader_library.h"
 
@@ -62,10 +62,7 @@ Columns columnsFor(const std::vector<SceneDesc>& scenes, bool peer) {
   Columns w;
   for (const auto& scene : scenes) {
     w.scene = std::max(w.scene, int(scene.name.size()));
-    for (const auto& name : scene.filters) {  // rows carry the canonical name; an unknown one fails later
-      const auto mode = parseFilterMode(name);
-      w.mode = std::max(w.mode, int((mode ? mode->name : name).size()));
-    }
+    for (const auto& mode : scene.filters) w.mode = std::max(w.mode, int(mode.name.size()));
   }
   if (peer)
     for (const auto& peer_mode : kOiioPeerModes) w.mode = std::max(w.mode, int(std::string(peer_mode.name).size()));

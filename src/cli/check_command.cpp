@@ -20,7 +20,7 @@
 #include "eval/golden_failure.h"
 #include "eval/image_writer.h"
 #include "eval/run_info.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
 #include "vk/shader_library.h"
@@ -48,21 +48,22 @@ struct CheckArgs {
   std::string json;
 };
 
-// A golden is <mode>.png for a mode's canonical name: any other file in the folder is not ours,
-// so it is neither compared, nor reported stale, nor removed by --update.
-bool isGoldenName(const fs::path& file) {
+// A golden is <mode>.png for a mode's canonical name (a built-in mode or one the scene declares):
+// any other file in the folder is not ours, so it is neither compared, nor reported stale, nor
+// removed by --update.
+bool isGoldenName(const fs::path& file, const SceneDesc& scene) {
   if (file.extension() != ".png") return false;
-  auto mode = parseFilterMode(file.stem().string());
+  auto mode = parseFilterMode(file.stem().string(), scene.declared_filter_modes);
   return mode && mode->name == file.stem().string();
 }
 
 // The golden PNGs of one scene: mode name -> file.
-std::map<std::string, fs::path> goldenFiles(const fs::path& folder) {
+std::map<std::string, fs::path> goldenFiles(const fs::path& folder, const SceneDesc& scene) {
   std::map<std::string, fs::path> files;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return files;
   for (const auto& entry : fs::directory_iterator(folder, ec))
-    if (entry.is_regular_file() && isGoldenName(entry.path())) files[entry.path().stem().string()] = entry.path();
+    if (entry.is_regular_file() && isGoldenName(entry.path(), scene)) files[entry.path().stem().string()] = entry.path();
   if (ec) throw InputError(folder.string() + ": cannot list the golden images: " + ec.message());
   return files;
 }
@@ -152,7 +153,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   std::vector<std::map<std::string, fs::path>> goldens;
   for (auto& scene : scenes) {
     const fs::path folder = golden_root / scene.name;
-    goldens.push_back(goldenFiles(folder));
+    goldens.push_back(goldenFiles(folder, scene));
     std::error_code ec;
     tolerances.push_back(fs::exists(folder / kToleranceFile, ec) ? loadTolerance(folder / kToleranceFile)
                                                                  : GoldenTolerance{});
@@ -171,7 +172,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   Columns columns;
   for (size_t s = 0; s < scenes.size(); ++s) {
     columns.scene = std::max(columns.scene, int(scenes[s].name.size()));
-    for (const auto& mode : filterModesOf(scenes[s])) columns.mode = std::max(columns.mode, int(mode.name.size()));
+    for (const auto& mode : scenes[s].filters) columns.mode = std::max(columns.mode, int(mode.name.size()));
     for (const auto& golden : goldens[s]) columns.mode = std::max(columns.mode, int(golden.first.size()));
   }
   std::cout << header(columns) << "\n";
@@ -179,7 +180,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
     const SceneDesc& scene = scenes[s];
     const GoldenTolerance& tolerance = tolerances[s];
     const fs::path folder = golden_root / scene.name;
-    std::vector<FilterMode> modes = filterModesOf(scene);
+    std::vector<FilterMode> modes = scene.filters;
     SceneRenderer renderer(device, shaders, scene, modes);
     std::set<std::string> rendered;
     for (const auto& mode : modes) {

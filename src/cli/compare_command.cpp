@@ -65,7 +65,8 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
     columns.scene = std::max(columns.scene, int(scene.name.size()));
     for (const auto& mode : comparedModes(scene)) {
       columns.custom = std::max(columns.custom, int(mode.name.size()));
-      if (auto twin = hardwareTwin(mode)) columns.hardware = std::max(columns.hardware, int(twin->size()));
+      if (auto twin = hardwarePartner(mode, scene.declared_filter_modes))
+        columns.hardware = std::max(columns.hardware, int(twin->name.size()));
     }
   }
   std::cout << header(columns) << "\n";

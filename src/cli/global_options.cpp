@@ -17,6 +17,10 @@ void addGlobalOptions(CLI::App& app, GlobalOptions& options) {
                  "Folder of GLSL shaders (default: share/texfilter/shaders next to an installed texfilter, "
                  "the source tree's shaders/ in a build tree)")
       ->check(CLI::ExistingDirectory);
+  app.add_option("--draw-timeout", options.draw_timeout,
+                 "Seconds a draw of a scene's own filter (filter_modes) may take before the program stops "
+                 "with exit 3 (default 60)")
+      ->check(CLI::Range(0.001, 86400.0));
 }
 
 void checkValidationClean(const Device& device) {

@@ -14,12 +14,14 @@ struct GlobalOptions {
   bool verbose = false;
   bool validate = false;
   std::string shader_dir;
+  double draw_timeout = 60;
 
   DeviceOptions deviceOptions() const {
     DeviceOptions options;
     options.device_selector = device;
     options.verbose = verbose;
     options.validation = validate;
+    options.untrusted_draw_limit_s = draw_timeout;
     return options;
   }
 };

@@ -80,7 +80,7 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
   if (global.verbose) shaders.setLog(&std::cerr);
   for (const auto& scene : scenes) {
-    std::vector<FilterMode> modes = filterModesOf(scene);
+    std::vector<FilterMode> modes = scene.filters;
     SceneRenderer renderer(device, shaders, scene, modes, args.rebuild_mips);
     if (global.verbose) printBuildRecords(renderer.buildRecords(), scene);
     reportNonFiniteTexels(renderer.buildRecords(), scene);

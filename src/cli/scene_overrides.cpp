@@ -39,13 +39,13 @@ SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides) {
   if (!overrides.filters.empty()) {
     scene.filters.clear();
     for (const auto& name : overrides.filters) {
-      auto mode = parseFilterMode(name);
-      if (!mode || !isFilterModeAvailable(*mode))
+      auto mode = parseFilterMode(name, scene.declared_filter_modes);
+      if (!mode)
         throw InputError("--filter: unknown filter mode '" + name + "'; expected one of " + describeFilterModes());
-      if (std::find(scene.filters.begin(), scene.filters.end(), mode->name) != scene.filters.end())
+      if (std::find(scene.filters.begin(), scene.filters.end(), *mode) != scene.filters.end())
         throw InputError("--filter: filter mode '" + name + "'" + (name == mode->name ? "" : " (" + mode->name + ")") +
                          " is listed twice");
-      scene.filters.push_back(mode->name);
+      scene.filters.push_back(*mode);
     }
   }
   if (!overrides.size.empty()) {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "scene/scene.h"
 
 namespace tf {

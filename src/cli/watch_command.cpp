@@ -38,7 +38,7 @@ struct WatchArgs {
 size_t renderAll(ReloadController& controller, const std::string& output_dir) {
   const SceneDesc& scene = controller.scene();
   size_t count = 0;
-  for (const auto& mode : filterModesOf(scene)) {
+  for (const auto& mode : scene.filters) {
     RenderedImage image = controller.renderer().render(mode);
     writePngSrgb(std::filesystem::path(output_dir) / (scene.name + "-" + mode.name + ".png"), image.width,
                  image.height, image.rgba);

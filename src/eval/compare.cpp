@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 
@@ -15,22 +16,22 @@ namespace tf {
 
 namespace {
 bool allFinite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+std::string formatDb(double db) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", db);
+  return text;
+}
 }  // namespace
 
 std::vector<FilterMode> comparedModes(const SceneDesc& scene) {
   std::vector<FilterMode> modes;
   auto add = [&](const std::optional<FilterMode>& mode) {
-    if (!mode || !hardwareTwin(*mode)) return;
-    for (const auto& m : modes)
-      if (m.name == mode->name) return;
-    modes.push_back(*mode);
+    if (!mode || !hardwarePartner(*mode, scene.declared_filter_modes)) return;
+    if (std::find(modes.begin(), modes.end(), *mode) == modes.end()) modes.push_back(*mode);
   };
-  for (const auto& name : scene.filters) {
-    auto mode = parseFilterMode(name);
-    if (!mode) continue;
-    // A listed hardware mode stands for its pair: the custom mode of the same name without "hw-".
-    add(mode->family == FilterFamily::Hardware ? parseFilterMode(mode->name.substr(3)) : mode);
-  }
+  // A listed hardware mode stands for its pair: the texel-fetch custom mode it is the partner of.
+  for (const auto& mode : scene.filters) add(mode.isHardware() ? customPartnerOf(mode) : mode);
   return modes;
 }
 
@@ -41,9 +42,9 @@ std::vector<PairResult> compareScene(const Device& device, ShaderLibrary& shader
   scene.shading.model = ShadingModel::Unlit;
   std::vector<FilterMode> all = custom_modes;
   for (const auto& m : custom_modes) {
-    auto twin = hardwareTwin(m);
+    auto twin = hardwarePartner(m, scene.declared_filter_modes);
     if (!twin) throw InputError("compare: '" + m.name + "' has no hardware twin");
-    all.push_back(*parseFilterMode(*twin));
+    all.push_back(*twin);
   }
   SceneRenderer renderer(device, shaders, scene, all);
   GBuffer g = renderer.renderGBuffer();
@@ -57,14 +58,14 @@ std::vector<PairResult> compareScene(const Device& device, ShaderLibrary& shader
 
   std::vector<PairResult> results;
   for (const auto& custom_mode : custom_modes) {
-    FilterMode hw = *parseFilterMode(*hardwareTwin(custom_mode));
+    FilterMode hw = *hardwarePartner(custom_mode, scene.declared_filter_modes);
     RenderedImage custom = renderer.render(custom_mode);
     RenderedImage hardware = renderer.render(hw);
     PairResult r;
     r.custom = custom_mode.name;
     r.hardware = hw.name;
     r.metrics = compareImages(hardware.rgba, custom.rgba);
-    if (hasExactTolerance(hw)) {
+    if (custom_mode.traits().judgement == TwinJudgement::Conformance) {
       r.criterion = "conformance bound (subTexelPrecisionBits " + std::to_string(precision.sub_texel_bits) +
                     ", mipmapPrecisionBits " + std::to_string(precision.mipmap_bits) + ", 2x2-quad LOD)";
       for (uint32_t y = 0; y < g.height; ++y)
@@ -95,9 +96,10 @@ std::vector<PairResult> compareScene(const Device& device, ShaderLibrary& shader
       r.pass = r.outside == 0;
     } else {
       r.fuzzy = true;
-      r.criterion = "fuzzy: PSNR >= " + std::to_string(int(kFuzzyMinPsnr)) +
-                    " dB (the hardware's anisotropic filter is another algorithm)";
-      r.pass = r.metrics.psnr >= kFuzzyMinPsnr && r.metrics.non_finite == 0;
+      const double min_psnr = custom_mode.traits().min_psnr_db;
+      r.criterion = "fuzzy: PSNR >= " + formatDb(min_psnr) + " dB (" +
+                    (custom_mode.traits().declared_by_scene ? "the scene's bound" : "the hardware's anisotropic filter is another algorithm") + ")";
+      r.pass = r.metrics.psnr >= min_psnr && r.metrics.non_finite == 0;
     }
     results.push_back(r);
     if (on_images) on_images({custom, hardware, results.back()});

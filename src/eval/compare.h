@@ -9,15 +9,13 @@
 #include <vector>
 
 #include "eval/image_metrics.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "render/scene_renderer.h"
 
 namespace tf {
 
 class Device;
 class ShaderLibrary;
-
-inline constexpr double kFuzzyMinPsnr = 25.0;
 
 struct PairResult {
   std::string custom;

@@ -11,7 +11,7 @@
 #include "core/errors.h"
 #include "eval/oiio_peer.h"
 #include "filters/footprint.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "render/scene_renderer.h"
 #include "texture/mip_chain.h"
 #include "vk/device.h"
@@ -86,13 +86,7 @@ double median(std::vector<double> values) {
 SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc scene, const BenchOptions& options) {
   scene.shading.model = ShadingModel::Unlit;
   const int runs = std::max(options.runs, 1);
-  std::vector<FilterMode> modes;
-  for (const auto& name : scene.filters) {
-    auto mode = parseFilterMode(name);
-    if (!mode || !isFilterModeAvailable(*mode))
-      throw InputError(scene.file.string() + ": filters: '" + name + "' is not available in this build");
-    modes.push_back(*mode);
-  }
+  const std::vector<FilterMode>& modes = scene.filters;
   std::optional<std::string> peer_unsupported = oiioPeerUnsupported(scene);
   const bool peer = options.cpu_peer && !peer_unsupported;
   // The peer reads the device's mip chain: make sure one is built.
@@ -147,7 +141,7 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
   for (const auto& mode : modes) {
     ModeResult r;
     r.name = mode.name;
-    r.family = mode.family == FilterFamily::Hardware ? "hardware" : "custom";
+    r.family = familyName(mode.family());
     RenderedImage image = renderer.render(mode);
     r.metrics = compareImages(image.rgba, ref.rgba, &mask);
     if (mode.needsMipChain()) {

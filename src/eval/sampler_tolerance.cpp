@@ -29,15 +29,12 @@ ValueRange levelRange(const CpuTexture& t, glm::dvec3 coord, int level, bool lin
 
 }  // namespace
 
-bool hasExactTolerance(const FilterMode& m) {
-  return m.family == FilterFamily::Hardware && m.kind != FilterKind::Aniso;
-}
-
 ValueRange acceptedSamplerRange(const FilterMode& mode, const CpuTexture& t, const CpuFootprint& f, const LodParams& lod,
                                 const SamplerPrecision& precision) {
   const double delta = std::ldexp(1.0, -precision.sub_texel_bits);
   const double blend = std::ldexp(1.0, -precision.mipmap_bits);
-  const bool linear = mode.kind != FilterKind::Nearest && mode.kind != FilterKind::NearestMipNearest;
+  const SamplerState& sampler = mode.traits().sampler;
+  const bool linear = sampler.texel == TexelFilter::Linear;
   ValueRange range;
   if (!mode.needsMipChain()) {
     return levelRange(t, f.coord, 0, linear, delta);
@@ -51,7 +48,7 @@ ValueRange acceptedSamplerRange(const FilterMode& mode, const CpuTexture& t, con
   std::vector<double> lambdas = {lambda_lo, lambda_hi};
   for (double k = std::ceil(lambda_lo * 2) / 2; k < lambda_hi; k += 0.5) lambdas.push_back(k);
   for (double lambda : lambdas) {
-    if (mode.kind == FilterKind::NearestMipNearest || mode.kind == FilterKind::LinearMipNearest) {
+    if (sampler.mip == MipFilter::Nearest) {
       ValueRange r = levelRange(t, f.coord, nearestLevel(lambda), linear, delta);
       range.add(r.lo);
       range.add(r.hi);

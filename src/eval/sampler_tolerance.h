@@ -12,7 +12,7 @@
 
 #include "filters/cpu_texture.h"
 #include "filters/footprint.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 
 namespace tf {
 
@@ -39,7 +39,5 @@ struct ValueRange {
 // For hw-nearest, hw-bilinear, hw-nearest-mip-nearest, hw-linear-mip-nearest and hw-trilinear.
 ValueRange acceptedSamplerRange(const FilterMode& hardware_mode, const CpuTexture& texture, const CpuFootprint& f,
                                 const LodParams& lod, const SamplerPrecision& precision);
-
-bool hasExactTolerance(const FilterMode& hardware_mode);
 
 }  // namespace tf

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "shared_types.h"
+
 namespace tf {
 
 glm::dvec4 cpuNearest(const CpuTexture& t, const CpuFootprint& f) { return t.nearest(f.coord, 0); }
@@ -24,21 +26,23 @@ glm::dvec4 cpuTrilinear(const CpuTexture& t, const CpuFootprint& f, const LodPar
 
 glm::dvec4 cpuFilter(const FilterMode& mode, const CpuTexture& texture, const CpuFootprint& f, const LodParams& lod,
                      int max_aniso) {
-  if (mode.family != FilterFamily::Custom) throw std::invalid_argument("cpuFilter: " + mode.name + " is not a custom mode");
-  if (mode.hardware_taps && mode.kind == FilterKind::Aniso) return cpuHardwareTapAniso(texture, f, lod, max_aniso);
-  if (mode.hardware_taps && mode.kind == FilterKind::Ewa) return cpuHardwareTapEwa(texture, f, lod, 16);
-  switch (mode.kind) {
+  switch (mode.kind()) {
     case FilterKind::Nearest: return cpuNearest(texture, f);
     case FilterKind::Bilinear: return cpuBilinear(texture, f);
     case FilterKind::NearestMipNearest: return cpuNearestMipNearest(texture, f, lod);
     case FilterKind::LinearMipNearest: return cpuLinearMipNearest(texture, f, lod);
-    case FilterKind::Trilinear: return cpuTrilinear(texture, f, lod);
+    case FilterKind::Trilinear:
+    case FilterKind::HwTapTrilinear: return cpuTrilinear(texture, f, lod);
     case FilterKind::Aniso: return cpuAniso(texture, f, lod, max_aniso);
-    case FilterKind::Line: return cpuLine(texture, f, lod);
-    case FilterKind::Ewa: return cpuEwa(texture, f, lod, 16);
+    case FilterKind::Line:
+    case FilterKind::HwTapLine: return cpuLine(texture, f, lod);
+    case FilterKind::Ewa: return cpuEwa(texture, f, lod, EWA_MAX_ECCENTRICITY);
     case FilterKind::Sat:
       if (!texture.sat) texture.sat = std::make_shared<const CpuSat>(buildCpuSat(texture));
       return cpuSat(texture, *texture.sat, f);
+    case FilterKind::HwTapAniso: return cpuHardwareTapAniso(texture, f, lod, max_aniso);
+    case FilterKind::HwTapEwa: return cpuHardwareTapEwa(texture, f, lod, EWA_MAX_ECCENTRICITY);
+    case FilterKind::UserShader: break;
   }
   throw std::invalid_argument("cpuFilter: no CPU twin for " + mode.name);
 }

@@ -8,7 +8,7 @@
 
 #include "filters/cpu_texture.h"
 #include "filters/footprint.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 
 namespace tf {
 

@@ -56,7 +56,7 @@ ReloadController::ReloadController(const Device& device, ShaderLibrary& shaders,
       shader_dir_(canonicalOrAbsolute(shaders.shaderDir())),
       watcher_(options_.settle) {
   if (!options_.load_scene) options_.load_scene = [](const fs::path& file) { return loadSceneFile(file); };
-  if (!options_.modes_for) options_.modes_for = filterModesOf;
+  if (!options_.modes_for) options_.modes_for = [](const SceneDesc& s) { return s.filters; };
   options_.scene_file = canonicalOrAbsolute(options_.scene_file);
   buildRenderer(options_.load_scene(options_.scene_file));
   watcher_.watchTree(shader_dir_);
@@ -71,7 +71,7 @@ void ReloadController::buildRenderer(const SceneDesc& scene) {
   // Built beside the old one: if anything fails the old renderer is untouched.
   auto renderer = std::make_unique<SceneRenderer>(device_, shaders_, scene, options_.modes_for(scene),
                                                   options_.rebuild_mips);
-  for (const auto& mode : filterModesOf(scene)) renderer->prepare(mode);
+  for (const auto& mode : scene.filters) renderer->prepare(mode);
   VK_CHECK(vkDeviceWaitIdle(device_.device()));
   renderer_ = std::move(renderer);
   scene_ = scene;
@@ -84,6 +84,21 @@ void ReloadController::watchSceneInputs() {
     std::error_code ec;
     if (texture.source == TextureSource::File && fs::is_directory(fs::absolute(texture.path).parent_path(), ec))
       watcher_.watchFile(texture.path);
+  }
+  // The scene's own filters: their shaders and what they include from outside the shader folder
+  // (known once compiled; a renderer prepares every mode's pipeline when it is built).
+  user_shader_inputs_.clear();
+  for (const auto& row : scene_.declared_filter_modes) {
+    const std::string name = row->fragment_shader.generic_string();
+    std::vector<fs::path> inputs = {row->fragment_shader};
+    if (shaders_.contains(name))
+      for (const auto& dependency : shaders_.get(name).dependencies) inputs.push_back(dependency);
+    for (const auto& input : inputs) {
+      fs::path path = canonicalOrAbsolute(input);
+      if (isUnder(path, shader_dir_) || !user_shader_inputs_.insert(path).second) continue;
+      std::error_code ec;
+      if (fs::is_directory(path.parent_path(), ec)) watcher_.watchFile(path);
+    }
   }
 }
 
@@ -119,7 +134,7 @@ std::optional<ReloadReport> ReloadController::apply(const std::vector<fs::path>&
     if (isSceneInput(path)) {
       scene_changed = true;
       report.changed.push_back(relative(path));
-    } else if (isUnder(path, shader_dir_) && isShaderSourceName(path)) {
+    } else if ((isUnder(path, shader_dir_) && isShaderSourceName(path)) || isUserShaderInput(path)) {
       shader_files.push_back(path);
     }
   }

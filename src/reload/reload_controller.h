@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "reload/file_watcher.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "render/scene_renderer.h"
 #include "scene/scene.h"
 
@@ -80,6 +80,8 @@ class ReloadController {
   void buildRenderer(const SceneDesc& scene);
   void watchSceneInputs();
   bool isSceneInput(const std::filesystem::path& path) const;
+  // A scene-declared filter's shader, or a file it includes outside the shader folder.
+  bool isUserShaderInput(const std::filesystem::path& path) const { return user_shader_inputs_.count(path) != 0; }
   void reloadShaders(const std::vector<std::filesystem::path>& changed, ReloadReport& report);
   void reloadScene(ReloadReport& report);
   std::string relative(const std::filesystem::path& path) const;
@@ -88,6 +90,7 @@ class ReloadController {
   ShaderLibrary& shaders_;
   ReloadOptions options_;
   std::filesystem::path shader_dir_;  // canonical
+  std::set<std::filesystem::path> user_shader_inputs_;  // canonical; see isUserShaderInput
   FileWatcher watcher_;
   SceneDesc scene_;
   std::unique_ptr<SceneRenderer> renderer_;

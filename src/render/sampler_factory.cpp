@@ -33,31 +33,25 @@ VkSamplerCreateInfo samplerInfoFor(const FilterMode& mode, const SamplerDesc& sa
   info.mipLodBias = sampler.lod_bias;
   info.minLod = sampler.min_lod;
   info.maxLod = sampler.max_lod;
-  info.magFilter = VK_FILTER_NEAREST;
-  info.minFilter = VK_FILTER_NEAREST;
-  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  if (mode.hardware_taps) {
-    // Our shader picks the level (bias and clamps included) and passes it to textureLod: a
-    // trilinear sampler over every level that adds nothing of its own.
-    info.magFilter = info.minFilter = VK_FILTER_LINEAR;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-    info.mipLodBias = info.minLod = 0.0f;
-    info.maxLod = VK_LOD_CLAMP_NONE;
-    return info;
+  const SamplerState& state = mode.traits().sampler;
+  info.magFilter = info.minFilter = state.texel == TexelFilter::Linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+  info.mipmapMode = state.mip == MipFilter::Linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  switch (state.levels) {
+    case SamplerLevels::Level0:
+      // Level 0 only: hw-nearest and hw-bilinear have no mip chain; custom modes fetch texels
+      // themselves and leave the sampler nothing to add.
+      info.minLod = info.maxLod = 0.0f;
+      if (!mode.isHardware()) info.mipLodBias = 0.0f;
+      break;
+    case SamplerLevels::SceneClamp: break;
+    case SamplerLevels::Unclamped:
+      // Our shader picks the level (bias and clamps included) and passes it to textureLod: a
+      // sampler over every level that adds nothing of its own.
+      info.mipLodBias = info.minLod = 0.0f;
+      info.maxLod = VK_LOD_CLAMP_NONE;
+      break;
   }
-  if (mode.family == FilterFamily::Custom) {
-    info.minLod = info.maxLod = info.mipLodBias = 0.0f;
-    return info;
-  }
-  bool linear = mode.kind != FilterKind::Nearest && mode.kind != FilterKind::NearestMipNearest;
-  info.magFilter = info.minFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
-  bool linear_mip = mode.kind == FilterKind::Trilinear || mode.kind == FilterKind::Aniso;
-  info.mipmapMode = linear_mip ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  if (!mode.needsMipChain()) {
-    // Level 0 only: the scene built no mip chain for these modes.
-    info.minLod = info.maxLod = 0.0f;
-  }
-  if (mode.kind == FilterKind::Aniso) {
+  if (state.anisotropic) {
     info.anisotropyEnable = VK_TRUE;
     info.maxAnisotropy = mode.max_anisotropy > 0 ? float(mode.max_anisotropy) : std::max(1.0f, sampler.max_anisotropy);
   }

@@ -3,7 +3,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "scene/scene.h"
 
 namespace tf {

@@ -24,39 +24,13 @@ constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr const char* kVertexShader = "scene.vert";
 
-constexpr const char* kSatShader = "filters/sat.frag";
+// The mode's fragment shader, as the shader library names it.
+std::string fragmentShaderFor(const FilterMode& mode) { return mode.traits().fragment_shader.generic_string(); }
 
-std::string fragmentShaderFor(const FilterMode& mode) {
-  if (mode.family == FilterFamily::Hardware) return "filters/hardware.frag";
-  if (mode.hardware_taps) {
-    switch (mode.kind) {
-      case FilterKind::Trilinear: return "filters/hwtap_trilinear.frag";
-      case FilterKind::Aniso: return "filters/hwtap_aniso.frag";
-      case FilterKind::Line: return "filters/hwtap_line.frag";
-      case FilterKind::Ewa: return "filters/hwtap_ewa.frag";
-      default: break;
-    }
-    throw InputError("filter mode '" + mode.name + "' is not implemented in this build");
-  }
-  switch (mode.kind) {
-    case FilterKind::Nearest: return "filters/nearest.frag";
-    case FilterKind::Bilinear: return "filters/bilinear.frag";
-    case FilterKind::NearestMipNearest: return "filters/nearest_mip_nearest.frag";
-    case FilterKind::LinearMipNearest: return "filters/linear_mip_nearest.frag";
-    case FilterKind::Trilinear: return "filters/trilinear.frag";
-    case FilterKind::Aniso: return "filters/aniso.frag";
-    case FilterKind::Line: return "filters/line.frag";
-    case FilterKind::Ewa: return "filters/ewa.frag";
-    case FilterKind::Sat: return kSatShader;
-  }
-  throw InputError("filter mode '" + mode.name + "' is not implemented in this build");
-}
-
-// The aniso-N / ewa parameter (SPEC_MAX_ANISO).
+// The aniso-N / ewa parameter (SPEC_MAX_ANISO): N for a mode that takes one, else ewa's limit.
 uint32_t maxAnisotropyOf(const FilterMode& mode, const SamplerDesc& sampler) {
-  if (mode.kind == FilterKind::Aniso)
-    return mode.max_anisotropy > 0 ? uint32_t(mode.max_anisotropy) : uint32_t(std::max(1.0f, sampler.max_anisotropy));
-  return 16;
+  if (mode.traits().takes_anisotropy) return uint32_t(mode.anisotropy(sampler.max_anisotropy));
+  return EWA_MAX_ECCENTRICITY;
 }
 
 uint32_t wrapId(WrapMode wrap) {
@@ -120,13 +94,13 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
     scene_.sampler.lod_bias = clamped;
   }
   for (const auto& mode : modes)
-    if (needsTwoDimensionalTexture(mode))
+    if (mode.twoDimensionalOnly())
       for (const auto& object : scene_.objects)
         if (scene_.textures.at(object.texture).dimension != 2)
           throw InputError(scene_.file.string() + ": filters: '" + mode.name + "' filters 2D textures only, but texture '" +
                            object.texture + "' is " + std::to_string(scene_.textures.at(object.texture).dimension) + "D");
   for (const auto& mode : modes)
-    if (mode.family == FilterFamily::Hardware && mode.kind == FilterKind::Aniso && !device.features().samplerAnisotropy)
+    if (mode.traits().sampler.anisotropic && !device.features().samplerAnisotropy)
       throw DeviceError(device.name() + " does not support samplerAnisotropy, needed by " + mode.name +
                         "; lavapipe (apt-get install mesa-vulkan-drivers) supports it");
   // Before anything is allocated: a scene past the device's limits is bad input naming its field.
@@ -309,6 +283,7 @@ void SceneRenderer::prepare(const FilterMode& mode) {
   if (mode.needsMipChain() && !plan_.mip_chain)
     throw InputError("filter mode '" + mode.name + "' needs a mip chain that this renderer did not build");
   const std::string fragment = fragmentShaderFor(mode);
+  if (mode.needsSat()) sat_fragments_.insert(fragment);
   samplerFor(mode);
   for (const auto& object : objects_)
     pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, maxAnisotropyOf(mode, scene_.sampler)));
@@ -327,7 +302,7 @@ const SatTable& SceneRenderer::satOf(const ObjectBuffers& object) const {
 
 uint32_t SceneRenderer::objectParam(const std::string& fragment, const ObjectBuffers& object, uint32_t param) const {
   // The `sat` mode's constant is the encoding of this object's table.
-  return fragment == kSatShader ? uint32_t(satOf(object).encoding) : param;
+  return sat_fragments_.count(fragment) ? uint32_t(satOf(object).encoding) : param;
 }
 
 void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
@@ -385,7 +360,7 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
                                    writeImage(BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[1]),
                                    writeImage(BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[2])});
     gpu::DrawPush push{i, draw_params[0], draw_params[1], draw_params[2]};
-    if (fragment == kSatShader) {
+    if (sat_fragments_.count(fragment)) {
       // The `sat` mode reads this object's table by device address (param0, param1).
       const VkDeviceAddress address = satOf(object).address();
       push.param0 = uint32_t(address);
@@ -406,14 +381,16 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
 
 RenderedImage SceneRenderer::render(const FilterMode& mode) {
   prepare(mode);
-  return renderPass([&](VkCommandBuffer cmd) { recordDraw(cmd, mode); });
+  // A scene's own filter is untrusted code: its draw has a time limit.
+  const std::string untrusted = mode.traits().declared_by_scene ? "the draw of filter mode '" + mode.name + "'" : "";
+  return renderPass([&](VkCommandBuffer cmd) { recordDraw(cmd, mode); }, untrusted);
 }
 
-RenderedImage SceneRenderer::renderPass(const std::function<void(VkCommandBuffer)>& record) {
+RenderedImage SceneRenderer::renderPass(const std::function<void(VkCommandBuffer)>& record, const std::string& untrusted) {
   RenderedImage result;
   result.width = scene_.width;
   result.height = scene_.height;
-  result.wall_ms = 1e3 * device_.submitAndWait([&](VkCommandBuffer cmd) {
+  result.wall_ms = 1e3 * device_.submitAndWaitLimited([&](VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, queries_, 0, 2);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_, 0);
     record(cmd);
@@ -424,7 +401,7 @@ RenderedImage SceneRenderer::renderPass(const std::function<void(VkCommandBuffer
     vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
     bufferBarrier(cmd, readback_.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  });
+  }, untrusted);
   uint64_t stamps[2] = {0, 0};
   VK_CHECK(vkGetQueryPoolResults(device_.device(), queries_, 0, 2, sizeof(stamps), stamps, sizeof(uint64_t),
                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));

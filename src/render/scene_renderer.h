@@ -13,7 +13,7 @@
 #include <tuple>
 #include <vector>
 
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "render/mesh.h"
 #include "scene/scene.h"
 #include "texture/gpu_texture.h"
@@ -126,7 +126,8 @@ class SceneRenderer {
   const Sampler& samplerFor(const FilterMode& mode);
   void recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param, const Sampler& sampler,
                   const std::array<uint32_t, 3>& draw_params = {});
-  RenderedImage renderPass(const std::function<void(VkCommandBuffer)>& record);
+  // `untrusted`: names the work when it is a scene-declared filter's (Device::submitAndWaitLimited).
+  RenderedImage renderPass(const std::function<void(VkCommandBuffer)>& record, const std::string& untrusted = "");
   void createTargets();
   void updateSceneUniforms();
   float clampedLodBias(float bias) const;
@@ -150,6 +151,7 @@ class SceneRenderer {
   VkQueryPool queries_ = VK_NULL_HANDLE;
   std::map<PipelineKey, Pipeline> pipelines_;
   std::map<std::string, Sampler> samplers_;
+  std::set<std::string> sat_fragments_;  // the fragment shaders of modes that read a SAT
   std::vector<BuildRecord> build_records_;
 };
 

@@ -12,6 +12,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/filter_mode.h"
+
 namespace tf {
 
 enum class ColorSpace { Srgb, Linear };
@@ -149,7 +151,8 @@ struct SceneDesc {
   SamplerDesc sampler;
   std::map<std::string, TextureDesc> textures;
   std::vector<ObjectDesc> objects;
-  std::vector<std::string> filters;  // filter mode names, validated against filter_modes
+  std::vector<FilterMode> filters;  // parsed against the registry and filter_modes, no duplicates
+  std::vector<std::shared_ptr<const FilterModeRow>> declared_filter_modes;  // the scene's own (filter_modes)
   BenchDesc bench;
 };
 
@@ -159,5 +162,8 @@ inline constexpr size_t kMaxTextures = 64;
 inline constexpr uint32_t kMaxImageSize = 16384;
 inline constexpr int kMaxSegments = 1024;
 inline constexpr size_t kMaxDescriptionBytes = 4096;  // `description`, drawn in the contact sheet
+inline constexpr size_t kMaxDeclaredFilterModes = 32;  // `filter_modes`
+// A declared mode's name: lower case, digits and '-', starting with a letter (it names files).
+inline constexpr const char* kDeclaredFilterNamePattern = "^[a-z][a-z0-9-]{0,47}$";
 
 }  // namespace tf

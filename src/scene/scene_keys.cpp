@@ -5,7 +5,8 @@ namespace tf {
 
 const KeyList& sceneKeys(SceneObject object) {
   static const KeyList root = {"description", "image",   "camera",   "background", "interpolation", "derivatives",
-                               "shading",     "sampler", "textures", "objects",    "filters",       "bench"};
+                               "shading",     "sampler", "textures", "objects",    "filter_modes",  "filters",
+                               "bench"};
   static const KeyList image = {"width", "height"};
   static const KeyList camera = {"position", "target", "up", "fov_y", "near", "far"};
   static const KeyList shading = {"model", "light_direction", "light_color", "ambient"};
@@ -19,6 +20,8 @@ const KeyList& sceneKeys(SceneObject object) {
   static const KeyList scene_object = {"shape", "texture", "transform", "uv_scale", "uv_offset", "segments", "rings"};
   static const KeyList transform = {"translate", "rotate", "scale"};
   static const KeyList bench = {"max_rmse", "reference_samples", "reference_density", "reference_max_axis"};
+  static const KeyList filter_mode = {"shader", "needs", "two_dimensional_only", "compare_with", "min_psnr_db",
+                                      "max_rmse", "description"};
   switch (object) {
     case SceneObject::Root: return root;
     case SceneObject::Image: return image;
@@ -32,6 +35,7 @@ const KeyList& sceneKeys(SceneObject object) {
     case SceneObject::Object: return scene_object;
     case SceneObject::Transform: return transform;
     case SceneObject::Bench: return bench;
+    case SceneObject::FilterModeDecl: return filter_mode;
   }
   return root;
 }
@@ -50,6 +54,7 @@ std::string_view sceneObjectName(SceneObject object) {
     case SceneObject::Object: return "object";
     case SceneObject::Transform: return "transform";
     case SceneObject::Bench: return "bench";
+    case SceneObject::FilterModeDecl: return "filter_mode";
   }
   return "scene";
 }

@@ -17,7 +17,7 @@
 
 #include "core/errors.h"
 #include "core/regular_file.h"
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_names.h"
 
@@ -670,20 +670,109 @@ void parseObjects(const Node& n, SceneDesc& scene) {
 // ---------------------------------------------------------------------------------------------
 // Filters
 
+// A scene's own filter modes (docs/writing-a-filter.md): name -> {shader, needs, ...}.
+bool validDeclaredName(const std::string& name) {
+  if (name.empty() || name.size() > 48 || !(name[0] >= 'a' && name[0] <= 'z')) return false;
+  for (char c : name)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-')) return false;
+  return true;
+}
+
+std::shared_ptr<const FilterModeRow> parseFilterModeDecl(const Node& n, const std::string& name,
+                                                         const SceneDesc& scene) {
+  ObjectNode obj(n, sceneKeys(SceneObject::FilterModeDecl));
+  FilterModeRow row;
+  row.name = name;
+  row.family = FilterFamily::Custom;
+  row.kind = FilterKind::UserShader;
+  row.declared_by_scene = true;
+  row.two_dimensional_only = true;
+  row.summary = "declared by " + scene.file.filename().string();
+  Node shaderNode = obj.require("shader", " (the filter's GLSL fragment shader, relative to the scene file)");
+  const std::string& text = readString(shaderNode);
+  if (text.empty()) shaderNode.expected("a non-empty file path");
+  if (text.find('\0') != std::string::npos) shaderNode.fail("file path contains a NUL character");
+  fs::path path(text);
+  if (path.is_relative()) path = (n.file().parent_path() / path).lexically_normal();
+  std::error_code ec;
+  fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::not_found) shaderNode.fail("file not found: " + quote(path.string()));
+  if (ec) shaderNode.fail("cannot access " + quote(path.string()) + ": " + ec.message());
+  if (!fs::is_regular_file(status))
+    shaderNode.fail(quote(path.string()) + " " + notRegularFileReason(path) + ", expected a GLSL fragment shader");
+  row.fragment_shader = fs::absolute(path, ec).lexically_normal();
+  if (auto v = obj.get("needs")) {
+    if (!v->value().is_array()) v->expected("an array of \"mip_chain\" and \"sat\" (empty: level 0 only)");
+    for (size_t i = 0; i < v->value().size(); ++i) {
+      Node e = v->element(i);
+      const std::string& need = readString(e);
+      bool& flag = need == "mip_chain" ? row.needs_mip_chain : row.needs_sat;
+      if (need != "mip_chain" && need != "sat") e.fail("unknown need " + quote(need) + "; expected mip_chain or sat");
+      if (flag) e.fail(quote(need) + " is listed twice");
+      flag = true;
+    }
+  }
+  if (auto v = obj.get("two_dimensional_only")) {
+    if (!v->value().is_boolean()) v->expected("true or false");
+    row.two_dimensional_only = v->value().get<bool>();
+  }
+  if (auto v = obj.get("description")) {
+    row.summary = readString(*v);
+    if (row.summary.size() > 200) v->fail("is " + std::to_string(row.summary.size()) + " bytes; at most 200");
+  }
+  if (auto v = obj.get("compare_with")) {
+    const std::string& partner = readString(*v);
+    auto hw = parseFilterMode(partner);
+    if (!hw || !hw->isHardware() || hw->name != partner)
+      v->fail("expected a hardware mode (hw-nearest, hw-bilinear, ..., hw-aniso-N), got " + quote(partner));
+    row.hardware_partner = partner;
+    row.judgement = TwinJudgement::Conformance;
+    if (auto psnr = obj.get("min_psnr_db")) {
+      row.judgement = TwinJudgement::Psnr;
+      row.min_psnr_db = readFloatWhere(*psnr, [](float x) { return x > 0.0f && x <= 200.0f; }, "a number of dB in (0, 200]");
+    } else if (hw->traits().sampler.anisotropic) {
+      v->fail("the conformance bound does not cover " + partner + " (the hardware's anisotropic filter is its own "
+              "algorithm); add min_psnr_db to judge by PSNR");
+    }
+  } else if (obj.get("min_psnr_db")) {
+    obj.failAt("min_psnr_db", "needs compare_with (the hardware mode to compare with)");
+  }
+  if (auto v = obj.get("max_rmse")) row.bench_max_rmse = readPositive(*v);
+  return std::make_shared<const FilterModeRow>(std::move(row));
+}
+
+const KeyList kReservedPrefixes = {"hw-", "hwtap-", "oiio-"};
+
+void parseFilterModeDecls(const Node& n, SceneDesc& scene) {
+  if (!n.value().is_object()) n.expected("an object mapping filter mode names to {\"shader\": ...}");
+  if (n.value().size() > kMaxDeclaredFilterModes)
+    n.fail("declares " + std::to_string(n.value().size()) + " modes; at most " + std::to_string(kMaxDeclaredFilterModes));
+  for (const auto& item : n.value().items()) {
+    Node e = n.child(item.key(), item.value());
+    const std::string& name = item.key();
+    if (!validDeclaredName(name))
+      e.fail("filter mode name " + quote(name) + ": expected a lower-case letter, then letters, digits or '-' (at most 48)");
+    for (auto prefix : kReservedPrefixes)
+      if (name.rfind(prefix, 0) == 0) e.fail("filter mode name " + quote(name) + ": the prefix " + std::string(prefix) + " is reserved");
+    if (parseFilterMode(name) || name == "default" || name == "reference")
+      e.fail("filter mode name " + quote(name) + " is taken by a built-in mode; choose another");
+    auto row = parseFilterModeDecl(e, name, scene);
+    if (row->bench_max_rmse) scene.bench.max_rmse_by_mode[name] = *row->bench_max_rmse;
+    scene.declared_filter_modes.push_back(row);
+  }
+}
+
 void parseFilters(const Node& n, SceneDesc& scene) {
   if (!n.value().is_array() || n.value().empty())
     n.expected("a non-empty array of filter mode names (" + describeFilterModes() + ")");
   for (size_t i = 0; i < n.value().size(); ++i) {
     Node e = n.element(i);
     const std::string& name = readString(e);
-    auto mode = parseFilterMode(name);
+    auto mode = parseFilterMode(name, scene.declared_filter_modes);
     if (!mode) e.fail("unknown filter mode " + quote(name) + "; available: " + describeFilterModes());
-    if (!isFilterModeAvailable(*mode))
-      e.fail("filter mode " + quote(name) + " is not available in this build; available: " +
-             describeFilterModes());
-    if (std::find(scene.filters.begin(), scene.filters.end(), mode->name) != scene.filters.end())
+    if (std::find(scene.filters.begin(), scene.filters.end(), *mode) != scene.filters.end())
       e.fail("filter mode " + quote(name) + (name == mode->name ? "" : " (" + mode->name + ")") + " is listed twice");
-    scene.filters.push_back(mode->name);
+    scene.filters.push_back(*mode);
   }
 }
 
@@ -693,7 +782,7 @@ void parseFilters(const Node& n, SceneDesc& scene) {
 // The CPU peers `texfilter bench` adds to every 2D scene (src/eval/oiio_peer.h); a bound may name them.
 const KeyList kCpuPeerModes = {"oiio-trilinear", "oiio-aniso-16"};
 
-void parseMaxRmse(const Node& n, BenchDesc& bench) {
+void parseMaxRmse(const Node& n, BenchDesc& bench, const std::vector<std::shared_ptr<const FilterModeRow>>& declared) {
   if (n.value().is_number()) {
     bench.max_rmse = readPositive(n);
     return;
@@ -706,7 +795,9 @@ void parseMaxRmse(const Node& n, BenchDesc& bench) {
       bench.max_rmse = bound;
       continue;
     }
-    auto mode = parseFilterMode(item.key());
+    auto mode = parseFilterMode(item.key(), declared);
+    if (mode && mode->traits().bench_max_rmse)
+      e.fail("the bound of " + quote(item.key()) + " is also given by its filter_modes entry; keep one");
     bool peer = std::find(kCpuPeerModes.begin(), kCpuPeerModes.end(), item.key()) != kCpuPeerModes.end();
     if (!peer && (!mode || mode->name != item.key()))
       e.fail("unknown filter mode " + quote(item.key()) + "; expected \"default\", a filter mode (" +
@@ -715,9 +806,10 @@ void parseMaxRmse(const Node& n, BenchDesc& bench) {
   }
 }
 
-void parseBench(const Node& n, BenchDesc& bench) {
+void parseBench(const Node& n, SceneDesc& scene) {
+  BenchDesc& bench = scene.bench;
   ObjectNode obj(n, sceneKeys(SceneObject::Bench));
-  if (auto v = obj.get("max_rmse")) parseMaxRmse(*v, bench);
+  if (auto v = obj.get("max_rmse")) parseMaxRmse(*v, bench, scene.declared_filter_modes);
   if (auto v = obj.get("reference_samples")) bench.reference_samples = static_cast<uint32_t>(readInteger(*v, 1, 65025));
   if (auto v = obj.get("reference_density"))
     bench.reference_density = readFloatWhere(*v, [](float x) { return x >= 0.0625f && x <= 64.0f; },
@@ -878,8 +970,9 @@ SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
   parseTextures(obj.require("textures", " (an object mapping texture names to textures)"), scene);
   parseObjects(obj.require("objects", " (an array of objects)"), scene);
   checkReactionDiffusionBudget(obj, scene);
+  if (auto v = obj.get("filter_modes")) parseFilterModeDecls(*v, scene);
   parseFilters(obj.require("filters", " (an array of filter mode names)"), scene);
-  if (auto v = obj.get("bench")) parseBench(*v, scene.bench);
+  if (auto v = obj.get("bench")) parseBench(*v, scene);
   return scene;
 }
 

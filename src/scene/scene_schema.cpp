@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "scene/scene.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_names.h"
@@ -61,6 +61,11 @@ std::map<std::string, json> propertiesOf(SceneObject object) {
                 {"propertyNames", {{"pattern", "^[A-Za-z0-9_.-]{1,64}$"}}},
                 {"additionalProperties", {{"$ref", "#/definitions/texture"}}}}},
               {"objects", arrayOf(ref(SceneObject::Object), 1, kMaxObjects)},
+              {"filter_modes", withText({{"type", "object"},
+                                         {"maxProperties", kMaxDeclaredFilterModes},
+                                         {"propertyNames", {{"pattern", kDeclaredFilterNamePattern}}},
+                                         {"additionalProperties", ref(SceneObject::FilterModeDecl)}},
+                                        "the scene's own filter modes (GLSL files), by name (docs/writing-a-filter.md)")},
               {"filters", withText({{"type", "array"},
                                     {"items", {{"type", "string"}}},
                                     {"minItems", 1},
@@ -127,6 +132,15 @@ std::map<std::string, json> propertiesOf(SceneObject object) {
               {"reference_samples", integer(1, 65025)},
               {"reference_density", numberIn(0.0625, 64)},
               {"reference_max_axis", integer(1, 4095)}};
+    case SceneObject::FilterModeDecl:
+      return {{"shader", withText({{"type", "string"}, {"minLength", 1}},
+                                  "the filter's fragment shader (GLSL), relative to the scene file")},
+              {"needs", withText(arrayOf({{"enum", {"mip_chain", "sat"}}}, 0, 2), "what the filter reads besides level 0")},
+              {"two_dimensional_only", {{"type", "boolean"}}},
+              {"compare_with", withText({{"type", "string"}}, "a hardware mode (hw-*) for `texfilter compare`")},
+              {"min_psnr_db", withText(numberIn(0, 200), "judge the comparison by PSNR instead of the conformance bound")},
+              {"max_rmse", positive()},
+              {"description", {{"type", "string"}, {"maxLength", 200}}}};
   }
   return {};
 }
@@ -138,6 +152,7 @@ std::vector<std::string> requiredOf(SceneObject object) {
     case SceneObject::FileTexture: return {"type", "path"};
     case SceneObject::RampStop: return {"position", "color"};
     case SceneObject::Object: return {"shape", "texture"};
+    case SceneObject::FilterModeDecl: return {"shader"};
     default: return {};
   }
 }

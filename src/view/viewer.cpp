@@ -37,21 +37,6 @@ constexpr uint32_t kBorder = 4;  // pixels around the image, red while something
 const VkClearColorValue kBorderOk{{0.02f, 0.02f, 0.02f, 1.0f}};
 const VkClearColorValue kBorderError{{0.7f, 0.0f, 0.0f, 1.0f}};
 
-// The modes the viewer offers besides the scene's own, in cycling order: each custom mode next
-// to its hardware twin, then the hardware-tap versions of the custom modes.
-const char* const kOfferedModes[] = {
-    "nearest",            "hw-nearest",
-    "bilinear",           "hw-bilinear",
-    "nearest-mip-nearest", "hw-nearest-mip-nearest",
-    "linear-mip-nearest", "hw-linear-mip-nearest",
-    "trilinear",          "hw-trilinear",
-    "aniso-16",           "hw-aniso-16",
-    "line",               "ewa",
-    "sat",
-    "hwtap-trilinear",    "hwtap-aniso-16",
-    "hwtap-line",         "hwtap-ewa",
-};
-
 struct KeyName {
   const char* name;
   int key;
@@ -144,19 +129,15 @@ std::vector<FilterMode> Viewer::modesFor(const SceneDesc& scene) const {
   bool all_2d = std::all_of(scene.objects.begin(), scene.objects.end(),
                             [&](const ObjectDesc& o) { return scene.textures.at(o.texture).dimension == 2; });
   std::vector<FilterMode> modes;
-  auto offer = [&](const std::string& name, bool from_scene) {
-    auto mode = parseFilterMode(name);
-    if (!mode || !isFilterModeAvailable(*mode)) return;
-    if (!from_scene && !all_2d && needsTwoDimensionalTexture(*mode)) return;
-    if (!from_scene && mode->kind == FilterKind::Aniso && mode->family == FilterFamily::Hardware &&
-        !device_->features().samplerAnisotropy)
-      return;
-    for (const auto& m : modes)
-      if (m.name == mode->name) return;
-    modes.push_back(*mode);
+  auto offer = [&](const FilterMode& mode, bool from_scene) {
+    if (!from_scene && !all_2d && mode.twoDimensionalOnly()) return;
+    if (!from_scene && mode.traits().sampler.anisotropic && !device_->features().samplerAnisotropy) return;
+    if (std::find(modes.begin(), modes.end(), mode) == modes.end()) modes.push_back(mode);
   };
-  for (const auto& name : scene.filters) offer(name, true);
-  for (const char* name : kOfferedModes) offer(name, false);
+  // The scene's own modes first, then the registry's in its viewer order (each custom mode next
+  // to its hardware partner, then the hardware-tap versions).
+  for (const auto& mode : scene.filters) offer(mode, true);
+  for (const auto& mode : viewerOfferedModes()) offer(mode, false);
   return modes;
 }
 
@@ -168,14 +149,15 @@ std::optional<size_t> Viewer::findMode(const std::string& name) const {
 
 std::optional<std::pair<size_t, size_t>> Viewer::twinPair(size_t index) const {
   const FilterMode& mode = modes_[index];
-  if (mode.family == FilterFamily::Custom) {
-    auto twin = hardwareTwin(mode);
-    auto hw = twin ? findMode(*twin) : std::nullopt;
+  const auto& declared = controller_->scene().declared_filter_modes;
+  if (!mode.isHardware()) {
+    auto twin = hardwarePartner(mode, declared);
+    auto hw = twin ? findMode(twin->name) : std::nullopt;
     if (hw) return std::make_pair(index, *hw);
     return std::nullopt;
   }
   for (size_t i = 0; i < modes_.size(); ++i)
-    if (modes_[i].family == FilterFamily::Custom && hardwareTwin(modes_[i]) == mode.name)
+    if (!modes_[i].isHardware() && hardwarePartner(modes_[i], declared) == mode)
       return std::make_pair(i, index);
   return std::nullopt;
 }

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "render/filter_modes.h"
+#include "scene/filter_registry.h"
 #include "scene/scene.h"
 #include "view/compositor.h"
 #include "view/orbit_camera.h"

@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string_view>
 
 #include "core/errors.h"
+#include "core/temporary_files.h"
 #include "vk/vk_check.h"
 
 namespace tf {
@@ -219,6 +221,8 @@ void Device::createDevice(const DeviceOptions& options) {
   enable13.dynamicRendering = VK_TRUE;
   enable13.synchronization2 = VK_TRUE;
   enable13.maintenance4 = features13.maintenance4;
+  // Out-of-bounds reads of a scene's own (untrusted) filter return zeros instead of other memory.
+  enable13.robustImageAccess = features13.robustImageAccess;
   VkPhysicalDeviceVulkan12Features enable12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &enable13};
   enable12.hostQueryReset = features12.hostQueryReset;
   enable12.scalarBlockLayout = features12.scalarBlockLayout;
@@ -226,6 +230,9 @@ void Device::createDevice(const DeviceOptions& options) {
   enable12.bufferDeviceAddress = features12.bufferDeviceAddress;  // SAT tables beyond maxStorageBufferRange
   VkPhysicalDeviceFeatures2 enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enable12};
   enable.features.samplerAnisotropy = features_.samplerAnisotropy;
+  enable.features.robustBufferAccess = features_.robustBufferAccess;
+  robust_access_ = features_.robustBufferAccess && features13.robustImageAccess;
+  untrusted_draw_limit_s_ = options.untrusted_draw_limit_s;
   enable.features.shaderFloat64 = features_.shaderFloat64;
   enable.features.shaderInt64 = features_.shaderInt64;
   enable.features.fragmentStoresAndAtomics = features_.fragmentStoresAndAtomics;
@@ -257,6 +264,10 @@ void Device::createDevice(const DeviceOptions& options) {
 }
 
 double Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record) const {
+  return submitAndWaitLimited(record, "");
+}
+
+double Device::submitAndWaitLimited(const std::function<void(VkCommandBuffer)>& record, const std::string& what) const {
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = command_pool_;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -282,7 +293,20 @@ double Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record)
   VK_CHECK(vkResetFences(device_, 1, &fence_));
   auto start = std::chrono::steady_clock::now();
   VK_CHECK(vkQueueSubmit2(queue_, 1, &submit, fence_));
-  VK_CHECK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX));
+  if (what.empty()) {
+    VK_CHECK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX));
+  } else {
+    const double limit = std::max(untrusted_draw_limit_s_, 0.001);
+    VkResult waited = vkWaitForFences(device_, 1, &fence_, VK_TRUE, uint64_t(limit * 1e9));
+    if (waited == VK_TIMEOUT) {
+      std::fprintf(stderr, "texfilter: %s did not finish within %g s (a shader loop that never ends?); stopping\n",
+                   what.c_str(), limit);
+      std::fflush(stderr);
+      removeTemporaryFiles();
+      std::_Exit(3);  // no destructor may wait for the device now
+    }
+    VK_CHECK(waited);
+  }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -17,6 +17,9 @@ struct DeviceOptions {
   bool verbose = false;                  // print the chosen device
   std::vector<const char*> instance_extensions;  // e.g. the ones GLFW needs for a window
   bool swapchain = false;                // enable VK_KHR_swapchain on the device
+  // The longest a draw of a scene-declared (untrusted) filter may take; past it the program
+  // stops (exit 3): a shader that loops for ever cannot hang it.
+  double untrusted_draw_limit_s = 60;
 };
 
 // Reads TEXFILTER_VALIDATE=1 from the environment (the tests set it).
@@ -42,6 +45,14 @@ class Device {
   // Records commands with `record`, submits them and waits for completion. Returns the wall-clock
   // seconds from submit to fence signal.
   double submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
+  // The same for work that may not end (a scene-declared filter's draw): past
+  // untrustedDrawLimit() seconds the process prints one line naming `what` and exits with 3 at
+  // once (the device cannot be waited for or destroyed while the draw runs; temporary files are
+  // removed first).
+  double submitAndWaitLimited(const std::function<void(VkCommandBuffer)>& record, const std::string& what) const;
+  double untrustedDrawLimit() const { return untrusted_draw_limit_s_; }
+  // robustBufferAccess / robustImageAccess are on (where the device offers them).
+  bool robustAccess() const { return robust_access_; }
 
   uint32_t findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
   bool formatSupports(VkFormat format, VkFormatFeatureFlags2 features, bool optimal_tiling = true) const;
@@ -73,6 +84,8 @@ class Device {
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceFeatures features_{};
   bool is_lavapipe_ = false;
+  bool robust_access_ = false;
+  double untrusted_draw_limit_s_ = 60;
   std::atomic<uint64_t> validation_messages_{0};
 };
 

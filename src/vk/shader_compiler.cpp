@@ -167,7 +167,15 @@ CompiledShader ShaderCompiler::compile(const fs::path& relative_path) const {
   }
   glslang::TProgram program;
   program.addShader(&shader);
-  if (!program.link(messages)) throw ShaderCompileError(name + ": link failed: " + errorLines(program.getInfoLog()));
+  if (!program.link(messages)) {
+    const std::string log = program.getInfoLog();
+    // A filter written against the filter-author interface without its entry point (or with
+    // another signature): glslang's message names a mangled prototype; say what is expected.
+    if (log.find("No function definition") != std::string::npos && log.find("filterTexture(") != std::string::npos)
+      throw ShaderCompileError(name + ":1: error: no definition of 'vec4 filterTexture(Footprint f)', which a filter "
+                               "including texfilter/filter_v1.glsl must define (docs/writing-a-filter.md)");
+    throw ShaderCompileError(name + ": link failed: " + errorLines(log));
+  }
   glslang::SpvOptions options;
   options.generateDebugInfo = false;
   options.validate = true;
