@@ -40,6 +40,7 @@ glm::dvec4 cpuFilter(const FilterMode& mode, const CpuTexture& texture, const Cp
     case FilterKind::Sat:
       if (!texture.sat) texture.sat = std::make_shared<const CpuSat>(buildCpuSat(texture));
       return cpuSat(texture, *texture.sat, f);
+    case FilterKind::Bicubic: return cpuBicubic(texture, f);
     case FilterKind::HwTapAniso: return cpuHardwareTapAniso(texture, f, lod, max_aniso);
     case FilterKind::HwTapEwa: return cpuHardwareTapEwa(texture, f, lod, EWA_MAX_ECCENTRICITY);
     case FilterKind::UserShader: break;

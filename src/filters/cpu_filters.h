@@ -35,6 +35,8 @@ struct CpuSat {
 CpuSat buildCpuSat(const CpuTexture& t);
 glm::dvec4 cpuSat(const CpuTexture& t, const CpuSat& sat, const CpuFootprint& f);
 
+glm::dvec4 cpuBicubic(const CpuTexture& t, const CpuFootprint& f);
+
 glm::dvec4 cpuEwa(const CpuTexture& t, const CpuFootprint& f, const LodParams& lod, int max_eccentricity);
 
 // hwtap-aniso-N (Feline placement) and hwtap-ewa with exact trilinear probes; the probe count

@@ -126,12 +126,16 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
   createDummyTextures();
 
   std::vector<gpu::ObjectData> object_data;
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
   for (const auto& object : scene_.objects) {
     Mesh mesh = buildShapeMesh(object);
     ObjectBuffers buffers;
-    buffers.vertices = uploadBuffer(device, mesh.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    buffers.indices = uploadBuffer(device, mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    buffers.vertex_offset = static_cast<int32_t>(vertices.size());
+    buffers.first_index = static_cast<uint32_t>(indices.size());
     buffers.index_count = static_cast<uint32_t>(mesh.indices.size());
+    vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+    indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
     buffers.texture = &textures_.at(object.texture);
     objects_.push_back(std::move(buffers));
     gpu::ObjectData data{};
@@ -142,6 +146,8 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
     object_data.push_back(data);
   }
   object_data_ = uploadBuffer(device, object_data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  vertices_ = uploadBuffer(device, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  indices_ = uploadBuffer(device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 
   scene_uniforms_ = Buffer(device, sizeof(gpu::SceneUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
   updateSceneUniforms();
@@ -368,10 +374,10 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
     }
     pipeline.pushConstants(cmd, &push, sizeof(push));
     VkDeviceSize offset = 0;
-    VkBuffer vertex_buffer = object.vertices.handle();
+    VkBuffer vertex_buffer = vertices_.handle();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
-    vkCmdBindIndexBuffer(cmd, object.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, object.index_count, 1, 0, 0, 0);
+    vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, object.index_count, 1, object.first_index, object.vertex_offset, 0);
   }
   vkCmdEndRendering(cmd);
   imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,

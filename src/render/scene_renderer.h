@@ -110,8 +110,8 @@ class SceneRenderer {
 
  private:
   struct ObjectBuffers {
-    Buffer vertices;
-    Buffer indices;
+    int32_t vertex_offset = 0;  // into vertices_ (vertexOffset of the draw)
+    uint32_t first_index = 0;   // into indices_
     uint32_t index_count = 0;
     const GpuTexture* texture = nullptr;
   };
@@ -143,6 +143,10 @@ class SceneRenderer {
   std::map<std::string, SatTable> sats_;  // plan_.sat: one per texture in textures_
   GpuTexture dummy_[3];
   std::vector<ObjectBuffers> objects_;
+  // Every object's vertices and indices in one buffer each: two allocations whatever the number
+  // of objects (maxMemoryAllocationCount may be as low as 4096, the scene's object limit).
+  Buffer vertices_;
+  Buffer indices_;
   Buffer scene_uniforms_;
   Buffer object_data_;
   Image color_;

@@ -26,6 +26,7 @@ enum class FilterKind {
   Sat,
   Line,
   Ewa,
+  Bicubic,
   HwTapTrilinear,
   HwTapAniso,
   HwTapLine,

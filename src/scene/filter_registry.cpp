@@ -99,6 +99,8 @@ Rows makeRows() {
              {.two_d = true}),
       custom("sat", "box filter over the footprint's bounding rectangle from the summed-area table", K::Sat, "sat.frag",
              15, {.mip_chain = false, .sat = true, .two_d = true}),
+      custom("bicubic", "uniform cubic B-spline reconstruction of level 0 (4x4 texels)", K::Bicubic, "bicubic.frag", 20,
+             {.mip_chain = false, .two_d = true}),
       // Ours, with each probe one hardware trilinear lookup (textureLod) at the level our formula picks.
       custom("hwtap-trilinear", "trilinear's level, one hardware trilinear lookup", K::HwTapTrilinear,
              "hwtap_trilinear.frag", 16, {.partner = "hw-trilinear", .sampler = kHardwareTaps}),

@@ -241,6 +241,19 @@ void Device::createDevice(const DeviceOptions& options) {
   std::vector<const char*> extensions;
   extensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
   if (options.swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  // Each extension named before vkCreateDevice would fail with a bare VK_ERROR_EXTENSION_NOT_PRESENT.
+  uint32_t available_count = 0;
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &available_count, nullptr));
+  std::vector<VkExtensionProperties> available(available_count);
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &available_count, available.data()));
+  for (const char* extension : extensions) {
+    bool found = std::any_of(available.begin(), available.end(),
+                             [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, extension) == 0; });
+    if (!found)
+      throw DeviceError(name() + " lacks " + extension + ", which texfilter's pipelines use" +
+                        (std::strcmp(extension, VK_KHR_SWAPCHAIN_EXTENSION_NAME) == 0 ? " (for the window)" : "") +
+                        "; " + kInstallHint);
+  }
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -308,6 +321,15 @@ double Device::submitAndWaitLimited(const std::function<void(VkCommandBuffer)>& 
     VK_CHECK(waited);
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+uint32_t Device::findMemoryTypePreferring(uint32_t type_bits, VkMemoryPropertyFlags preferred,
+                                          VkMemoryPropertyFlags required) const {
+  VkPhysicalDeviceMemoryProperties memory;
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memory);
+  for (uint32_t i = 0; i < memory.memoryTypeCount; ++i)
+    if ((type_bits & (1u << i)) && (memory.memoryTypes[i].propertyFlags & preferred) == preferred) return i;
+  return findMemoryType(type_bits, required);
 }
 
 uint32_t Device::findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags flags) const {

@@ -55,6 +55,9 @@ class Device {
   bool robustAccess() const { return robust_access_; }
 
   uint32_t findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+  // A type with `preferred` if there is one, else one with `required`.
+  uint32_t findMemoryTypePreferring(uint32_t type_bits, VkMemoryPropertyFlags preferred,
+                                    VkMemoryPropertyFlags required) const;
   bool formatSupports(VkFormat format, VkFormatFeatureFlags2 features, bool optimal_tiling = true) const;
 
   // Validation messages (warnings and errors) seen so far; tests assert it stays 0.

@@ -24,9 +24,12 @@ Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   if (addressable) alloc.pNext = &flags;
   alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = device.findMemoryType(
-      req.memoryTypeBits, host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                       : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  // Host-visible buffers are read back (images, the G-buffer) or written once: cached memory
+  // where the device has it (reads from uncached write-combined memory are slow on discrete GPUs).
+  const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  alloc.memoryTypeIndex =
+      !host_visible ? device.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)
+                    : device.findMemoryTypePreferring(req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT, host);
   VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
   VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
   if (host_visible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
