@@ -79,7 +79,7 @@ add_custom_target(shaders ALL
 
 # --- The library: everything but main(), shared by the CLI and the tests.
 file(GLOB_RECURSE TEXFILTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER TEXFILTER_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$|.*/src/prebuild/.*")
+list(FILTER TEXFILTER_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$|.*/src/prebuild/.*|.*/src/decoder/.*")
 foreach(source ${TEXFILTER_SHADERC_SOURCES})
   list(REMOVE_ITEM TEXFILTER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
 endforeach()
@@ -94,8 +94,12 @@ target_compile_definitions(texfilter_core PUBLIC
 include(GNUInstallDirs)
 set(TEXFILTER_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/texfilter)
 file(RELATIVE_PATH TEXFILTER_DATA_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/texfilter)
+set(TEXFILTER_INSTALL_DECODERDIR ${CMAKE_INSTALL_LIBEXECDIR}/texfilter)
+file(RELATIVE_PATH TEXFILTER_DECODER_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBEXECDIR}/texfilter/texfilter-decode)
 set_property(SOURCE src/core/install_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  TEXFILTER_DATA_FROM_BINDIR="${TEXFILTER_DATA_FROM_BINDIR}")
+  TEXFILTER_DATA_FROM_BINDIR="${TEXFILTER_DATA_FROM_BINDIR}"
+  TEXFILTER_DECODER_FROM_BINDIR="${TEXFILTER_DECODER_FROM_BINDIR}")
 # The git commit reports and image metadata name: written at every build into a header that only
 # run_info.cpp includes (and rewritten only when it changed).
 set(TEXFILTER_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -116,12 +120,23 @@ target_link_libraries(texfilter_core PUBLIC
 add_executable(texfilter src/cli/main.cpp)
 target_link_libraries(texfilter PRIVATE texfilter_core)
 
+# The texture decoder program texfilter runs as a child process for every image file (memory
+# and time limits; src/texture/decoder_process.h): only the decoding sources and OpenImageIO.
+add_executable(texfilter-decode src/decoder/main.cpp src/texture/image_decode.cpp src/texture/image_formats.cpp
+  src/texture/header_size_guard.cpp src/texture/texel_format.cpp src/core/printable_text.cpp)
+target_include_directories(texfilter-decode PRIVATE src shaders/include)
+target_compile_definitions(texfilter-decode PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+target_compile_options(texfilter-decode PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+target_link_libraries(texfilter-decode PRIVATE Vulkan::Headers glm::glm nlohmann_json::nlohmann_json PkgConfig::OIIO)
+add_dependencies(texfilter texfilter-decode)
+
 # A build tree's executables read the source tree's shaders and scripts: this marker next to them
 # says where (an installed copy has none, so it only ever reads its own share/texfilter).
 set(TEXFILTER_PATHS_MARKER "# Written by CMake: this is a texfilter build tree (src/core/install_paths.h).
 shaders=${TEXFILTER_SHADER_DIR}
 spirv=${TEXFILTER_SPIRV_DIR}
 tools=${CMAKE_CURRENT_SOURCE_DIR}/tools
+decoder=$<TARGET_FILE:texfilter-decode>
 ")
 file(GENERATE OUTPUT $<TARGET_FILE_DIR:texfilter>/texfilter-paths.txt CONTENT "${TEXFILTER_PATHS_MARKER}")
 
@@ -129,6 +144,7 @@ file(GENERATE OUTPUT $<TARGET_FILE_DIR:texfilter>/texfilter-paths.txt CONTENT "$
 # (shaders and the build's SPIR-V, the plotting scripts, example scenes), the docs in
 # P/share/doc/texfilter.
 install(TARGETS texfilter RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS texfilter-decode RUNTIME DESTINATION ${TEXFILTER_INSTALL_DECODERDIR})
 # The scene files' JSON Schema, made by the program from its parser's tables.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:texfilter> schema

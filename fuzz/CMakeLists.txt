@@ -38,5 +38,6 @@ endfunction()
 add_fuzzer(fuzz_scene_parser scene_parser_fuzzer.cpp ${SRC}/scene/scene_parser.cpp ${SRC}/scene/scene_keys.cpp
            ${SRC}/core/printable_text.cpp ${SRC}/core/regular_file.cpp
            ${SRC}/render/filter_modes.cpp)
-add_fuzzer(fuzz_image_file image_file_fuzzer.cpp ${SRC}/texture/image_file.cpp ${SRC}/texture/header_size_guard.cpp
+add_fuzzer(fuzz_image_file image_file_fuzzer.cpp ${SRC}/texture/image_decode.cpp ${SRC}/texture/image_formats.cpp
+           ${SRC}/texture/header_size_guard.cpp
            ${SRC}/texture/texel_format.cpp ${SRC}/core/printable_text.cpp ${SRC}/core/regular_file.cpp)

@@ -1,7 +1,8 @@
-// libFuzzer target: any bytes as an image file. The first byte picks the file name's extension
-// (OpenImageIO chooses a reader by it, then tries the others), the rest is the file, written to
-// a per-process file under /dev/shm. loadImageFileLevels must return levels whose byte counts
-// match their sizes, or throw InputError. max_dimension is 4096 here so a header that claims the
+// libFuzzer target: any bytes as an image file, decoded in this process (image_decode.h, what
+// the texture decoder program runs). The first byte picks the file name's extension (the reader
+// is chosen by the content, image_formats.h, so a name must not matter), the rest is the file,
+// written to a per-process file under /dev/shm. decodeImageFileLevels must return levels whose
+// byte counts match their sizes, or throw InputError. max_dimension is 4096 here so a header that claims the
 // largest size the loader accepts still fits libFuzzer's memory limit.
 #include <unistd.h>
 
@@ -12,7 +13,7 @@
 #include <string>
 
 #include "core/errors.h"
-#include "texture/image_file.h"
+#include "texture/image_decode.h"
 #include "texture/texel_format.h"
 
 namespace {
@@ -37,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   try {
-    auto levels = tf::loadImageFileLevels(file, 4096, "textures.fuzz.path");
+    auto levels = tf::decodeImageFileLevels(file, 4096, "textures.fuzz.path");
     if (levels.empty()) __builtin_trap();
     for (const tf::TexelImage& level : levels)
       if (level.width == 0 || level.height == 0 ||

@@ -16,6 +16,7 @@ if(TEXFILTER_SANITIZE)
 endif()
 add_executable(texfilter_tests ${TEST_SOURCES})
 target_link_libraries(texfilter_tests PRIVATE texfilter_core GTest::gtest GTest::gtest_main)
+add_dependencies(texfilter_tests texfilter texfilter-decode)  # the CLI tests run both; image loading runs the decoder
 target_compile_definitions(texfilter_tests PRIVATE
   TEXFILTER_CLI="$<TARGET_FILE:texfilter>"
   TEXFILTER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

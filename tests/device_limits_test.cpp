@@ -1,6 +1,7 @@
 // Scenes past the device's limits (render/device_fit.h): an image whose RGBA32F colour target is
 // more than one allocation may be, a 16384^2 rgba32f texture, a 16384^2 image file loaded as
-// rgba32f (4 GiB once decoded), and GIF headers stating 65535x65535 or no pixels. Each used to
+// rgba32f (4 GiB once decoded), and GIF headers stating 65535x65535 or no pixels (GIF is now
+// refused as a format). Each used to
 // end in exit 3 with a raw Vulkan message, an "internal error", or after decoding gigabytes; now
 // each is exit 2 with one line naming the scene file, the field and the limit, before anything
 // large is allocated: the child's peak resident memory is measured (wait4) and must stay small.
@@ -163,12 +164,13 @@ TEST_F(DeviceLimitsTest, AnImageFileTooLargeForTheDeviceIsRefusedFromItsHeader) 
 }
 
 // A GIF stating 65535x65535 made OpenImageIO throw std::length_error inside open() ("internal
-// error: vector::_M_default_append", exit 3); one of no pixels is refused as well.
+// error: vector::_M_default_append", exit 3); GIF is not an accepted format now
+// (texture/image_formats.h), so both are refused from their first bytes, before any decoder runs.
 TEST_F(DeviceLimitsTest, GifHeadersStatingImpossibleSizesAreOneLineErrors) {
   for (const auto& [name, size, message] :
        std::vector<std::tuple<std::string, std::array<uint16_t, 2>, std::string>>{
-           {"wide.gif", {65535, 65535}, "GIF logical screen 65535x65535 is larger than the 16384 texels"},
-           {"empty.gif", {0, 0}, "not a valid GIF file: its logical screen is 0x0 (no pixels)"}}) {
+           {"wide.gif", {65535, 65535}, "GIF files are not accepted"},
+           {"empty.gif", {0, 0}, "GIF files are not accepted"}}) {
     std::string gif = "GIF89a";
     for (uint16_t v : {size[0], size[1]}) gif += std::string{char(v & 0xFF), char(v >> 8)};
     gif += std::string("\x00\x00\x00", 3);                                       // no colour table

@@ -406,7 +406,7 @@ TEST_F(MipFileTest, StoredLevelsAreUsedAsTheyAreUnlessRebuilt) {
 }
 
 // An uncompressed A8R8G8B8 DDS with a full MIP chain (as DirectX tools write it; OpenImageIO has
-// no DDS writer, so the header is built here): its levels are used as they are, like a TIFF's.
+// no DDS writer, so the header is built here).
 void writeLevelsDds(const std::filesystem::path& path, uint32_t w, uint32_t h,
                     const std::vector<std::array<uint8_t, 4>>& colours) {
   std::vector<uint32_t> header(32, 0u);  // "DDS " then the 124-byte DDS_HEADER
@@ -435,19 +435,21 @@ void writeLevelsDds(const std::filesystem::path& path, uint32_t w, uint32_t h,
   }
 }
 
-TEST_F(MipFileTest, DdsLevelsAreUsedAsTheyAre) {
+// A well-formed DDS with its MIP levels is still refused: texfilter accepts PNG, JPEG, OpenEXR,
+// TIFF and Radiance HDR only (OpenImageIO 2.4's DDS reader crashed on zero bit masks and read a
+// DDS cut short as if whole; texture/image_formats.h). Multi-level TIFF and EXR files stay.
+TEST_F(MipFileTest, DdsFilesAreRefusedEvenWithAValidMipChain) {
   const auto path = dir_ / "levels.dds";
   std::vector<std::array<uint8_t, 4>> colours;
   for (size_t l = 0; l < 6; ++l) colours.push_back(levelColour(l));
   writeLevelsDds(path, 32, 16, colours);
-  auto stored = readLevels(build(path, false));
-  ASSERT_EQ(stored.size(), 6u);
-  for (size_t l = 0; l < stored.size(); ++l)
-    EXPECT_EQ(stored[l].bytes, solidImage(stored[l].width, stored[l].height, 1, TexelFormat::Rgba8,
-                                          {colours[l].begin(), colours[l].end()}).bytes)
-        << "level " << l << " is not the file's colour";
-  ASSERT_FALSE(records_.empty());
-  EXPECT_NE(records_.back().what.find("6 levels from the file"), std::string::npos) << records_.back().what;
+  try {
+    build(path, false);
+    ADD_FAILURE() << "a DDS file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("levels.dds: textures.levels.path: DDS files are not accepted"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(MipFileTest, APartialChainIsCompletedOnTheDevice) {

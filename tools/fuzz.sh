@@ -10,7 +10,7 @@
 #                             from run to run: the seed images carry oiiotool's time stamps and
 #                             libFuzzer learns from comparisons that see heap addresses.
 # First every input that once crashed (tests/data/fuzz/<target>/) is run again, then each target
-# fuzzes from seeds (the repository's scenes; tiny images of each format made by oiiotool) and the
+# fuzzes from seeds (the repository's scenes; tiny images of each accepted format made by oiiotool) and the
 # corpus kept in the build folder, then the image corpus is replayed leak-checked. A new crash is
 # written to FUZZ_BUILD_DIR/artifacts/: add it to tests/data/fuzz/<target>/ with the fix, so it
 # stays a test (tests/fuzz_regression_test.cpp replays those files in the normal test suite too).
@@ -31,23 +31,34 @@ cmake --build "$BUILD" -j "$(nproc)" >"$BUILD/build.log" 2>&1 || { tail -30 "$BU
 mkdir -p "$BUILD"/seeds/scene "$BUILD"/seeds/image "$BUILD"/corpus/scene "$BUILD"/corpus/image "$BUILD"/artifacts
 cp scenes/*.json scenes/gallery/*.json "$BUILD"/seeds/scene/
 if compgen -G "scenes/stress/*.json" >/dev/null; then cp scenes/stress/*.json "$BUILD"/seeds/scene/; fi
-# Image seeds: the fuzzer's first byte picks the extension (its kExtensions order), the rest is the file.
-seed() {  # index extension oiiotool-arguments...
-  local index=$1 ext=$2
-  shift 2
-  oiiotool "$@" -o "$BUILD/seeds/s.$ext" 2>/dev/null || return 0
-  { printf "\\x$(printf %02x "$index")"; cat "$BUILD/seeds/s.$ext"; } >"$BUILD/seeds/image/$ext"
+# Image seeds, several of each accepted format (src/texture/image_formats.h: PNG, JPEG, OpenEXR,
+# TIFF, Radiance HDR; other formats are refused before any decoder runs): the fuzzer's first byte
+# picks the extension (its kExtensions order), the rest is the file.
+seed() {  # index name extension oiiotool-arguments...
+  local index=$1 name=$2 ext=$3
+  shift 3
+  oiiotool "$@" -o "$BUILD/seeds/s.$ext" 2>/dev/null || { echo "texfilter: fuzz: cannot write the $name seed" >&2; exit 1; }
+  { printf "\\x$(printf %02x "$index")"; cat "$BUILD/seeds/s.$ext"; } >"$BUILD/seeds/image/$name"
 }
-seed 0 png --pattern checker 8x8 4 -d uint8
-seed 1 exr --pattern checker 8x8 4 -d half
-seed 2 tif --pattern checker 8x8 3 -d uint16
-seed 3 jpg --pattern checker 8x8 3
-seed 4 hdr --pattern checker 8x8 3
-seed 5 tga --pattern checker 8x8 4
-seed 6 bmp --pattern checker 8x8 3
-seed 9 pnm --pattern checker 8x8 3
+rm -f "$BUILD"/seeds/image/*
+seed 0 png-rgba8 png --pattern checker 8x8 4 -d uint8
+seed 0 png-grey16 png --pattern checker 8x8 1 -d uint16
+seed 0 png-rgb png --pattern checker 8x8 3 -d uint8 --attrib png:compressionLevel 9
+seed 1 exr-half exr --pattern checker 8x8 4 -d half
+seed 1 exr-float-tiled exr --pattern checker 8x8 3 -d float --tile 4 4 --compression zip
+seed 1 exr-piz exr --pattern checker 8x8 4 -d half --compression piz
+seed 2 tif-rgb16 tif --pattern checker 8x8 3 -d uint16
+seed 2 tif-tiled tif --pattern checker 8x8 4 -d uint8 --tile 16 16 --compression lzw
+seed 3 jpg-baseline jpg --pattern checker 8x8 3
+seed 3 jpg-progressive jpg --pattern checker 16x16 3 --attrib jpeg:progressive 1
+seed 3 jpg-grey jpg --pattern checker 8x8 1
+seed 4 hdr-rgb hdr --pattern checker 8x8 3
+seed 4 hdr-noise hdr --pattern noise 8x8 3
 if maketx "$BUILD/seeds/s.tif" -o "$BUILD/seeds/s.tx" >/dev/null 2>&1; then  # a multi-level TIFF
   { printf '\x02'; cat "$BUILD/seeds/s.tx"; } >"$BUILD/seeds/image/mip-tif"
+fi
+if maketx "$BUILD/seeds/s.exr" -o "$BUILD/seeds/s-mip.exr" >/dev/null 2>&1; then  # a multi-level EXR
+  { printf '\x01'; cat "$BUILD/seeds/s-mip.exr"; } >"$BUILD/seeds/image/mip-exr"
 fi
 
 SUPP="suppressions=$(pwd)/fuzz/lsan.supp"

@@ -21,6 +21,7 @@
 #include "cli/watch_command.h"
 #include "core/errors.h"
 #include "core/output_error.h"
+#include "core/stop_request.h"
 #include "core/temporary_files.h"
 #include "eval/run_info.h"
 
@@ -132,6 +133,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("view")) return view();
     if (app.got_subcommand("schema")) return schema();
     return render();
+  } catch (const StopRequested&) {  // SIGINT/SIGTERM under watch or view: long work abandoned
+    return kExitOk;
   } catch (const InputError& e) {
     std::cerr << "texfilter: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,4 +1,4 @@
-// A flag set from the signal handler.
+// The handlers that set core/stop_request.h's flag.
 #include "cli/stop_signal.h"
 
 #include <csignal>
@@ -6,8 +6,7 @@
 namespace tf {
 
 namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void onStopSignal(int) { g_stop = 1; }
+void onStopSignal(int) { requestStop(); }
 }  // namespace
 
 void installStopSignalHandlers() {
@@ -18,7 +17,5 @@ void installStopSignalHandlers() {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
-
-bool stopRequested() { return g_stop != 0; }
 
 }  // namespace tf

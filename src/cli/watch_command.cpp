@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "cli/number_checks.h"
@@ -57,6 +58,9 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 int run(const WatchArgs& args, const GlobalOptions& global) {
   using clock = std::chrono::steady_clock;
   ensureWritableDirectory(args.output_dir);
+  // From the start: a stop during the first render (a long simulation) ends it between GPU
+  // submissions too (StopRequested; main exits 0).
+  installStopSignalHandlers();
   Device device(global.deviceOptions());
   ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
   ReloadOptions options;
@@ -73,7 +77,6 @@ int run(const WatchArgs& args, const GlobalOptions& global) {
             << controller.scene().name << " into " << args.output_dir << " in " << millisecondsSince(start)
             << " ms; watching " << shaders.shaderDir().string() << " and " << args.scene << std::endl;
 
-  installStopSignalHandlers();
   const auto watch_start = clock::now();
   const auto limit = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(args.timeout_s));
   // The loop looks at --timeout between reloads; a reload that takes longer (a long simulation,
@@ -112,7 +115,12 @@ int run(const WatchArgs& args, const GlobalOptions& global) {
       if (left <= clock::duration::zero()) break;
       wait = std::min(wait, std::chrono::duration_cast<std::chrono::milliseconds>(left) + std::chrono::milliseconds(1));
     }
-    auto report = controller.poll(wait);
+    std::optional<ReloadReport> report;
+    try {
+      report = controller.poll(wait);
+    } catch (const StopRequested&) {  // SIGINT/SIGTERM in the middle of a reload's GPU work
+      break;
+    }
     if (!report) continue;
     ++reloads;
     if (report->ok) {
@@ -126,6 +134,8 @@ int run(const WatchArgs& args, const GlobalOptions& global) {
       } catch (const OutputError& e) {  // a full disk: the images of the last good write stay
         report->ok = false;
         report->error = std::string(e.what()) + "\n";
+      } catch (const StopRequested&) {
+        break;
       }
       report->milliseconds += millisecondsSince(render_start);
     }

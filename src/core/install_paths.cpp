@@ -8,6 +8,9 @@
 #ifndef TEXFILTER_DATA_FROM_BINDIR
 #define TEXFILTER_DATA_FROM_BINDIR "../share/texfilter"
 #endif
+#ifndef TEXFILTER_DECODER_FROM_BINDIR
+#define TEXFILTER_DECODER_FROM_BINDIR "../libexec/texfilter/texfilter-decode"
+#endif
 
 namespace tf {
 
@@ -22,7 +25,7 @@ fs::path executableDir() {
   return exe.parent_path();
 }
 
-// The marker holds `key=value` lines (shaders, spirv, tools); '#' starts a comment.
+// The marker holds `key=value` lines (shaders, spirv, tools, decoder); '#' starts a comment.
 DataPaths readMarker(const fs::path& marker) {
   std::ifstream in(marker);
   if (!in) throw InputError(marker.string() + ": cannot read the build tree's path file");
@@ -35,6 +38,7 @@ DataPaths readMarker(const fs::path& marker) {
     if (key == "shaders") paths.shaders = value;
     else if (key == "spirv") paths.spirv = value;
     else if (key == "tools") paths.tools = value;
+    else if (key == "decoder") paths.decoder = value;
     else throw InputError(marker.string() + ": unknown key '" + key + "'");
   }
   if (paths.shaders.empty() || paths.tools.empty())
@@ -58,6 +62,7 @@ DataPaths findDataPaths(const fs::path& exe_dir) {
   paths.shaders = share / "shaders";
   paths.spirv = share / "spirv";
   paths.tools = share / "tools";
+  paths.decoder = (exe_dir / TEXFILTER_DECODER_FROM_BINDIR).lexically_normal();
   paths.origin = "the installed files (" + share.string() + ")";
   return paths;
 }

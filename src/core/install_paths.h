@@ -2,7 +2,8 @@
 // compiled, the plotting scripts), found from the program's own location so that an installed
 // copy runs from anywhere: next to a build tree's executable a marker file the build writes
 // (kBuildTreeMarker) names the source and build folders; otherwise the installed layout
-// <prefix>/bin/texfilter -> <prefix>/share/texfilter/{shaders,spirv,tools} is used. An installed
+// <prefix>/bin/texfilter -> <prefix>/share/texfilter/{shaders,spirv,tools} and
+// <prefix>/libexec/texfilter/texfilter-decode is used. An installed
 // copy has no marker, so it never reads the source tree, even when that still exists.
 #pragma once
 
@@ -15,6 +16,7 @@ struct DataPaths {
   std::filesystem::path shaders;  // GLSL sources (--shader-dir overrides it)
   std::filesystem::path spirv;    // SPIR-V compiled by the build, <shader>.spv (may be missing)
   std::filesystem::path tools;    // the plotting scripts
+  std::filesystem::path decoder;  // the texture decoder program (texture/decoder_process.h)
   std::string origin;             // how they were found, for messages
 };
 

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/progress_bar.h"
+#include "core/stop_request.h"
 #include "reference_types.h"
 
 namespace tf {
@@ -68,6 +69,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   auto start = std::chrono::steady_clock::now();
   for (uint32_t pass = 0; pass < REFERENCE_PASSES; ++pass)
     for (uint32_t band = 0; band < bands; ++band) {
+      throwIfStopRequested();  // a draw per band: SIGINT/SIGTERM under watch/view ends it here
       RenderedImage img = renderer.renderShader(kReferenceShader, 0, {pass | band << 2, bands, packed});
       for (size_t p = 0; p < pixels; ++p) {
         if (!mask[p]) continue;

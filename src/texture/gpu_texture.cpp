@@ -195,8 +195,9 @@ GpuTexture buildTexture(const Device& device, ShaderLibrary& shaders, const Text
     texels = Buffer(device, texelCount(texture.extent) * bytesPerTexel(texture.format),
                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false);
   ProceduralJob job;
+  prepareProceduralTexture(device, shaders, desc, job);
   auto fill = [&](VkCommandBuffer cmd) {
-    job = recordProceduralTexture(cmd, device, shaders, desc, padded ? texels : chain);
+    recordProceduralTexture(cmd, device, shaders, desc, padded ? texels : chain, job);
     if (!padded) return;
     bufferBarrier(cmd, texels.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);

@@ -11,7 +11,6 @@
 #include <map>
 #include <vector>
 
-#include "scene/scene.h"  // kMaxImageSize
 
 namespace tf {
 
@@ -280,25 +279,6 @@ std::optional<std::string> tiffProblem(std::ifstream& in, uint64_t file_size, bo
   return std::nullopt;
 }
 
-// A GIF file's logical screen (GIF89a specification, section 18): OpenImageIO 2.4's GIF reader
-// allocates a canvas of width x height x 4 bytes inside ImageInput::open, before a pixel is read
-// and in int arithmetic: a 26-byte GIF stating 65535x65535 threw std::length_error
-// ("vector::_M_default_append") out of open(), and 16384x16384 allocates 1 GiB for a file of a
-// few bytes. A screen of no pixels, or wider or higher than a texture may be, is refused here.
-std::optional<std::string> gifProblem(std::ifstream& in) {
-  unsigned char screen[4];
-  in.seekg(6);
-  if (!in.read(reinterpret_cast<char*>(screen), 4)) return std::nullopt;  // the library will say so
-  const uint32_t width = uint32_t(screen[0]) | uint32_t(screen[1]) << 8;
-  const uint32_t height = uint32_t(screen[2]) | uint32_t(screen[3]) << 8;
-  const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  if (width == 0 || height == 0) return "not a valid GIF file: its logical screen is " + size + " (no pixels)";
-  if (width > kMaxImageSize || height > kMaxImageSize)
-    return "GIF logical screen " + size + " is larger than the " + std::to_string(kMaxImageSize) +
-           " texels per axis a texture may have";
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::optional<std::string> headerSizeProblem(const std::filesystem::path& path) {
@@ -316,7 +296,6 @@ std::optional<std::string> headerSizeProblem(const std::filesystem::path& path) 
     const int version = little ? uint8_t(start[2]) | uint8_t(start[3]) << 8 : uint8_t(start[2]) << 8 | uint8_t(start[3]);
     if (version == 42 || version == 43) return tiffProblem(in, file_size, big, version == 43);
   }
-  if (std::memcmp(start, "GIF8", 4) == 0) return gifProblem(in);
   if (uint8_t(start[0]) == 0xFF && uint8_t(start[1]) == 0xD8) {  // JPEG start of image
     in.seekg(2);
     return jpegProblem(in, file_size);

@@ -8,9 +8,8 @@
 // runs past the end of the file or disagrees with its value. It also walks a JPEG file's markers
 // to its end-of-image marker, and a TIFF file's strips and tiles against its size: libjpeg 6.2
 // fills a JPEG cut short with grey with only a warning, libtiff fails on a strip past the end,
-// and OpenImageIO 2.4 reports success for both. A GIF's logical screen is checked for a size of
-// no pixels or above kMaxImageSize (OpenImageIO allocates it while opening the file). Everything
-// else is left to the libraries.
+// and OpenImageIO 2.4 reports success for both. Everything else is left to the libraries (GIF
+// and the other formats are refused before this, texture/image_formats.h).
 #pragma once
 
 #include <filesystem>
@@ -19,7 +18,7 @@
 
 namespace tf {
 
-// For a file that starts with the OpenEXR, PNG, JPEG, TIFF or GIF signature: what is wrong with the
+// For a file that starts with the OpenEXR, PNG, JPEG or TIFF signature: what is wrong with the
 // sizes its structure states, as "not a valid <format> file: ...". std::nullopt for other files
 // and for sizes that fit.
 std::optional<std::string> headerSizeProblem(const std::filesystem::path& path);

@@ -1,5 +1,7 @@
-// Reads an image file (PNG, JPEG, EXR, TIFF, HDR, ... through OpenImageIO) into RGBA texels of
-// the closest device format: 8-bit, 16-bit, half or float.
+// Reads an image file (PNG, JPEG, OpenEXR, TIFF or Radiance HDR, image_formats.h; through
+// OpenImageIO) into RGBA texels of the closest device format: 8-bit, 16-bit, half or float. The
+// decoding runs in the texture decoder program, a child process with memory and time limits
+// (decoder_process.h): a decoder that crashes, hangs or allocates without end is an InputError.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +22,9 @@ struct TexelImage {
   std::vector<uint8_t> bytes;  // tightly packed RGBA rows
 };
 
-// Throws InputError "<path>: <field>: ..." when the file is missing, corrupt, truncated, or
-// larger than max_dimension on an axis (checked from the header, before any pixel is read).
+// Throws InputError "<path>: <field>: ..." when the file is missing, not of an accepted format,
+// corrupt, truncated, larger than max_dimension on an axis (checked from the header, before any
+// pixel is read), or its decoder crashed or ran past its limits.
 // `format` (when given) converts the pixels to that format instead of the file's own.
 TexelImage loadImageFile(const std::filesystem::path& path, uint32_t max_dimension, const std::string& field,
                          std::optional<TexelFormat> format = std::nullopt);

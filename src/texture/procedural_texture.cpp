@@ -39,12 +39,16 @@ gpu::ProceduralPush proceduralPush(const TextureDesc& desc) {
   return push;
 }
 
-ProceduralJob recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
-                                      const TextureDesc& desc, const Buffer& texels) {
-  ProceduralJob job;
+void prepareProceduralTexture(const Device& device, ShaderLibrary& shaders, const TextureDesc& desc,
+                              ProceduralJob& job) {
+  if (desc.procedural.pattern == ProceduralPattern::ReactionDiffusion) simulateReactionDiffusion(device, shaders, desc, job);
+}
+
+void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
+                             const TextureDesc& desc, const Buffer& texels, ProceduralJob& job) {
   if (desc.procedural.pattern == ProceduralPattern::ReactionDiffusion) {
-    recordReactionDiffusion(cmd, device, shaders, desc, texels, job);
-    return job;
+    recordReactionDiffusionColor(cmd, desc, texels, job);
+    return;
   }
   PipelineLayoutDesc layout;
   layout.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
@@ -69,7 +73,6 @@ ProceduralJob recordProceduralTexture(VkCommandBuffer cmd, const Device& device,
   job.pipeline.pushConstants(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, groupCount(desc.size[0], PROCEDURAL_GROUP_SIZE), groupCount(desc.size[1], PROCEDURAL_GROUP_SIZE),
                 desc.size[2]);
-  return job;
-}
+  }
 
 }  // namespace tf

@@ -24,8 +24,14 @@ struct ProceduralJob {
   Buffer state[2];
 };
 
-// Records the dispatch that fills `texels` (size >= texel count * bytes per texel).
-ProceduralJob recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
-                                      const TextureDesc& desc, const Buffer& texels);
+// Work a pattern needs before its dispatch is recorded: a reaction_diffusion simulation runs on
+// the device here, in bounded submissions (throws StopRequested between them on a stop request).
+void prepareProceduralTexture(const Device& device, ShaderLibrary& shaders, const TextureDesc& desc,
+                              ProceduralJob& job);
+
+// Records the dispatch that fills `texels` (size >= texel count * bytes per texel); `job` is the
+// one prepareProceduralTexture filled.
+void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
+                             const TextureDesc& desc, const Buffer& texels, ProceduralJob& job);
 
 }  // namespace tf

@@ -1,4 +1,4 @@
-// Gray-Scott reaction-diffusion: host initial state, device steps, and the CPU twin.
+// Gray-Scott reaction-diffusion: host initial state, device steps (in bounded submissions), and the CPU twin.
 #include "texture/reaction_diffusion.h"
 
 #include <algorithm>
@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/errors.h"
+#include "core/stop_request.h"
 #include "texture/procedural_hash.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
@@ -92,8 +93,13 @@ gpu::ReactionDiffusionPush reactionDiffusionPush(const TextureDesc& desc) {
   return push;
 }
 
-void recordReactionDiffusion(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
-                             const TextureDesc& desc, const Buffer& texels, ProceduralJob& job) {
+int reactionDiffusionStepsPerSubmit(const TextureDesc& desc) {
+  const uint64_t cells = std::max<uint64_t>(1, uint64_t(desc.size[0]) * desc.size[1]);
+  return int(std::clamp<uint64_t>(kReactionDiffusionCellStepsPerSubmit / cells, 1, 1u << 20));
+}
+
+void simulateReactionDiffusion(const Device& device, ShaderLibrary& shaders, const TextureDesc& desc,
+                               ProceduralJob& job) {
   const VkDeviceSize state_bytes = VkDeviceSize(desc.size[0]) * desc.size[1] * sizeof(glm::vec2);
   if (state_bytes > device.properties().limits.maxStorageBufferRange)
     throw InputError("textures." + desc.name + ".size: the reaction-diffusion state (" + std::to_string(state_bytes) +
@@ -118,19 +124,43 @@ void recordReactionDiffusion(VkCommandBuffer cmd, const Device& device, ShaderLi
   VkDescriptorBufferInfo state_info[2] = {{job.state[0].handle(), 0, VK_WHOLE_SIZE},
                                           {job.state[1].handle(), 0, VK_WHOLE_SIZE}};
   const int steps = desc.procedural.reaction_diffusion.steps;
-  job.step_pipeline.bind(cmd);
-  job.step_pipeline.pushConstants(cmd, &push, sizeof(push));
-  for (int i = 0; i < steps; ++i) {
-    job.step_pipeline.pushDescriptors(cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[i % 2]),
-                                            writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[(i + 1) % 2])});
-    vkCmdDispatch(cmd, groups_x, groups_y, 1);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  const int chunk = reactionDiffusionStepsPerSubmit(desc);
+  for (int first = 0; first < steps; first += chunk) {
+    throwIfStopRequested();
+    const int last = std::min(steps, first + chunk);
+    device.submitAndWait([&](VkCommandBuffer cmd) {
+      // The previous chunk's writes (an earlier submission) before this chunk's reads.
+      memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+      job.step_pipeline.bind(cmd);
+      job.step_pipeline.pushConstants(cmd, &push, sizeof(push));
+      for (int i = first; i < last; ++i) {
+        job.step_pipeline.pushDescriptors(cmd,
+                                          {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[i % 2]),
+                                           writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[(i + 1) % 2])});
+        vkCmdDispatch(cmd, groups_x, groups_y, 1);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+      }
+    });
   }
+  throwIfStopRequested();
+}
+
+void recordReactionDiffusionColor(VkCommandBuffer cmd, const TextureDesc& desc, const Buffer& texels,
+                                  ProceduralJob& job) {
+  const gpu::ReactionDiffusionPush push = reactionDiffusionPush(desc);
+  const uint32_t groups_x = groupCount(desc.size[0], RD_GROUP_SIZE), groups_y = groupCount(desc.size[1], RD_GROUP_SIZE);
+  const int steps = desc.procedural.reaction_diffusion.steps;
+  VkDescriptorBufferInfo state_info{job.state[steps % 2].handle(), 0, VK_WHOLE_SIZE};
   VkDescriptorBufferInfo texel_info{texels.handle(), 0, VK_WHOLE_SIZE};
+  // The simulation's last writes (earlier submissions) before the colour pass reads them.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   job.pipeline.bind(cmd);
-  job.pipeline.pushDescriptors(cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[steps % 2]),
+  job.pipeline.pushDescriptors(cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info),
                                      writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &texel_info)});
   job.pipeline.pushConstants(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, groups_x, groups_y, 1);

@@ -5,6 +5,7 @@
 // The CPU twin (same formulas in float) is here too, for the tests.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -29,9 +30,20 @@ std::vector<glm::dvec4> reactionDiffusionReference(const TextureDesc& desc);
 
 gpu::ReactionDiffusionPush reactionDiffusionPush(const TextureDesc& desc);
 
-// Records the simulation and the colour pass that fills `texels`; `job` keeps the pipelines
-// and state buffers alive until the command buffer has run.
-void recordReactionDiffusion(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
-                             const TextureDesc& desc, const Buffer& texels, ProceduralJob& job);
+// Steps a simulation takes per submission: about kReactionDiffusionCellStepsPerSubmit cell
+// updates (at least one step), a fraction of a second on lavapipe, so a stop request
+// (core/stop_request.h) is seen between submissions within about a second.
+inline constexpr uint64_t kReactionDiffusionCellStepsPerSubmit = uint64_t(1) << 23;
+int reactionDiffusionStepsPerSubmit(const TextureDesc& desc);
+
+// Runs the simulation on the device into `job`'s state buffers (made here, with the pipelines),
+// submitting the steps in chunks of reactionDiffusionStepsPerSubmit and waiting for each; throws
+// StopRequested between chunks once a stop was requested.
+void simulateReactionDiffusion(const Device& device, ShaderLibrary& shaders, const TextureDesc& desc,
+                               ProceduralJob& job);
+
+// Records the colour pass that fills `texels` from the state simulateReactionDiffusion left in `job`.
+void recordReactionDiffusionColor(VkCommandBuffer cmd, const TextureDesc& desc, const Buffer& texels,
+                                  ProceduralJob& job);
 
 }  // namespace tf

@@ -1,0 +1,47 @@
+// Runs the texture decoder program (src/decoder/main.cpp) as a child process and takes its
+// answer: fork, limits (address space, CPU time), exec, the pixels back through a pipe, checked
+// against what the header said. A decoder that crashes, runs past the time limit or exceeds the
+// memory limit becomes an InputError naming the file ("texture decoder crashed (SIGSEGV)", "took
+// longer than 120 s", "exceeded 2048 MB"), never a crash or hang of texfilter.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "texture/image_file.h"
+
+namespace tf {
+
+// The limits of one decode. Defaults: kDefaultDecodeSeconds of wall-clock time (CPU time: twice
+// that) and, for memory, decoder_protocol.h's decoderMemoryLimitMB of the size the header states
+// (1024 MB plus 4x the decoded image) under a ceiling of that for the largest image max_dimension
+// allows. TEXFILTER_DECODE_TIMEOUT_S and TEXFILTER_DECODE_MEMORY_MB (positive integers) override
+// them (the memory one is then the ceiling and the limit).
+inline constexpr uint32_t kDefaultDecodeSeconds = 120;
+struct DecoderLimits {
+  uint32_t seconds = kDefaultDecodeSeconds;
+  uint64_t memory_mb = 0;  // 0: from the header, as above
+};
+DecoderLimits decoderLimitsFromEnvironment();
+
+enum class DecodeRequest { Header, Image, Levels };
+
+struct DecodeAnswer {
+  ImageFileHeader header;
+  std::vector<TexelImage> levels;  // empty for DecodeRequest::Header
+};
+
+// The program: TEXFILTER_IMAGE_DECODER when set, else the one next to the executable (a build
+// tree's marker, install_paths.h, or the installed libexec/texfilter/texfilter-decode).
+std::filesystem::path textureDecoderProgram();
+
+// Throws InputError "<path>: <field>: ..." for a bad file (the program's own message) or a
+// decoder that failed as above; StopRequested when a stop was requested while it ran.
+DecodeAnswer runTextureDecoder(DecodeRequest request, const std::filesystem::path& path, uint32_t max_dimension,
+                               const std::string& field, std::optional<TexelFormat> format,
+                               const DecoderLimits& limits = decoderLimitsFromEnvironment());
+
+}  // namespace tf
