@@ -430,6 +430,36 @@ TEST_F(WatchTest, TimeoutHoldsWhileAReloadIsStillRunning) {
       << child.output();
 }
 
+// SIGTERM while a long reaction-diffusion simulation runs (2048x2048, 1000 steps: more than 100 s
+// on lavapipe here): the steps go to the device in chunks of a fraction of a second and the stop
+// flag is looked at between them, so watch ends (exit 0, as documented) within a few seconds
+// instead of after the whole simulation; no image or hidden temporary is left. Once during the
+// first render, once during a reload. The bound (10 s) is generous; the simulation takes far longer.
+TEST_F(WatchTest, SigtermStopsALongSimulationWithinSeconds) {
+  const std::string long_texture = R"("pattern": "reaction_diffusion", "size": [2048, 2048],
+                                      "reaction_diffusion": {"steps": 1000},)";
+  const std::string quick_scene = readText(scene_);
+  writeByRename(scene_, replaced(quick_scene, R"("pattern": "checkerboard", "size": [64, 64],)", long_texture));
+  {
+    std::vector<std::string> argv = {TEXFILTER_CLI, "watch", scene_.string(), "-o", (dir_ / "first").string(),
+                                     "--shader-dir", (dir_ / "shaders").string()};
+    ChildProcess child(argv, {"TEXFILTER_VALIDATE=1"});
+    ::poll(nullptr, 0, 3000);  // into the simulation (the handlers are installed at once)
+    ASSERT_TRUE(child.running()) << child.output();
+    EXPECT_EQ(child.terminate(10s), 0) << child.output();
+    EXPECT_TRUE(!fs::exists(dir_ / "first") || fs::is_empty(dir_ / "first")) << "files left in the output folder";
+  }
+  writeByRename(scene_, quick_scene);
+  auto child = startWatch();
+  writeByRename(scene_, replaced(quick_scene, R"("pattern": "checkerboard", "size": [64, 64],)", long_texture));
+  ::poll(nullptr, 0, 3000);  // the change is seen within 250 ms; the reload is then in the simulation
+  ASSERT_TRUE(child->running()) << child->output();
+  EXPECT_EQ(child->terminate(10s), 0) << child->output();
+  EXPECT_NE(child->output().find("watch: stopped after 0 reloads"), std::string::npos) << child->output();
+  for (const auto& entry : fs::directory_iterator(dir_ / "out"))
+    EXPECT_EQ(entry.path().filename().string().rfind('.', 0), std::string::npos) << "a hidden temporary: " << entry.path();
+}
+
 TEST_F(WatchTest, MaxReloadsAndTimeoutBoundTheRun) {
   auto bounded = runCli("watch '" + scene_.string() + "' -o '" + (dir_ / "out").string() + "' --timeout 0.5");
   EXPECT_EQ(bounded.exit_code, 0) << bounded.output;

@@ -17,6 +17,7 @@ prefix=$(cd "$tmp/moved" && pwd -P)
 exe=$prefix/bin/texfilter
 data=$prefix/share/texfilter
 [[ -x $exe ]] || fail "no executable at $exe"
+[[ -x $prefix/libexec/texfilter/texfilter-decode ]] || fail "no texture decoder at $prefix/libexec/texfilter/texfilter-decode"
 [[ ! -e $prefix/bin/texfilter-paths.txt ]] || fail "the build tree's path marker was installed"
 for f in shaders/filters/trilinear.frag shaders/include/footprint.glsl spirv/filters/trilinear.frag.spv \
          spirv/shader-files.txt scene.schema.json tools/plot_error_vs_time.py \
@@ -37,6 +38,13 @@ grep -qF "shader filters/hardware.frag: prebuilt SPIR-V ($data/spirv)" render.lo
 for mode in hw-nearest hw-bilinear hw-trilinear hw-aniso-16; do
   [[ -s rendered/default-$mode.png ]] || { cat render.log; fail "render wrote no rendered/default-$mode.png"; }
 done
+# An image texture (one of those PNGs): decoded by the installed libexec/texfilter/texfilter-decode.
+cat >textured.json <<'EOF'
+{"image": {"width": 16, "height": 16}, "textures": {"t": {"type": "file", "path": "rendered/default-hw-nearest.png"}},
+ "objects": [{"shape": "quad", "texture": "t"}], "filters": ["hw-bilinear"]}
+EOF
+"$exe" render textured.json -o textured >textured.log 2>&1 || { cat textured.log; fail "render of an image texture failed"; }
+[[ -s textured/textured-hw-bilinear.png ]] || { cat textured.log; fail "no image from the image texture"; }
 
 "$exe" bench "$data/scenes/default.json" --size 32x24 --runs 1 --no-peer --filter hw-trilinear,trilinear \
   -o bench >bench.log 2>&1 || { cat bench.log; fail "bench failed"; }
