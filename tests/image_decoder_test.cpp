@@ -174,14 +174,16 @@ TEST_F(ImageDecoderTest, ADecoderThatHangsIsStoppedAtTheTimeLimit) {
   EXPECT_FALSE(fs::exists("/proc/" + pid.substr(0, pid.find('\n')) + "/cmdline")) << "the decoder is still running";
 }
 
-// The real decoder under TEXFILTER_DECODE_MEMORY_MB=512, given a Radiance HDR header stating
-// 8000x8000 (768 MB to read it as float RGB): its allocation fails, and that is one line, exit 2.
+// The real decoder under TEXFILTER_DECODE_MEMORY_MB=720, given a Radiance HDR header stating
+// 8000x8000 (768 MB to read it as float RGB, more than the whole limit): its allocation fails,
+// and that is one line, exit 2. (The program and OpenImageIO's libraries take about 550 MB of
+// address space before reading a byte, so the limit cannot be much smaller.)
 TEST_F(ImageDecoderTest, ADecoderOverItsMemoryLimitIsStopped) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer builds do not limit the decoder's address space";
 #endif
   dir_.write("big.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8000 +X 8000\n" + std::string(64, '\0'));
-  expectRefused(render("big.hdr", "TEXFILTER_DECODE_MEMORY_MB=512"), "big.hdr", "texture decoder exceeded 512 MB");
+  expectRefused(render("big.hdr", "TEXFILTER_DECODE_MEMORY_MB=720"), "big.hdr", "texture decoder exceeded 720 MB");
   // Without the override the limit follows the header (1024 MB + 4x the 1 GB image): the decoder
   // gets to read it and finds the file short.
   expectRefused(render("big.hdr"), "big.hdr", "cannot decode image (corrupt or truncated)");

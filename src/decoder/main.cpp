@@ -86,7 +86,11 @@ int decode(const std::string& mode, const std::string& path, const std::string& 
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// Everything is written with write(2), so nothing is buffered: the process ends with _exit,
+// without running the libraries' exit handlers (OpenBLAS, loaded with OpenImageIO's
+// dependencies, joined worker threads at exit that never started under the memory limit, and
+// hung there).
+int run(int argc, char** argv) {
   if (argc != 6) return kDecoderExitUsage;
   const std::string mode = argv[1];
   if (mode != "header" && mode != "image" && mode != "levels") return kDecoderExitUsage;
@@ -122,3 +126,5 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 }
+
+int main(int argc, char** argv) { ::_exit(run(argc, argv)); }

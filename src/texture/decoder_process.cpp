@@ -76,8 +76,8 @@ class RecordReader {
 };
 
 // The child: nothing but async-signal-safe calls between fork and exec.
-[[noreturn]] void execChild(const char* program, char* const argv[], int out_fd, pid_t parent, const rlimit& memory,
-                            const rlimit& cpu, bool limit_memory) {
+[[noreturn]] void execChild(const char* program, char* const argv[], char* const envp[], int out_fd, pid_t parent,
+                            const rlimit& memory, const rlimit& cpu, bool limit_memory) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // texfilter killed by a signal: the decoder goes too
   if (::getppid() != parent) ::_exit(127);
   ::dup2(out_fd, STDOUT_FILENO);
@@ -91,7 +91,7 @@ class RecordReader {
   sigset_t none;
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
-  ::execv(program, argv);
+  ::execve(program, argv, envp);
   ::_exit(127);
 }
 
@@ -142,6 +142,15 @@ DecodeAnswer runTextureDecoder(DecodeRequest request, const fs::path& path, uint
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // The environment, with the thread pools of the libraries OpenImageIO loads (OpenBLAS, OpenMP)
+  // at one thread: their workers' stacks and arenas would spend the address-space limit.
+  std::vector<std::string> env_strings = {"OPENBLAS_NUM_THREADS=1", "OMP_NUM_THREADS=1"};
+  for (char** e = environ; *e; ++e)
+    if (std::strncmp(*e, "OPENBLAS_NUM_THREADS=", 21) != 0 && std::strncmp(*e, "OMP_NUM_THREADS=", 16) != 0)
+      env_strings.push_back(*e);
+  std::vector<char*> envp;
+  for (std::string& e : env_strings) envp.push_back(e.data());
+  envp.push_back(nullptr);
 
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw InputError(where + "cannot start the texture decoder: pipe: " + std::strerror(errno));
@@ -153,7 +162,7 @@ DecodeAnswer runTextureDecoder(DecodeRequest request, const fs::path& path, uint
     ::close(fds[1]);
     throw InputError(where + "cannot start the texture decoder: fork: " + std::strerror(error));
   }
-  if (pid == 0) execChild(argv[0], argv.data(), fds[1], parent, memory, cpu, limit_memory);
+  if (pid == 0) execChild(argv[0], argv.data(), envp.data(), fds[1], parent, memory, cpu, limit_memory);
   ::close(fds[1]);
 
   // Ends the child (when still running) and collects its status, whatever way this returns.
@@ -249,7 +258,8 @@ DecodeAnswer runTextureDecoder(DecodeRequest request, const fs::path& path, uint
                      " MB (stopped; TEXFILTER_DECODE_MEMORY_MB sets the limit)");
   if (code == kExitBadInput && !error.empty()) throw InputError(error);
   if (code == 127 && !have_header && error.empty())
-    throw InputError(where + "cannot run the texture decoder " + program.string());
+    throw InputError(where + "cannot run the texture decoder " + program.string() +
+                     " (missing, or its libraries did not fit in its " + std::to_string(start_mb) + " MB)");
   if (code != 0 || !complete || !have_header)
     throw InputError(where + "texture decoder failed (exit status " + std::to_string(code) + ")");
   const size_t want = request == DecodeRequest::Header ? 0 : 1;
