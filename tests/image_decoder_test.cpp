@@ -14,6 +14,7 @@
 #include <random>
 
 #include "test_util.h"
+#include "core/errors.h"
 #include "texture/image_formats.h"
 
 namespace tf::test {
