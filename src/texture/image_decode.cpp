@@ -80,8 +80,8 @@ std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path, c
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    // A decoder that throws instead of reporting an error (header_size_guard.h keeps the GIF
-    // case that did away from here): one line naming the file, not an "internal error".
+    // A decoder that throws instead of reporting an error (OpenImageIO's GIF reader did, before
+    // GIF was refused): one line naming the file, not an "internal error".
     throw InputError(where + "cannot read image: the decoder failed (" + oneLine(e.what()) + ")");
   }
   if (!input) throw InputError(where + "cannot read image: " + oneLine(OIIO::geterror()));

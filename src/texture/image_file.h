@@ -44,7 +44,7 @@ uint64_t countNonFiniteTexels(const TexelImage& image);
 // Sets every NaN or Inf channel to 0 (a texture's `sanitize: true`); returns the texels changed.
 uint64_t replaceNonFiniteTexels(TexelImage& image);
 
-// Every MIP level the file stores (a multi-level TIFF/EXR as maketx writes, or DDS), level 0
+// Every MIP level the file stores (a multi-level TIFF/EXR as maketx writes), level 0
 // first; a plain image gives one level. Every level gets level 0's format. Throws InputError
 // naming the file when the levels do not form a chain: level k must be max(1, floor(w/2^k)) x
 // max(1, floor(h/2^k)), and there may be no more levels than a full chain down to 1x1 (fewer
