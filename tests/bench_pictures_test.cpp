@@ -368,7 +368,7 @@ TEST(BenchPlot, LabelsNeverOverlapAndOutliersAreMarkedOffScale) {
 ModeResult mode(const std::string& name, double time_ms, double rmse, uint64_t non_finite = 0) {
   ModeResult r;
   r.name = name;
-  r.family = "custom";
+  r.family = ModeFamily::Custom;
   r.gpu_ms = time_ms;
   r.metrics.rmse = rmse;
   r.metrics.non_finite = non_finite;

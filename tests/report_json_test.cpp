@@ -31,7 +31,7 @@ TEST(ReportJson, BenchWritesNonFiniteNumbersAsNull) {
   scene.scene = "s";
   ModeResult identical;
   identical.name = "hw-nearest";
-  identical.family = "hardware";
+  identical.family = ModeFamily::Hardware;
   identical.metrics.psnr = std::numeric_limits<double>::infinity();  // rmse 0
   identical.gpu_ms = 1.0;
   ModeResult broken = identical;

@@ -4,10 +4,10 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/command_context.h"
 #include "core/errors.h"
 #include "eval/bench_build.h"
 #include "eval/image_writer.h"
-#include "vk/shader_library.h"
 
 namespace tf {
 
@@ -20,15 +20,15 @@ struct BenchBuildArgs {
 
 int run(const BenchBuildArgs& args, const GlobalOptions& global) {
   ensureWritableDirectory(args.output_dir);
-  Device device(global.deviceOptions());
-  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
-  auto rows = runBuildBenchmark(device, shaders, args.options, &std::cerr);
-  checkValidationClean(device);
-  const std::string markdown = benchBuildMarkdown(rows, device.name(), args.options.runs);
+  CommandContext context(global);
+  auto rows = runBuildBenchmark(context.device(), context.shaders(), args.options, &std::cerr);
+  context.checkValidationClean();
+  const std::string markdown = benchBuildMarkdown(rows, context.device().name(), args.options.runs);
   std::cout << markdown;
   const std::filesystem::path dir(args.output_dir);
   writeTextAtomically(dir / "bench_build.md", markdown);
-  writeTextAtomically(dir / "bench_build.json", benchBuildJson(rows, device.name(), args.options.runs).dump(2) + "\n");
+  writeTextAtomically(dir / "bench_build.json",
+                      benchBuildJson(rows, context.device().name(), args.options.runs).dump(2) + "\n");
   std::cerr << "bench-build: wrote " << (dir / "bench_build.md").string() << " and " << (dir / "bench_build.json").string()
             << "\n";
   return kExitOk;

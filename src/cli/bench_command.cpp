@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/command_context.h"
 #include "cli/number_checks.h"
 #include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
@@ -24,7 +25,6 @@
 #include "eval/oiio_peer.h"
 #include "scene/filter_registry.h"
 #include "scene/scene_parser.h"
-#include "vk/shader_library.h"
 
 namespace tf {
 
@@ -79,8 +79,8 @@ std::string header(const Columns& w) {
 std::string row(const Columns& w, const SceneBench& s, const ModeResult& r) {
   char line[1024];
   std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10.3f %10.3f %9.5f %7.2f %8.4f %7llu  %s", w.scene,
-                s.scene.c_str(), w.mode, r.name.c_str(), r.family.c_str(), r.time_ms(), r.wall_ms, r.metrics.rmse,
-                r.metrics.psnr, r.metrics.max_abs, static_cast<unsigned long long>(r.metrics.non_finite),
+                s.scene.c_str(), w.mode, r.name.c_str(), modeFamilyName(r.family), r.time_ms(), r.wall_ms,
+                r.metrics.rmse, r.metrics.psnr, r.metrics.max_abs, static_cast<unsigned long long>(r.metrics.non_finite),
                 r.pass ? "pass" : "FAIL");
   return line;
 }
@@ -108,8 +108,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
       std::error_code ec;
       std::filesystem::remove(dir / "pictures" / (scene.name + suffix), ec);
     }
-  Device device(global.deviceOptions());
-  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
+  CommandContext context(global);
 
   BenchOptions options;
   options.runs = args.runs;
@@ -132,7 +131,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
       writeExrLinear(base + ".exr", w, h, rgba);
       if (args.images) writePngSrgb(base + ".png", w, h, rgba);
     };
-    SceneBench s = benchScene(device, shaders, scene, options);
+    SceneBench s = benchScene(context.device(), context.shaders(), scene, options);
     for (const auto& r : s.modes) std::cout << row(columns, s, r) << "\n";
     std::printf("%-*s reference: K >= %u (mean %.0f, max %.0f), K vs 4K RMSE %.6f, best RMSE %.5f: %s\n",
                 columns.scene, s.scene.c_str(), s.reference.min_axis * s.reference.min_axis, s.reference.mean_samples,
@@ -158,7 +157,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
     results.push_back(std::move(s));
   }
   BenchRunInfo info;
-  info.run = collectRunInfo(&device);
+  info.run = collectRunInfo(&context.device());
   info.runs = args.runs;
   info.peer_threads = options.peer_threads;
   info.error_budget = args.error_budget;
@@ -181,7 +180,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   std::cout << "\n";
   if (!plot_skipped.empty()) std::cout << "plot skipped: " << plot_skipped << "\n";
   if (!maps_skipped.empty()) std::cout << "error pictures skipped: " << maps_skipped << "\n";
-  checkValidationClean(device);
+  context.checkValidationClean();
   return all_pass ? kExitOk : kExitToleranceFailed;
 }
 

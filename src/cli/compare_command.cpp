@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/command_context.h"
 #include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
@@ -16,7 +17,6 @@
 #include "eval/image_writer.h"
 #include "eval/run_info.h"
 #include "scene/scene_parser.h"
-#include "vk/shader_library.h"
 
 namespace tf {
 
@@ -55,9 +55,8 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
   for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
   checkSceneNamesForOutput(scenes);  // images are DIR/<scene name>-<mode>: one set per scene
   ensureWritableDirectory(args.output_dir);
-  Device device(global.deviceOptions());
-  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
-  const RunInfo run_info = collectRunInfo(&device);
+  CommandContext context(global);
+  const RunInfo run_info = collectRunInfo(&context.device());
   nlohmann::ordered_json report_results = nlohmann::ordered_json::array();
   bool all_pass = true;
   Columns columns;
@@ -76,7 +75,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
       std::cout << scene.name << ": no listed filter mode has a hardware twin; nothing compared\n";
       continue;
     }
-    auto results = compareScene(device, shaders, scene, modes, [&](const ComparedImages& images) {
+    auto results = compareScene(context.device(), context.shaders(), scene, modes, [&](const ComparedImages& images) {
       auto base = std::filesystem::path(args.output_dir) / (scene.name + "-" + images.result.custom);
       writePngSrgb(base.string() + ".png", images.custom.width, images.custom.height, images.custom.rgba,
                    {scene.name, images.result.custom, run_info.device});
@@ -118,7 +117,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
         {"format_version", kReportFormatVersion}, {"run", runInfoJson(run_info)}, {"results", report_results}};
     writeTextAtomically(args.json, report.dump(2) + "\n");
   }
-  checkValidationClean(device);
+  context.checkValidationClean();
   return all_pass ? kExitOk : kExitToleranceFailed;
 }
 

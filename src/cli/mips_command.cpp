@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/command_context.h"
 #include "cli/output_file_check.h"
 #include "core/errors.h"
 #include "eval/mip_chain_writer.h"
@@ -13,7 +14,6 @@
 #include "texture/mip_chain.h"
 #include "texture/texel_format.h"
 #include "vk/image_readback.h"
-#include "vk/shader_library.h"
 
 namespace tf {
 
@@ -38,15 +38,14 @@ int run(const MipsArgs& args, const GlobalOptions& global) {
     throw InputError(args.output + ": -o: a mip chain is written as .tif or .exr, not '" +
                      output.extension().string() + "'");
   checkOutputFileFolder(output, "-o");
-  Device device(global.deviceOptions());
-  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
+  CommandContext context(global);
 
   HostTexture host;
   host.name = std::filesystem::path(args.image).filename().string();
   host.dimension = 2;
   host.color_space = args.linear ? ColorSpace::Linear : ColorSpace::Srgb;
   // Level 0 only: the chain is always built here, whatever levels the file stores.
-  host.levels.push_back(loadImageFile(args.image, maxTextureDimension(device, 2), "IMAGE"));
+  host.levels.push_back(loadImageFile(args.image, maxTextureDimension(context.device(), 2), "IMAGE"));
   const TexelFormat format = host.levels.front().format;
   const bool srgb = format == TexelFormat::Rgba8 && host.color_space == ColorSpace::Srgb;
 
@@ -54,13 +53,13 @@ int run(const MipsArgs& args, const GlobalOptions& global) {
   options.mip_chain = true;
   options.rebuild_mips = true;
   std::vector<BuildRecord> records;
-  GpuTexture texture = uploadTexture(device, shaders, host, options, &records);
+  GpuTexture texture = uploadTexture(context.device(), context.shaders(), host, options, &records);
   if (global.verbose)
     for (const auto& r : records)
       std::cerr << "built " << r.what << ": " << r.bytes << " bytes in " << r.milliseconds << " ms\n";
 
-  writeMipChainFile(output, readBackLevels(device, texture), host.color_space);
-  checkValidationClean(device);
+  writeMipChainFile(output, readBackLevels(context.device(), texture), host.color_space);
+  context.checkValidationClean();
 
   const MipChainMemory memory = mipChainMemory(texture.extent, texture.levels, format);
   std::cout << args.output << ": " << texture.levels << " levels, " << texture.extent.width << "x"

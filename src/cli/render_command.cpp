@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/command_context.h"
 #include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
@@ -13,7 +14,6 @@
 #include "eval/image_writer.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
-#include "vk/shader_library.h"
 
 namespace tf {
 
@@ -76,18 +76,17 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
   const std::filesystem::path sheet_path = contactSheetPath(args);
   if (!sheet_path.empty() && sheet_path.has_parent_path()) ensureWritableDirectory(sheet_path.parent_path());
   ContactSheet sheet;
-  Device device(global.deviceOptions());
-  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
-  if (global.verbose) shaders.setLog(&std::cerr);
+  CommandContext context(global);
+  if (global.verbose) context.shaders().setLog(&std::cerr);
   for (const auto& scene : scenes) {
     std::vector<FilterMode> modes = scene.filters;
-    SceneRenderer renderer(device, shaders, scene, modes, args.rebuild_mips);
+    SceneRenderer renderer(context.device(), context.shaders(), scene, modes, args.rebuild_mips);
     if (global.verbose) printBuildRecords(renderer.buildRecords(), scene);
     reportNonFiniteTexels(renderer.buildRecords(), scene);
     for (const auto& mode : modes) {
       RenderedImage image = renderer.render(mode);
       std::filesystem::path base = std::filesystem::path(args.output_dir) / (scene.name + "-" + mode.name);
-      const ImageTags tags{scene.name, mode.name, device.name()};
+      const ImageTags tags{scene.name, mode.name, context.device().name()};
       writePngSrgb(base.string() + ".png", image.width, image.height, image.rgba, tags);
       std::cout << base.string() << ".png\n";
       if (!sheet_path.empty()) sheet.add(scene.name, scene.description, mode.name, image);
@@ -109,7 +108,7 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
     if (!sheet.write(sheet_path, &warning)) std::cerr << "texfilter: contact sheet: " << warning << "\n";
     std::cout << sheet_path.string() << "\n";
   }
-  checkValidationClean(device);
+  context.checkValidationClean();
   return kExitOk;
 }
 

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/command_context.h"
 #include "cli/output_file_check.h"
 #include "core/errors.h"
 #include "eval/image_writer.h"
@@ -13,7 +14,6 @@
 #include "texture/sat_builder.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
-#include "vk/shader_library.h"
 
 namespace tf {
 
@@ -36,10 +36,6 @@ struct AccuracyArgs {
   uint32_t boxes = 256;
   int time = 3;
 };
-
-ShaderLibrary makeShaders(const GlobalOptions& global) {
-  return ShaderLibrary(global.shader_dir.empty() ? defaultShaderDir() : fs::path(global.shader_dir));
-}
 
 // Writes the table as a (W+1) x (H+1) float RGBA EXR (write-then-rename).
 void writeSatExr(const fs::path& path, const SatTable& table, const std::vector<double>& entries, bool raw) {
@@ -73,13 +69,13 @@ int runSat(const SatArgs& args, const GlobalOptions& global) {
   if (!args.output.empty() && output.extension() != ".exr")
     throw InputError(args.output + ": -o: the table is written as .exr, not '" + output.extension().string() + "'");
   if (!args.output.empty()) checkOutputFileFolder(output, "-o");
-  Device device(global.deviceOptions());
-  ShaderLibrary shaders = makeShaders(global);
-  SatPipelines pipelines(device, shaders);
+  CommandContext context(global);
+  SatPipelines pipelines(context.device(), context.shaders());
 
-  TexelImage image = loadImageFile(args.image, maxTextureDimension(device, 2), "IMAGE");
+  TexelImage image = loadImageFile(args.image, maxTextureDimension(context.device(), 2), "IMAGE");
   const ColorSpace color_space = args.linear ? ColorSpace::Linear : ColorSpace::Srgb;
-  GpuTexture texture = uploadSatSourceImage(device, image, color_space, fs::path(args.image).filename().string());
+  GpuTexture texture =
+      uploadSatSourceImage(context.device(), image, color_space, fs::path(args.image).filename().string());
   image.bytes = {};
   SatBuildOptions options;
   options.encoding = encoding;
@@ -93,7 +89,7 @@ int runSat(const SatArgs& args, const GlobalOptions& global) {
     std::cout << "offsets (per-channel mean): " << table.offsets.r << " " << table.offsets.g << " " << table.offsets.b
               << " " << table.offsets.a << "\n";
   if (!args.output.empty()) {
-    writeSatExr(output, table, readSatEntries(device, table), args.raw);
+    writeSatExr(output, table, readSatEntries(context.device(), table), args.raw);
     std::cout << args.output << "\n";
   } else {
     std::cout << "wrote nothing (-o FILE.exr writes the table)\n";
@@ -102,7 +98,7 @@ int runSat(const SatArgs& args, const GlobalOptions& global) {
     SatTiming t = timeSatBuild(pipelines, texture, table.encoding, args.time);
     std::cout << formatSatTimingTable({t});
   }
-  checkValidationClean(device);
+  context.checkValidationClean();
   return kExitOk;
 }
 
@@ -112,9 +108,8 @@ int runAccuracy(const AccuracyArgs& args, const GlobalOptions& global) {
     cases = satAccuracyCases();
   else
     for (const auto& name : args.cases) cases.push_back(satAccuracyCase(name));
-  Device device(global.deviceOptions());
-  ShaderLibrary shaders = makeShaders(global);
-  SatPipelines pipelines(device, shaders);
+  CommandContext context(global);
+  SatPipelines pipelines(context.device(), context.shaders());
 
   std::vector<SatAccuracyRow> integer_rows, float_rows;
   bool ok = true;
@@ -141,14 +136,15 @@ int runAccuracy(const AccuracyArgs& args, const GlobalOptions& global) {
     for (const char* name : {"random-u8", "random-u16", "hdr"}) {
       const SatAccuracyCase& c = satAccuracyCase(name);
       TexelImage image = c.make();
-      GpuTexture texture = uploadSatSourceImage(device, image, c.color_space, c.name);
+      GpuTexture texture = uploadSatSourceImage(context.device(), image, c.color_space, c.name);
       image.bytes = {};
       for (SatEncoding e : satAccuracyEncodings(c)) timings.push_back(timeSatBuild(pipelines, texture, e, args.time));
     }
-    std::cout << "\n## Build time on " << device.name() << " (GPU timestamps, median of " << args.time << ")\n\n"
+    std::cout << "\n## Build time on " << context.device().name() << " (GPU timestamps, median of " << args.time
+              << ")\n\n"
               << formatSatTimingTable(timings);
   }
-  checkValidationClean(device);
+  context.checkValidationClean();
   return ok ? kExitOk : kExitToleranceFailed;
 }
 

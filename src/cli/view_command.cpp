@@ -3,12 +3,12 @@
 
 #include <memory>
 
+#include "cli/command_context.h"
 #include "cli/number_checks.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "scene/scene_parser.h"
 #include "view/viewer.h"
-#include "vk/shader_compiler.h"
 
 namespace tf {
 
@@ -38,8 +38,7 @@ int run(const ViewArgs& args, const GlobalOptions& global) {
   for (const auto& name : args.keys) options.keys.push_back(viewerKeyByName(name));
   options.screenshot_dir = args.screenshot_dir;
   options.diff_gain = args.diff_gain;
-  Viewer viewer(options, global.deviceOptions(),
-                global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
+  Viewer viewer(options, global.deviceOptions(), shaderDirOf(global));
   viewer.run();
   checkValidationClean(viewer.device());
   return kExitOk;

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "cli/command_context.h"
 #include "cli/number_checks.h"
 #include "cli/scene_overrides.h"
 #include "cli/stop_signal.h"
@@ -19,7 +20,6 @@
 #include "eval/image_writer.h"
 #include "reload/reload_controller.h"
 #include "scene/scene_parser.h"
-#include "vk/shader_library.h"
 
 namespace tf {
 
@@ -57,8 +57,7 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 int run(const WatchArgs& args, const GlobalOptions& global) {
   using clock = std::chrono::steady_clock;
   ensureWritableDirectory(args.output_dir);
-  Device device(global.deviceOptions());
-  ShaderLibrary shaders(global.shader_dir.empty() ? defaultShaderDir() : std::filesystem::path(global.shader_dir));
+  CommandContext context(global);
   ReloadOptions options;
   options.scene_file = args.scene;
   SceneOverrides overrides = args.overrides;
@@ -67,11 +66,11 @@ int run(const WatchArgs& args, const GlobalOptions& global) {
   };
   options.rebuild_mips = args.rebuild_mips;
   auto start = clock::now();
-  ReloadController controller(device, shaders, options);
+  ReloadController controller(context.device(), context.shaders(), options);
   size_t images = renderAll(controller, args.output_dir);
   std::cout << std::fixed << std::setprecision(1) << "watch: wrote " << images << " images of "
             << controller.scene().name << " into " << args.output_dir << " in " << millisecondsSince(start)
-            << " ms; watching " << shaders.shaderDir().string() << " and " << args.scene << std::endl;
+            << " ms; watching " << context.shaders().shaderDir().string() << " and " << args.scene << std::endl;
 
   installStopSignalHandlers();
   const auto watch_start = clock::now();
@@ -133,7 +132,7 @@ int run(const WatchArgs& args, const GlobalOptions& global) {
   }
   stop_watchdog();
   std::cout << "watch: stopped after " << reloads << " reloads" << std::endl;
-  checkValidationClean(device);
+  context.checkValidationClean();
   return kExitOk;
 }
 

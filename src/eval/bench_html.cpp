@@ -51,7 +51,7 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
   html << "<table><tr><th>mode</th><th>kind</th><th>time ms</th><th>wall ms</th><th>RMSE</th><th>PSNR dB</th>"
           "<th>max error</th><th>NaN/Inf</th><th>max RMSE</th><th>result</th></tr>\n";
   for (const auto& r : s.modes)
-    html << "<tr>" << cell(r.name) << cell(r.family) << cell(fmt("%.3f", r.time_ms())) << cell(fmt("%.3f", r.wall_ms))
+    html << "<tr>" << cell(r.name) << cell(modeFamilyName(r.family)) << cell(fmt("%.3f", r.time_ms())) << cell(fmt("%.3f", r.wall_ms))
          << cell(fmt("%.5f", r.metrics.rmse)) << cell(fmt("%.2f", r.metrics.psnr)) << cell(fmt("%.4f", r.metrics.max_abs))
          << cell(std::to_string(r.metrics.non_finite)) << cell(r.bound ? fmt("%.4g", *r.bound) : "-")
          << cell(r.pass ? "pass" : "FAIL", !r.pass) << "</tr>\n";
@@ -151,7 +151,7 @@ std::string benchHtml(const std::vector<SceneBench>& scenes, const BenchRunInfo&
   html << "</table>\n<p>How many scenes each mode is on the Pareto frontier of (no other mode both at most as slow "
           "and at most as wrong):</p>\n<table><tr><th>mode</th><th>kind</th><th>on the frontier</th></tr>\n";
   for (const auto& c : summary.frontier)
-    html << "<tr>" << cell(c.mode) << cell(c.family)
+    html << "<tr>" << cell(c.mode) << cell(modeFamilyName(c.family))
          << cell(std::to_string(c.frontier_scenes) + " of " + std::to_string(c.scenes) + " scenes") << "</tr>\n";
   html << "</table>\n";
   if (!info.plot.empty())

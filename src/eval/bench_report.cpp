@@ -62,7 +62,7 @@ std::string summaryMarkdown(const BenchSummary& summary, size_t scene_count) {
   }
   md << "\n| mode | kind | on the frontier in |\n|---|---|---|\n";
   for (const auto& c : summary.frontier)
-    md << "| " << c.mode << " | " << c.family << " | " << c.frontier_scenes << " of " << c.scenes << " scenes |\n";
+    md << "| " << c.mode << " | " << modeFamilyName(c.family) << " | " << c.frontier_scenes << " of " << c.scenes << " scenes |\n";
   md << "\n";
   return md.str();
 }
@@ -71,7 +71,7 @@ nlohmann::json summaryJson(const BenchSummary& summary) {
   nlohmann::json frontier = nlohmann::json::array();
   for (const auto& c : summary.frontier)
     frontier.push_back(
-        {{"mode", c.mode}, {"family", c.family}, {"frontier_scenes", c.frontier_scenes}, {"scenes", c.scenes}});
+        {{"mode", c.mode}, {"family", modeFamilyName(c.family)}, {"frontier_scenes", c.frontier_scenes}, {"scenes", c.scenes}});
   nlohmann::json choices = nlohmann::json::array();
   for (const auto& c : summary.choices)
     choices.push_back({{"scene", c.scene},
@@ -143,8 +143,8 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
     md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : s.modes) {
       const double ns_per_pixel = s.reference.covered_pixels ? 1e6 * r.time_ms() / double(s.reference.covered_pixels) : 0;
-      md << "| " << r.name << " | " << r.family << " | " << fmt("%.3f", r.time_ms()) << " | "
-         << (r.family == "cpu" ? std::string("-") : fmt("%.3f", r.gpu_ms)) << " | " << fmt("%.3f", r.wall_ms) << " | "
+      md << "| " << r.name << " | " << modeFamilyName(r.family) << " | " << fmt("%.3f", r.time_ms()) << " | "
+         << (r.family == ModeFamily::Cpu ? std::string("-") : fmt("%.3f", r.gpu_ms)) << " | " << fmt("%.3f", r.wall_ms) << " | "
          << fmt("%.1f", ns_per_pixel) << " | " << fmt("%.5f", r.metrics.rmse) << " | " << fmt("%.2f", r.metrics.psnr) << " | " << fmt("%.4f", r.metrics.max_abs)
          << " | " << r.metrics.non_finite << " | " << r.extra_bytes << (r.extra_what.empty() ? "" : " (" + r.extra_what + ")")
          << " | " << fmt("%.3f", r.extra_ratio) << " | " << (r.bound ? fmt("%.4g", *r.bound) : std::string("-")) << " | "
@@ -200,9 +200,9 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
     nlohmann::json modes = nlohmann::json::array();
     for (const auto& r : s.modes) {
       modes.push_back({{"mode", r.name},
-                       {"family", r.family},
+                       {"family", modeFamilyName(r.family)},
                        {"time_ms", number(r.time_ms())},
-                       {"gpu_ms", r.family == "cpu" ? nlohmann::json(nullptr) : number(r.gpu_ms)},
+                       {"gpu_ms", r.family == ModeFamily::Cpu ? nlohmann::json(nullptr) : number(r.gpu_ms)},
                        {"wall_ms", number(r.wall_ms)},
                        {"ns_per_covered_pixel",
                         number(ref.covered_pixels ? 1e6 * r.time_ms() / double(ref.covered_pixels) : 0.0)},

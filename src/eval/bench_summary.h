@@ -15,7 +15,7 @@ inline constexpr double kDefaultErrorBudget = 0.02;  // RMSE in linear light, ab
 
 struct FrontierCount {
   std::string mode;
-  std::string family;
+  ModeFamily family = ModeFamily::Custom;
   int frontier_scenes = 0;  // scenes where it is on the frontier
   int scenes = 0;           // scenes that ran it
 };

@@ -42,8 +42,8 @@ BuiltMemory builtMemory(const SceneRenderer& renderer) {
       memory.base += mipChainMemory(texture.extent, 1, texture.format).level0_bytes;
   }
   for (const auto& record : renderer.buildRecords()) {
-    if (record.what.rfind("mip chain", 0) == 0) memory.mip_chain += record.bytes;
-    if (record.what.rfind("summed-area table", 0) == 0) memory.sat += record.bytes;
+    if (record.kind == BuildKind::MipChain) memory.mip_chain += record.bytes;
+    if (record.kind == BuildKind::SummedAreaTable) memory.sat += record.bytes;
   }
   return memory;
 }
@@ -74,25 +74,8 @@ void finishMode(ModeResult& r, const std::optional<double>& bound) {
   r.pass = r.metrics.non_finite == 0 && (!bound || r.metrics.rmse <= *bound);
 }
 
-}  // namespace
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc scene, const BenchOptions& options) {
-  scene.shading.model = ShadingModel::Unlit;
-  const int runs = std::max(options.runs, 1);
-  const std::vector<FilterMode>& modes = scene.filters;
-  std::optional<std::string> peer_unsupported = oiioPeerUnsupported(scene);
-  const bool peer = options.cpu_peer && !peer_unsupported;
-  // The peer reads the device's mip chain: make sure one is built.
-  std::vector<FilterMode> built = modes;
-  if (peer) built.push_back(*parseFilterMode("hw-trilinear"));
-
+// The result's description of the scene; the numbers come from the stages.
+SceneBench sceneHeader(const Device& device, const SceneDesc& scene) {
   SceneBench result;
   result.scene = scene.name;
   result.file = scene.file.string();
@@ -100,22 +83,27 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
   result.width = scene.width;
   result.height = scene.height;
   result.device = device.name();
+  return result;
+}
 
-  SceneRenderer renderer(device, shaders, scene, built);
-  const BuiltMemory memory = builtMemory(renderer);
-  result.base_bytes = memory.base;
-  GBuffer g = renderer.renderGBuffer();
-  const std::vector<bool> mask = coverageMask(g);
-  footprintStats(g, result);
+// The scene's modes, and hw-trilinear when the CPU peer runs: the peer reads the device's mip
+// chain, so one must be built.
+std::vector<FilterMode> modesToBuild(const std::vector<FilterMode>& modes, bool peer) {
+  std::vector<FilterMode> built = modes;
+  if (peer) built.push_back(*parseFilterMode("hw-trilinear"));
+  return built;
+}
 
+// The ground truth over the G-buffer, with the options the command or the scene gives.
+ReferenceImage referenceStage(SceneRenderer& renderer, const GBuffer& g, const std::vector<bool>& mask,
+                              const SceneDesc& scene, const BenchOptions& options) {
   ReferenceOptions ref_options;
   ref_options.min_samples = options.reference_samples.value_or(scene.bench.reference_samples);
   ref_options.density = options.reference_density.value_or(scene.bench.reference_density);
   ref_options.max_axis = options.reference_max_axis.value_or(scene.bench.reference_max_axis);
   ref_options.progress = options.progress;
   ref_options.label = scene.name + ": reference";
-  result.reference = renderReference(renderer, g, ref_options);
-  const ReferenceImage& ref = result.reference;
+  ReferenceImage ref = renderReference(renderer, g, ref_options);
   logLine(options, scene.name + ": reference " + std::to_string(ref.draws) + " draws, " +
                        std::to_string(ref.total_samples) + " samples in " + std::to_string(ref.seconds) + " s");
   if (options.on_image) {
@@ -127,21 +115,19 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
       for (int c = 0; c < 3; ++c) coverage[p * 4 + c] = mask[p] ? 1.0f : 0.0f;
     options.on_image("coverage", g.width, g.height, coverage);
   }
+  return ref;
+}
 
-  // Warm-up and scoring: one render of every mode (pipelines, caches; renders are deterministic,
-  // so this image is the one every run makes).
-  std::unique_ptr<OiioPeer> oiio;
-  if (peer) {
-    oiio = std::make_unique<OiioPeer>(device, renderer, options.work_dir);
-    result.peer_note = oiio->describe() + "; " + std::to_string(options.peer_threads) +
-                       " threads; only the lookups are timed (the G-buffer is their input)";
-  } else {
-    result.peer_note = options.cpu_peer ? "CPU peer left out: " + *peer_unsupported : "CPU peer left out (--no-peer)";
-  }
+// Warm-up and scoring: one render of every mode (pipelines, caches; renders are deterministic,
+// so this image is the one every run makes).
+std::vector<ModeResult> scoreModes(SceneRenderer& renderer, const std::vector<FilterMode>& modes,
+                                   const ReferenceImage& ref, const std::vector<bool>& mask, const BuiltMemory& memory,
+                                   const BenchOptions& options) {
+  std::vector<ModeResult> results;
   for (const auto& mode : modes) {
     ModeResult r;
     r.name = mode.name;
-    r.family = familyName(mode.family());
+    r.family = modeFamilyOf(mode.family());
     RenderedImage image = renderer.render(mode);
     r.metrics = compareImages(image.rgba, ref.rgba, &mask);
     if (mode.needsMipChain()) {
@@ -153,36 +139,53 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
       r.extra_what = r.extra_what.empty() ? "summed-area table" : r.extra_what + " + summed-area table";
     }
     if (options.on_image) options.on_image(r.name, image.width, image.height, image.rgba);
-    result.modes.push_back(std::move(r));
+    results.push_back(std::move(r));
   }
-  if (oiio)
-    for (const auto& peer_mode : kOiioPeerModes) {
-      ModeResult r;
-      r.name = peer_mode.name;
-      r.family = "cpu";
-      std::vector<float> image = oiio->filter(g, peer_mode.mode, options.peer_threads, scene.background, nullptr);
-      r.metrics = compareImages(image, ref.rgba, &mask);
-      r.extra_bytes = memory.mip_chain;
-      r.extra_what = "mip chain";
-      if (options.on_image) options.on_image(r.name, g.width, g.height, image);
-      result.modes.push_back(std::move(r));
-    }
+  return results;
+}
 
-  // Timed runs, round-robin over the modes so that a change in the machine's load (other work on
-  // the CPU cores lavapipe runs on) falls on every mode alike rather than on whichever ran then.
+// The CPU peer's modes scored the same way, appended after the device's.
+void appendPeerScores(OiioPeer& oiio, const GBuffer& g, const SceneDesc& scene, const ReferenceImage& ref,
+                      const std::vector<bool>& mask, const BuiltMemory& memory, const BenchOptions& options,
+                      std::vector<ModeResult>& results) {
+  for (const auto& peer_mode : kOiioPeerModes) {
+    ModeResult r;
+    r.name = peer_mode.name;
+    r.family = ModeFamily::Cpu;
+    std::vector<float> image = oiio.filter(g, peer_mode.mode, options.peer_threads, scene.background, nullptr);
+    r.metrics = compareImages(image, ref.rgba, &mask);
+    r.extra_bytes = memory.mip_chain;
+    r.extra_what = "mip chain";
+    if (options.on_image) options.on_image(r.name, g.width, g.height, image);
+    results.push_back(std::move(r));
+  }
+}
+
+// Timed runs, round-robin over the modes so that a change in the machine's load (other work on
+// the CPU cores lavapipe runs on) falls on every mode alike rather than on whichever ran then.
+// `results` holds the device modes in `modes` order, then the peer's (when `oiio`).
+void timeModes(SceneRenderer& renderer, const std::vector<FilterMode>& modes, OiioPeer* oiio, const GBuffer& g,
+               const SceneDesc& scene, const BenchOptions& options, std::vector<ModeResult>& results) {
+  const int runs = std::max(options.runs, 1);
   for (int run = 0; run < runs; ++run) {
     for (size_t m = 0; m < modes.size(); ++m) {
       RenderedImage image = renderer.render(modes[m]);
-      result.modes[m].gpu_ms_runs.push_back(image.gpu_ms);
-      result.modes[m].wall_ms_runs.push_back(image.wall_ms);
+      results[m].gpu_ms_runs.push_back(image.gpu_ms);
+      results[m].wall_ms_runs.push_back(image.wall_ms);
     }
     if (oiio)
       for (size_t k = 0; k < std::size(kOiioPeerModes); ++k) {
         double ms = 0;
         oiio->filter(g, kOiioPeerModes[k].mode, options.peer_threads, scene.background, &ms);
-        result.modes[modes.size() + k].wall_ms_runs.push_back(ms);
+        results[modes.size() + k].wall_ms_runs.push_back(ms);
       }
   }
+}
+
+// Medians, bounds and memory ratios per mode, the modes sorted by time, the scene's verdict and
+// convergence; the reference's images are dropped (their numbers stay).
+void finishScene(const SceneDesc& scene, const std::vector<bool>& mask, const BuiltMemory& memory,
+                 const BenchOptions& options, SceneBench& result) {
   for (auto& r : result.modes) {
     finishMode(r, boundFor(scene.bench, r.name));
     logLine(options, scene.name + ": " + r.name + " rmse " + std::to_string(r.metrics.rmse) + ", " +
@@ -199,6 +202,7 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
     all_pass = all_pass && r.pass;
   }
   if (!std::isfinite(result.best_rmse)) result.best_rmse = 0;
+  const ReferenceImage& ref = result.reference;
   double sum_sq = 0;
   for (size_t p = 0; p < mask.size(); ++p)
     if (mask[p])
@@ -211,6 +215,59 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
   result.reference.rgba.shrink_to_fit();
   result.reference.first_pass.clear();
   result.reference.first_pass.shrink_to_fit();
+}
+
+}  // namespace
+
+const char* modeFamilyName(ModeFamily family) {
+  switch (family) {
+    case ModeFamily::Hardware: return "hardware";
+    case ModeFamily::Custom: return "custom";
+    case ModeFamily::Cpu: return "cpu";
+  }
+  return "custom";
+}
+
+ModeFamily modeFamilyOf(FilterFamily family) {
+  return family == FilterFamily::Hardware ? ModeFamily::Hardware : ModeFamily::Custom;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc scene, const BenchOptions& options) {
+  scene.shading.model = ShadingModel::Unlit;
+  const std::vector<FilterMode>& modes = scene.filters;
+  std::optional<std::string> peer_unsupported = oiioPeerUnsupported(scene);
+  const bool peer = options.cpu_peer && !peer_unsupported;
+
+  SceneBench result = sceneHeader(device, scene);
+  SceneRenderer renderer(device, shaders, scene, modesToBuild(modes, peer));
+  const BuiltMemory memory = builtMemory(renderer);
+  result.base_bytes = memory.base;
+  GBuffer g = renderer.renderGBuffer();
+  const std::vector<bool> mask = coverageMask(g);
+  footprintStats(g, result);
+
+  result.reference = referenceStage(renderer, g, mask, scene, options);
+  const ReferenceImage& ref = result.reference;
+
+  std::unique_ptr<OiioPeer> oiio;
+  if (peer) {
+    oiio = std::make_unique<OiioPeer>(device, renderer, options.work_dir);
+    result.peer_note = oiio->describe() + "; " + std::to_string(options.peer_threads) +
+                       " threads; only the lookups are timed (the G-buffer is their input)";
+  } else {
+    result.peer_note = options.cpu_peer ? "CPU peer left out: " + *peer_unsupported : "CPU peer left out (--no-peer)";
+  }
+  result.modes = scoreModes(renderer, modes, ref, mask, memory, options);
+  if (oiio) appendPeerScores(*oiio, g, scene, ref, mask, memory, options, result.modes);
+  timeModes(renderer, modes, oiio.get(), g, scene, options, result.modes);
+  finishScene(scene, mask, memory, options, result);
   return result;
 }
 

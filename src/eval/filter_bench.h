@@ -43,9 +43,16 @@ struct BenchOptions {
   std::function<void(const std::string& name, uint32_t width, uint32_t height, const std::vector<float>& rgba)> on_image;
 };
 
+// Who filtered a bench mode: a hardware or custom mode on the device, or the CPU peer.
+enum class ModeFamily { Hardware, Custom, Cpu };
+
+// "hardware", "custom" or "cpu", as the reports (report.json's "family") name it.
+const char* modeFamilyName(ModeFamily family);
+ModeFamily modeFamilyOf(FilterFamily family);
+
 struct ModeResult {
   std::string name;
-  std::string family;  // "hardware", "custom" or "cpu"
+  ModeFamily family = ModeFamily::Custom;
   ImageMetrics metrics;
   std::vector<double> gpu_ms_runs;  // empty for the CPU peer
   std::vector<double> wall_ms_runs;
@@ -57,7 +64,7 @@ struct ModeResult {
   std::optional<double> bound;      // max RMSE the scene states for it
   bool pass = false;                // no NaN/Inf and within the bound
   // The time the table is sorted by: GPU timestamps for device modes, wall clock for the peer.
-  double time_ms() const { return family == "cpu" ? wall_ms : gpu_ms; }
+  double time_ms() const { return family == ModeFamily::Cpu ? wall_ms : gpu_ms; }
 };
 
 struct SceneBench {

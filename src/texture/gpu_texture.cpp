@@ -91,6 +91,7 @@ void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& tex
   BuildRecord chain_record{texture.name, what, memory.chain_bytes - memory.level0_bytes, mips_ms};
   chain_record.chain_bytes = memory.chain_bytes;
   chain_record.chain_overhead = memory.overhead();
+  chain_record.kind = BuildKind::MipChain;
   records->push_back(chain_record);
 }
 

@@ -30,6 +30,9 @@ struct GpuTexture {
 std::vector<TexelImage> readBackLevels(const Device& device, const GpuTexture& texture);
 
 // One thing the texture builder made, for `--verbose` and the tests.
+// What a BuildRecord is about; `what` describes it for a person.
+enum class BuildKind { Texture, MipChain, SummedAreaTable };
+
 struct BuildRecord {
   std::string texture;
   std::string what;      // "texture (procedural)", "texture (file)", "mip chain (compute, 12 levels)", ...
@@ -39,6 +42,7 @@ struct BuildRecord {
   double chain_overhead = 0;  // mip chains: memory beyond level 0 over level 0 (1/3 in 2D, 1/7 in 3D)
   uint64_t non_finite_texels = 0;  // file textures: texels with a NaN/Inf channel, in every level read
   bool sanitized = false;          // ... which `sanitize: true` replaced with 0
+  BuildKind kind = BuildKind::Texture;
 };
 
 struct TextureBuildOptions {

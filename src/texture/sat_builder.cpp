@@ -284,9 +284,12 @@ SatTable buildSat(SatPipelines& pipelines, const GpuTexture& texture, const SatB
                   VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
   });
   table.offsets = header.as<gpu::SatHeader>()->offset;
-  if (records)
-    records->push_back({texture.name, "summed-area table (" + satEncodingName(encoding) + ")", table.bytes(),
-                        table.build_ms});
+  if (records) {
+    BuildRecord record{texture.name, "summed-area table (" + satEncodingName(encoding) + ")", table.bytes(),
+                       table.build_ms};
+    record.kind = BuildKind::SummedAreaTable;
+    records->push_back(std::move(record));
+  }
   return table;
 }
 
