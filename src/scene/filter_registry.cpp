@@ -210,6 +210,4 @@ std::vector<FilterMode> viewerOfferedModes() {
   return modes;
 }
 
-const char* familyName(FilterFamily family) { return family == FilterFamily::Hardware ? "hardware" : "custom"; }
-
 }  // namespace tf

@@ -38,7 +38,4 @@ std::optional<FilterMode> customPartnerOf(const FilterMode& hardware_mode);
 // The modes the viewer offers besides the scene's own, in its order.
 std::vector<FilterMode> viewerOfferedModes();
 
-// "hardware" or "custom", as reports name the family.
-const char* familyName(FilterFamily family);
-
 }  // namespace tf
