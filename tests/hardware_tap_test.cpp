@@ -35,6 +35,8 @@ struct TapCase {
   std::string scene;
   std::vector<std::string> modes;
 };
+// The case's name, so that CTest's test names do not carry the parameter's bytes.
+void PrintTo(const TapCase& c, std::ostream* os) { *os << c.name; }
 
 std::vector<TapCase> cases() {
   return {
