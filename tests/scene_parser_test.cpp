@@ -721,17 +721,18 @@ TEST(SceneParser, TooManyObjects) {
   expectContains(expectSceneError(scene, "objects"), "scene has 4097 objects; the limit is 4096");
 }
 
-TEST(SceneParser, MillionObjectsFailFast) {
+// A million objects are refused by their count before any is parsed: were they parsed first, the
+// first `{}` would fail on its missing "shape" instead. (No timing: the sanitizer build on a
+// loaded machine took 10.6 s where a plain build takes well under one.)
+TEST(SceneParser, MillionObjectsAreRefusedByTheirCountBeforeAnyIsParsed) {
   std::string text = R"({"textures": {"t": {"size": [4]}}, "filters": ["hw-bilinear"], "objects": [)";
   const size_t count = 1000000;
   text.reserve(text.size() + count * 3 + 4);
   for (size_t i = 0; i < count; ++i) text += i == 0 ? "{}" : ",{}";
   text += "]}";
-  auto start = std::chrono::steady_clock::now();
   std::string message = expectError(text, "objects");
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   expectContains(message, "scene has 1000000 objects; the limit is 4096");
-  EXPECT_LT(seconds, 5.0);
+  EXPECT_EQ(message.find("shape"), std::string::npos) << message;
 }
 
 TEST(SceneParser, UndefinedTexture) {
