@@ -19,7 +19,6 @@ ASAN_OPTIONS="detect_leaks=1:halt_on_error=1" LSAN_OPTIONS="suppressions=$(pwd)/
   "$BUILD/tests/texfilter_tests" --gtest_brief=1 \
   --gtest_filter='SceneParser*:FuzzRegression*:SanitizeTexels*:ReactionDiffusionTwin*:ReactionDiffusionScene*:Gallery*:Mesh*'
 echo "texfilter: sanitize: all sanitizer suites and the golden images (CTest)" >&2
-# The "sanitize" test preset: leak detection off, and without MillionObjectsFailFast, whose
-# wall-clock bound -O0 ASan code misses next to a parallel test (it ran in the serial pass above).
+# The "sanitize" test preset: leak detection off.
 ctest --preset sanitize --test-dir "$BUILD" -j "$(nproc)"
 
