@@ -21,8 +21,6 @@ option(TEXFILTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 if(TEXFILTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
-  # glslang is built without RTTI, so UBSan's vptr check cannot link against its classes.
-  set_source_files_properties(src/vk/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 
 find_package(Threads REQUIRED)
@@ -35,16 +33,9 @@ find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-# --- Shader compilation (glslang), a library of its own: the build runs it (texfilter_spirv) on
-# every entry point before the program is linked.
-set(TEXFILTER_SHADERC_SOURCES src/vk/shader_compiler.cpp src/vk/prebuilt_spirv.cpp src/core/install_paths.cpp
-  src/core/regular_file.cpp src/core/printable_text.cpp)
-add_library(texfilter_shaderc STATIC ${TEXFILTER_SHADERC_SOURCES})
-target_include_directories(texfilter_shaderc PUBLIC src)
-target_compile_options(texfilter_shaderc PRIVATE -Wall -Wextra)
-target_link_libraries(texfilter_shaderc PUBLIC glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
-add_executable(texfilter_spirv src/prebuild/spirv_main.cpp)
-target_link_libraries(texfilter_spirv PRIVATE texfilter_shaderc)
+# --- The layers, one static library per folder of src/ (src/CMakeLists.txt), and the shader
+# compiler the build runs (texfilter_spirv).
+add_subdirectory(src)
 
 # --- Shaders: every GLSL entry point is compiled at build time, so a broken shader fails the
 # build, into spirv/<shader>.spv with a list of what it was compiled from; the program loads
@@ -77,57 +68,18 @@ add_custom_target(shaders ALL
   BYPRODUCTS ${TEXFILTER_SPIRV_DIR}/shader-files.txt
   VERBATIM)
 
-# --- The library: everything but main(), shared by the CLI and the tests.
-file(GLOB_RECURSE TEXFILTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER TEXFILTER_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$|.*/src/prebuild/.*|.*/src/decoder/.*")
-foreach(source ${TEXFILTER_SHADERC_SOURCES})
-  list(REMOVE_ITEM TEXFILTER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
-endforeach()
-add_library(texfilter_core STATIC ${TEXFILTER_SOURCES})
-add_dependencies(texfilter_core shaders)
-target_include_directories(texfilter_core PUBLIC src shaders/include)
-target_compile_definitions(texfilter_core PUBLIC
-  TEXFILTER_VERSION="${PROJECT_VERSION}"
-  GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
-# No absolute path is compiled in: the program finds its data from its own location
-# (src/core/install_paths.h), the installed layout by this relative path from bin/ to share/.
+# --- The program: main() on the command layer; the shaders are compiled before it is linked.
 include(GNUInstallDirs)
 set(TEXFILTER_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/texfilter)
-file(RELATIVE_PATH TEXFILTER_DATA_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/texfilter)
 set(TEXFILTER_INSTALL_DECODERDIR ${CMAKE_INSTALL_LIBEXECDIR}/texfilter)
-file(RELATIVE_PATH TEXFILTER_DECODER_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
-     ${CMAKE_INSTALL_FULL_LIBEXECDIR}/texfilter/texfilter-decode)
-set_property(SOURCE src/core/install_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  TEXFILTER_DATA_FROM_BINDIR="${TEXFILTER_DATA_FROM_BINDIR}"
-  TEXFILTER_DECODER_FROM_BINDIR="${TEXFILTER_DECODER_FROM_BINDIR}")
-# The git commit reports and image metadata name: written at every build into a header that only
-# run_info.cpp includes (and rewritten only when it changed).
-set(TEXFILTER_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_custom_target(git_commit
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${TEXFILTER_GENERATED_DIR}
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${TEXFILTER_GENERATED_DIR}/git_commit.h
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_describe.cmake
-  BYPRODUCTS ${TEXFILTER_GENERATED_DIR}/git_commit.h
-  COMMENT "git describe"
-  VERBATIM)
-add_dependencies(texfilter_core git_commit)
-set_property(SOURCE src/eval/run_info.cpp APPEND PROPERTY INCLUDE_DIRECTORIES ${TEXFILTER_GENERATED_DIR})
-target_compile_options(texfilter_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
-target_link_libraries(texfilter_core PUBLIC
-  texfilter_shaderc Vulkan::Vulkan
-  glm::glm nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::OIIO Threads::Threads glfw)
-
 add_executable(texfilter src/cli/main.cpp)
-target_link_libraries(texfilter PRIVATE texfilter_core)
+target_link_libraries(texfilter PRIVATE texfilter_cli)
+add_dependencies(texfilter shaders)
 
 # The texture decoder program texfilter runs as a child process for every image file (memory
-# and time limits; src/texture/decoder_process.h): only the decoding sources and OpenImageIO.
-add_executable(texfilter-decode src/decoder/main.cpp src/texture/image_decode.cpp src/texture/image_formats.cpp
-  src/texture/header_size_guard.cpp src/texture/texel_format.cpp src/core/printable_text.cpp)
-target_include_directories(texfilter-decode PRIVATE src shaders/include)
-target_compile_definitions(texfilter-decode PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
-target_compile_options(texfilter-decode PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
-target_link_libraries(texfilter-decode PRIVATE Vulkan::Headers glm::glm nlohmann_json::nlohmann_json PkgConfig::OIIO)
+# and time limits; src/texture/decoder_process.h): only the decoding layer (texfilter_texture_decode) and OpenImageIO.
+add_executable(texfilter-decode src/decoder/main.cpp)
+target_link_libraries(texfilter-decode PRIVATE texfilter_texture_decode)
 add_dependencies(texfilter texfilter-decode)
 
 # A build tree's executables read the source tree's shaders and scripts: this marker next to them

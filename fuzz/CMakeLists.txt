@@ -1,7 +1,7 @@
 # libFuzzer targets for the scene parser and image loading, built with clang on their own
 # (cmake --preset fuzz, the same as cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++;
-# tools/fuzz.sh does it). They compile
-# just the sources they exercise, with AddressSanitizer and UndefinedBehaviorSanitizer.
+# tools/fuzz.sh does it). They link the layers they exercise, built with AddressSanitizer and
+# UndefinedBehaviorSanitizer.
 cmake_minimum_required(VERSION 3.25)
 project(texfilter_fuzz LANGUAGES CXX)
 
@@ -20,24 +20,23 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-set(SRC ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+# The layers the fuzzers exercise (core, scene and texture's file decoders), built from
+# src/CMakeLists.txt with the fuzzers' sanitizers; the rest of the program needs a device and
+# is left out.
+find_package(Threads REQUIRED)
+set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(TEXFILTER_FILE_LAYERS_ONLY ON)
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../src ${CMAKE_CURRENT_BINARY_DIR}/layers)
 # The fuzzers at the top of the build folder, whether this is the top project or a subfolder of
 # the main one (TEXFILTER_FUZZ=ON, the "fuzz" preset): tools/fuzz.sh runs them from there.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
-function(add_fuzzer name)
-  add_executable(${name} ${ARGN})
-  target_include_directories(${name} PRIVATE ${SRC} ${CMAKE_CURRENT_SOURCE_DIR}/../shaders/include)
-  target_compile_definitions(${name} PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
-  target_compile_options(${name} PRIVATE ${FUZZ_FLAGS})
+function(add_fuzzer name source)
+  add_executable(${name} ${source})
   target_link_options(${name} PRIVATE ${FUZZ_FLAGS})
-  target_link_libraries(${name} PRIVATE Vulkan::Headers glm::glm nlohmann_json::nlohmann_json PkgConfig::OIIO)
+  target_link_libraries(${name} PRIVATE ${ARGN})
 endfunction()
 
-add_fuzzer(fuzz_scene_parser scene_parser_fuzzer.cpp ${SRC}/scene/scene_parser.cpp ${SRC}/scene/scene_keys.cpp
-           ${SRC}/core/printable_text.cpp ${SRC}/core/regular_file.cpp
-           ${SRC}/scene/filter_registry.cpp)
-add_fuzzer(fuzz_image_file image_file_fuzzer.cpp ${SRC}/texture/image_decode.cpp ${SRC}/texture/image_formats.cpp
-           ${SRC}/texture/header_size_guard.cpp
-           ${SRC}/texture/texel_format.cpp ${SRC}/core/printable_text.cpp ${SRC}/core/regular_file.cpp)
+add_fuzzer(fuzz_scene_parser scene_parser_fuzzer.cpp texfilter_scene)
+add_fuzzer(fuzz_image_file image_file_fuzzer.cpp texfilter_texture_decode)

@@ -15,7 +15,7 @@ if(TEXFILTER_SANITIZE)
   endforeach()
 endif()
 add_executable(texfilter_tests ${TEST_SOURCES})
-target_link_libraries(texfilter_tests PRIVATE texfilter_core GTest::gtest GTest::gtest_main)
+target_link_libraries(texfilter_tests PRIVATE texfilter_cli GTest::gtest GTest::gtest_main)
 add_dependencies(texfilter_tests texfilter texfilter-decode)  # the CLI tests run both; image loading runs the decoder
 target_compile_definitions(texfilter_tests PRIVATE
   TEXFILTER_CLI="$<TARGET_FILE:texfilter>"
@@ -27,6 +27,9 @@ include(GoogleTest)
 gtest_discover_tests(texfilter_tests
   PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
   DISCOVERY_TIMEOUT 60)
+
+# The layer rule on #include lines (tests/layer_order_test.sh; src/CMakeLists.txt enforces it at link time).
+add_test(NAME layer_order COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/layer_order_test.sh ${CMAKE_SOURCE_DIR})
 
 # Golden images of the scene gallery and the stress scenes (texfilter check against tests/golden/<scene>/<mode>.png
 # within tests/golden/<scene>/tolerance.json; `texfilter check ... --update` approves changes), one test per scene

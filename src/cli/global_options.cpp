@@ -1,9 +1,36 @@
 // The options shared by all commands.
 #include "cli/global_options.h"
 
+#include <cstdlib>
+#include <string_view>
+
 #include "core/errors.h"
 
 namespace tf {
+
+namespace {
+
+bool validationRequestedByEnvironment() {
+  const char* value = std::getenv("TEXFILTER_VALIDATE");
+  return value && *value != '\0' && std::string_view(value) != "0";
+}
+
+bool featureHiddenByEnvironment(std::string_view feature) {
+  const char* hide = std::getenv("TEXFILTER_TEST_HIDE_FEATURES");
+  return hide && std::string_view(hide).find(feature) != std::string_view::npos;
+}
+
+}  // namespace
+
+DeviceOptions GlobalOptions::deviceOptions() const {
+  DeviceOptions options;
+  options.device_selector = device;
+  options.verbose = verbose;
+  options.validation = validate || validationRequestedByEnvironment();
+  options.untrusted_draw_limit_s = draw_timeout;
+  options.hide_sampler_anisotropy = featureHiddenByEnvironment("samplerAnisotropy");
+  return options;
+}
 
 void addGlobalOptions(CLI::App& app, GlobalOptions& options) {
   app.add_option("--device", options.device,

@@ -16,14 +16,9 @@ struct GlobalOptions {
   std::string shader_dir;
   double draw_timeout = 60;
 
-  DeviceOptions deviceOptions() const {
-    DeviceOptions options;
-    options.device_selector = device;
-    options.verbose = verbose;
-    options.validation = validate;
-    options.untrusted_draw_limit_s = draw_timeout;
-    return options;
-  }
+  // The device these options ask for; TEXFILTER_VALIDATE=1 (the tests set it) turns validation on
+  // as --validate does, TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy hides that feature.
+  DeviceOptions deviceOptions() const;
 };
 
 void addGlobalOptions(CLI::App& app, GlobalOptions& options);

@@ -8,6 +8,7 @@
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "scene/scene_parser.h"
+#include "cli/stop_signal.h"
 #include "view/viewer.h"
 
 namespace tf {
@@ -39,6 +40,7 @@ int run(const ViewArgs& args, const GlobalOptions& global) {
   options.screenshot_dir = args.screenshot_dir;
   options.diff_gain = args.diff_gain;
   Viewer viewer(options, global.deviceOptions(), shaderDirOf(global));
+  installStopSignalHandlers();  // SIGINT/SIGTERM close the window between frames
   viewer.run();
   checkValidationClean(viewer.device());
   return kExitOk;

@@ -11,8 +11,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "cli/stop_signal.h"
 #include "core/errors.h"
+#include "core/stop_request.h"
 #include "core/output_error.h"
 #include "eval/image_writer.h"
 #include "reload/reload_controller.h"
@@ -518,7 +518,6 @@ void Viewer::updateTitle() {
 }
 
 void Viewer::run() {
-  installStopSignalHandlers();
   const VkExtent2D initial = window_->framebufferSize();
   const VkExtent2D resize_sizes[] = {{initial.width / 2 + 1, initial.height / 2 + 1},
                                      {initial.width * 3 / 2, initial.height},

@@ -76,14 +76,10 @@ std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
 
 }  // namespace
 
-bool validationRequestedByEnvironment() {
-  const char* value = std::getenv("TEXFILTER_VALIDATE");
-  return value && std::strcmp(value, "0") != 0 && *value != '\0';
-}
-
 Device::Device(const DeviceOptions& options) {
   createInstance(options);
   choosePhysicalDevice(options.device_selector);
+  if (options.hide_sampler_anisotropy) features_.samplerAnisotropy = VK_FALSE;
   createDevice(options);
   if (options.verbose) {
     std::cerr << "device: " << properties_.deviceName << " (" << deviceTypeName(properties_.deviceType)
@@ -124,7 +120,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Device::debugCallback(VkDebugUtilsMessageSeverity
 void Device::createInstance(const DeviceOptions& options) {
   std::vector<const char*> layers;
   std::vector<const char*> extensions = options.instance_extensions;
-  bool validation = options.validation || validationRequestedByEnvironment();
+  bool validation = options.validation;
   if (validation) {
     if (!layerAvailable(kValidationLayer))
       throw DeviceError(std::string("validation requested but ") + kValidationLayer +
@@ -181,11 +177,6 @@ void Device::choosePhysicalDevice(const std::string& selector) {
   }
   vkGetPhysicalDeviceProperties(physical_, &properties_);
   vkGetPhysicalDeviceFeatures(physical_, &features_);
-  // Test-only: TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy makes the device look as if it had
-  // no anisotropic filtering (lavapipe has it, and no other device is at hand in CI).
-  if (const char* hide = std::getenv("TEXFILTER_TEST_HIDE_FEATURES");
-      hide && std::string_view(hide).find("samplerAnisotropy") != std::string_view::npos)
-    features_.samplerAnisotropy = VK_FALSE;
   is_lavapipe_ = driverId(physical_) == VK_DRIVER_ID_MESA_LLVMPIPE;
   if (properties_.apiVersion < VK_API_VERSION_1_3)
     throw DeviceError(std::string(properties_.deviceName) + " supports only Vulkan " +

@@ -20,10 +20,11 @@ struct DeviceOptions {
   // The longest a draw of a scene-declared (untrusted) filter may take; past it the program
   // stops (exit 3): a shader that loops for ever cannot hang it.
   double untrusted_draw_limit_s = 60;
+  // Makes the device look as if it had no anisotropic filtering (lavapipe has it, and no other
+  // device is at hand in CI): the tests of the fallback set it through the command line's
+  // TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy (cli/global_options.cpp).
+  bool hide_sampler_anisotropy = false;
 };
-
-// Reads TEXFILTER_VALIDATE=1 from the environment (the tests set it).
-bool validationRequestedByEnvironment();
 
 class Device {
  public:
