@@ -27,6 +27,8 @@ include(GoogleTest)
 gtest_discover_tests(texfilter_tests
   PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
   DISCOVERY_TIMEOUT 60)
+# Labels by suite (vulkan, input, slow), set when CTest reads the discovered tests.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_labels.cmake)
 
 # The layer rule on #include lines (tests/layer_order_test.sh; src/CMakeLists.txt enforces it at link time).
 add_test(NAME layer_order COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/layer_order_test.sh ${CMAKE_SOURCE_DIR})
@@ -44,14 +46,16 @@ foreach(scene_file ${GOLDEN_SCENES})
            COMMAND texfilter check ${scene_file} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden -o ${GOLDEN_OUT}
                    --write-actual --json ${GOLDEN_OUT}/${scene}.json)
   set_tests_properties(golden.${scene} PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
-                       FIXTURES_SETUP golden_actual.${scene} TIMEOUT 300)
+                       FIXTURES_SETUP golden_actual.${scene} TIMEOUT 300 LABELS "vulkan;slow;golden")
   add_test(NAME golden_idiff.${scene}
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/golden_idiff.py ${GOLDEN_OUT}/${scene}.json ${GOLDEN_OUT})
-  set_tests_properties(golden_idiff.${scene} PROPERTIES FIXTURES_REQUIRED golden_actual.${scene})
+  # slow with its fixture: `ctest -LE slow` would run the golden.<scene> it needs.
+  set_tests_properties(golden_idiff.${scene} PROPERTIES FIXTURES_REQUIRED golden_actual.${scene} LABELS "slow;golden")
 endforeach()
 
 # The installed program, moved to another prefix, run from an unrelated folder (tests/install_test.sh).
 if(NOT TEXFILTER_SANITIZE)
   add_test(NAME install_relocated COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
-  set_tests_properties(install_relocated PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2" TIMEOUT 300)
+  set_tests_properties(install_relocated PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2" TIMEOUT 300
+                       LABELS "vulkan;slow")
 endif()

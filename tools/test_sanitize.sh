@@ -3,22 +3,25 @@
 # the normal one). It builds a second folder with TEXFILTER_SANITIZE=ON (SANITIZE_BUILD_DIR,
 # default build-asan) at -O0 with line tables only, the quickest to compile, and compiles just
 # the test suites tests/CMakeLists.txt lists for it: input handling, the command line, golden
-# images, and the paths that move host memory into and out of buffers.
-# Leaks: the suites that never touch Vulkan run first with LeakSanitizer on, so our own code is
-# leak-checked (fuzz/lsan.supp names the one OpenImageIO leak they reach). Everything then runs through CTest (with the golden images) with leak detection
-# off: lavapipe and LLVM keep allocations until exit, and the Vulkan loader unloads the driver
-# before LeakSanitizer runs, so those stacks cannot even be named in a suppression.
+# images, and the paths that move host memory into and out of buffers. The two passes select by
+# CTest label (tests/test_labels.cmake):
+# leaks: the tests without the `vulkan` label run first with LeakSanitizer on, one at a time, so
+# our own code is leak-checked (fuzz/lsan.supp names the one OpenImageIO leak they reach). The
+# `vulkan` ones (with the golden images) then run with leak detection off: lavapipe and LLVM keep
+# allocations until exit, and the Vulkan loader unloads the driver before LeakSanitizer runs, so
+# those stacks cannot even be named in a suppression.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${SANITIZE_BUILD_DIR:-build-asan}
 cmake --preset sanitize -B "$BUILD" ${CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD" -j "$(nproc)"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-echo "texfilter: sanitize: suites without Vulkan, leak-checked" >&2
+echo "texfilter: sanitize: tests without Vulkan, leak-checked (ctest -LE 'vulkan|golden')" >&2
+# Serially: SceneParser.MillionObjectsFailFast has a wall-clock bound that -O0 ASan code misses
+# next to a parallel test.
 ASAN_OPTIONS="detect_leaks=1:halt_on_error=1" LSAN_OPTIONS="suppressions=$(pwd)/fuzz/lsan.supp" \
-  "$BUILD/tests/texfilter_tests" --gtest_brief=1 \
-  --gtest_filter='SceneParser*:FuzzRegression*:SanitizeTexels*:ReactionDiffusionTwin*:ReactionDiffusionScene*:Gallery*:Mesh*'
-echo "texfilter: sanitize: all sanitizer suites and the golden images (CTest)" >&2
-# The "sanitize" test preset: leak detection off.
+  ctest --test-dir "$BUILD" --output-on-failure --timeout 900 -LE "vulkan|golden"
+echo "texfilter: sanitize: the Vulkan tests and the golden images (ctest -L 'vulkan|golden')" >&2
+# The "sanitize" test preset: leak detection off, the tests labelled vulkan or golden.
 ctest --preset sanitize --test-dir "$BUILD" -j "$(nproc)"
 

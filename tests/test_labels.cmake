@@ -1,0 +1,41 @@
+# CTest labels of the GoogleTest suites, read by CTest after the discovered tests (TEST_INCLUDE_FILES
+# in tests/CMakeLists.txt), so a label follows its suite into every test discovered from it:
+#   vulkan  touches the device (a Vulkan fixture, or runs a texfilter command that renders)
+#   input   parsers, bad input, hardening and the fuzzers' findings
+#   slow    the long ones (benchmarks, watch, the reference renderer; golden.* and install_relocated
+#           are labelled where they are added)
+# `ctest -L vulkan`, `ctest -LE slow`; a suite not named here has no label. A test's name is
+# Suite.Case or Prefix/Suite.Case/N; its suite picks the labels.
+set(TEXFILTER_VULKAN_SUITES
+  BenchCli BenchPictures BenchPicturesCli BenchPlot BenchSceneField BenchTest CheckTest CliBadInputTest CliTest
+  CompareCommandTest CompareTest CompositorTest ContactSheetTest CustomFilterTwinTest DataSafety DeviceLimitsTest
+  FilterRegistryTest HardeningTest HardwareTapTest HardwareTapTwinTest HostileInputTest InterpolationTest
+  MessagesAndValuesTest MipChainTest MipCommandTest MipFileTest MipLevelSelectionTest ProceduralTextureTest
+  ReactionDiffusionTest ReferenceTest RenderTest ReportJson SatCommand SatTest UserFilterCli ViewerTest
+  ViewerWithoutDisplay WatchTest)
+set(TEXFILTER_INPUT_SUITES
+  CliBadInputTest DataSafety FuzzRegression HardeningTest HostileInputTest MessagesAndValuesTest PrintableText
+  SanitizeTexels SceneParser SceneSchema SceneSchemaTest)
+set(TEXFILTER_SLOW_SUITES
+  BenchCli BenchPictures BenchPicturesCli BenchPlot BenchTest ReferenceTest WatchTest)
+# Single slow tests of quicker suites: the 4096^2 mip chain and summed-area tables.
+set(TEXFILTER_SLOW_TEST_REGEX "4096")
+
+foreach(test ${texfilter_tests_TESTS})
+  string(REGEX REPLACE "^([^/.]*/)?([A-Za-z0-9_]+)\\..*$" "\\2" suite "${test}")
+  set(labels)
+  foreach(label vulkan input slow)
+    string(TOUPPER ${label} upper)
+    list(FIND TEXFILTER_${upper}_SUITES "${suite}" found)
+    if(NOT found EQUAL -1)
+      list(APPEND labels ${label})
+    endif()
+  endforeach()
+  list(FIND labels slow slow_index)
+  if(test MATCHES "${TEXFILTER_SLOW_TEST_REGEX}" AND slow_index EQUAL -1)
+    list(APPEND labels slow)
+  endif()
+  if(labels)
+    set_tests_properties("${test}" PROPERTIES LABELS "${labels}")
+  endif()
+endforeach()
