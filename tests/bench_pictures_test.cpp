@@ -33,11 +33,6 @@ const std::string kScene = R"({
   "filters": ["hw-nearest", "hw-trilinear", "aniso-16"],
   "bench": {"max_rmse": {"default": 0.5}}})";
 
-nlohmann::json readJson(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
-
 struct Exr {
   int width = 0, height = 0, channels = 0;
   std::vector<float> pixels;

@@ -28,11 +28,6 @@ const std::string kMinifiedChecker = R"({
   "filters": ["hw-nearest", "hw-trilinear", "hw-aniso-16", "trilinear", "aniso-16", "line", "ewa"],
   "bench": {"max_rmse": {"default": 0.5}}})";
 
-nlohmann::json readJson(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
-
 bool finiteNumber(const nlohmann::json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
 
 bool systemMatplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0; }

@@ -37,7 +37,6 @@ class CheckTest : public ::testing::Test {
     auto r = check("--update --size 64x48");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
   CommandResult check(const std::string& extra = "") {
     return runCli("check " + quoted(scene_) + " --golden " + quoted(dir_ / "golden") + " -o " + quoted(dir_ / "out") +
                   " " + extra);

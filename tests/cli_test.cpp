@@ -22,7 +22,6 @@ const char* kScene = R"({
 
 class CliTest : public ::testing::Test {
  protected:
-  std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
   std::vector<std::string> outputFiles() {
     std::vector<std::string> names;
     if (!std::filesystem::exists(dir_ / "out")) return names;

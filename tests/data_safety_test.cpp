@@ -123,10 +123,6 @@ std::string runWithDeadline(const std::function<std::string()>& body, std::chron
   return task.get();
 }
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
-
-size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
-
 // The contents of every file in `dir` but the filler.
 std::map<std::string, std::string> contents(const FullFolder& folder) {
   std::map<std::string, std::string> out;

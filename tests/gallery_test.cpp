@@ -63,7 +63,6 @@ TEST(Gallery, SimulatedAndAcquiredTexturesAreUsed) {
 
 class ContactSheetTest : public ::testing::Test {
  protected:
-  std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
   fs::path scene(const std::string& name, const std::string& filters) {
     return dir_.write(name + ".json", R"({"description": "A test scene called )" + name + R"(.",
       "textures": {"c": {"pattern": "checkerboard", "size": [32, 32]}},

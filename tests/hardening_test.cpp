@@ -49,7 +49,6 @@ std::string pngClaiming(uint32_t width, uint32_t height) {
 
 class HardeningTest : public ::testing::Test {
  protected:
-  std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
   std::vector<std::string> files(const fs::path& dir) {
     std::vector<std::string> names;
     std::error_code ec;

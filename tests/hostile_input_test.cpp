@@ -41,8 +41,6 @@ std::string sceneWith(const std::string& texture) {
   return text;
 }
 
-size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
-
 class HostileInputTest : public ::testing::Test {
  protected:
   // `texfilter ARGS` under a 60 s bound: a process that blocks is killed (exit 124), not waited for.
@@ -60,7 +58,6 @@ class HostileInputTest : public ::testing::Test {
     fs::copy(TEXFILTER_SOURCE_DIR "/shaders", dir_ / "shaders", fs::copy_options::recursive);
     return dir_ / "shaders";
   }
-  std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
   TempDir dir_;
 };
 
@@ -70,7 +67,7 @@ class HostileInputTest : public ::testing::Test {
 TEST_F(HostileInputTest, AFifoAsTextureIsRejectedWithoutOpeningIt) {
   fs::path pipe = fifo("pipe.png");
   fs::path scene = dir_.write("scene.json", sceneWith(R"({"type": "file", "path": "pipe.png"})"));
-  auto r = bounded("render " + q(scene) + " -o " + q(dir_ / "out"));
+  auto r = bounded("render " + quoted(scene) + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(lineCount(r.output), 1u) << r.output;
   EXPECT_NE(r.output.find("scene.json"), std::string::npos) << r.output;
@@ -83,7 +80,7 @@ TEST_F(HostileInputTest, AFifoAsTextureIsRejectedWithoutOpeningIt) {
 TEST_F(HostileInputTest, AFifoAsSceneIsRejectedByRenderAndWatch) {
   fs::path pipe = fifo("scene.json");
   for (const std::string command : {"render", "watch"}) {
-    auto r = bounded(command + " " + q(pipe) + " -o " + q(dir_ / "out") +
+    auto r = bounded(command + " " + quoted(pipe) + " -o " + quoted(dir_ / "out") +
                      (command == "watch" ? " --timeout 30" : ""));
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
     EXPECT_EQ(lineCount(r.output), 1u) << r.output;
@@ -100,7 +97,7 @@ TEST_F(HostileInputTest, AFifoAsShaderOrIncludeIsRejected) {
     fs::path saved = file.string() + ".saved";
     fs::rename(file, saved);
     ASSERT_EQ(::mkfifo(file.c_str(), 0644), 0);
-    auto r = bounded("render " + q(scene) + " -o " + q(dir_ / "out") + " --shader-dir " + q(shaders));
+    auto r = bounded("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --shader-dir " + quoted(shaders));
     EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;
     EXPECT_EQ(lineCount(r.output), 1u) << r.output;
     EXPECT_NE(r.output.find(file.string()), std::string::npos) << r.output;
@@ -284,7 +281,7 @@ std::string withBias(const std::string& bias) {
 TEST_F(HostileInputTest, ALodBiasBeyondTheDeviceLimitIsClampedWithAWarning) {
   fs::path beyond = dir_.write("beyond.json", withBias("100"));
   fs::path at_limit = dir_.write("limit.json", withBias("16"));
-  auto r = bounded("render " + q(beyond) + " " + q(at_limit) + " -o " + q(dir_ / "out") + " --no-contact-sheet");
+  auto r = bounded("render " + quoted(beyond) + " " + quoted(at_limit) + " -o " + quoted(dir_ / "out") + " --no-contact-sheet");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("warning: " + beyond.string() + ": sampler.lod_bias 100 is beyond this device's "
@@ -320,7 +317,7 @@ std::string withUv(const std::string& uv) {
 TEST_F(HostileInputTest, UvScaleAndOffsetBeyondTheirBoundsAreRejectedAndTheBoundsStayFinite) {
   for (const std::string uv : {"\"uv_scale\": 1e30", "\"uv_scale\": [2, -70000]", "\"uv_offset\": [1e30, 0]"}) {
     fs::path scene = dir_.write("huge.json", withUv(uv));
-    auto r = bounded("render " + q(scene) + " -o " + q(dir_ / "out"));
+    auto r = bounded("render " + quoted(scene) + " -o " + quoted(dir_ / "out"));
     EXPECT_EQ(r.exit_code, 2) << uv << ": " << r.output;
     EXPECT_EQ(lineCount(r.output), 1u) << r.output;
     EXPECT_NE(r.output.find("huge.json"), std::string::npos) << r.output;
@@ -334,7 +331,7 @@ TEST_F(HostileInputTest, UvScaleAndOffsetBeyondTheirBoundsAreRejectedAndTheBound
     std::string text = withUv("\"uv_scale\": [65536, -65536], \"uv_offset\": [1048576, -1048576]");
     text.replace(text.find("\"objects\""), 0, "\"sampler\": {\"wrap\": \"" + wrap + "\"},\n  ");
     fs::path bound = dir_.write("bound.json", text);
-    auto r = bounded("render " + q(bound) + " -o " + q(dir_ / "out"));
+    auto r = bounded("render " + quoted(bound) + " -o " + quoted(dir_ / "out"));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(r.output.find("NaN"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::exists(dir_ / "out/bound-sat.png")) << r.output;
@@ -381,10 +378,10 @@ TEST_F(HostileInputTest, AJpegWithThousandsOfScansIsRejectedAndAProgressiveOneIs
   ASSERT_GT(scanCount(crafted), 3000u);
   dir_.write("scans.jpg", crafted);
   fs::path good = dir_.write("good.json", sceneWith(R"({"type": "file", "path": "normal.jpg"})"));
-  auto r = bounded("render " + q(good) + " -o " + q(dir_ / "out"));
+  auto r = bounded("render " + quoted(good) + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   fs::path bad = dir_.write("bad.json", sceneWith(R"({"type": "file", "path": "scans.jpg"})"));
-  r = bounded("render " + q(bad) + " -o " + q(dir_ / "out"));
+  r = bounded("render " + quoted(bad) + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(lineCount(r.output), 1u) << r.output;
   EXPECT_NE(r.output.find("scans.jpg"), std::string::npos) << r.output;

@@ -49,8 +49,6 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-int lineCount(const std::string& text) { return int(std::count(text.begin(), text.end(), '\n')); }
-
 // ---------------------------------------------------------------------------------------------
 // FileWatcher
 
@@ -314,7 +312,7 @@ TEST_F(WatchTest, EditErrorFixAndHeaderEdit) {
 
   // 2. A syntax error: still running, file and line named, image unchanged (in-place write).
   std::string broken = tinted("1.0, 0.25, 0.5, 1.0") + "float broken = ;\n";
-  int error_line = lineCount(broken);
+  int error_line = int(lineCount(broken));
   writeInPlace(frag_, broken);
   line = waitReload(*child, 2);
   EXPECT_NE(line.find("error"), std::string::npos) << line;

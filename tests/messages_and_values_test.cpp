@@ -17,8 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
-
 std::string sceneWithFilters(const std::string& filters, const std::string& texture =
                                                              R"({"type": "procedural", "pattern": "checkerboard", "size": [16, 16]})") {
   return R"({"image": {"width": 32, "height": 24}, "camera": {"position": [0, 1, 3], "target": [0, 0, 0]},
@@ -33,7 +31,6 @@ class MessagesAndValuesTest : public ::testing::Test {
   static CommandResult runCli(const std::string& args) {
     return runShell("timeout 60 " + std::string(TEXFILTER_CLI) + " " + args);
   }
-  std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
   void writePng(const fs::path& path, int w, int h) {
     auto out = OIIO::ImageOutput::create(path.string());
     ASSERT_TRUE(out);
@@ -62,29 +59,29 @@ TEST_F(MessagesAndValuesTest, NanAndInfiniteFloatOptionsAreRejected) {
   fs::path scene = dir_.write("s.json", sceneWithFilters(R"(["hw-bilinear"])"));
   for (const std::string value : {"nan", "inf", "-nan", "1e999"}) {
     SCOPED_TRACE(value);
-    expectUsageError(runCli("watch " + q(scene) + " -o " + q(dir_ / "w") + " --timeout " + value),
+    expectUsageError(runCli("watch " + quoted(scene) + " -o " + quoted(dir_ / "w") + " --timeout " + value),
                      "--timeout: expected a positive finite number, got '" + value + "'");
-    expectUsageError(runCli("bench " + q(scene) + " -o " + q(dir_ / "b") + " --reference-density " + value),
+    expectUsageError(runCli("bench " + quoted(scene) + " -o " + quoted(dir_ / "b") + " --reference-density " + value),
                      "--reference-density: expected a finite number from 0.0625 to 64, got '" + value + "'");
-    expectUsageError(runCli("view " + q(scene) + " --diff-gain " + value),
+    expectUsageError(runCli("view " + quoted(scene) + " --diff-gain " + value),
                      "--diff-gain: expected a positive finite number, got '" + value + "'");
   }
-  expectUsageError(runCli("watch " + q(scene) + " -o " + q(dir_ / "w") + " --timeout 0"), "--timeout");
-  auto ok = runCli("watch " + q(scene) + " -o " + q(dir_ / "w") + " --timeout 0.2");
+  expectUsageError(runCli("watch " + quoted(scene) + " -o " + quoted(dir_ / "w") + " --timeout 0"), "--timeout");
+  auto ok = runCli("watch " + quoted(scene) + " -o " + quoted(dir_ / "w") + " --timeout 0.2");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
 TEST_F(MessagesAndValuesTest, AFilterModeListedTwiceUnderAnySpellingIsRejected) {
   fs::path scene = dir_.write("s.json", sceneWithFilters(R"(["hw-bilinear"])"));
-  expectBadInput(runCli("render " + q(scene) + " -o " + q(dir_ / "out") + " --filter hw-bilinear,hw-bilinear"),
+  expectBadInput(runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --filter hw-bilinear,hw-bilinear"),
                  "--filter: filter mode 'hw-bilinear' is listed twice");
-  expectBadInput(runCli("render " + q(scene) + " -o " + q(dir_ / "out") + " --filter hw-aniso-2,hw-aniso-02"),
+  expectBadInput(runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --filter hw-aniso-2,hw-aniso-02"),
                  "--filter: filter mode 'hw-aniso-02' (hw-aniso-2) is listed twice");
   fs::path twice = dir_.write("twice.json", sceneWithFilters(R"(["hw-aniso-2", "hw-aniso-02"])"));
-  expectBadInput(runCli("render " + q(twice) + " -o " + q(dir_ / "out")), "filters[1]");
+  expectBadInput(runCli("render " + quoted(twice) + " -o " + quoted(dir_ / "out")), "filters[1]");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
   // One spelling of each mode: the image is named after it.
-  auto r = runCli("render " + q(scene) + " -o " + q(dir_ / "out") + " --filter hw-aniso-02");
+  auto r = runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --filter hw-aniso-02");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "out/s-hw-aniso-2.png")) << r.output;
 }
@@ -96,7 +93,7 @@ TEST_F(MessagesAndValuesTest, MipsAndSatRefuseAMissingOutputFolderBeforeAnyWork)
   for (const std::string command : {"mips", "sat"}) {
     SCOPED_TRACE(command);
     fs::path out = dir_ / "missing/sub/out.exr";
-    auto r = runCli(command + " " + q(dir_ / "corrupt.png") + " -o " + q(out));
+    auto r = runCli(command + " " + quoted(dir_ / "corrupt.png") + " -o " + quoted(out));
     expectBadInput(r, "-o: the folder " + out.parent_path().string() + " does not exist");
     EXPECT_EQ(r.output.find("corrupt.png"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "missing"));
@@ -107,7 +104,7 @@ TEST_F(MessagesAndValuesTest, CheckWithAGoldenFileNotAFolderIsABadInput) {
   fs::path scene = dir_.write("s.json", sceneWithFilters(R"(["hw-bilinear"])"));
   fs::path file = dir_.write("golden.txt", "not a folder");
   for (const std::string extra : {"", " --update"}) {
-    auto r = runCli("check " + q(scene) + " --golden " + q(file) + " -o " + q(dir_ / "out") + extra);
+    auto r = runCli("check " + quoted(scene) + " --golden " + quoted(file) + " -o " + quoted(dir_ / "out") + extra);
     expectBadInput(r, "--golden: not a folder");
   }
   EXPECT_EQ(readFile(file), "not a folder");
@@ -115,15 +112,15 @@ TEST_F(MessagesAndValuesTest, CheckWithAGoldenFileNotAFolderIsABadInput) {
 
 TEST_F(MessagesAndValuesTest, ToleranceJsonWithADuplicateKeyIsABadInput) {
   fs::path scene = dir_.write("s.json", sceneWithFilters(R"(["hw-bilinear"])"));
-  ASSERT_EQ(runCli("check " + q(scene) + " --golden " + q(dir_ / "golden") + " --update").exit_code, 0);
+  ASSERT_EQ(runCli("check " + quoted(scene) + " --golden " + quoted(dir_ / "golden") + " --update").exit_code, 0);
   dir_.write("golden/s/tolerance.json", R"({"max_channel_difference": 255, "max_channel_difference": 0})");
-  auto r = runCli("check " + q(scene) + " --golden " + q(dir_ / "golden") + " -o " + q(dir_ / "out"));
+  auto r = runCli("check " + quoted(scene) + " --golden " + quoted(dir_ / "golden") + " -o " + quoted(dir_ / "out"));
   expectBadInput(r, "tolerance.json: max_channel_difference: duplicate key");
 }
 
 TEST_F(MessagesAndValuesTest, CompareOnHardwareModesComparesTheirPairsOnly) {
   fs::path hw = dir_.write("hw.json", sceneWithFilters(R"(["hw-bilinear", "hw-nearest", "bilinear"])"));
-  auto r = runCli("compare " + q(hw) + " -o " + q(dir_ / "out"));
+  auto r = runCli("compare " + quoted(hw) + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("hw-bilinear"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("hw-nearest"), std::string::npos) << r.output;
@@ -134,7 +131,7 @@ TEST_F(MessagesAndValuesTest, CompareOnHardwareModesComparesTheirPairsOnly) {
   EXPECT_EQ(rows, 2u) << "bilinear (listed, and the twin of hw-bilinear) is compared once: " << r.output;
 
   fs::path none = dir_.write("none.json", sceneWithFilters(R"(["sat", "ewa"])"));
-  r = runCli("compare " + q(none) + " -o " + q(dir_ / "out2"));
+  r = runCli("compare " + quoted(none) + " -o " + quoted(dir_ / "out2"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("none: no listed filter mode has a hardware twin; nothing compared"), std::string::npos)
       << r.output;
@@ -145,7 +142,7 @@ TEST_F(MessagesAndValuesTest, ImageErrorsNameTheSceneAndTheImage) {
   fs::resize_file(dir_ / "photo.png", fs::file_size(dir_ / "photo.png") / 2);
   fs::path scene = dir_.write("uses_photo.json",
                               sceneWithFilters(R"(["hw-bilinear"])", R"({"type": "file", "path": "photo.png"})"));
-  auto r = runCli("render " + q(scene) + " -o " + q(dir_ / "out"));
+  auto r = runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out"));
   expectBadInput(r, scene.string() + ": " + (dir_ / "photo.png").string() + ": textures.t.path: ");
 }
 
@@ -155,7 +152,7 @@ TEST_F(MessagesAndValuesTest, AShaderErrorIsOneLinePerError) {
   std::string text = readFile(frag) + "float broken = ;\n";
   dir_.write("shaders/filters/hardware.frag", text);
   fs::path scene = dir_.write("s.json", sceneWithFilters(R"(["hw-bilinear"])"));
-  auto r = runCli("render " + q(scene) + " -o " + q(dir_ / "out") + " --shader-dir " + q(dir_ / "shaders"));
+  auto r = runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --shader-dir " + quoted(dir_ / "shaders"));
   expectBadInput(r, "hardware.frag:" + std::to_string(lineCount(text)) + ":");
 }
 
@@ -163,7 +160,7 @@ TEST_F(MessagesAndValuesTest, AShaderErrorIsOneLinePerError) {
 TEST_F(MessagesAndValuesTest, InvalidUtf8InAMessageIsEscaped) {
   fs::path scene = dir_.write("bad\xff\xfe.json", sceneWithFilters(R"(["hw-bilinear"])",
                                                                    R"({"type": "file", "path": "missing.png"})"));
-  auto r = runCli("render " + q(scene) + " -o " + q(dir_ / "out"));
+  auto r = runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out"));
   expectBadInput(r, "bad\\xFF\\xFE.json");
   EXPECT_EQ(printableText(r.output), r.output) << "the output is printable UTF-8 already";
 }

@@ -485,7 +485,6 @@ TEST_F(MipFileTest, LevelsThatAreNotAChainAreAnInputErrorNamingTheFile) {
 // `texfilter mips`: the output file holds every level at the Vulkan sizes, level 1 as built.
 class MipCommandTest : public ::testing::Test {
  protected:
-  std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
   TempDir dir_;
 };
 

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,8 +17,20 @@
 #include <vector>
 
 #include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
 
 namespace tf::test {
+
+// A path in single quotes for a shell command line (the tests' paths hold no quote).
+inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+// The number of lines of `text` (its newlines).
+inline size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+
+inline nlohmann::json readJson(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
 
 class TempDir {
  public:

@@ -15,33 +15,21 @@
 
 #include "core/errors.h"
 #include "core/half_float.h"
+#include "core/statistics.h"
 #include "texture/blit_mip_chain.h"
 #include "texture/mip_chain.h"
 #include "texture/mip_reference.h"
+#include "texture/sat_builder.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
 #include "vk/resources.h"
 #include "vk/shader_library.h"
 #include "vk/vk_check.h"
 
-// SAT hook: the summed-area table build (another engineer's src/texture/sat_builder.*) gets its
-// columns when it is in the tree; without it they say so.
-#if __has_include("texture/sat_builder.h")
-#include "texture/sat_builder.h"
-#define TEXFILTER_BENCH_SAT 1
-#else
-#define TEXFILTER_BENCH_SAT 0
-#endif
 
 namespace tf {
 
 namespace {
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 TexelImage randomLevel0(uint32_t size, TexelFormat format) {
   TexelImage image;
@@ -145,13 +133,11 @@ void copyLevel0(VkCommandBuffer cmd, const Buffer& texels, const Image& image) {
   vkCmdCopyBufferToImage(cmd, texels.handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 }
 
-#if TEXFILTER_BENCH_SAT
 struct SatBench {
   Image source;
   SatTable table, floor_table;
   SatScratch scratch;
 };
-#endif
 
 std::string formatLabel(const BenchBuildRow& row) {
   std::string name = texelFormatName(row.format);
@@ -159,7 +145,7 @@ std::string formatLabel(const BenchBuildRow& row) {
   return name;
 }
 
-BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, void* sat_pipelines_ptr,
+BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, SatPipelines* sat_pipelines,
                        const std::string& sat_error, uint32_t size, TexelFormat format, ColorSpace color_space,
                        int runs, std::ostream* progress) {
   BenchBuildRow row;
@@ -244,9 +230,7 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, void* sat
     variants.push_back(&blit);
   }
 
-#if TEXFILTER_BENCH_SAT
   // Summed-area table of level 0 and its copy floor (texture/sat_builder.h).
-  auto* sat_pipelines = static_cast<SatPipelines*>(sat_pipelines_ptr);
   std::optional<SatBench> sat_bench;
   Variant sat, sat_floor;
   if (sat_pipelines) {
@@ -281,22 +265,16 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, void* sat
   } else {
     row.sat_note = sat_error;
   }
-#else
-  (void)sat_pipelines_ptr;
-  row.sat_note = sat_error;
-#endif
 
   for (int round = 0; round <= runs; ++round)
     for (Variant* v : variants) timer.run(*v, round > 0);
   row.compute = compute.result();
   row.copy_floor = floor.result();
   if (can_blit) row.blit = blit.result();
-#if TEXFILTER_BENCH_SAT
   if (sat_bench) {
     row.sat = sat.result();
     row.sat_floor = sat_floor.result();
   }
-#endif
 
   std::vector<double> cpu;
   for (int run = 0; run <= runs; ++run) {
@@ -331,28 +309,23 @@ std::vector<BenchBuildRow> runBuildBenchmark(const Device& device, ShaderLibrary
       throw InputError("--sizes: " + std::to_string(size) + " is outside 1.." +
                        std::to_string(device.properties().limits.maxImageDimension2D));
   MipChainBuilder builder(device, shaders);
-  void* sat_pipelines_ptr = nullptr;
   std::string sat_error;
-#if TEXFILTER_BENCH_SAT
   std::optional<SatPipelines> sat_pipelines;
   if (!options.sat) {
     sat_error = "not measured (--no-sat)";
   } else {
     try {
       sat_pipelines.emplace(device, shaders);
-      sat_pipelines_ptr = &*sat_pipelines;
     } catch (const DeviceError& e) {
       sat_error = e.what();
     }
   }
-#else
-  sat_error = "no summed-area table builder in this build (src/texture/sat_builder.h)";
-#endif
   std::vector<BenchBuildRow> rows;
   for (uint32_t size : options.sizes)
     for (auto [format, cs] : {std::pair{TexelFormat::Rgba8, ColorSpace::Linear}, std::pair{TexelFormat::Rgba8, ColorSpace::Srgb},
                               std::pair{TexelFormat::Rgba16F, ColorSpace::Linear}})
-      rows.push_back(benchOne(device, builder, sat_pipelines_ptr, sat_error, size, format, cs, options.runs, progress));
+      rows.push_back(benchOne(device, builder, sat_pipelines ? &*sat_pipelines : nullptr, sat_error, size, format, cs,
+                              options.runs, progress));
   return rows;
 }
 

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/statistics.h"
 #include "eval/oiio_peer.h"
 #include "filters/footprint.h"
 #include "scene/filter_registry.h"
@@ -230,13 +231,6 @@ const char* modeFamilyName(ModeFamily family) {
 
 ModeFamily modeFamilyOf(FilterFamily family) {
   return family == FilterFamily::Hardware ? ModeFamily::Hardware : ModeFamily::Custom;
-}
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc scene, const BenchOptions& options) {

@@ -94,7 +94,4 @@ struct SceneBench {
 // Runs the scene (rendered unlit, so a pixel is the filtered texel value the error is about).
 SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc scene, const BenchOptions& options);
 
-// The median of `values` (the mean of the two middle ones for an even count); 0 when empty.
-double median(std::vector<double> values);
-
 }  // namespace tf

@@ -30,10 +30,4 @@ ImageMetrics compareImages(const std::vector<float>& a, const std::vector<float>
   return m;
 }
 
-std::vector<float> differenceImage(const std::vector<float>& a, const std::vector<float>& b, float gain) {
-  std::vector<float> d(a.size());
-  for (size_t i = 0; i < a.size(); ++i) d[i] = (i % 4 == 3) ? 1.0f : std::abs(a[i] - b[i]) * gain;
-  return d;
-}
-
 }  // namespace tf

@@ -19,7 +19,4 @@ struct ImageMetrics {
 ImageMetrics compareImages(const std::vector<float>& a, const std::vector<float>& b,
                            const std::vector<bool>* mask = nullptr);
 
-// |a - b| * gain per channel (alpha 1), for amplified difference images.
-std::vector<float> differenceImage(const std::vector<float>& a, const std::vector<float>& b, float gain);
-
 }  // namespace tf

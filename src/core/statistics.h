@@ -1,0 +1,17 @@
+// Small statistics over measured samples (benchmark timings).
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+namespace tf {
+
+// The median of `values` (the mean of the two middle ones for an even count); 0 when empty.
+inline double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+}  // namespace tf
