@@ -10,7 +10,7 @@ PACKAGES=(
   libgtest-dev nlohmann-json3-dev libcli11-dev
   xvfb python3 python3-numpy python3-matplotlib
   python3-skimage python3-openimageio python3-jsonschema fonts-dejavu-core chromium
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
 )
 
 missing=()
