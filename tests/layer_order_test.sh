@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The layer rule on #include lines: a file in src/<layer>/ may include its own layer and those to
 # its left in core <- vk <- scene <- texture <- render <- filters <- eval <- reload <- view <- cli
-# (src/CMakeLists.txt links them in that order; prebuild/ is the shader compiler's program on vk).
+# (src/CMakeLists.txt links them in that order; prebuild/ is the shader compiler's program on vk,
+# decoder/ the image decoder's program on texture's decoding library).
 # Prints every upward include and fails if there is one. Usage: layer_order_test.sh [SOURCE_DIR]
 set -euo pipefail
 cd "${1:-$(dirname "$0")/..}"
@@ -9,6 +10,7 @@ layers=(core vk scene texture render filters eval reload view cli)
 declare -A rank
 for i in "${!layers[@]}"; do rank[${layers[$i]}]=$i; done
 rank[prebuild]=${rank[vk]}
+rank[decoder]=${rank[texture]}
 bad=0
 for folder in src/*/; do
   layer=$(basename "$folder")

@@ -4,18 +4,25 @@
 #   input   parsers, bad input, hardening and the fuzzers' findings
 #   slow    the long ones (benchmarks, watch, the reference renderer; golden.* and install_relocated
 #           are labelled where they are added)
-# `ctest -L vulkan`, `ctest -LE slow`; a suite not named here has no label. A test's name is
+# `ctest -L vulkan`, `ctest -LE slow`. Every suite is either in the Vulkan list or in the host list
+# (no device, so the sanitizer pass can leak-check it): CTest's test_labels_complete
+# (tests/test_labels_test.sh) fails on a suite in neither. A test's name is
 # Suite.Case or Prefix/Suite.Case/N; its suite picks the labels.
 set(TEXFILTER_VULKAN_SUITES
   BenchCli BenchPictures BenchPicturesCli BenchPlot BenchSceneField BenchTest CheckTest CliBadInputTest CliTest
   CompareCommandTest CompareTest CompositorTest ContactSheetTest CustomFilterTwinTest DataSafety DeviceLimitsTest
   FilterRegistryTest HardeningTest HardwareTapTest HardwareTapTwinTest HostileInputTest InterpolationTest
   MessagesAndValuesTest MipChainTest MipCommandTest MipFileTest MipLevelSelectionTest ProceduralTextureTest
-  ReactionDiffusionTest ReferenceTest RenderTest ReportJson SatCommand SatTest UserFilterCli ViewerTest
-  ViewerWithoutDisplay WatchTest)
+  PrebuiltSpirvTest ReactionDiffusionTest ReferenceTest RenderTest ReportJson SatCommand SatTest UserFilterCli
+  UserFilterScene ViewerTest ViewerWithoutDisplay WatchTest)
+set(TEXFILTER_HOST_SUITES
+  BenchSummary DifferencePictureTest FileWatcher FilterRegistry FuzzRegression Gallery GoldenCheckTest
+  HardwareTapModes HardwareTapProbes ImageDecoderTest Mesh MipReference OrbitCamera PrebuiltSpirv PrintableText
+  ReactionDiffusionScene ReactionDiffusionTwin SamplerToleranceTest SanitizeTexels SatEncodingChoice SatFilterTest
+  SceneParser SceneSchema SceneSchemaTest SchemaCommand ShaderLibraryReload)
 set(TEXFILTER_INPUT_SUITES
-  CliBadInputTest DataSafety FuzzRegression HardeningTest HostileInputTest MessagesAndValuesTest PrintableText
-  SanitizeTexels SceneParser SceneSchema SceneSchemaTest)
+  CliBadInputTest DataSafety FuzzRegression HardeningTest HostileInputTest ImageDecoderTest MessagesAndValuesTest
+  PrintableText SanitizeTexels SceneParser SceneSchema SceneSchemaTest UserFilterScene)
 set(TEXFILTER_SLOW_SUITES
   BenchCli BenchPictures BenchPicturesCli BenchPlot BenchTest ReferenceTest WatchTest)
 # Single slow tests of quicker suites: the 4096^2 mip chain and summed-area tables.

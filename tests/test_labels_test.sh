@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Every GoogleTest suite of tests/*.cpp is named in tests/test_labels.cmake's Vulkan list or its
+# host list, and not in both: a new suite without a label would otherwise run in the sanitizer
+# pass's leak-checked half (which must not touch the device) or be missed by `ctest -L vulkan`.
+# Usage: test_labels_test.sh SOURCE_DIR
+set -euo pipefail
+src=${1:?usage: test_labels_test.sh SOURCE_DIR}
+labels=$src/tests/test_labels.cmake
+list() { sed -n "/set(TEXFILTER_$1_SUITES/,/)/p" "$labels" | tr '() ' '\n\n\n' | grep -v -e '^set$' -e '^TEXFILTER_' -e '^$' | sort -u; }
+vulkan=$(list VULKAN)
+host=$(list HOST)
+status=0
+for suite in $(grep -ho '^TEST\(_F\|_P\)\?([A-Za-z0-9_]*' "$src"/tests/*.cpp | sed 's/.*(//' | sort -u); do
+  in_vulkan=$(grep -cx "$suite" <<<"$vulkan" || true)
+  in_host=$(grep -cx "$suite" <<<"$host" || true)
+  if [[ $in_vulkan == 0 && $in_host == 0 ]]; then
+    echo "tests/test_labels.cmake: suite $suite is in neither TEXFILTER_VULKAN_SUITES nor TEXFILTER_HOST_SUITES"
+    status=1
+  elif [[ $in_vulkan != 0 && $in_host != 0 ]]; then
+    echo "tests/test_labels.cmake: suite $suite is in both TEXFILTER_VULKAN_SUITES and TEXFILTER_HOST_SUITES"
+    status=1
+  fi
+done
+exit $status
