@@ -208,7 +208,7 @@ class BenchTest : public VulkanTest {};
 // from its own filter-width rule rather than Vulkan's rho and lavapipe's per-quad LOD, so it is
 // close to the hardware's score but not equal: within 20% + 0.005 (measured: 7% on the default scene).
 TEST_F(BenchTest, OiioTrilinearScoresCloseToHardwareTrilinearOnAMinifiedChecker) {
-  SceneDesc scene = parseScene(nlohmann::json::parse(kMinifiedChecker), "checker.json");
+  SceneDesc scene = parseSceneText(kMinifiedChecker, "checker.json");
   scene.filters = {*parseFilterMode("hw-trilinear")};
   BenchOptions options;
   options.runs = 1;
@@ -227,7 +227,7 @@ TEST(BenchSceneField, ParsesBoundsAndReferenceSettings) {
     std::string text = kMinifiedChecker;
     text.replace(text.find(R"("bench": {"max_rmse": {"default": 0.5}})"), std::string(R"("bench": {"max_rmse": {"default": 0.5}})").size(),
                  R"("bench": )" + bench);
-    return parseScene(nlohmann::json::parse(text), "s.json");
+    return parseSceneText(text, "s.json");
   };
   SceneDesc s = parse(R"({"max_rmse": {"default": 0.2, "nearest": 0.5, "oiio-aniso-16": 0.1}, "reference_samples": 100,
                           "reference_density": 2})");

@@ -116,7 +116,7 @@ TEST(FilterRegistry, SamplerStateFollowsTheRow) {
 // renderer builds what the row says it needs and nothing more, and its CPU twin runs on the
 // texture the device built.
 TEST_F(FilterRegistryTest, EveryRowRendersWithWhatItNeedsAndItsTwinRuns) {
-  SceneDesc scene = parseScene(nlohmann::json::parse(kScene), "registry.json");
+  SceneDesc scene = parseSceneText(kScene, "registry.json");
   for (const auto& mode : everyBuiltInMode()) {
     SCOPED_TRACE(mode.name);
     const FilterModeRow& row = mode.traits();

@@ -23,7 +23,7 @@
 namespace tf::test {
 namespace {
 
-SceneDesc sceneFrom(const std::string& text) { return parseScene(nlohmann::json::parse(text), "test.json"); }
+SceneDesc sceneFrom(const std::string& text) { return parseSceneText(text, "test.json"); }
 
 class ReferenceTest : public VulkanTest {
  protected:
