@@ -6,28 +6,12 @@
 #include "filter_twin_util.h"
 #include "scene/scene_parser.h"
 #include "test_util.h"
+#include "twin_scenes.h"
 #include "vulkan_fixture.h"
 
 namespace tf::test {
 namespace {
 
-struct TwinCase {
-  const char* name;
-  std::string scene;  // JSON
-  std::vector<std::string> modes;
-};
-
-std::string sceneJson(const std::string& texture, const std::string& objects, const std::string& camera,
-                      const std::string& extra = "") {
-  return R"({"image": {"width": 96, "height": 72}, "camera": )" + camera + R"(, "textures": {"t": )" + texture +
-         R"(}, "objects": )" + objects + R"(, )" + extra + R"("filters": ["nearest"]})";
-}
-
-const std::string kChecker = R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8, "color_space": "srgb"})";
-const std::string kNoise = R"({"pattern": "noise", "size": [61, 37], "cells": 4, "color_space": "srgb"})";
-const std::string kPlane = R"([{"shape": "plane", "texture": "t", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8]}])";
-const std::string kHorizonCamera = R"({"position": [0, 0.4, 3], "target": [0, 0, -10], "fov_y": 60, "near": 0.05})";
-const std::string kQuadCamera = R"({"position": [0, 0, 2.2], "target": [0, 0, 0], "fov_y": 60})";
 // The registry's texel-fetch custom modes (each aniso row at N = 4 and 16): a new row is
 // checked against its twin here without being named.
 std::vector<std::string> twinModes(bool two_dimensional) {
@@ -49,49 +33,46 @@ const std::vector<std::string> kAnyDimModes = twinModes(false);
 
 std::vector<TwinCase> cases() {
   return {
-      {"HorizonPlane", sceneJson(kChecker, kPlane, kHorizonCamera), k2dModes},
+      {"HorizonPlane", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera), k2dModes},
       {"Magnification",
-       sceneJson(R"({"pattern": "noise", "size": [8, 8], "cells": 2})", R"([{"shape": "quad", "texture": "t"}])",
-                 kQuadCamera),
+       twinSceneJson(R"({"pattern": "noise", "size": [8, 8], "cells": 2})", R"([{"shape": "quad", "texture": "t"}])",
+                 kTwinQuadCamera),
        k2dModes},
       {"MinifiedTiltedQuad",
-       sceneJson(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3], "transform": {"rotate": [-50, 20, 0]}}])",
-                 kQuadCamera),
+       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3], "transform": {"rotate": [-50, 20, 0]}}])",
+                 kTwinQuadCamera),
        k2dModes},
       {"RepeatSeam",
-       sceneJson(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [1.5, 1.5], "uv_offset": [-0.75, -0.75]}])",
-                 kQuadCamera),
+       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [1.5, 1.5], "uv_offset": [-0.75, -0.75]}])",
+                 kTwinQuadCamera),
        k2dModes},
       {"MirroredWrap",
-       sceneJson(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3], "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
-                 kQuadCamera, R"("sampler": {"wrap": "mirrored_repeat"},)"),
+       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3], "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
+                 kTwinQuadCamera, R"("sampler": {"wrap": "mirrored_repeat"},)"),
        k2dModes},
       {"ClampToEdgeAndBorder",
-       sceneJson(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
-                 kQuadCamera, R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
+       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
+                 kTwinQuadCamera, R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
        k2dModes},
       {"OneTexelTexture",
-       sceneJson(R"({"pattern": "checkerboard", "size": [1, 1], "color_a": [0.2, 0.4, 0.6]})", kPlane, kHorizonCamera),
+       twinSceneJson(R"({"pattern": "checkerboard", "size": [1, 1], "color_a": [0.2, 0.4, 0.6]})", kTwinPlane, kTwinHorizonCamera),
        k2dModes},
       {"LodBiasAndClamp",
-       sceneJson(kChecker, kPlane, kHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
+       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
        k2dModes},
-      {"AnalyticDerivatives", sceneJson(kChecker, kPlane, kHorizonCamera, R"("derivatives": "analytic",)"), k2dModes},
-      {"AffineInterpolation", sceneJson(kChecker, kPlane, kHorizonCamera, R"("interpolation": "affine",)"), k2dModes},
+      {"AnalyticDerivatives", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("derivatives": "analytic",)"), k2dModes},
+      {"AffineInterpolation", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("interpolation": "affine",)"), k2dModes},
       {"OneDimensionalRamp",
-       sceneJson(R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",
-                 kPlane, kHorizonCamera),
+       twinSceneJson(R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",
+                 kTwinPlane, kTwinHorizonCamera),
        kAnyDimModes},
       {"SolidTexture",
-       sceneJson(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
+       twinSceneJson(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
                  R"([{"shape": "sphere", "texture": "t", "uv_scale": [0.7, 0.7, 0.7]}])",
                  R"({"position": [0, 0.5, 2.4], "target": [0, 0, 0], "fov_y": 60})"),
        kAnyDimModes},
   };
 }
-
-// GoogleTest prints a parameter into the CTest name; its name keeps the name stable from run to run.
-void PrintTo(const TwinCase& c, std::ostream* os) { *os << c.name; }
 
 class CustomFilterTwinTest : public VulkanTest, public ::testing::WithParamInterface<TwinCase> {};
 

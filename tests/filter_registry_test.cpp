@@ -132,7 +132,7 @@ TEST_F(FilterRegistryTest, EveryRowRendersWithWhatItNeedsAndItsTwinRuns) {
     if (mode.isHardware()) continue;
     CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
     CpuFootprint f{{0.3, 0.6, 0}, {0.02, 0.001, 0}, {0.0005, 0.01, 0}};
-    LodParams lod{scene.sampler.lod_bias, scene.sampler.min_lod, scene.sampler.max_lod};
+    LodParams lod = lodParamsOf(scene.sampler);
     glm::dvec4 value = cpuFilter(mode, texture, f, lod, mode.anisotropy(scene.sampler.max_anisotropy));
     for (int c = 0; c < 4; ++c)  // (fp64 sums and differences of the SAT twin: within rounding)
       EXPECT_TRUE(std::isfinite(value[c]) && value[c] >= -1e-9 && value[c] <= 1 + 1e-9) << value[c];

@@ -29,7 +29,7 @@ inline TwinComparison compareWithTwin(const Device& device, ShaderLibrary& shade
   std::vector<CpuTexture> textures;
   for (size_t i = 0; i < scene.objects.size(); ++i)
     textures.push_back(readBackTexture(device, renderer.objectTexture(i), scene.sampler));
-  LodParams lod{scene.sampler.lod_bias, scene.sampler.min_lod, scene.sampler.max_lod};
+  LodParams lod = lodParamsOf(scene.sampler);
   int max_aniso = mode.max_anisotropy > 0 ? mode.max_anisotropy : int(scene.sampler.max_anisotropy);
   TwinComparison result;
   for (uint32_t y = 0; y < g.height; ++y)

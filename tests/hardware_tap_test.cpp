@@ -11,72 +11,54 @@
 #include "filter_twin_util.h"
 #include "scene/scene_parser.h"
 #include "test_util.h"
+#include "twin_scenes.h"
 #include "vulkan_fixture.h"
 
 namespace tf::test {
 namespace {
 
-std::string sceneJson(const std::string& texture, const std::string& objects, const std::string& camera,
-                      const std::string& extra = "") {
-  return R"({"image": {"width": 96, "height": 72}, "camera": )" + camera + R"(, "textures": {"t": )" + texture +
-         R"(}, "objects": )" + objects + R"(, )" + extra + R"("filters": ["nearest"]})";
-}
-
-const std::string kChecker = R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8, "color_space": "srgb"})";
-const std::string kNoise = R"({"pattern": "noise", "size": [61, 37], "cells": 4, "color_space": "srgb"})";
-const std::string kPlane = R"([{"shape": "plane", "texture": "t", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8]}])";
-const std::string kHorizonCamera = R"({"position": [0, 0.4, 3], "target": [0, 0, -10], "fov_y": 60, "near": 0.05})";
-const std::string kQuadCamera = R"({"position": [0, 0, 2.2], "target": [0, 0, 0], "fov_y": 60})";
 const std::vector<std::string> k2dModes = {"hwtap-trilinear", "hwtap-aniso-4", "hwtap-aniso-16", "hwtap-line",
                                            "hwtap-ewa"};
 
-struct TapCase {
-  const char* name;
-  std::string scene;
-  std::vector<std::string> modes;
-};
-// The case's name, so that CTest's test names do not carry the parameter's bytes.
-void PrintTo(const TapCase& c, std::ostream* os) { *os << c.name; }
-
-std::vector<TapCase> cases() {
+std::vector<TwinCase> cases() {
   return {
-      {"HorizonPlane", sceneJson(kChecker, kPlane, kHorizonCamera), k2dModes},
+      {"HorizonPlane", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera), k2dModes},
       {"Magnification",
-       sceneJson(R"({"pattern": "noise", "size": [8, 8], "cells": 2})", R"([{"shape": "quad", "texture": "t"}])",
-                 kQuadCamera),
+       twinSceneJson(R"({"pattern": "noise", "size": [8, 8], "cells": 2})", R"([{"shape": "quad", "texture": "t"}])",
+                 kTwinQuadCamera),
        k2dModes},
       {"MinifiedTiltedQuad",
-       sceneJson(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3], "transform": {"rotate": [-50, 20, 0]}}])",
-                 kQuadCamera),
+       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3], "transform": {"rotate": [-50, 20, 0]}}])",
+                 kTwinQuadCamera),
        k2dModes},
       {"MirroredWrap",
-       sceneJson(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3], "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
-                 kQuadCamera, R"("sampler": {"wrap": "mirrored_repeat"},)"),
+       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3], "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
+                 kTwinQuadCamera, R"("sampler": {"wrap": "mirrored_repeat"},)"),
        k2dModes},
       {"ClampToEdgeAndBorder",
-       sceneJson(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
-                 kQuadCamera, R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
+       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
+                 kTwinQuadCamera, R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
        k2dModes},
-      {"AnalyticDerivatives", sceneJson(kChecker, kPlane, kHorizonCamera, R"("derivatives": "analytic",)"), k2dModes},
-      {"AffineInterpolation", sceneJson(kChecker, kPlane, kHorizonCamera, R"("interpolation": "affine",)"), k2dModes},
-      {"LodBiasAndClamp", sceneJson(kChecker, kPlane, kHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
+      {"AnalyticDerivatives", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("derivatives": "analytic",)"), k2dModes},
+      {"AffineInterpolation", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("interpolation": "affine",)"), k2dModes},
+      {"LodBiasAndClamp", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
        k2dModes},
       {"OneDimensionalRamp",
-       sceneJson(R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",
-                 kPlane, kHorizonCamera),
+       twinSceneJson(R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",
+                 kTwinPlane, kTwinHorizonCamera),
        {"hwtap-trilinear"}},
       {"SolidTexture",
-       sceneJson(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
+       twinSceneJson(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
                  R"([{"shape": "sphere", "texture": "t", "uv_scale": [0.7, 0.7, 0.7]}])",
                  R"({"position": [0, 0.5, 2.4], "target": [0, 0, 0], "fov_y": 60})"),
        {"hwtap-trilinear"}},
   };
 }
 
-class HardwareTapTwinTest : public VulkanTest, public ::testing::WithParamInterface<TapCase> {};
+class HardwareTapTwinTest : public VulkanTest, public ::testing::WithParamInterface<TwinCase> {};
 
 TEST_P(HardwareTapTwinTest, ShaderMatchesCpuTwinWithinTheSamplersPrecision) {
-  const TapCase& c = GetParam();
+  const TwinCase& c = GetParam();
   TempDir dir;
   SceneDesc scene = loadSceneFile(dir.write(std::string(c.name) + ".json", c.scene));
   // A hardware probe's position may be off by 2^-subTexelPrecisionBits of a texel, which moves a
@@ -97,7 +79,7 @@ TEST_P(HardwareTapTwinTest, ShaderMatchesCpuTwinWithinTheSamplersPrecision) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, HardwareTapTwinTest, ::testing::ValuesIn(cases()),
-                         [](const testing::TestParamInfo<TapCase>& info) { return std::string(info.param.name); });
+                         [](const testing::TestParamInfo<TwinCase>& info) { return std::string(info.param.name); });
 
 TEST(HardwareTapModes, NamesParseToCustomModesWithHardwareTaps) {
   auto aniso = parseFilterMode("hwtap-aniso-8");
@@ -121,7 +103,7 @@ TEST_F(HardwareTapTest, AnisoIsCloseToTheTexelFetchAniso16) {
   // Same level, nearly the same kernel (Feline's segment of length major - minor against n probes
   // over the major axis), hardware probes: close to aniso-16, much closer than hw-aniso-16 is.
   TempDir dir;
-  SceneDesc scene = loadSceneFile(dir.write("s.json", sceneJson(kChecker, kPlane, kHorizonCamera)));
+  SceneDesc scene = loadSceneFile(dir.write("s.json", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera)));
   std::vector<FilterMode> modes = {*parseFilterMode("aniso-16"), *parseFilterMode("hwtap-aniso-16"),
                                    *parseFilterMode("hw-aniso-16")};
   SceneRenderer renderer(device(), shaders(), scene, modes);

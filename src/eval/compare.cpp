@@ -51,7 +51,7 @@ std::vector<PairResult> compareScene(const Device& device, ShaderLibrary& shader
   std::vector<CpuTexture> textures;
   for (size_t i = 0; i < scene.objects.size(); ++i)
     textures.push_back(readBackTexture(device, renderer.objectTexture(i), scene.sampler));
-  const LodParams lod{scene.sampler.lod_bias, scene.sampler.min_lod, scene.sampler.max_lod};
+  const LodParams lod = lodParamsOf(scene.sampler);
   SamplerPrecision precision;
   precision.sub_texel_bits = int(device.properties().limits.subTexelPrecisionBits);
   precision.mipmap_bits = int(device.properties().limits.mipmapPrecisionBits);

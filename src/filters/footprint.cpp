@@ -6,6 +6,8 @@
 
 namespace tf {
 
+LodParams lodParamsOf(const SamplerDesc& sampler) { return {sampler.lod_bias, sampler.min_lod, sampler.max_lod}; }
+
 double safeLog2(double x) {
   if (std::isnan(x) || x <= 1e-30) return std::log2(1e-30);
   return std::log2(std::min(x, 1e30));

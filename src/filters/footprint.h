@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include "filters/cpu_texture.h"
+#include "scene/scene.h"
 
 namespace tf {
 
@@ -19,6 +20,9 @@ struct LodParams {
   double min = 0;
   double max = 1000;
 };
+
+// The scene's level-of-detail bias and clamps (sampler.lod_bias, min_lod, max_lod).
+LodParams lodParamsOf(const SamplerDesc& sampler);
 
 double safeLog2(double x);
 double clampLod(double lambda, const LodParams& lod, int level_count);
