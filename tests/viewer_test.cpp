@@ -371,18 +371,8 @@ TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
 TEST(ViewerWithoutDisplay, ExitsThreeWithAClearMessageAndTwoForABadScene) {
   TempDir dir;
   auto scene = dir.write("scene.json", kScene);
-  auto no_display = [&] {
-    std::string command = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + TEXFILTER_CLI + " view '" +
-                          scene.string() + "' --frames 1 2>&1";
-    CommandResult result;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    char buffer[4096];
-    size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
-    int status = ::pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
-  }();
+  CommandResult no_display = runShell(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + TEXFILTER_CLI + " view '" +
+                                      scene.string() + "' --frames 1");
   EXPECT_EQ(no_display.exit_code, 3) << no_display.output;
   EXPECT_NE(no_display.output.find("DISPLAY"), std::string::npos) << no_display.output;
   EXPECT_NE(no_display.output.find("watch"), std::string::npos) << "points to the headless mode: " << no_display.output;

@@ -5,17 +5,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/number_text.h"
+
 namespace tf {
 
 namespace {
-
-std::string fmt(const char* format, double value) {
-  if (std::isnan(value)) return "NaN";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
-}
 
 const char* kStyle = R"(
 body { font-family: "DejaVu Sans", sans-serif; margin: 1.5em; color: #222; max-width: 1800px; }
@@ -46,14 +40,14 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
   html << "<h2 id=\"" << htmlEscape(urlPath(s.scene)) << "\">" << htmlEscape(s.scene) << "</h2>\n";
   html << "<p class=\"meta\"><code>" << htmlEscape(s.file) << "</code>, " << s.width << "x" << s.height << ", "
        << s.reference.covered_pixels << " covered pixels; reference K vs 4K RMSE "
-       << fmt("%.6f", s.reference.k_vs_4k.rmse) << " (" << (s.converged ? "converged" : "NOT converged") << "). "
+       << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (" << (s.converged ? "converged" : "NOT converged") << "). "
        << htmlEscape(s.description) << "</p>\n";
   html << "<table><tr><th>mode</th><th>kind</th><th>time ms</th><th>wall ms</th><th>RMSE</th><th>PSNR dB</th>"
           "<th>max error</th><th>NaN/Inf</th><th>max RMSE</th><th>result</th></tr>\n";
   for (const auto& r : s.modes)
-    html << "<tr>" << cell(r.name) << cell(modeFamilyName(r.family)) << cell(fmt("%.3f", r.time_ms())) << cell(fmt("%.3f", r.wall_ms))
-         << cell(fmt("%.5f", r.metrics.rmse)) << cell(fmt("%.2f", r.metrics.psnr)) << cell(fmt("%.4f", r.metrics.max_abs))
-         << cell(std::to_string(r.metrics.non_finite)) << cell(r.bound ? fmt("%.4g", *r.bound) : "-")
+    html << "<tr>" << cell(r.name) << cell(modeFamilyName(r.family)) << cell(formatNumber("%.3f", r.time_ms())) << cell(formatNumber("%.3f", r.wall_ms))
+         << cell(formatNumber("%.5f", r.metrics.rmse)) << cell(formatNumber("%.2f", r.metrics.psnr)) << cell(formatNumber("%.4f", r.metrics.max_abs))
+         << cell(std::to_string(r.metrics.non_finite)) << cell(r.bound ? formatNumber("%.4g", *r.bound) : "-")
          << cell(r.pass ? "pass" : "FAIL", !r.pass) << "</tr>\n";
   html << "</table>\n";
   auto found = info.pictures.find(s.scene);
@@ -64,7 +58,7 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
   const ScenePictures& p = found->second;
   std::string scale;
   if (p.layout.contains("error_map") && p.layout["error_map"].contains("vmax"))
-    scale = fmt("%.3g", p.layout["error_map"]["vmax"].get<double>());
+    scale = formatNumber("%.3g", p.layout["error_map"]["vmax"].get<double>());
   figure(html, p.error_map, s.scene + ": error per mode",
          "Each mode's per-pixel error against the ground truth in linear light (RMS over R, G, B), one colour "
          "scale for all panels (viridis, 0 to " + scale + ", the 99.5th percentile; brighter is clipped); grey: "
@@ -132,21 +126,21 @@ std::string benchHtml(const std::vector<SceneBench>& scenes, const BenchRunInfo&
     for (const auto& r : s.modes)
       if (!r.pass) failing += (failing.empty() ? "" : ", ") + r.name;
     html << "<tr><td><a href=\"#" << htmlEscape(urlPath(s.scene)) << "\">" << htmlEscape(s.scene) << "</a></td>"
-         << cell(s.pass ? "pass" : "FAIL", !s.pass) << cell(fmt("%.5f", s.reference.k_vs_4k.rmse))
-         << cell(fmt("%.5f", s.best_rmse)) << cell(s.converged ? "yes" : "no", !s.converged)
+         << cell(s.pass ? "pass" : "FAIL", !s.pass) << cell(formatNumber("%.5f", s.reference.k_vs_4k.rmse))
+         << cell(formatNumber("%.5f", s.best_rmse)) << cell(s.converged ? "yes" : "no", !s.converged)
          << cell(failing.empty() ? "-" : failing) << "</tr>\n";
   }
   html << "</table>\n";
 
   const BenchSummary summary = summarizeBench(scenes, info.error_budget);
   html << "<h2>Which filter should I use?</h2>\n<p>The fastest mode per scene whose RMSE is within "
-       << fmt("%.4g", summary.error_budget) << " (<code>--error-budget</code>):</p>\n";
+       << formatNumber("%.4g", summary.error_budget) << " (<code>--error-budget</code>):</p>\n";
   html << "<table><tr><th>scene</th><th>fastest within the budget</th><th>time ms</th><th>RMSE</th></tr>\n";
   for (const auto& c : summary.choices)
     html << "<tr>" << cell(c.scene)
-         << (c.mode ? cell(*c.mode) + cell(fmt("%.3f", c.time_ms)) + cell(fmt("%.5f", c.rmse))
+         << (c.mode ? cell(*c.mode) + cell(formatNumber("%.3f", c.time_ms)) + cell(formatNumber("%.5f", c.rmse))
                     : cell("none (most accurate: " + c.most_accurate + ")", true) + cell("-") +
-                          cell(fmt("%.5f", c.best_rmse)))
+                          cell(formatNumber("%.5f", c.best_rmse)))
          << "</tr>\n";
   html << "</table>\n<p>How many scenes each mode is on the Pareto frontier of (no other mode both at most as slow "
           "and at most as wrong):</p>\n<table><tr><th>mode</th><th>kind</th><th>on the frontier</th></tr>\n";

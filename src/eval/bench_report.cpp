@@ -11,18 +11,11 @@
 
 #include "core/errors.h"
 #include "core/install_paths.h"
+#include "core/number_text.h"
 
 namespace tf {
 
 namespace {
-
-std::string fmt(const char* format, double value) {
-  if (std::isnan(value)) return "NaN";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
-}
 
 // JSON has no NaN or infinity: both are null (e.g. the PSNR of identical images), as in check and compare.
 nlohmann::json number(double value) {
@@ -39,26 +32,26 @@ std::string shellQuote(const std::string& text) {
 std::string samplesLine(const ReferenceImage& ref) {
   std::ostringstream s;
   s << "K = " << ref.min_axis * ref.min_axis << " samples per pixel at least (" << ref.min_axis << "x" << ref.min_axis
-    << " strata, more where the pre-image is larger), mean " << fmt("%.0f", ref.mean_samples) << ", max "
-    << fmt("%.0f", ref.max_samples) << "; 4K = four nested passes, " << ref.total_samples << " samples in all, "
-    << ref.draws << " draws in " << fmt("%.1f", ref.seconds) << " s";
+    << " strata, more where the pre-image is larger), mean " << formatNumber("%.0f", ref.mean_samples) << ", max "
+    << formatNumber("%.0f", ref.max_samples) << "; 4K = four nested passes, " << ref.total_samples << " samples in all, "
+    << ref.draws << " draws in " << formatNumber("%.1f", ref.seconds) << " s";
   return s.str();
 }
 
 std::string summaryMarkdown(const BenchSummary& summary, size_t scene_count) {
   std::ostringstream md;
   md << "## Which filter should I use?\n\n";
-  md << "The fastest mode per scene whose RMSE is within " << fmt("%.4g", summary.error_budget)
+  md << "The fastest mode per scene whose RMSE is within " << formatNumber("%.4g", summary.error_budget)
      << " (`--error-budget`), and how many of the " << scene_count
      << " scenes each mode is on the Pareto frontier of (no other mode both at most as slow and at most as wrong).\n\n";
   md << "| scene | fastest within the budget | time ms | RMSE |\n|---|---|---|---|\n";
   for (const auto& c : summary.choices) {
     if (c.mode)
-      md << "| " << c.scene << " | " << *c.mode << " | " << fmt("%.3f", c.time_ms) << " | " << fmt("%.5f", c.rmse)
+      md << "| " << c.scene << " | " << *c.mode << " | " << formatNumber("%.3f", c.time_ms) << " | " << formatNumber("%.5f", c.rmse)
          << " |\n";
     else
       md << "| " << c.scene << " | none (most accurate: " << c.most_accurate << ") | - | "
-         << fmt("%.5f", c.best_rmse) << " |\n";
+         << formatNumber("%.5f", c.best_rmse) << " |\n";
   }
   md << "\n| mode | kind | on the frontier in |\n|---|---|---|\n";
   for (const auto& c : summary.frontier)
@@ -111,8 +104,8 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
     for (const auto& r : s.modes)
       if (!r.pass) failing += (failing.empty() ? "" : ", ") + r.name;
     if (s.reference.non_finite) failing += std::string(failing.empty() ? "" : ", ") + "the reference";
-    md << "| " << s.scene << " | " << (s.pass ? "pass" : "**FAIL**") << " | " << fmt("%.5f", s.reference.k_vs_4k.rmse)
-       << " | " << fmt("%.5f", s.best_rmse) << " | " << (s.converged ? "yes" : "**no**") << " | "
+    md << "| " << s.scene << " | " << (s.pass ? "pass" : "**FAIL**") << " | " << formatNumber("%.5f", s.reference.k_vs_4k.rmse)
+       << " | " << formatNumber("%.5f", s.best_rmse) << " | " << (s.converged ? "yes" : "**no**") << " | "
        << (failing.empty() ? "-" : failing) << " |\n";
   }
   md << "\n";
@@ -127,15 +120,15 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
          << ").\n\n";
     md << "`" << s.file << "`, " << s.width << "x" << s.height << ", " << s.reference.covered_pixels
        << " covered pixels, base texture " << s.base_bytes << " bytes; footprints: longest axis "
-       << fmt("%.4g", s.max_major_texels) << " texels, anisotropy up to " << fmt("%.4g", s.max_anisotropy) << ", "
+       << formatNumber("%.4g", s.max_major_texels) << " texels, anisotropy up to " << formatNumber("%.4g", s.max_anisotropy) << ", "
        << s.degenerate_footprints << " degenerate.";
     if (!s.description.empty()) md << " " << s.description;
     md << "\n\n";
     md << "Reference: " << samplesLine(s.reference) << ". Convergence: K vs 4K RMSE "
-       << fmt("%.6f", s.reference.k_vs_4k.rmse) << " (max " << fmt("%.5f", s.reference.k_vs_4k.max_abs)
-       << ") against the best mode's RMSE " << fmt("%.5f", s.best_rmse) << ": "
+       << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (max " << formatNumber("%.5f", s.reference.k_vs_4k.max_abs)
+       << ") against the best mode's RMSE " << formatNumber("%.5f", s.best_rmse) << ": "
        << (s.converged ? "converged" : "**not converged**") << " (bound: " << kConvergenceFraction
-       << "x the best, or " << kConvergenceFloor << "x the reference's RMS value " << fmt("%.4g", s.reference_rms)
+       << "x the best, or " << kConvergenceFloor << "x the reference's RMS value " << formatNumber("%.4g", s.reference_rms)
        << " where that is larger). NaN/Inf pixels in the reference: " << s.reference.non_finite << ".\n\n";
     if (!s.peer_note.empty()) md << "CPU peer: " << s.peer_note << ".\n\n";
     md << "| mode | kind | time ms | GPU ms | wall ms | ns/pixel | RMSE | PSNR dB | max error | NaN/Inf | extra bytes "
@@ -143,11 +136,11 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
     md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : s.modes) {
       const double ns_per_pixel = s.reference.covered_pixels ? 1e6 * r.time_ms() / double(s.reference.covered_pixels) : 0;
-      md << "| " << r.name << " | " << modeFamilyName(r.family) << " | " << fmt("%.3f", r.time_ms()) << " | "
-         << (r.family == ModeFamily::Cpu ? std::string("-") : fmt("%.3f", r.gpu_ms)) << " | " << fmt("%.3f", r.wall_ms) << " | "
-         << fmt("%.1f", ns_per_pixel) << " | " << fmt("%.5f", r.metrics.rmse) << " | " << fmt("%.2f", r.metrics.psnr) << " | " << fmt("%.4f", r.metrics.max_abs)
+      md << "| " << r.name << " | " << modeFamilyName(r.family) << " | " << formatNumber("%.3f", r.time_ms()) << " | "
+         << (r.family == ModeFamily::Cpu ? std::string("-") : formatNumber("%.3f", r.gpu_ms)) << " | " << formatNumber("%.3f", r.wall_ms) << " | "
+         << formatNumber("%.1f", ns_per_pixel) << " | " << formatNumber("%.5f", r.metrics.rmse) << " | " << formatNumber("%.2f", r.metrics.psnr) << " | " << formatNumber("%.4f", r.metrics.max_abs)
          << " | " << r.metrics.non_finite << " | " << r.extra_bytes << (r.extra_what.empty() ? "" : " (" + r.extra_what + ")")
-         << " | " << fmt("%.3f", r.extra_ratio) << " | " << (r.bound ? fmt("%.4g", *r.bound) : std::string("-")) << " | "
+         << " | " << formatNumber("%.3f", r.extra_ratio) << " | " << (r.bound ? formatNumber("%.4g", *r.bound) : std::string("-")) << " | "
          << (r.pass ? "pass" : "**FAIL**") << " |\n";
     }
     md << "\n";
@@ -304,13 +297,13 @@ std::string benchSummaryText(const BenchSummary& summary) {
       out << separator << c.mode << " " << c.frontier_scenes << " of " << c.scenes;
       separator = ", ";
     }
-  out << "\nfastest mode within RMSE " << fmt("%.4g", summary.error_budget) << " (--error-budget):\n";
+  out << "\nfastest mode within RMSE " << formatNumber("%.4g", summary.error_budget) << " (--error-budget):\n";
   for (const auto& c : summary.choices) {
     out << "  " << c.scene << ": ";
     if (c.mode)
-      out << *c.mode << " (" << fmt("%.3f", c.time_ms) << " ms, RMSE " << fmt("%.5f", c.rmse) << ")\n";
+      out << *c.mode << " (" << formatNumber("%.3f", c.time_ms) << " ms, RMSE " << formatNumber("%.5f", c.rmse) << ")\n";
     else
-      out << "none; the most accurate is " << c.most_accurate << " (RMSE " << fmt("%.5f", c.best_rmse) << ")\n";
+      out << "none; the most accurate is " << c.most_accurate << " (RMSE " << formatNumber("%.5f", c.best_rmse) << ")\n";
   }
   return out.str();
 }
