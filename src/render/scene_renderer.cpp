@@ -149,7 +149,7 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
   vertices_ = uploadBuffer(device, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   indices_ = uploadBuffer(device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 
-  scene_uniforms_ = Buffer(device, sizeof(gpu::SceneUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+  scene_uniforms_ = Buffer(device, sizeof(gpu::SceneUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true, "scene uniforms");
   updateSceneUniforms();
 
   createTargets();
@@ -237,14 +237,17 @@ void SceneRenderer::createTargets() {
   color.format = kColorFormat;
   color.extent = {scene_.width, scene_.height, 1};
   color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  color.name = "scene colour target";
   color_ = Image(device_, color);
   ImageDesc depth;
   depth.format = kDepthFormat;
   depth.extent = color.extent;
   depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
   depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
+  depth.name = "scene depth target";
   depth_ = Image(device_, depth);
-  readback_ = Buffer(device_, VkDeviceSize(scene_.width) * scene_.height * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  readback_ = Buffer(device_, VkDeviceSize(scene_.width) * scene_.height * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true,
+                     "scene readback");
 }
 
 const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param) {
@@ -253,11 +256,9 @@ const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, i
   uint32_t derivatives = scene_.derivatives == DerivativeSource::Analytic ? DERIVATIVES_ANALYTIC : DERIVATIVES_SCREEN;
   PipelineKey key{fragment_shader, dimension, affine, lambert, derivatives, param};
   auto it = pipelines_.find(key);
-  if (it != pipelines_.end()) return it->second;
+  if (it != pipelines_.end()) return device_.pipelines().get(shaders_, *it->second);
 
   GraphicsPipelineDesc desc;
-  desc.vertex_spirv = &shaders_.get(kVertexShader).spirv;
-  desc.fragment_spirv = &shaders_.get(fragment_shader).spirv;
   desc.spec_constants = {{SPEC_TEXTURE_DIM, uint32_t(dimension)}, {SPEC_AFFINE, affine}, {SPEC_LAMBERT, lambert},
                          {SPEC_DERIVATIVES, derivatives},     {SPEC_MAX_ANISO, param},  {SPEC_GBUFFER_PART, param},
                          {SPEC_WRAP_X, wrapId(scene_.sampler.wrap[0])}, {SPEC_WRAP_Y, wrapId(scene_.sampler.wrap[1])},
@@ -268,15 +269,12 @@ const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, i
                                   {VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)}};
   desc.color_format = kColorFormat;
   desc.depth_format = kDepthFormat;
-  PipelineLayoutDesc layout;
-  const VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  layout.bindings = {{BINDING_SCENE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
-                     {BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, both},
-                     {BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
-  layout.push_constant_size = sizeof(gpu::DrawPush);
-  return pipelines_.emplace(key, createGraphicsPipeline(device_, desc, layout)).first->second;
+  desc.vertex_name = kVertexShader;
+  desc.fragment_name = fragment_shader;
+  PipelineCache& cache = device_.pipelines();
+  PipelineCache::Entry& entry = cache.entry(shaders_, graphicsKey(shaders_, desc));
+  pipelines_.emplace(key, &entry);
+  return cache.get(shaders_, entry);
 }
 
 const Sampler& SceneRenderer::samplerFor(const FilterMode& mode) {

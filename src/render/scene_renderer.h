@@ -18,6 +18,7 @@
 #include "scene/scene.h"
 #include "texture/gpu_texture.h"
 #include "texture/sat_builder.h"
+#include "vk/pipeline_cache.h"
 #include "vk/pipelines.h"
 #include "vk/resources.h"
 
@@ -101,9 +102,10 @@ class SceneRenderer {
   const SatTable* satFor(const std::string& texture) const;
   const SceneDesc& scene() const { return scene_; }
 
-  // Drops pipelines built from shaders that changed (hot reload); they are rebuilt on next use.
+  // Forgets this renderer's pipelines; they are looked up in the device's cache again on next use
+  // (where those whose shaders hot reload changed are rebuilt).
   void dropPipelines() { pipelines_.clear(); }
-  // Drops only the pipelines built from any of `shaders` (ShaderLibrary paths); returns how many.
+  // The same for the pipelines built from any of `shaders` (ShaderLibrary paths); returns how many.
   size_t dropPipelinesUsing(const std::set<std::string>& shaders);
   // The shaders of the pipelines built so far.
   std::set<std::string> pipelineShaders() const;
@@ -153,7 +155,7 @@ class SceneRenderer {
   Image depth_;
   Buffer readback_;
   VkQueryPool queries_ = VK_NULL_HANDLE;
-  std::map<PipelineKey, Pipeline> pipelines_;
+  std::map<PipelineKey, PipelineCache::Entry*> pipelines_;  // this renderer's entries of the device's cache
   std::map<std::string, Sampler> samplers_;
   std::set<std::string> sat_fragments_;  // the fragment shaders of modes that read a SAT
   std::vector<BuildRecord> build_records_;

@@ -47,6 +47,7 @@ void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& tex
   image_desc.extent = texture.extent;
   image_desc.mip_levels = texture.levels;
   image_desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  image_desc.name = "texture '" + texture.name + "'";
   texture.image = Image(device, image_desc);
 
   double fill_ms = 0, mips_ms = 0;
@@ -184,7 +185,7 @@ GpuTexture buildTexture(const Device& device, ShaderLibrary& shaders, const Text
   texture.levels = options.mip_chain ? fullMipLevelCount(texture.extent) : 1;
   const MipBufferLayout layout = mipBufferLayout(texture.extent, texture.levels, texture.format,
                                                  device.properties().limits.minStorageBufferOffsetAlignment);
-  Buffer chain(device, layout.bytes, chainBufferUsage(), false);
+  Buffer chain(device, layout.bytes, chainBufferUsage(), false, "mip chain of texture '" + desc.name + "'");
   // procedural.comp writes tightly packed rows into one binding: straight into the chain buffer
   // when its rows need no padding and it fits a binding, else into a buffer of its own whose rows
   // are then copied into place.

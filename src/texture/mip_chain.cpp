@@ -11,6 +11,7 @@
 #include "mip_types.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
+#include "vk/pipeline_cache.h"
 #include "vk/shader_library.h"
 #include "vk/vk_check.h"
 
@@ -120,21 +121,13 @@ VkBufferView MipChainJob::addView(const Buffer& buffer, VkDeviceSize offset, VkD
 
 const Pipeline& MipChainBuilder::pipeline(bool copy_floor, uint32_t encoding,
                                           std::tuple<uint32_t, uint32_t, uint32_t> taps, bool column) {
-  auto key = std::make_tuple(copy_floor, encoding, taps, column);
-  auto it = pipelines_.find(key);
-  if (it != pipelines_.end()) return it->second;
-  PipelineLayoutDesc layout;
-  layout.bindings = {{MIP_BINDING_SRC, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                     {MIP_BINDING_DST, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
-  layout.push_constant_size = sizeof(gpu::MipPush);
   const char* shader = copy_floor ? "texture/copy_floor.comp" : "texture/mip_downsample.comp";
-  Pipeline p = createComputePipeline(device_, shaders_.get(shader).spirv, layout,
+  return device_.pipelines().compute(shaders_, shader,
                                      {{SPEC_MIP_ENCODING, encoding},
                                       {SPEC_MIP_TAPS_X, std::get<0>(taps)},
                                       {SPEC_MIP_TAPS_Y, std::get<1>(taps)},
                                       {SPEC_MIP_TAPS_Z, std::get<2>(taps)},
                                       {SPEC_MIP_COLUMN, column ? 1u : 0u}});
-  return pipelines_.emplace(key, std::move(p)).first->second;
 }
 
 MipChainJob MipChainBuilder::recordLevels(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,

@@ -106,7 +106,6 @@ class MipChainBuilder {
 
   const Device& device_;
   ShaderLibrary& shaders_;
-  std::map<std::tuple<bool, uint32_t, std::tuple<uint32_t, uint32_t, uint32_t>, bool>, Pipeline> pipelines_;
 };
 
 }  // namespace tf

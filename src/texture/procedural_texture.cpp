@@ -6,6 +6,7 @@
 #include "texture/reaction_diffusion.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
+#include "vk/pipeline_cache.h"
 #include "vk/shader_library.h"
 
 namespace tf {
@@ -50,11 +51,7 @@ void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLi
     recordReactionDiffusionColor(cmd, desc, texels, job);
     return;
   }
-  PipelineLayoutDesc layout;
-  layout.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                     {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
-  layout.push_constant_size = sizeof(gpu::ProceduralPush);
-  job.pipeline = createComputePipeline(device, shaders.get("texture/procedural.comp").spirv, layout);
+  job.pipeline = &device.pipelines().compute(shaders, "texture/procedural.comp");
 
   job.stops = Buffer(device, sizeof(gpu::RampStopGpu) * PROCEDURAL_MAX_STOPS, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   auto* stops = job.stops.as<gpu::RampStopGpu>();
@@ -67,10 +64,10 @@ void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLi
   gpu::ProceduralPush push = proceduralPush(desc);
   VkDescriptorBufferInfo texel_info{texels.handle(), 0, VK_WHOLE_SIZE};
   VkDescriptorBufferInfo stop_info{job.stops.handle(), 0, VK_WHOLE_SIZE};
-  job.pipeline.bind(cmd);
-  job.pipeline.pushDescriptors(cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &texel_info),
+  job.pipeline->bind(cmd);
+  job.pipeline->pushDescriptors(cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &texel_info),
                                      writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &stop_info)});
-  job.pipeline.pushConstants(cmd, &push, sizeof(push));
+  job.pipeline->pushConstants(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, groupCount(desc.size[0], PROCEDURAL_GROUP_SIZE), groupCount(desc.size[1], PROCEDURAL_GROUP_SIZE),
                 desc.size[2]);
   }

@@ -17,10 +17,11 @@ class ShaderLibrary;
 gpu::ProceduralPush proceduralPush(const TextureDesc& desc);
 
 // Owns what the dispatch needs until the command buffer has run.
+// The pipelines are the device's cached ones (vk/pipeline_cache.h).
 struct ProceduralJob {
-  Pipeline pipeline;
+  const Pipeline* pipeline = nullptr;
   Buffer stops;
-  Pipeline step_pipeline;  // reaction_diffusion: the simulation step and its two state buffers
+  const Pipeline* step_pipeline = nullptr;  // reaction_diffusion: the simulation step and its two state buffers
   Buffer state[2];
 };
 

@@ -10,6 +10,7 @@
 #include "texture/procedural_hash.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
+#include "vk/pipeline_cache.h"
 #include "vk/shader_library.h"
 
 namespace tf {
@@ -112,12 +113,8 @@ void simulateReactionDiffusion(const Device& device, ShaderLibrary& shaders, con
   std::memcpy(job.state[0].mapped(), initial.data(), state_bytes);
   job.state[1] = Buffer(device, state_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
 
-  PipelineLayoutDesc layout;
-  layout.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                     {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
-  layout.push_constant_size = sizeof(gpu::ReactionDiffusionPush);
-  job.step_pipeline = createComputePipeline(device, shaders.get("texture/reaction_diffusion_step.comp").spirv, layout);
-  job.pipeline = createComputePipeline(device, shaders.get("texture/reaction_diffusion_color.comp").spirv, layout);
+  job.step_pipeline = &device.pipelines().compute(shaders, "texture/reaction_diffusion_step.comp");
+  job.pipeline = &device.pipelines().compute(shaders, "texture/reaction_diffusion_color.comp");
 
   const gpu::ReactionDiffusionPush push = reactionDiffusionPush(desc);
   const uint32_t groups_x = groupCount(desc.size[0], RD_GROUP_SIZE), groups_y = groupCount(desc.size[1], RD_GROUP_SIZE);
@@ -133,10 +130,10 @@ void simulateReactionDiffusion(const Device& device, ShaderLibrary& shaders, con
       memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-      job.step_pipeline.bind(cmd);
-      job.step_pipeline.pushConstants(cmd, &push, sizeof(push));
+      job.step_pipeline->bind(cmd);
+      job.step_pipeline->pushConstants(cmd, &push, sizeof(push));
       for (int i = first; i < last; ++i) {
-        job.step_pipeline.pushDescriptors(cmd,
+        job.step_pipeline->pushDescriptors(cmd,
                                           {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[i % 2]),
                                            writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[(i + 1) % 2])});
         vkCmdDispatch(cmd, groups_x, groups_y, 1);
@@ -159,10 +156,10 @@ void recordReactionDiffusionColor(VkCommandBuffer cmd, const TextureDesc& desc, 
   // The simulation's last writes (earlier submissions) before the colour pass reads them.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-  job.pipeline.bind(cmd);
-  job.pipeline.pushDescriptors(cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info),
+  job.pipeline->bind(cmd);
+  job.pipeline->pushDescriptors(cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info),
                                      writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &texel_info)});
-  job.pipeline.pushConstants(cmd, &push, sizeof(push));
+  job.pipeline->pushConstants(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, groups_x, groups_y, 1);
 }
 

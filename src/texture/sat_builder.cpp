@@ -9,6 +9,7 @@
 #include "texture/sat_reference.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
+#include "vk/pipeline_cache.h"
 #include "vk/shader_library.h"
 #include "vk/vk_check.h"
 
@@ -143,23 +144,14 @@ SatPipelines::SatPipelines(const Device& device, ShaderLibrary& shaders) : devic
 
 const Pipeline& SatPipelines::get(const std::string& shader, SatEncoding encoding, SatSource source) {
   // Passes that do not depend on (all of) the variant share one pipeline.
-  const bool reads_source = shader != "texture/sat_mean.comp" && shader != "texture/sat_query.comp";
   if (shader == "texture/sat_query.comp") {
     encoding = SatEncoding::U32;
     source = SatSource::Unorm8;
   }
   // Pass 1 differs between encodings only in the naive baseline's fp32 rounding.
   if (shader == "texture/sat_rows.comp" && encoding != SatEncoding::F32) encoding = SatEncoding::U32;
-  auto key = std::make_tuple(shader, encoding, source);
-  auto it = pipelines_.find(key);
-  if (it != pipelines_.end()) return it->second;
-  PipelineLayoutDesc layout;
-  if (reads_source)
-    layout.bindings = {{0, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
-  layout.push_constant_size = sizeof(gpu::SatBuildPush);
   std::vector<SpecConstant> spec = {{SPEC_SAT_ENCODING, encodingId(encoding)}, {SPEC_SAT_SOURCE, sourceId(source)}};
-  return pipelines_.emplace(key, createComputePipeline(device_, shaders_.get(shader).spirv, layout, spec))
-      .first->second;
+  return device_.pipelines().compute(shaders_, shader, spec);
 }
 
 SatTable createSatTable(const Device& device, uint32_t width, uint32_t height, SatSource source,

@@ -78,8 +78,8 @@ struct SatScratch {
   Buffer row_totals;  // dvec4 per row
 };
 
-// The compiled build pipelines (one per pass, encoding and source) and the sRGB linear16 table,
-// shared by every build on one device. Not thread-safe.
+// The build pipelines (one per pass, encoding and source, in the device's pipeline cache) and the
+// sRGB linear16 table, shared by every build on one device. Not thread-safe.
 class SatPipelines {
  public:
   // Throws DeviceError when the device lacks shaderInt64, shaderFloat64 or bufferDeviceAddress.
@@ -95,7 +95,6 @@ class SatPipelines {
   const Device& device_;
   ShaderLibrary& shaders_;
   Buffer srgb_table_;
-  std::map<std::tuple<std::string, SatEncoding, SatSource>, Pipeline> pipelines_;
 };
 
 // Allocates a table for a width x height texture. Throws InputError when the encoding cannot

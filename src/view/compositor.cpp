@@ -8,6 +8,7 @@
 #include "view/glyph_atlas.h"
 #include "view_types.h"
 #include "vk/device.h"
+#include "vk/pipeline_cache.h"
 #include "vk/shader_library.h"
 
 namespace tf {
@@ -63,14 +64,7 @@ void Compositor::resize(uint32_t width, uint32_t height) {
 
 void Compositor::prepare() {
   if (pipeline_) return;
-  PipelineLayoutDesc layout;
-  layout.bindings = {{COMPOSE_BINDING_CUSTOM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                     {COMPOSE_BINDING_HARDWARE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                     {COMPOSE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                     {COMPOSE_BINDING_GLYPHS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                     {COMPOSE_BINDING_TEXT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
-  layout.push_constant_size = sizeof(gpu::ComposePush);
-  pipeline_ = createComputePipeline(device_, shaders_.get(kShader).spirv, layout);
+  pipeline_ = &device_.pipelines().compute(shaders_, kShader);
 }
 
 void Compositor::recordCapture(VkCommandBuffer cmd, const Image& source, bool hardware_slot) {
@@ -93,19 +87,19 @@ void Compositor::recordCompose(VkCommandBuffer cmd, uint32_t mode, float gain) {
   imageBarrier(cmd, {output_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
-  pipeline_.bind(cmd);
+  pipeline_->bind(cmd);
   VkDescriptorImageInfo custom{VK_NULL_HANDLE, slots_[0].view(), VK_IMAGE_LAYOUT_GENERAL};
   VkDescriptorImageInfo hardware{VK_NULL_HANDLE, slots_[1].view(), VK_IMAGE_LAYOUT_GENERAL};
   VkDescriptorImageInfo out{VK_NULL_HANDLE, output_.view(), VK_IMAGE_LAYOUT_GENERAL};
   VkDescriptorBufferInfo glyphs{glyphs_.handle(), 0, VK_WHOLE_SIZE};
   VkDescriptorBufferInfo text{text_.handle(), 0, VK_WHOLE_SIZE};
-  pipeline_.pushDescriptors(cmd, {writeImage(COMPOSE_BINDING_CUSTOM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &custom),
+  pipeline_->pushDescriptors(cmd, {writeImage(COMPOSE_BINDING_CUSTOM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &custom),
                                   writeImage(COMPOSE_BINDING_HARDWARE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &hardware),
                                   writeImage(COMPOSE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out),
                                   writeBuffer(COMPOSE_BINDING_GLYPHS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &glyphs),
                                   writeBuffer(COMPOSE_BINDING_TEXT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &text)});
   gpu::ComposePush push{mode, width_ / 2, gain, 0};
-  pipeline_.pushConstants(cmd, &push, sizeof(push));
+  pipeline_->pushConstants(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, groupCount(width_, COMPOSE_GROUP_SIZE), groupCount(height_, COMPOSE_GROUP_SIZE), 1);
   imageBarrier(cmd, {output_.handle(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,

@@ -33,10 +33,12 @@ class Compositor {
 
   // (Re)creates the images for a scene image size; a no-op when the size is unchanged.
   void resize(uint32_t width, uint32_t height);
-  // Builds the pipeline if needed (throws ShaderCompileError when the shader does not compile).
+  // Takes the pipeline from the device's cache, built if needed or if hot reload changed the shader
+  // (throws ShaderCompileError when the shader does not compile).
   void prepare();
-  // Drops the pipeline (hot reload); the next prepare() rebuilds it. Not while a frame is in flight.
-  void dropPipeline() { pipeline_ = Pipeline(); }
+  // Lets go of the pipeline (hot reload); the next prepare() looks it up again. Not while a frame
+  // is in flight.
+  void dropPipeline() { pipeline_ = nullptr; }
 
   // Copies `source` (in TRANSFER_SRC_OPTIMAL, the renderer's colour target after recordDraw) into
   // the custom or the hardware slot.
@@ -48,7 +50,7 @@ class Compositor {
   // text over it; output() is left in TRANSFER_SRC_OPTIMAL.
   void recordCompose(VkCommandBuffer cmd, uint32_t mode, float gain);
   const Image& output() const { return output_; }
-  bool ready() const { return bool(pipeline_); }
+  bool ready() const { return pipeline_ != nullptr; }
   // Why no text can be drawn (the font is missing), or empty.
   const std::string& textMissing() const { return text_missing_; }
 
@@ -59,7 +61,7 @@ class Compositor {
   uint32_t height_ = 0;
   Image slots_[2];  // custom, hardware
   Image output_;
-  Pipeline pipeline_;
+  const Pipeline* pipeline_ = nullptr;  // the device's cached one
   Buffer glyphs_;  // the atlas (glyph_atlas.h), written once
   Buffer text_;    // a gpu::ComposeText, written by setText
   std::string text_missing_;

@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/temporary_files.h"
+#include "vk/pipeline_cache.h"
 #include "vk/vk_check.h"
 
 namespace tf {
@@ -94,9 +95,15 @@ Device::Device(const DeviceOptions& options) {
   }
 }
 
+PipelineCache& Device::pipelines() const {
+  if (!pipelines_) pipelines_ = std::make_unique<PipelineCache>(*this);
+  return *pipelines_;
+}
+
 Device::~Device() {
   if (device_) {
     vkDeviceWaitIdle(device_);
+    pipelines_.reset();
     vkDestroyFence(device_, fence_, nullptr);
     vkDestroyCommandPool(device_, command_pool_, nullptr);
     vkDestroyDevice(device_, nullptr);
@@ -115,8 +122,13 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Device::debugCallback(VkDebugUtilsMessageSeverity
                                                      void* user) {
   auto* self = static_cast<Device*>(user);
   if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+    const char* message = data && data->pMessage ? data->pMessage : "(no message)";
+    {
+      std::lock_guard lock(self->last_message_mutex_);
+      self->last_message_ = message;
+    }
     self->validation_messages_.fetch_add(1);
-    std::cerr << "validation: " << (data && data->pMessage ? data->pMessage : "(no message)") << "\n";
+    std::cerr << "validation: " << message << "\n";
   }
   return VK_FALSE;
 }
@@ -146,7 +158,23 @@ void Device::createInstance(const DeviceOptions& options) {
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
     if (!create) throw DeviceError("vkCreateDebugUtilsMessengerEXT is missing although validation is on");
     VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
+    set_object_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+        vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
   }
+}
+
+std::string Device::lastValidationMessage() const {
+  std::lock_guard lock(last_message_mutex_);
+  return last_message_;
+}
+
+void Device::setObjectName(VkObjectType type, uint64_t handle, const std::string& name) const {
+  if (!set_object_name_ || name.empty() || !handle) return;
+  VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+  info.objectType = type;
+  info.objectHandle = handle;
+  info.pObjectName = name.c_str();
+  VK_CHECK(set_object_name_(device_, &info));
 }
 
 void Device::choosePhysicalDevice(const std::string& selector) {

@@ -6,10 +6,14 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace tf {
+
+class PipelineCache;
 
 struct DeviceOptions {
   std::string device_selector;           // "" = lavapipe if present, else an index or a name part
@@ -62,7 +66,22 @@ class Device {
 
   // Validation messages (warnings and errors) seen so far; tests assert it stays 0.
   uint64_t validationMessageCount() const { return validation_messages_.load(); }
+  // The text of the last of them ("" before the first).
+  std::string lastValidationMessage() const;
+
+  // Names a Vulkan object for validation messages (vkSetDebugUtilsObjectNameEXT); a no-op where
+  // VK_EXT_debug_utils is not enabled (it is with validation) or `name` is empty.
+  void setObjectName(VkObjectType type, uint64_t handle, const std::string& name) const;
+  template <class Handle>
+  void setObjectName(VkObjectType type, Handle handle, const std::string& name) const {
+    setObjectName(type, (uint64_t)handle, name);  // dispatchable handles are pointers, the rest may be
+  }
+  bool namesObjects() const { return set_object_name_ != nullptr; }
   bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+
+  // Every pipeline made on this device, shared by all its users (vk/pipeline_cache.h); its
+  // pipelines are destroyed before the device.
+  PipelineCache& pipelines() const;
 
   // Lists the devices the loader sees, one "index: name (type)" line each.
   static std::vector<std::string> listDevices();
@@ -90,6 +109,10 @@ class Device {
   bool robust_access_ = false;
   double untrusted_draw_limit_s_ = 60;
   std::atomic<uint64_t> validation_messages_{0};
+  mutable std::mutex last_message_mutex_;
+  std::string last_message_;
+  PFN_vkSetDebugUtilsObjectNameEXT set_object_name_ = nullptr;
+  mutable std::unique_ptr<PipelineCache> pipelines_;
 };
 
 }  // namespace tf

@@ -41,7 +41,7 @@ struct SpecInfo {
 
 std::pair<VkDescriptorSetLayout, VkPipelineLayout> createLayouts(VkDevice device, const PipelineLayoutDesc& desc) {
   std::vector<VkDescriptorSetLayoutBinding> bindings;
-  for (const auto& b : desc.bindings) bindings.push_back({b.binding, b.type, 1, b.stages, nullptr});
+  for (const auto& b : desc.bindings) bindings.push_back({b.binding, b.type, b.count, b.stages, nullptr});
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   set_info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   set_info.bindingCount = static_cast<uint32_t>(bindings.size());
@@ -77,6 +77,12 @@ struct LayoutGuard {
   }
 };
 
+// Names the pipeline and its layout after its shaders, for validation messages.
+void nameObjects(const Device& device, VkPipeline pipeline, VkPipelineLayout layout, const std::string& shaders) {
+  device.setObjectName(VK_OBJECT_TYPE_PIPELINE, pipeline, "pipeline " + shaders);
+  device.setObjectName(VK_OBJECT_TYPE_PIPELINE_LAYOUT, layout, "layout of " + shaders);
+}
+
 }  // namespace
 
 Pipeline::~Pipeline() { release(); }
@@ -101,13 +107,14 @@ Pipeline& Pipeline::operator=(Pipeline&& other) noexcept {
     layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
     set_layout_ = std::exchange(other.set_layout_, VK_NULL_HANDLE);
     bind_point_ = other.bind_point_;
+    layout_desc_ = std::move(other.layout_desc_);
     push_descriptor_ = std::exchange(other.push_descriptor_, nullptr);
   }
   return *this;
 }
 
 void Pipeline::pushConstants(VkCommandBuffer cmd, const void* data, uint32_t size) const {
-  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_ALL, 0, size, data);
+  vkCmdPushConstants(cmd, layout_, layout_desc_.push_constant_stages, 0, size, data);
 }
 
 void Pipeline::pushDescriptors(VkCommandBuffer cmd, const std::vector<VkWriteDescriptorSet>& writes) const {
@@ -119,9 +126,10 @@ void Pipeline::pushDescriptors(VkCommandBuffer cmd, const std::vector<VkWriteDes
   push_descriptor_(cmd, bind_point_, layout_, 0, static_cast<uint32_t>(writes.size()), writes.data());
 }
 
-Pipeline createComputePipeline(const Device& device, const std::vector<uint32_t>& spirv,
-                               const PipelineLayoutDesc& layout_desc, const std::vector<SpecConstant>& spec) {
+Pipeline createComputePipeline(const Device& device, const std::vector<uint32_t>& spirv, const std::string& name,
+                               const std::vector<SpecConstant>& spec) {
   VkDevice vk = device.device();
+  PipelineLayoutDesc layout_desc = reflectLayout(spirv, name);
   auto [set_layout, layout] = createLayouts(vk, layout_desc);
   LayoutGuard guard{vk, set_layout, layout};
   ShaderModule module(vk, spirv);
@@ -136,12 +144,15 @@ Pipeline createComputePipeline(const Device& device, const std::vector<uint32_t>
   VkPipeline pipeline = VK_NULL_HANDLE;
   VK_CHECK(vkCreateComputePipelines(vk, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
   guard.dismissed = true;
-  return Pipeline(vk, pipeline, layout, set_layout, VK_PIPELINE_BIND_POINT_COMPUTE);
+  nameObjects(device, pipeline, layout, name);
+  return Pipeline(vk, pipeline, layout, set_layout, VK_PIPELINE_BIND_POINT_COMPUTE, std::move(layout_desc));
 }
 
-Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc,
-                                const PipelineLayoutDesc& layout_desc) {
+Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc) {
   VkDevice vk = device.device();
+  PipelineLayoutDesc layout_desc =
+      mergeLayouts(reflectLayout(*desc.vertex_spirv, desc.vertex_name),
+                   reflectLayout(*desc.fragment_spirv, desc.fragment_name), desc.vertex_name + " + " + desc.fragment_name);
   auto [set_layout, layout] = createLayouts(vk, layout_desc);
   LayoutGuard guard{vk, set_layout, layout};
   ShaderModule vert(vk, *desc.vertex_spirv);
@@ -217,7 +228,8 @@ Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc
   VkPipeline pipeline = VK_NULL_HANDLE;
   VK_CHECK(vkCreateGraphicsPipelines(vk, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
   guard.dismissed = true;
-  return Pipeline(vk, pipeline, layout, set_layout, VK_PIPELINE_BIND_POINT_GRAPHICS);
+  nameObjects(device, pipeline, layout, desc.vertex_name + " + " + desc.fragment_name);
+  return Pipeline(vk, pipeline, layout, set_layout, VK_PIPELINE_BIND_POINT_GRAPHICS, std::move(layout_desc));
 }
 
 VkWriteDescriptorSet writeImage(uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo* info) {

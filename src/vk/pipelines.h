@@ -1,12 +1,16 @@
-// Shader modules, push-descriptor set layouts, and compute/graphics pipeline creation.
-// Variants of one shader are selected with specialization constants.
+// Shader modules, push-descriptor set layouts, and compute/graphics pipeline creation. Each
+// pipeline's layout is reflected from its shaders' SPIR-V (vk/spirv_reflect.h). Variants of one
+// shader are selected with specialization constants.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "vk/spirv_reflect.h"
 
 namespace tf {
 
@@ -15,28 +19,19 @@ class Device;
 struct SpecConstant {
   uint32_t id = 0;
   uint32_t value = 0;  // ints, bools (0/1) and floats (bit-cast) are all 32-bit
-};
-
-struct DescriptorBinding {
-  uint32_t binding = 0;
-  VkDescriptorType type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT;
-};
-
-struct PipelineLayoutDesc {
-  std::vector<DescriptorBinding> bindings;  // set 0, written with vkCmdPushDescriptorSetKHR
-  uint32_t push_constant_size = 0;
-  VkShaderStageFlags push_constant_stages = VK_SHADER_STAGE_ALL;
+  auto operator<=>(const SpecConstant&) const = default;
 };
 
 struct VertexInputDesc {
   uint32_t stride = 0;
   std::vector<std::pair<VkFormat, uint32_t>> attributes;  // (format, offset), locations 0..n-1
+  auto operator<=>(const VertexInputDesc&) const = default;
 };
 
 struct GraphicsPipelineDesc {
   const std::vector<uint32_t>* vertex_spirv = nullptr;
   const std::vector<uint32_t>* fragment_spirv = nullptr;
+  std::string vertex_name = "vertex shader", fragment_name = "fragment shader";  // for messages
   std::vector<SpecConstant> spec_constants;  // given to both stages
   VertexInputDesc vertex_input;
   VkFormat color_format = VK_FORMAT_R32G32B32A32_SFLOAT;
@@ -49,8 +44,9 @@ class Pipeline {
  public:
   Pipeline() = default;
   Pipeline(VkDevice device, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSetLayout set_layout,
-           VkPipelineBindPoint bind_point)
-      : device_(device), pipeline_(pipeline), layout_(layout), set_layout_(set_layout), bind_point_(bind_point) {}
+           VkPipelineBindPoint bind_point, PipelineLayoutDesc layout_desc)
+      : device_(device), pipeline_(pipeline), layout_(layout), set_layout_(set_layout), bind_point_(bind_point),
+        layout_desc_(std::move(layout_desc)) {}
   ~Pipeline();
   Pipeline(Pipeline&& other) noexcept;
   Pipeline& operator=(Pipeline&& other) noexcept;
@@ -60,6 +56,8 @@ class Pipeline {
   VkPipeline handle() const { return pipeline_; }
   VkPipelineLayout layout() const { return layout_; }
   VkPipelineBindPoint bindPoint() const { return bind_point_; }
+  // The layout reflected from the pipeline's shaders.
+  const PipelineLayoutDesc& layoutDesc() const { return layout_desc_; }
   explicit operator bool() const { return pipeline_ != VK_NULL_HANDLE; }
 
   void bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, bind_point_, pipeline_); }
@@ -73,13 +71,14 @@ class Pipeline {
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineBindPoint bind_point_ = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  PipelineLayoutDesc layout_desc_;
   mutable PFN_vkCmdPushDescriptorSetKHR push_descriptor_ = nullptr;
 };
 
-Pipeline createComputePipeline(const Device& device, const std::vector<uint32_t>& spirv,
-                               const PipelineLayoutDesc& layout, const std::vector<SpecConstant>& spec = {});
-Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc,
-                                const PipelineLayoutDesc& layout);
+// `name` (the shader's path) names the shader in reflection errors.
+Pipeline createComputePipeline(const Device& device, const std::vector<uint32_t>& spirv, const std::string& name,
+                               const std::vector<SpecConstant>& spec = {});
+Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc);
 
 // Helpers to fill VkWriteDescriptorSet for push descriptors. The info structs must outlive the
 // push call.

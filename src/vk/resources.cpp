@@ -9,13 +9,15 @@
 
 namespace tf {
 
-Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible)
+Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible,
+               const std::string& name)
     : device_(device.device()), size_(size) {
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = std::max<VkDeviceSize>(size, 4);
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
+  device.setObjectName(VK_OBJECT_TYPE_BUFFER, buffer_, name);
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(device_, buffer_, &req);
   const bool addressable = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
@@ -104,6 +106,7 @@ Image::Image(const Device& device, const ImageDesc& desc) : device_(device.devic
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VK_CHECK(vkCreateImage(device_, &info, nullptr, &image_));
+  device.setObjectName(VK_OBJECT_TYPE_IMAGE, image_, desc.name);
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(device_, image_, &req);
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -113,6 +116,7 @@ Image::Image(const Device& device, const ImageDesc& desc) : device_(device.devic
   VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
   memory_size_ = req.size;
   view_ = createView(desc.format, 0, desc.mip_levels);
+  device.setObjectName(VK_OBJECT_TYPE_IMAGE_VIEW, view_, desc.name.empty() ? "" : desc.name + " view");
 }
 
 VkImageView Image::createView(VkFormat format, uint32_t base_level, uint32_t level_count) const {

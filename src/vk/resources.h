@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace tf {
 
@@ -17,7 +18,9 @@ class Buffer {
   // host_visible buffers are mapped for their whole life (coherent memory). With
   // VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT in `usage` the buffer has a device address (shaders
   // reach it through buffer references, beyond maxStorageBufferRange).
-  Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible);
+  // `name` names it in validation messages (Device::setObjectName).
+  Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible,
+         const std::string& name = {});
   ~Buffer();
   Buffer(Buffer&& other) noexcept;
   Buffer& operator=(Buffer&& other) noexcept;
@@ -48,6 +51,7 @@ struct ImageDesc {
   VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
   VkImageCreateFlags flags = 0;
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  std::string name;  // names the image and its view in validation messages; "" unnamed
 };
 
 // Number of levels in a full chain down to 1x1x1.

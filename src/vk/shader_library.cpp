@@ -1,6 +1,7 @@
 // Shader cache with dependency-based invalidation.
 #include "vk/shader_library.h"
 
+#include <atomic>
 #include <set>
 #include <sstream>
 
@@ -19,13 +20,18 @@ std::optional<std::filesystem::path> installedSpirvDir() {
   }
 }
 
+uint64_t nextLibraryId() {
+  static std::atomic<uint64_t> next{1};
+  return next++;
+}
+
 }  // namespace
 
 ShaderLibrary::ShaderLibrary(std::filesystem::path shader_dir)
     : ShaderLibrary(std::move(shader_dir), installedSpirvDir()) {}
 
 ShaderLibrary::ShaderLibrary(std::filesystem::path shader_dir, std::optional<std::filesystem::path> spirv_dir)
-    : compiler_(std::move(shader_dir)) {
+    : compiler_(std::move(shader_dir)), id_(nextLibraryId()) {
   if (spirv_dir && !spirv_dir->empty())
     prebuilt_.emplace(*spirv_dir, compiler_.shaderDir());
   else
@@ -49,6 +55,11 @@ const CompiledShader& ShaderLibrary::get(const std::string& relative_path) {
   return cache_.emplace(relative_path, std::move(*shader)).first->second;
 }
 
+void ShaderLibrary::bump(const std::string& relative_path) {
+  ++generations_[relative_path];
+  ++epoch_;
+}
+
 void ShaderLibrary::dropPrebuilt() {
   prebuilt_.reset();
   no_prebuilt_why_ = "after a hot reload every shader is compiled";
@@ -57,7 +68,10 @@ void ShaderLibrary::dropPrebuilt() {
 std::vector<std::string> ShaderLibrary::invalidate(const std::filesystem::path& changed) {
   dropPrebuilt();
   std::vector<std::string> dropped = dependants(changed);
-  for (const auto& name : dropped) cache_.erase(name);
+  for (const auto& name : dropped) {
+    cache_.erase(name);
+    bump(name);
+  }
   return dropped;
 }
 
@@ -94,6 +108,7 @@ RecompileResult ShaderLibrary::recompile(const std::vector<std::string>& relativ
   if (!result.ok) return result;
   for (auto& [name, shader] : scratch) {
     cache_[name] = std::move(shader);
+    bump(name);
     result.rebuilt.push_back(name);
   }
   return result;

@@ -2,9 +2,12 @@
 // includes are unchanged (vk/prebuilt_spirv.h), else compiled from the shader directory. Hot
 // reload either drops the entries whose dependencies changed (the next get() recompiles them) or
 // recompiles them in place with recompile(), which keeps the last good SPIR-V when a compile
-// fails; after either, every shader is compiled.
+// fails; after either, every shader is compiled. Each shader has a generation, bumped whenever
+// its SPIR-V may have changed (dropped or recompiled), so a pipeline cache can tell which of its
+// pipelines are stale (vk/pipeline_cache.h).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -45,6 +48,16 @@ class ShaderLibrary {
 
   bool contains(const std::string& relative_path) const { return cache_.count(relative_path) != 0; }
 
+  // 0 until invalidate() or recompile() first replaces the shader's SPIR-V, then one more each time.
+  uint64_t generation(const std::string& relative_path) const {
+    auto it = generations_.find(relative_path);
+    return it == generations_.end() ? 0 : it->second;
+  }
+  // Bumped with any shader's generation: while it is unchanged, no generation has changed.
+  uint64_t epoch() const { return epoch_; }
+  // Unique among the libraries of this process (pipeline caches key on it, not on the address).
+  uint64_t id() const { return id_; }
+
   const std::filesystem::path& shaderDir() const { return compiler_.shaderDir(); }
   const ShaderCompiler& compiler() const { return compiler_; }
 
@@ -58,10 +71,14 @@ class ShaderLibrary {
  private:
   ShaderCompiler compiler_;
   void dropPrebuilt();
+  void bump(const std::string& relative_path);
 
   std::optional<PrebuiltSpirv> prebuilt_;  // dropped at the first hot reload
   std::string no_prebuilt_why_;           // why prebuilt_ is empty
   std::map<std::string, CompiledShader> cache_;
+  std::map<std::string, uint64_t> generations_;
+  uint64_t epoch_ = 0;
+  uint64_t id_;
   int prebuilt_loads_ = 0;
   int compiles_ = 0;
   std::ostream* log_ = nullptr;
