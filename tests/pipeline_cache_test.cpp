@@ -75,7 +75,8 @@ TEST_F(PipelineCacheTest, RenderersShareThePipelinesOfTheirTexturesAndModes) {
     "image": {"width": 32, "height": 32},
     "camera": {"position": [0, 1, 2], "target": [0, 0, 0]},
     "textures": {"checker": {"type": "procedural", "pattern": "checkerboard", "size": [64, 64], "cells": 8}},
-    "objects": [{"shape": "plane", "texture": "checker"}]
+    "objects": [{"shape": "plane", "texture": "checker"}],
+    "filters": ["bilinear", "trilinear"]
   })"));
   ShaderLibrary shaders(defaultShaderDir());
   const std::vector<FilterMode> modes = {*parseFilterMode("bilinear"), *parseFilterMode("trilinear")};

@@ -75,7 +75,7 @@ TEST_F(SpirvReflectTest, SatRowsSamplesATextureAndPushesBufferAddresses) {
   const PipelineLayoutDesc layout = reflect("texture/sat_rows.comp");
   const std::vector<DescriptorBinding> expected = {{0, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, kCompute, 1}};
   EXPECT_EQ(layout.bindings, expected);
-  // The push block holds 64-bit buffer references (PhysicalStorageBuffer pointers).
+  // The push block holds buffer addresses as (low, high) word pairs.
   EXPECT_EQ(layout.push_constant_size, sizeof(gpu::SatBuildPush));
 }
 
@@ -112,21 +112,26 @@ class SpirvReflectCompiledTest : public ::testing::Test {
 
 TEST_F(SpirvReflectCompiledTest, ArraysMatricesAndUniformBlocks) {
   const auto spirv = compile("a.frag", R"(#version 460
-layout(set = 0, binding = 2) uniform sampler2D textures[4];
+layout(set = 0, binding = 1) uniform sampler2D combined[2];
+layout(set = 0, binding = 2) uniform texture2D textures[4];
 layout(set = 0, binding = 3) uniform sampler shared_sampler;
 layout(set = 0, binding = 5, rgba8) uniform writeonly imageBuffer texels;
+layout(set = 0, binding = 6) uniform samplerBuffer lookup;
 layout(std140, set = 0, binding = 7) uniform Params { vec4 tint; } params;
 layout(push_constant) uniform Push { vec4 a; mat4 m; float tail[3]; } pc;
 layout(location = 0) out vec4 color;
 void main() {
   imageStore(texels, 0, vec4(1));
-  color = texture(sampler2D(textures[1], shared_sampler), vec2(0)) * params.tint * pc.m[0] * pc.tail[2];
+  color = texture(sampler2D(textures[1], shared_sampler), vec2(0)) * texture(combined[1], vec2(0)) *
+          texelFetch(lookup, 0) * params.tint * pc.m[0] * pc.tail[2];
 }
 )");
   const PipelineLayoutDesc layout = reflectLayout(spirv, "a.frag");
-  const std::vector<DescriptorBinding> expected = {{2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment, 4},
+  const std::vector<DescriptorBinding> expected = {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment, 2},
+                                                   {2, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, kFragment, 4},
                                                    {3, VK_DESCRIPTOR_TYPE_SAMPLER, kFragment, 1},
                                                    {5, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, kFragment, 1},
+                                                   {6, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kFragment, 1},
                                                    {7, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment, 1}};
   EXPECT_EQ(layout.bindings, expected);
   // std430 push block: vec4 at 0, mat4 at 16 (64 bytes), float[3] at 80 with stride 4.
