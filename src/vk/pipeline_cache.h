@@ -5,6 +5,7 @@
 // generation), the next lookup of a pipeline using that shader rebuilds it, and only it
 // (Granite's lazy model). A rebuild destroys the old pipeline at once: the caller must have none
 // of its commands in flight (hot reload waits for the device to be idle before using the cache).
+// Entries live as long as the device (Device::pipelines()), whatever library built them.
 #pragma once
 
 #include <compare>
