@@ -9,14 +9,14 @@
 # (tests/test_labels_test.sh) fails on a suite in neither. A test's name is
 # Suite.Case or Prefix/Suite.Case/N; its suite picks the labels.
 set(TEXFILTER_VULKAN_SUITES
-  BenchCli BenchPictures BenchPicturesCli BenchPlot BenchSceneField BenchTest CheckTest CliBadInputTest CliTest
+  DebugNamesTest PipelineCacheTest BenchCli BenchPictures BenchPicturesCli BenchPlot BenchSceneField BenchTest CheckTest CliBadInputTest CliTest
   CompareCommandTest CompareTest CompositorTest ContactSheetTest CustomFilterTwinTest DataSafety DeviceLimitsTest
   FilterRegistryTest HardeningTest HardwareTapTest HardwareTapTwinTest HostileInputTest InterpolationTest
   MessagesAndValuesTest MipChainTest MipCommandTest MipFileTest MipLevelSelectionTest ProceduralTextureTest
   PrebuiltSpirvTest ReactionDiffusionTest ReferenceTest RenderTest ReportJson SatCommand SatTest UserFilterCli
   UserFilterScene ViewerTest ViewerWithoutDisplay WatchTest)
 set(TEXFILTER_HOST_SUITES
-  BenchSummary DifferencePictureTest FileWatcher FilterRegistry FuzzRegression Gallery GoldenCheckTest
+  SpirvReflectTest SpirvReflectCompiledTest BenchSummary DifferencePictureTest FileWatcher FilterRegistry FuzzRegression Gallery GoldenCheckTest
   HardwareTapModes HardwareTapProbes ImageDecoderTest Mesh MipReference OrbitCamera PrebuiltSpirv PrintableText
   ReactionDiffusionScene ReactionDiffusionTwin SamplerToleranceTest SanitizeTexels SatEncodingChoice SatFilterTest
   SceneParser SceneSchema SceneSchemaTest SchemaCommand ShaderLibraryReload)
