@@ -9,7 +9,7 @@ if(TEXFILTER_SANITIZE)
   # and render paths that move host memory into and out of buffers (procedural and
   # reaction-diffusion textures, basic renders).
   set(TEST_SOURCES)
-  foreach(name scene_parser_test hardening_test fuzz_regression_test check_test cli_test gallery_test
+  foreach(name scene_parser_test hardening_test fuzz_regression_test check_test cli_test gallery_test image_decoder_test
                reaction_diffusion_test procedural_texture_test render_test mesh_test)
     list(APPEND TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
   endforeach()

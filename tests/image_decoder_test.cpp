@@ -15,7 +15,11 @@
 
 #include "test_util.h"
 #include "core/errors.h"
+#include "render/device_fit.h"
+#include "scene/scene_parser.h"
+#include "texture/decoder_process.h"
 #include "texture/image_formats.h"
+#include "texture/open_image_files.h"
 
 namespace tf::test {
 namespace {
@@ -188,6 +192,84 @@ TEST_F(ImageDecoderTest, ADecoderOverItsMemoryLimitIsStopped) {
   // Without the override the limit follows the header (1024 MB + 4x the 1 GB image): the decoder
   // gets to read it and finds the file short.
   expectRefused(render("big.hdr"), "big.hdr", "cannot decode image (corrupt or truncated)");
+}
+
+// Each file texture starts the decoder once: the decoder that read its header for the scene's
+// checks (device limits, the scene's budget) is the one that then decodes it. A stand-in decoder
+// logs every start (its mode and field) and runs the real one; without the staged run each file
+// started it twice ("header", then "image" or "levels").
+TEST_F(ImageDecoderTest, EachImageFileStartsTheDecoderOnce) {
+  writeNoise("a.png", 3, OIIO::TypeDesc::UINT8);
+  writeNoise("b.exr", 4, OIIO::TypeDesc::HALF);
+  writeNoise("c.tif", 3, OIIO::TypeDesc::UINT16);
+  const fs::path log = dir_ / "starts.log";
+  const fs::path real = fs::path(TEXFILTER_CLI).parent_path() / "texfilter-decode";
+  ASSERT_TRUE(fs::exists(real)) << real;
+  const fs::path script =
+      dir_.write("logging.sh", "#!/bin/sh\necho \"$1 $3\" >> '" + log.string() + "'\nexec " + quote(real) + " \"$@\"\n");
+  ::chmod(script.c_str(), 0755);
+  for (const std::string filters : {R"("hw-bilinear")", R"("hw-bilinear", "trilinear")"}) {
+    fs::remove(log);
+    const fs::path scene = dir_.write("three.json", R"({"image": {"width": 16, "height": 16},
+      "textures": {"a": {"type": "file", "path": "a.png"}, "b": {"type": "file", "path": "b.exr"},
+                   "c": {"type": "file", "path": "c.tif"}},
+      "objects": [{"shape": "quad", "texture": "a"}, {"shape": "quad", "texture": "b"},
+                  {"shape": "quad", "texture": "c"}, {"shape": "quad", "texture": "a"}],
+      "filters": [)" + filters + "]}");
+    fs::remove_all(dir_ / "out");
+    const auto r = runShell("TEXFILTER_IMAGE_DECODER=" + quote(script) + " timeout 120 " + std::string(TEXFILTER_CLI) +
+                            " render " + quote(scene) + " -o " + quote(dir_ / "out"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string starts = readFile(log);
+    EXPECT_EQ(lineCount(starts), 3u) << filters << ": decoder starts:\n" << starts;
+    for (const char* texture : {"a", "b", "c"})
+      EXPECT_NE(starts.find("staged textures." + std::string(texture) + ".path\n"), std::string::npos) << starts;
+  }
+}
+
+// A header past the device's limits or the scene's budget stops its decoder before a pixel is
+// decoded (the decoder was started once and never told to go on); a header that fits is decoded
+// by the decoder that read it.
+TEST_F(ImageDecoderTest, AHeaderPastTheDeviceOrTheBudgetStopsItsDecoderBeforeAnyPixel) {
+  writeNoise("a.png", 3, OIIO::TypeDesc::UINT8);  // 48x40, read as RGBA8: 7680 bytes
+  const SceneDesc scene = loadSceneFile(sceneFor("a.png"));
+  DeviceCapacity device{"a stated device", 4096, 32, 256, 1ull << 30, 1ull << 27, 1ull << 30};
+  auto refusal = [&](const DeviceCapacity& capacity) {
+    const DecoderCounts before = decoderCounts();
+    std::string message;
+    {
+      OpenImageFiles files;
+      try {
+        checkSceneFitsDevice(scene, capacity, false, false, &files);
+      } catch (const InputError& e) {
+        message = e.what();
+      }
+    }
+    const DecoderCounts after = decoderCounts();
+    EXPECT_EQ(after.starts - before.starts, 1u) << message;
+    EXPECT_EQ(after.decodes - before.decodes, 0u) << message;
+    return message;
+  };
+  EXPECT_NE(refusal(device).find("width 48 exceeds this device's maxImageDimension2D 32"), std::string::npos);
+  // Each part fits a heap of 10000 bytes (the 16x16 image and depth buffer: 5120, the texture
+  // 7680), together not.
+  device.max_image_2d = 4096;
+  device.largest_device_heap = 10000;
+  EXPECT_NE(refusal(device).find("the scene needs about 1"), std::string::npos);
+
+  device.largest_device_heap = 1ull << 30;
+  const DecoderCounts before = decoderCounts();
+  OpenImageFiles files;
+  checkSceneFitsDevice(scene, device, false, false, &files);
+  EXPECT_EQ(files.waiting(), 1u);
+  const TexelImage image = files.loadImage(scene.textures.at("t").path, 4096, "textures.t.path", std::nullopt);
+  EXPECT_EQ(image.width, 48u);
+  EXPECT_EQ(image.height, 40u);
+  EXPECT_EQ(image.bytes.size(), 48u * 40 * 4);
+  EXPECT_EQ(files.waiting(), 0u);
+  const DecoderCounts after = decoderCounts();
+  EXPECT_EQ(after.starts - before.starts, 1u);
+  EXPECT_EQ(after.decodes - before.decodes, 1u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -54,10 +55,27 @@ void limitMemoryTo(const ImageFileHeader& header) {
   writeRecord(head);
 }
 
-int decode(const std::string& mode, const std::string& path, const std::string& field, uint32_t max_dimension,
+// The staged mode's command from standard input (decoder_protocol.h): DecoderCommand::Stop, also
+// for the end of the input (texfilter refused the header or ended).
+DecoderCommand readCommand() {
+  uint32_t command = 0;
+  char* p = reinterpret_cast<char*>(&command);
+  size_t got = 0;
+  while (got < sizeof(command)) {
+    const ssize_t n = ::read(STDIN_FILENO, p + got, sizeof(command) - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return DecoderCommand::Stop;
+    got += size_t(n);
+  }
+  return command == uint32_t(DecoderCommand::Image) || command == uint32_t(DecoderCommand::Levels)
+             ? DecoderCommand(command)
+             : DecoderCommand::Stop;
+}
+
+int decode(std::string mode, const std::string& path, const std::string& field, uint32_t max_dimension,
            std::optional<TexelFormat> format) {
   const ImageFileHeader header = decodeImageFileHeader(path, field, format);
-  if (mode != "header") limitMemoryTo(header);
+  if (mode != "header" && mode != "staged") limitMemoryTo(header);
   DecoderRecordHead head;
   head.kind = DecoderRecord::Header;
   head.width = header.width;
@@ -65,6 +83,14 @@ int decode(const std::string& mode, const std::string& path, const std::string& 
   head.depth = 1;
   head.format = uint32_t(header.format);
   if (!writeRecord(head)) return 1;
+  if (mode == "staged") {
+    // texfilter checks the header against the device and the scene first; no pixel is decoded
+    // (and the memory limit stays at its base) unless it says to go on.
+    const DecoderCommand command = readCommand();
+    if (command == DecoderCommand::Stop) return 0;
+    mode = command == DecoderCommand::Levels ? "levels" : "image";
+    limitMemoryTo(header);
+  }
   if (mode != "header") {
     std::vector<TexelImage> levels;
     if (mode == "levels")
@@ -93,7 +119,7 @@ int decode(const std::string& mode, const std::string& path, const std::string& 
 int run(int argc, char** argv) {
   if (argc != 6) return kDecoderExitUsage;
   const std::string mode = argv[1];
-  if (mode != "header" && mode != "image" && mode != "levels") return kDecoderExitUsage;
+  if (mode != "header" && mode != "image" && mode != "levels" && mode != "staged") return kDecoderExitUsage;
   const uint32_t max_dimension = uint32_t(std::strtoul(argv[4], nullptr, 10));
   const int format_number = std::atoi(argv[5]);
   std::optional<TexelFormat> format;

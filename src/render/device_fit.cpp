@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "render/mesh.h"
 #include "texture/image_file.h"
+#include "texture/open_image_files.h"
 #include "texture/sat_builder.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
@@ -69,17 +70,21 @@ class Checker {
 
 // Returns the device bytes the texture takes (its image, and its summed-area table when `sat`).
 uint64_t checkTexture(const Checker& check, const DeviceCapacity& device, const TextureDesc& desc, bool mip_chain,
-                      bool sat) {
+                      bool sat, OpenImageFiles* files) {
   const std::string field = "textures." + desc.name;
   std::array<uint64_t, 3> extent{desc.size[0], desc.size[1], desc.size[2]};
   TexelFormat format = desc.format;
   std::vector<std::string> axis_fields;
+  const uint32_t limit = desc.dimension == 1 ? device.max_image_1d : desc.dimension == 3 ? device.max_image_3d
+                                                                                         : device.max_image_2d;
   if (desc.source == TextureSource::File) {
-    // The header only: a 16384^2 EXR was decoded (8.6 GB) before the device refused it.
+    // The header only: a 16384^2 EXR was decoded (8.6 GB) before the device refused it. A decoder
+    // kept in `files` decodes the pixels later, once the whole scene has been checked.
     ImageFileHeader header;
+    const auto format_given = desc.format_given ? std::optional(desc.format) : std::nullopt;
     try {
-      header = readImageFileHeader(desc.path, field + ".path",
-                                   desc.format_given ? std::optional(desc.format) : std::nullopt);
+      header = files ? files->readHeader(desc.path, limit, field + ".path", format_given)
+                     : readImageFileHeader(desc.path, field + ".path", format_given);
     } catch (const InputError& e) {
       throw InputError(check.sceneFile() + ": " + e.what());  // several scenes may share an image
     }
@@ -92,8 +97,6 @@ uint64_t checkTexture(const Checker& check, const DeviceCapacity& device, const 
     axis_fields = {field + ".size[0]", field + ".size[1]", field + ".size[2]"};
   }
   const int axes = desc.source == TextureSource::File ? 2 : desc.dimension;
-  const uint32_t limit = desc.dimension == 1 ? device.max_image_1d : desc.dimension == 3 ? device.max_image_3d
-                                                                                         : device.max_image_2d;
   const char* limit_name = desc.dimension == 1   ? "maxImageDimension1D"
                            : desc.dimension == 3 ? "maxImageDimension3D"
                                                  : "maxImageDimension2D";
@@ -133,7 +136,8 @@ uint64_t meshBytes(const ObjectDesc& object) {
 
 }  // namespace
 
-void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain, bool sat) {
+void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain, bool sat,
+                          OpenImageFiles* files) {
   Checker check(scene, device);
   check.axis("image.width", scene.width, device.max_image_2d, "maxImageDimension2D");
   check.axis("image.height", scene.height, device.max_image_2d, "maxImageDimension2D");
@@ -144,7 +148,7 @@ void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, 
   uint64_t total = pixels * (kColorTargetBytesPerPixel + kDepthBytesPerPixel);
   std::set<std::string> used;
   for (const auto& object : scene.objects) used.insert(object.texture);
-  for (const auto& name : used) total += checkTexture(check, device, scene.textures.at(name), mip_chain, sat);
+  for (const auto& name : used) total += checkTexture(check, device, scene.textures.at(name), mip_chain, sat, files);
   // The scene's budget: the largest device-local heap. 256 spheres of 1024x1024 segments (15 GB
   // of meshes) or 64 procedural 8192^2 textures ended in a raw vkAllocateMemory failure.
   std::string largest = "the image (" + std::to_string(pixels * (kColorTargetBytesPerPixel + kDepthBytesPerPixel)) +

@@ -14,6 +14,7 @@
 namespace tf {
 
 class Device;
+class OpenImageFiles;
 
 // The limits checkSceneFitsDevice compares against (a struct, so that tests can state them).
 struct DeviceCapacity {
@@ -32,6 +33,9 @@ DeviceCapacity deviceCapacity(const Device& device);
 // first thing that does not fit. `mip_chain`: the textures get their full mip chain; `sat`: a
 // summed-area table each. Then the scene's budget: what it needs on the device all together
 // (image, textures, tables, meshes; an estimate) may not exceed the largest device-local heap.
-void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain, bool sat);
+// With `files`, an image file's header is read by a decoder that is kept waiting there for the
+// texture's build (one decoder start per file); without it, by one that ends after the header.
+void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain, bool sat,
+                          OpenImageFiles* files = nullptr);
 
 }  // namespace tf

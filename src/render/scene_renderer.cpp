@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "render/camera.h"
 #include "render/device_fit.h"
+#include "texture/open_image_files.h"
 #include "render/sampler_factory.h"
 #include "sat_types.h"
 #include "shared_types.h"
@@ -104,11 +105,14 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
       throw DeviceError(device.name() + " does not support samplerAnisotropy, needed by " + mode.name +
                         "; lavapipe (apt-get install mesa-vulkan-drivers) supports it");
   // Before anything is allocated: a scene past the device's limits is bad input naming its field.
-  checkSceneFitsDevice(scene_, deviceCapacity(device), plan_.mip_chain, plan_.sat);
+  // The decoders that read the image files' headers wait in `files` to decode them below.
+  OpenImageFiles files;
+  checkSceneFitsDevice(scene_, deviceCapacity(device), plan_.mip_chain, plan_.sat, &files);
   // Only the textures an object uses are built.
   TextureBuildOptions options;
   options.mip_chain = plan_.mip_chain;
   options.rebuild_mips = rebuild_mips;
+  options.files = &files;
   for (size_t i = 0; i < scene_.objects.size(); ++i) {
     const std::string& name = scene_.objects[i].texture;
     if (textures_.count(name)) continue;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,5 +44,35 @@ std::filesystem::path textureDecoderProgram();
 DecodeAnswer runTextureDecoder(DecodeRequest request, const std::filesystem::path& path, uint32_t max_dimension,
                                const std::string& field, std::optional<TexelFormat> format,
                                const DecoderLimits& limits = decoderLimitsFromEnvironment());
+
+// One start of the program for a header check and the decode after it: the constructor starts it
+// and takes the header (the program then waits, its memory limit at the base allowance, having
+// decoded no pixel); decode() tells it to go on, the destructor (without decode()) to stop. The
+// time limit holds for each part on its own. Throws as runTextureDecoder.
+class StagedDecoder {
+ public:
+  StagedDecoder(const std::filesystem::path& path, uint32_t max_dimension, const std::string& field,
+                std::optional<TexelFormat> format, const DecoderLimits& limits = decoderLimitsFromEnvironment());
+  ~StagedDecoder();
+  StagedDecoder(const StagedDecoder&) = delete;
+  StagedDecoder& operator=(const StagedDecoder&) = delete;
+
+  const ImageFileHeader& header() const;
+  // DecodeRequest::Image or Levels; once.
+  DecodeAnswer decode(DecodeRequest request);
+
+  struct Run;
+
+ private:
+  std::unique_ptr<Run> run_;
+};
+
+// How often this process started the decoder program, and how often one was let decode pixels
+// (a run for an image or its levels; a staged one once told to go on). For tests.
+struct DecoderCounts {
+  uint64_t starts = 0;
+  uint64_t decodes = 0;
+};
+DecoderCounts decoderCounts();
 
 }  // namespace tf

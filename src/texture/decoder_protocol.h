@@ -1,9 +1,11 @@
 // What the texture decoder program (src/decoder/main.cpp) and texfilter (decoder_process.cpp)
-// exchange. Arguments: `texfilter-decode header|image|levels PATH FIELD MAX_DIMENSION FORMAT`,
+// exchange. Arguments: `texfilter-decode header|image|levels|staged PATH FIELD MAX_DIMENSION FORMAT`,
 // FORMAT the TexelFormat to convert to (its number) or -1 for the file's own. Standard output:
 // records, each a RecordHead and `bytes` bytes: a Limit record (the memory limit the program set
 // itself from the header, in MB), a Header, then a Level per MIP level (tightly packed RGBA
-// texels), or an Error (a one-line message); End closes a complete answer.
+// texels), or an Error (a one-line message); End closes a complete answer. `staged` sends the
+// Header and then reads a DecoderCommand (a uint32_t) from standard input: Image or Levels go on
+// as those modes, Stop (or the end of the input) ends the program without decoding a pixel.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +15,7 @@ namespace tf {
 inline constexpr uint32_t kDecoderRecordMagic = 0x31444654;  // "TFD1"
 
 enum class DecoderRecord : uint32_t { Limit = 1, Header = 2, Level = 3, Error = 4, End = 5 };
+enum class DecoderCommand : uint32_t { Stop = 0, Image = 1, Levels = 2 };
 
 struct DecoderRecordHead {
   uint32_t magic = kDecoderRecordMagic;

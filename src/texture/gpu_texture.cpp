@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "texture/mip_chain.h"
+#include "texture/open_image_files.h"
 #include "texture/procedural_texture.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
@@ -150,9 +151,11 @@ GpuTexture buildTexture(const Device& device, ShaderLibrary& shaders, const Text
     auto format = desc.format_given ? std::optional<TexelFormat>(desc.format) : std::nullopt;
     // Only a scene that needs a mip chain reads a file's stored levels.
     if (options.mip_chain && !options.rebuild_mips)
-      host.levels = loadImageFileLevels(desc.path, limit, field + ".path", format);
+      host.levels = options.files ? options.files->loadLevels(desc.path, limit, field + ".path", format)
+                                  : loadImageFileLevels(desc.path, limit, field + ".path", format);
     else
-      host.levels.push_back(loadImageFile(desc.path, limit, field + ".path", format));
+      host.levels.push_back(options.files ? options.files->loadImage(desc.path, limit, field + ".path", format)
+                                          : loadImageFile(desc.path, limit, field + ".path", format));
     if (desc.dimension == 1 && host.levels.front().height != 1)
       throw InputError(desc.path.string() + ": " + field + ".dimension: a 1D texture file must be one row high, got " +
                        std::to_string(host.levels.front().height) + " rows");

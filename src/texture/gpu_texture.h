@@ -14,6 +14,7 @@ namespace tf {
 
 class Device;
 class ShaderLibrary;
+class OpenImageFiles;
 
 struct GpuTexture {
   std::string name;
@@ -48,6 +49,7 @@ struct BuildRecord {
 struct TextureBuildOptions {
   bool mip_chain = false;     // build every level down to 1x1 (compute shaders on the device)
   bool rebuild_mips = false;  // ignore MIP levels stored in a texture file and build them instead
+  OpenImageFiles* files = nullptr;  // decoders waiting after the scene's header checks (open_image_files.h)
 };
 
 // Builds the texture described by `desc`; throws InputError naming the scene field when the

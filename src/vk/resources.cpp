@@ -2,12 +2,20 @@
 #include "vk/resources.h"
 
 #include <algorithm>
+#include <atomic>
 #include <utility>
 
+#include "vk/allocation_count.h"
 #include "vk/device.h"
 #include "vk/vk_check.h"
 
 namespace tf {
+
+namespace {
+std::atomic<uint64_t> g_allocations{0};
+}  // namespace
+
+uint64_t deviceMemoryAllocationCount() { return g_allocations.load(); }
 
 Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible)
     : device_(device.device()), size_(size) {
@@ -31,6 +39,7 @@ Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage
       !host_visible ? device.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)
                     : device.findMemoryTypePreferring(req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT, host);
   VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
+  ++g_allocations;
   VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
   if (host_visible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
   if (addressable) {
@@ -110,6 +119,7 @@ Image::Image(const Device& device, const ImageDesc& desc) : device_(device.devic
   alloc.allocationSize = req.size;
   alloc.memoryTypeIndex = device.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
+  ++g_allocations;
   VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
   memory_size_ = req.size;
   view_ = createView(desc.format, 0, desc.mip_levels);
