@@ -272,5 +272,23 @@ TEST_F(ImageDecoderTest, AHeaderPastTheDeviceOrTheBudgetStopsItsDecoderBeforeAny
   EXPECT_EQ(after.decodes - before.decodes, 1u);
 }
 
+// Past OpenImageFiles::kMaxWaiting file textures the headers of the rest are read by a decoder
+// that stops after it; each texture still decodes, the extra ones through a second start.
+TEST_F(ImageDecoderTest, FileTexturesPastTheWaitingBoundStillDecode) {
+  const fs::path image = writeNoise("a.png", 3, OIIO::TypeDesc::UINT8);
+  const size_t count = OpenImageFiles::kMaxWaiting + 2;
+  const DecoderCounts before = decoderCounts();
+  OpenImageFiles files;
+  for (size_t i = 0; i < count; ++i)
+    EXPECT_EQ(files.readHeader(image, 4096, "textures.t" + std::to_string(i) + ".path", std::nullopt).width, 48u);
+  EXPECT_EQ(files.waiting(), OpenImageFiles::kMaxWaiting);
+  for (size_t i = 0; i < count; ++i)
+    EXPECT_EQ(files.loadImage(image, 4096, "textures.t" + std::to_string(i) + ".path", std::nullopt).height, 40u);
+  EXPECT_EQ(files.waiting(), 0u);
+  const DecoderCounts after = decoderCounts();
+  EXPECT_EQ(after.starts - before.starts, count + 2);
+  EXPECT_EQ(after.decodes - before.decodes, count);
+}
+
 }  // namespace
 }  // namespace tf::test

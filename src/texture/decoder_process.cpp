@@ -121,7 +121,7 @@ fs::path textureDecoderProgram() {
 }
 
 // One run of the program: started by the constructor, its records read by readRecords, its end
-// turned into a message by fail(). The destructor ends the program when still running.
+// turned into a message by checkEnd(). The destructor ends the program when still running.
 struct StagedDecoder::Run {
   DecodeRequest request;
   bool staged;

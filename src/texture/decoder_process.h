@@ -2,7 +2,9 @@
 // answer: fork, limits (address space, CPU time), exec, the pixels back through a pipe, checked
 // against what the header said. A decoder that crashes, runs past the time limit or exceeds the
 // memory limit becomes an InputError naming the file ("texture decoder crashed (SIGSEGV)", "took
-// longer than 120 s", "exceeded 2048 MB"), never a crash or hang of texfilter.
+// longer than 120 s", "exceeded 2048 MB"), never a crash or hang of texfilter. A staged run
+// (StagedDecoder) sends the header first and decodes only when told to, so one start serves the
+// header check and the decode.
 #pragma once
 
 #include <cstdint>
