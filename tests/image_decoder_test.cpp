@@ -29,6 +29,15 @@ namespace fs = std::filesystem;
 std::string quote(const fs::path& p) { return "'" + p.string() + "'"; }
 size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
 
+// The texfilter these tests start renders through the Vulkan driver, which keeps allocations
+// until exit (tools/test_sanitize.sh): in a sanitizer build it runs without leak detection, while
+// this process (the in-process tests of the decoder and its waiting set) stays leak-checked.
+#if defined(__SANITIZE_ADDRESS__)
+const std::string kCliEnv = "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 ";
+#else
+const std::string kCliEnv;
+#endif
+
 class ImageDecoderTest : public ::testing::Test {
  protected:
   // A scene of one quad textured with `image` (a name in dir_).
@@ -40,7 +49,7 @@ class ImageDecoderTest : public ::testing::Test {
   // `texfilter render` of `image`'s scene under a 120 s bound, `env` before it.
   CommandResult render(const std::string& image, const std::string& env = "") {
     fs::remove_all(dir_ / "out");
-    return runShell(env + " timeout 120 " + std::string(TEXFILTER_CLI) + " render " + quote(sceneFor(image)) +
+    return runShell(kCliEnv + env + " timeout 120 " + std::string(TEXFILTER_CLI) + " render " + quote(sceneFor(image)) +
                     " -o " + quote(dir_ / "out"));
   }
   bool noOutput() {
@@ -217,7 +226,7 @@ TEST_F(ImageDecoderTest, EachImageFileStartsTheDecoderOnce) {
                   {"shape": "quad", "texture": "c"}, {"shape": "quad", "texture": "a"}],
       "filters": [)" + filters + "]}");
     fs::remove_all(dir_ / "out");
-    const auto r = runShell("TEXFILTER_IMAGE_DECODER=" + quote(script) + " timeout 120 " + std::string(TEXFILTER_CLI) +
+    const auto r = runShell(kCliEnv + "TEXFILTER_IMAGE_DECODER=" + quote(script) + " timeout 120 " + std::string(TEXFILTER_CLI) +
                             " render " + quote(scene) + " -o " + quote(dir_ / "out"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string starts = readFile(log);
