@@ -227,7 +227,7 @@ TEST(CompareCommandTest, LavapipeLevelOfDetailIsHalfAPiecewiseLinearLog2OfRhoSqu
   auto path = dir / "shaders/include/footprint.glsl";
   std::ifstream in(path);
   std::string text((std::istreambuf_iterator<char>(in)), {});
-  const std::string exact = "  return log2(min(x, 1e30));";
+  const std::string exact = "  return log2(min(x, SAFE_LOG2_MAX));";
   auto at = text.find(exact);
   ASSERT_NE(at, std::string::npos) << "safeLog2 changed; update this test";
   text.replace(at, exact.size(),

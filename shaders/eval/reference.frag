@@ -15,17 +15,8 @@
 // their count; src/eval/reference.cpp sums the draws. Parameters: shaders/include/reference_types.h.
 #extension GL_GOOGLE_include_directive : require
 #include "texel_access.glsl"
+#include "integer_hash.h"
 #include "reference_types.h"
-
-// Chris Wellons' lowbias32 integer hash.
-uint hash(uint x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
 
 float unitFloat(uint h) { return float(h >> 8) * (1.0 / 16777216.0); }
 
@@ -39,14 +30,6 @@ float nearOrigin(float c, uint mode) {
 
 vec3 nearOrigin(vec3 c) {
   return vec3(nearOrigin(c.x, WRAP_X), nearOrigin(c.y, WRAP_Y), nearOrigin(c.z, WRAP_Z));
-}
-
-// Strata along an edge of `texels` texels of the pre-image.
-int strataAlong(float texels, int lo, int hi, float density) {
-  float want = texels * density;
-  if (isnan(want)) return lo;
-  if (!(want < float(hi))) return hi;
-  return max(lo, int(ceil(want)));
 }
 
 void main() {
@@ -80,18 +63,18 @@ void main() {
   int ny = strataAlong(length(jy), lo, hi, density);
 
   uvec2 pixel = uvec2(gl_FragCoord.xy);
-  uint pixel_seed = hash(pixel.x ^ hash(pixel.y ^ 0x9e3779b9u));
+  uint pixel_seed = lowbias32(pixel.x ^ lowbias32(pixel.y ^ 0x9e3779b9u));
   vec4 sum = vec4(0.0);
   float count = 0.0;
   for (int j = band; j < ny; j += bands) {
     vec4 row = vec4(0.0);  // two-level sums keep fp32 rounding small for large counts
     float row_count = 0.0;
     for (int i = 0; i < nx; ++i) {
-      uint stratum = hash(pixel_seed ^ uint(j * 4096 + i));
+      uint stratum = lowbias32(pixel_seed ^ uint(j * 4096 + i));
       uint sub = (pass_index + stratum) & 3u;
-      uint jitter = hash(stratum ^ hash(pass_index + 1u));
+      uint jitter = lowbias32(stratum ^ lowbias32(pass_index + 1u));
       vec2 offset = vec2((float(i) + 0.5 * (float(sub & 1u) + unitFloat(jitter))) / float(nx),
-                         (float(j) + 0.5 * (float(sub >> 1) + unitFloat(hash(jitter)))) / float(ny)) - 0.5;
+                         (float(j) + 0.5 * (float(sub >> 1) + unitFloat(lowbias32(jitter)))) / float(ny)) - 0.5;
       float rs = r + drx * offset.x + dry * offset.y;
       if (!(rs > 0.0)) continue;
       vec3 c = (q + dqx * offset.x + dqy * offset.y) / rs;

@@ -106,9 +106,9 @@ void main() {
   SatTableRef table = SatTableRef(uvec2(draw.param0, draw.param1));  // this object's table
   SatHeader header = satHeader(table);
   ivec2 size = ivec2(header.size.xy);
-  // The bounding box of the parallelogram +-dx/2 +-dy/2, at least one texel wide, at most 2^20
-  // texels (far beyond any texture; keeps the corners within int range).
-  dvec2 half_extent = clamp(0.5 * (abs(dvec2(f.dx.xy)) + abs(dvec2(f.dy.xy))), dvec2(0.5), dvec2(1048576.0));
+  // The bounding box of the parallelogram +-dx/2 +-dy/2, at least one texel wide, at most
+  // SAT_MAX_HALF_EXTENT (2^20) texels either side.
+  dvec2 half_extent = clamp(0.5 * (abs(dvec2(f.dx.xy)) + abs(dvec2(f.dy.xy))), dvec2(0.5), dvec2(SAT_MAX_HALF_EXTENT));
   dvec2 centre = dvec2(f.coord.xy) * dvec2(size);
   dvec2 lo = centre - half_extent, hi = centre + half_extent;
   dvec2 shift = dvec2(periodShift(lo.x, size.x, WRAP_X), periodShift(lo.y, size.y, WRAP_Y));

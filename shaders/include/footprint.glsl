@@ -60,8 +60,8 @@ float clampLod(float lambda) {
 // log2 that stays finite: a zero-size footprint is magnification, an infinite one the last
 // level, and a NaN one (a degenerate triangle) magnification too.
 float safeLog2(float x) {
-  if (isnan(x) || x <= 1e-30) return log2(1e-30);
-  return log2(min(x, 1e30));
+  if (isnan(x) || x <= SAFE_LOG2_MIN) return log2(SAFE_LOG2_MIN);
+  return log2(min(x, SAFE_LOG2_MAX));
 }
 
 // The lecture's level selection D = max(|d/dx|, |d/dy|) in texels (Vulkan's rho), d = log2 D.

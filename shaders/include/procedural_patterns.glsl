@@ -3,18 +3,10 @@
 #ifndef TEXFILTER_PROCEDURAL_PATTERNS_GLSL
 #define TEXFILTER_PROCEDURAL_PATTERNS_GLSL
 
-// "lowbias32" integer hash (C. Wellons): good avalanche, cheap, exact on every device.
-uint hashUint(uint x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
+#include "integer_hash.h"
 
 float latticeValue(uvec3 i, uint seed) {
-  uint h = hashUint(i.x + hashUint(i.y + hashUint(i.z + hashUint(seed))));
+  uint h = lowbias32(i.x + lowbias32(i.y + lowbias32(i.z + lowbias32(seed))));
   return float(h >> 8) * (1.0 / 16777216.0);
 }
 

@@ -24,6 +24,9 @@ namespace tf::gpu {
 
 // Texels per row segment ("strip") that one invocation of the build passes owns.
 #define SAT_STRIP_WIDTH 8
+// sat.frag and its CPU twin (src/filters/sat_filter.cpp) clamp the half extent of a pixel's box
+// to 2^20 texels: far beyond any texture, and it keeps the corners within int range.
+#define SAT_MAX_HALF_EXTENT 1048576.0
 // uvec4 words before entry (0, 0): the header.
 #define SAT_HEADER_WORDS 4
 

@@ -13,6 +13,15 @@ using uvec4 = glm::uvec4;
 using uint = uint32_t;
 #endif
 
+// A function both languages compile (integer_hash.h, reference_types.h): inline in C++, written in
+// the subset C++ and GLSL share (scalars, functional casts, isnan/ceil/max from <cmath> and
+// <algorithm>).
+#ifdef __cplusplus
+#define SHARED_FUNCTION inline
+#else
+#define SHARED_FUNCTION
+#endif
+
 // Specialization constant ids of the scene pipelines.
 #define SPEC_TEXTURE_DIM 0
 #define SPEC_AFFINE 1
@@ -45,6 +54,10 @@ using uint = uint32_t;
 // weight rising from 0; below it on the first lattice point a pixel takes one probe (hwtap-aniso:
 // major < 1.25 minor).
 #define HWTAP_END_PROBE_START 0.125
+// safeLog2 (shaders/include/footprint.glsl, src/filters/footprint.cpp) clamps its argument to
+// these: a zero-size or NaN footprint is magnification, an infinite one the last level.
+#define SAFE_LOG2_MIN 1e-30
+#define SAFE_LOG2_MAX 1e30
 
 // Descriptor bindings of the scene pipelines (set 0, push descriptors).
 #define BINDING_SCENE 0

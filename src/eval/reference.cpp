@@ -17,12 +17,9 @@ namespace {
 
 constexpr const char* kReferenceShader = "eval/reference.frag";
 
-// The shader's strataAlong, for planning.
-uint32_t strataAlong(double texels, uint32_t lo, uint32_t hi, double density) {
-  double want = texels * density;
-  if (std::isnan(want)) return lo;
-  if (!(want < double(hi))) return hi;
-  return std::max(lo, uint32_t(std::ceil(want)));
+// The shader's strata per axis (reference_types.h) for the G-buffer's footprint edge.
+double strataAlong(glm::vec3 edge, uint32_t lo, uint32_t hi, double density) {
+  return gpu::strataAlong(float(glm::length(glm::dvec3(edge))), int(lo), int(hi), float(density));
 }
 
 }  // namespace
@@ -53,8 +50,8 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
     for (uint32_t x = 0; x < g.width; ++x) {
       if (g.object(x, y) < 0) continue;
       ++ref.covered_pixels;
-      double nx = strataAlong(glm::length(glm::dvec3(g.at(g.dx, x, y))), ref.min_axis, max_axis, density);
-      double ny = strataAlong(glm::length(glm::dvec3(g.at(g.dy, x, y))), ref.min_axis, max_axis, density);
+      double nx = strataAlong(g.at(g.dx, x, y), ref.min_axis, max_axis, density);
+      double ny = strataAlong(g.at(g.dy, x, y), ref.min_axis, max_axis, density);
       per_pass += nx * ny;
     }
   const uint32_t bands =

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shared_types.h"
+
 namespace tf {
 
 double safeLog2(double x) {
-  if (std::isnan(x) || x <= 1e-30) return std::log2(1e-30);
-  return std::log2(std::min(x, 1e30));
+  if (std::isnan(x) || x <= SAFE_LOG2_MIN) return std::log2(SAFE_LOG2_MIN);
+  return std::log2(std::min(x, SAFE_LOG2_MAX));
 }
 
 double clampLod(double lambda, const LodParams& lod, int level_count) {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "filters/cpu_filters.h"
+#include "sat_types.h"
 
 namespace tf {
 
@@ -82,7 +83,7 @@ glm::dvec4 cpuSat(const CpuTexture& t, const CpuSat& sat, const CpuFootprint& f)
                     glm::mix(integerCorner(i + glm::ivec2(0, 1)), integerCorner(i + glm::ivec2(1, 1)), fr.x), fr.y);
   };
   glm::dvec2 half_extent = glm::clamp(0.5 * (glm::abs(glm::dvec2(f.dx)) + glm::abs(glm::dvec2(f.dy))), glm::dvec2(0.5),
-                                      glm::dvec2(1048576.0));
+                                      glm::dvec2(SAT_MAX_HALF_EXTENT));
   glm::dvec2 centre = glm::dvec2(f.coord) * glm::dvec2(size);
   glm::dvec2 lo = centre - half_extent, hi = centre + half_extent;
   glm::dvec2 shift(periodShift(lo.x, size.x, t.wrap[0]), periodShift(lo.y, size.y, t.wrap[1]));

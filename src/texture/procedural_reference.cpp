@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "texture/procedural_hash.h"
+#include "integer_hash.h"
 #include "texture/reaction_diffusion.h"
 
 namespace tf {
@@ -11,7 +11,7 @@ namespace tf {
 namespace {
 
 double latticeValue(glm::uvec3 i, uint32_t seed) {
-  uint32_t h = hashUint(i.x + hashUint(i.y + hashUint(i.z + hashUint(seed))));
+  uint32_t h = gpu::lowbias32(i.x + gpu::lowbias32(i.y + gpu::lowbias32(i.z + gpu::lowbias32(seed))));
   return double(h >> 8) / 16777216.0;
 }
 

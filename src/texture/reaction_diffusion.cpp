@@ -7,7 +7,7 @@
 
 #include "core/errors.h"
 #include "core/stop_request.h"
-#include "texture/procedural_hash.h"
+#include "integer_hash.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
 #include "vk/shader_library.h"
@@ -17,7 +17,7 @@ namespace tf {
 namespace {
 
 double unitHash(uint32_t seed, uint32_t index, uint32_t axis) {
-  return double(hashUint(axis + hashUint(index + hashUint(seed))) >> 8) / 16777216.0;
+  return double(gpu::lowbias32(axis + gpu::lowbias32(index + gpu::lowbias32(seed))) >> 8) / 16777216.0;
 }
 
 // Distance along one axis of a torus of `period`.

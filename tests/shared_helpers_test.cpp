@@ -1,0 +1,70 @@
+// The pure helpers and constants that C++ and GLSL share live once, in shaders/include/*.h: no
+// shader or source file holds a copy of them (their behaviour on the device against the CPU is
+// what the twin tests check: ProceduralTextureTest, ReferenceTest, SatFilterTest, FilterTwin).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "filters/footprint.h"
+#include "integer_hash.h"
+#include "reference_types.h"
+#include "sat_types.h"
+
+namespace tf::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Files under the source tree's `folders` (relative paths) whose text contains `marker`.
+std::vector<std::string> filesContaining(const std::string& marker, const std::vector<std::string>& folders) {
+  std::vector<std::string> found;
+  const fs::path root = TEXFILTER_SOURCE_DIR;
+  for (const std::string& folder : folders)
+    for (const auto& entry : fs::recursive_directory_iterator(root / folder)) {
+      if (!entry.is_regular_file()) continue;
+      std::ifstream in(entry.path(), std::ios::binary);
+      std::string text((std::istreambuf_iterator<char>(in)), {});
+      if (text.find(marker) != std::string::npos) found.push_back(entry.path().lexically_relative(root).generic_string());
+    }
+  return found;
+}
+
+TEST(SharedHelpers, EachHelperIsWrittenOnceInItsSharedHeader) {
+  const std::vector<std::string> everywhere = {"shaders", "src"};
+  // lowbias32's first multiplier, the body of strataAlong, the safeLog2 bounds.
+  EXPECT_EQ(filesContaining("0x7feb352d", everywhere), std::vector<std::string>{"shaders/include/integer_hash.h"});
+  EXPECT_EQ(filesContaining("float want = texels * density", everywhere),
+            std::vector<std::string>{"shaders/include/reference_types.h"});
+  EXPECT_EQ(filesContaining("log2(1e-30", everywhere), std::vector<std::string>{});
+  EXPECT_EQ(filesContaining("min(x, 1e30", everywhere), std::vector<std::string>{});
+  // The summed-area box clamp (the scene parser's uv_offset bound of the same size is another limit).
+  EXPECT_EQ(filesContaining("1048576", {"shaders", "src/filters", "src/texture"}),
+            std::vector<std::string>{"shaders/include/sat_types.h"});
+}
+
+TEST(SharedHelpers, CppSideFollowsTheSharedDefinitions) {
+  // lowbias32 is a bijection that moves every single bit.
+  EXPECT_EQ(gpu::lowbias32(0u), 0u);
+  for (uint32_t bit = 0; bit < 32; ++bit) EXPECT_NE(gpu::lowbias32(1u << bit), 1u << bit) << bit;
+  // strataAlong: ceil(texels * density) within [lo, hi], lo for NaN, hi for infinity.
+  EXPECT_EQ(gpu::strataAlong(2.5f, 1, 100, 2.0f), 5);
+  EXPECT_EQ(gpu::strataAlong(2.6f, 1, 100, 2.0f), 6);
+  EXPECT_EQ(gpu::strataAlong(0.1f, 16, 100, 1.0f), 16);
+  EXPECT_EQ(gpu::strataAlong(1000.0f, 16, 100, 1.0f), 100);
+  EXPECT_EQ(gpu::strataAlong(std::numeric_limits<float>::quiet_NaN(), 16, 100, 1.0f), 16);
+  EXPECT_EQ(gpu::strataAlong(std::numeric_limits<float>::infinity(), 16, 100, 1.0f), 100);
+  // The CPU twins' safeLog2 stays within the shared bounds.
+  EXPECT_EQ(safeLog2(0.0), std::log2(SAFE_LOG2_MIN));
+  EXPECT_EQ(safeLog2(std::nan("")), std::log2(SAFE_LOG2_MIN));
+  EXPECT_EQ(safeLog2(std::numeric_limits<double>::infinity()), std::log2(SAFE_LOG2_MAX));
+  EXPECT_EQ(safeLog2(8.0), 3.0);
+}
+
+}  // namespace
+}  // namespace tf::test
