@@ -173,7 +173,7 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, void* sat
   row.bytes_read = memory.chain_bytes - last_level;
   row.bytes_written = memory.chain_bytes - memory.level0_bytes;
   const VkFormat vk_format = vulkanFormat(format, color_space);
-  const uint32_t encoding = texelEncoding(format, color_space);
+  const uint32_t encoding = uint32_t(texelEncoding(format, color_space));
   const TexelImage level0 = randomLevel0(size, format);
   if (progress) *progress << "bench-build: " << size << "x" << size << " " << formatLabel(row) << "\n";
   Timer timer(device);

@@ -33,15 +33,7 @@ uint32_t maxAnisotropyOf(const FilterMode& mode, const SamplerDesc& sampler) {
   return EWA_MAX_ECCENTRICITY;
 }
 
-uint32_t wrapId(WrapMode wrap) {
-  switch (wrap) {
-    case WrapMode::Repeat: return WRAP_REPEAT;
-    case WrapMode::MirroredRepeat: return WRAP_MIRRORED_REPEAT;
-    case WrapMode::ClampToEdge: return WRAP_CLAMP_TO_EDGE;
-    case WrapMode::ClampToBorder: return WRAP_CLAMP_TO_BORDER;
-  }
-  return WRAP_REPEAT;
-}
+uint32_t wrapId(WrapMode wrap) { return uint32_t(wrap); }  // WRAP_*
 
 glm::vec4 borderColor(BorderColor color) {
   switch (color) {
@@ -250,7 +242,7 @@ void SceneRenderer::createTargets() {
 const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param) {
   bool affine = scene_.interpolation == Interpolation::Affine;
   bool lambert = scene_.shading.model == ShadingModel::Lambert;
-  uint32_t derivatives = scene_.derivatives == DerivativeSource::Analytic ? DERIVATIVES_ANALYTIC : DERIVATIVES_SCREEN;
+  uint32_t derivatives = uint32_t(scene_.derivatives);  // DERIVATIVES_*
   PipelineKey key{fragment_shader, dimension, affine, lambert, derivatives, param};
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second;
@@ -294,11 +286,6 @@ void SceneRenderer::prepare(const FilterMode& mode) {
   for (const auto& object : objects_)
     pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, maxAnisotropyOf(mode, scene_.sampler)));
 }
-
-// sat.frag's TABLE_ENCODING constant is the SatEncoding value.
-static_assert(uint32_t(SatEncoding::U32) == SAT_ENCODING_U32 && uint32_t(SatEncoding::U64) == SAT_ENCODING_U64 &&
-              uint32_t(SatEncoding::F32) == SAT_ENCODING_F32 && uint32_t(SatEncoding::F32Offset) == SAT_ENCODING_F32_OFFSET &&
-              uint32_t(SatEncoding::F64Offset) == SAT_ENCODING_F64_OFFSET);
 
 const SatTable& SceneRenderer::satOf(const ObjectBuffers& object) const {
   const SatTable* sat = satFor(object.texture->name);

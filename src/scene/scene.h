@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/filter_mode.h"
+#include "shared_types.h"
 
 namespace tf {
 
@@ -76,7 +77,13 @@ struct TextureDesc {
   ProceduralDesc procedural;
 };
 
-enum class WrapMode { Repeat, MirroredRepeat, ClampToEdge, ClampToBorder };
+// The values are the shaders' WRAP_* (shared_types.h).
+enum class WrapMode : uint32_t {
+  Repeat = WRAP_REPEAT,
+  MirroredRepeat = WRAP_MIRRORED_REPEAT,
+  ClampToEdge = WRAP_CLAMP_TO_EDGE,
+  ClampToBorder = WRAP_CLAMP_TO_BORDER,
+};
 enum class BorderColor { TransparentBlack, OpaqueBlack, OpaqueWhite };
 
 struct SamplerDesc {
@@ -117,8 +124,8 @@ struct ObjectDesc {
 
 enum class ShadingModel { Unlit, Lambert };
 enum class Interpolation { Perspective, Affine };
-// Where the custom filter modes take texture-coordinate derivatives from.
-enum class DerivativeSource { Screen, Analytic };
+// Where the custom filter modes take texture-coordinate derivatives from (DERIVATIVES_*).
+enum class DerivativeSource : uint32_t { Screen = DERIVATIVES_SCREEN, Analytic = DERIVATIVES_ANALYTIC };
 
 struct ShadingDesc {
   ShadingModel model = ShadingModel::Unlit;

@@ -61,7 +61,7 @@ void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& tex
     MipChainBuilder builder(device, shaders);
     MipChainJob job;
     mips_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
-      job = builder.recordDispatches(cmd, chain, layout, texelEncoding(texture.format, texture.color_space),
+      job = builder.recordDispatches(cmd, chain, layout, uint32_t(texelEncoding(texture.format, texture.color_space)),
                                      stored_levels - 1);
     });
   }

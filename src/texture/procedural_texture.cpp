@@ -31,7 +31,7 @@ gpu::ProceduralPush proceduralPush(const TextureDesc& desc) {
   gpu::ProceduralPush push{};
   push.size = {desc.size[0], desc.size[1], desc.size[2], uint32_t(desc.dimension)};
   push.pattern = {patternId(p.pattern), uint32_t(std::max(p.cells, 1)), uint32_t(std::max(p.octaves, 1)), p.seed};
-  push.encoding = {texelEncoding(desc.format, desc.color_space),
+  push.encoding = {uint32_t(texelEncoding(desc.format, desc.color_space)),
                    uint32_t(std::min<size_t>(p.stops.size(), PROCEDURAL_MAX_STOPS)), 0, 0};
   push.params = {p.line_width, p.frequency, 0, 0};
   push.color_a = p.color_a;

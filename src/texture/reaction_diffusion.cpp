@@ -85,7 +85,7 @@ std::vector<glm::dvec4> reactionDiffusionReference(const TextureDesc& desc) {
 gpu::ReactionDiffusionPush reactionDiffusionPush(const TextureDesc& desc) {
   const ReactionDiffusionDesc& rd = desc.procedural.reaction_diffusion;
   gpu::ReactionDiffusionPush push{};
-  push.size = {desc.size[0], desc.size[1], texelEncoding(desc.format, desc.color_space), 0};
+  push.size = {desc.size[0], desc.size[1], uint32_t(texelEncoding(desc.format, desc.color_space)), 0};
   push.rates = {rd.diffusion_u, rd.diffusion_v, rd.feed, rd.kill};
   push.step = {rd.time_step, 0, 0, 0};
   push.color_a = desc.procedural.color_a;

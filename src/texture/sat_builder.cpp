@@ -19,26 +19,8 @@ namespace {
 constexpr VkBufferUsageFlags kAddressable =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
 
-uint32_t encodingId(SatEncoding encoding) {
-  switch (encoding) {
-    case SatEncoding::U32: return SAT_ENCODING_U32;
-    case SatEncoding::U64: return SAT_ENCODING_U64;
-    case SatEncoding::F32: return SAT_ENCODING_F32;
-    case SatEncoding::F32Offset: return SAT_ENCODING_F32_OFFSET;
-    case SatEncoding::F64Offset: return SAT_ENCODING_F64_OFFSET;
-  }
-  return SAT_ENCODING_U32;
-}
-
-uint32_t sourceId(SatSource source) {
-  switch (source) {
-    case SatSource::Unorm8: return SAT_SOURCE_UNORM8;
-    case SatSource::Srgb8: return SAT_SOURCE_SRGB8;
-    case SatSource::Unorm16: return SAT_SOURCE_UNORM16;
-    case SatSource::Float: return SAT_SOURCE_FLOAT;
-  }
-  return SAT_SOURCE_FLOAT;
-}
+uint32_t encodingId(SatEncoding encoding) { return uint32_t(encoding); }  // SAT_ENCODING_*
+uint32_t sourceId(SatSource source) { return uint32_t(source); }            // SAT_SOURCE_*
 
 std::string sourceName(SatSource source) {
   switch (source) {

@@ -21,6 +21,7 @@
 
 #include <glm/glm.hpp>
 
+#include "sat_types.h"
 #include "scene/scene.h"
 #include "texture/gpu_texture.h"
 #include "vk/pipelines.h"
@@ -31,12 +32,23 @@ namespace tf {
 class Device;
 class ShaderLibrary;
 
-// What a table entry holds (SAT_ENCODING_* in shaders/include/sat_types.h).
-enum class SatEncoding { U32, U64, F32, F32Offset, F64Offset };
+// What a table entry holds: the values are SAT_ENCODING_* (shaders/include/sat_types.h).
+enum class SatEncoding : uint32_t {
+  U32 = SAT_ENCODING_U32,
+  U64 = SAT_ENCODING_U64,
+  F32 = SAT_ENCODING_F32,
+  F32Offset = SAT_ENCODING_F32_OFFSET,
+  F64Offset = SAT_ENCODING_F64_OFFSET,
+};
 
 // What the table sums per texel (SAT_SOURCE_*): 8-bit codes, sRGB decoded to linear16, 16-bit
 // codes, or float values.
-enum class SatSource { Unorm8, Srgb8, Unorm16, Float };
+enum class SatSource : uint32_t {
+  Unorm8 = SAT_SOURCE_UNORM8,
+  Srgb8 = SAT_SOURCE_SRGB8,
+  Unorm16 = SAT_SOURCE_UNORM16,
+  Float = SAT_SOURCE_FLOAT,
+};
 
 std::string satEncodingName(SatEncoding encoding);  // "u32", "u64", "f32 naive", "f32 offset", "f64 offset"
 // Parses the command-line spelling: u32, u64, f32, f32-offset, f64-offset.

@@ -1,8 +1,6 @@
 // Texel format tables.
 #include "texture/texel_format.h"
 
-#include "shared_types.h"
-
 namespace tf {
 
 VkFormat vulkanFormat(TexelFormat format, ColorSpace color_space) {
@@ -26,14 +24,14 @@ uint32_t bytesPerTexel(TexelFormat format) {
   return 0;
 }
 
-uint32_t texelEncoding(TexelFormat format, ColorSpace color_space) {
+TexelEncoding texelEncoding(TexelFormat format, ColorSpace color_space) {
   switch (format) {
-    case TexelFormat::Rgba8: return color_space == ColorSpace::Srgb ? TEXEL_RGBA8_SRGB : TEXEL_RGBA8_UNORM;
-    case TexelFormat::Rgba16: return TEXEL_RGBA16_UNORM;
-    case TexelFormat::Rgba16F: return TEXEL_RGBA16F;
-    case TexelFormat::Rgba32F: return TEXEL_RGBA32F;
+    case TexelFormat::Rgba8: return color_space == ColorSpace::Srgb ? TexelEncoding::Rgba8Srgb : TexelEncoding::Rgba8Unorm;
+    case TexelFormat::Rgba16: return TexelEncoding::Rgba16Unorm;
+    case TexelFormat::Rgba16F: return TexelEncoding::Rgba16F;
+    case TexelFormat::Rgba32F: return TexelEncoding::Rgba32F;
   }
-  return TEXEL_RGBA8_UNORM;
+  return TexelEncoding::Rgba8Unorm;
 }
 
 std::string texelFormatName(TexelFormat format) {

@@ -8,12 +8,22 @@
 #include <string>
 
 #include "scene/scene.h"
+#include "shared_types.h"
 
 namespace tf {
 
+// What compute shaders write for a (format, colour space) pair: the values are TEXEL_*.
+enum class TexelEncoding : uint32_t {
+  Rgba8Unorm = TEXEL_RGBA8_UNORM,
+  Rgba8Srgb = TEXEL_RGBA8_SRGB,
+  Rgba16Unorm = TEXEL_RGBA16_UNORM,
+  Rgba16F = TEXEL_RGBA16F,
+  Rgba32F = TEXEL_RGBA32F,
+};
+
 VkFormat vulkanFormat(TexelFormat format, ColorSpace color_space);
 uint32_t bytesPerTexel(TexelFormat format);
-uint32_t texelEncoding(TexelFormat format, ColorSpace color_space);  // TEXEL_* in shared_types.h
+TexelEncoding texelEncoding(TexelFormat format, ColorSpace color_space);
 std::string texelFormatName(TexelFormat format);
 
 }  // namespace tf
