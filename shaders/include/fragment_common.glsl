@@ -1,6 +1,10 @@
-// The fragment side of every scene pipeline: inputs, the texture coordinate in the chosen
-// interpolation, the scene's textures, and shading with the texture as reflection coefficient.
-// A filter mode's shader defines `vec4 filterTexture(vec3 coord)` and includes this file.
+// The fragment side of every scene pipeline: inputs, the output, the texture coordinate in the
+// chosen interpolation, the scene's textures, and shading with the texture as reflection
+// coefficient. Every scene fragment shader includes this file (directly, or through
+// texel_access.glsl, footprint.glsl or hardware_taps.glsl) and defines main(), which writes
+// out_color: a filter mode (shaders/filters/*.frag, and a scene's own modes through
+// texfilter/filter_v1.glsl) writes shade() of the pixel's filtered value, the evaluation passes
+// (shaders/eval/*.frag) their own values.
 #ifndef TEXFILTER_FRAGMENT_COMMON_GLSL
 #define TEXFILTER_FRAGMENT_COMMON_GLSL
 

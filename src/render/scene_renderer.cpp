@@ -162,7 +162,6 @@ void SceneRenderer::updateSceneUniforms() {
   uniforms.light_color_ambient = glm::vec4(scene_.shading.light_color, scene_.shading.ambient);
   uniforms.lod = {scene_.sampler.lod_bias, scene_.sampler.min_lod, scene_.sampler.max_lod, 0.0f};
   uniforms.viewport = {float(scene_.width), float(scene_.height), 0.0f, 0.0f};
-  uniforms.wrap = {wrapId(scene_.sampler.wrap[0]), wrapId(scene_.sampler.wrap[1]), wrapId(scene_.sampler.wrap[2]), 0};
   uniforms.border_color = borderColor(scene_.sampler.border_color);
   std::memcpy(scene_uniforms_.mapped(), &uniforms, sizeof(uniforms));
 }
