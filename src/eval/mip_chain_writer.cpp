@@ -24,16 +24,6 @@ std::string lowerExtension(const fs::path& path) {
   return ext;
 }
 
-OIIO::TypeDesc storedType(TexelFormat format) {
-  switch (format) {
-    case TexelFormat::Rgba8: return OIIO::TypeDesc::UINT8;
-    case TexelFormat::Rgba16: return OIIO::TypeDesc::UINT16;
-    case TexelFormat::Rgba16F: return OIIO::TypeDesc::HALF;
-    case TexelFormat::Rgba32F: return OIIO::TypeDesc::FLOAT;
-  }
-  return OIIO::TypeDesc::FLOAT;
-}
-
 // Linear float RGBA of an 8- or 16-bit level, for EXR.
 std::vector<float> linearFloats(const TexelImage& level, ColorSpace color_space) {
   const size_t count = size_t(level.width) * level.height * level.depth * 4;
@@ -71,7 +61,7 @@ void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& leve
   const TexelFormat format = levels.front().format;
   const bool float_data = format == TexelFormat::Rgba16F || format == TexelFormat::Rgba32F;
   // EXR: linear values; 8/16-bit unorm become float (half cannot hold 16 bits).
-  const OIIO::TypeDesc file_type = !exr || format == TexelFormat::Rgba16F ? storedType(format) : OIIO::TypeDesc::FLOAT;
+  const OIIO::TypeDesc file_type = !exr || format == TexelFormat::Rgba16F ? channelType(format) : OIIO::TypeDesc::FLOAT;
 
   ImageEncoder encoder(path);
   // OpenEXR has MIP levels proper. OIIO's TIFF writer appends them as subimages; its reader (and
@@ -96,7 +86,7 @@ void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& leve
       std::vector<float> values = linearFloats(level, color_space);
       ok = encoder.output().write_image(OIIO::TypeDesc::FLOAT, values.data());
     } else {
-      ok = encoder.output().write_image(storedType(format), level.bytes.data());
+      ok = encoder.output().write_image(channelType(format), level.bytes.data());
     }
     encoder.check(ok);
   }

@@ -29,16 +29,6 @@ TexelFormat formatFor(OIIO::TypeDesc type) {
   }
 }
 
-OIIO::TypeDesc typeFor(TexelFormat format) {
-  switch (format) {
-    case TexelFormat::Rgba8: return OIIO::TypeDesc::UINT8;
-    case TexelFormat::Rgba16: return OIIO::TypeDesc::UINT16;
-    case TexelFormat::Rgba16F: return OIIO::TypeDesc::HALF;
-    case TexelFormat::Rgba32F: return OIIO::TypeDesc::FLOAT;
-  }
-  return OIIO::TypeDesc::FLOAT;
-}
-
 // The bit pattern of "1.0" (opaque alpha) in each format.
 void writeOne(uint8_t* dst, TexelFormat format) {
   switch (format) {
@@ -103,7 +93,7 @@ TexelImage readCurrentLevel(OIIO::ImageInput& input, uint32_t max_dimension, con
   image.width = static_cast<uint32_t>(spec.width);
   image.height = static_cast<uint32_t>(spec.height);
   image.format = format ? *format : formatFor(spec.format);
-  OIIO::TypeDesc type = typeFor(image.format);
+  OIIO::TypeDesc type = channelType(image.format);
   const int channels = spec.nchannels;
   const int used = std::min(channels, 4);
   const size_t channel_bytes = type.size();

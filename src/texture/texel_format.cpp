@@ -44,4 +44,14 @@ std::string texelFormatName(TexelFormat format) {
   return "?";
 }
 
+OIIO::TypeDesc channelType(TexelFormat format) {
+  switch (format) {
+    case TexelFormat::Rgba8: return OIIO::TypeDesc::UINT8;
+    case TexelFormat::Rgba16: return OIIO::TypeDesc::UINT16;
+    case TexelFormat::Rgba16F: return OIIO::TypeDesc::HALF;
+    case TexelFormat::Rgba32F: return OIIO::TypeDesc::FLOAT;
+  }
+  return OIIO::TypeDesc::FLOAT;
+}
+
 }  // namespace tf

@@ -1,7 +1,9 @@
 // How a texture's texels are stored on the device: the Vulkan format for a (format, colour
-// space) pair, its size, and the encoding id compute shaders use to write it.
+// space) pair, its size, the encoding id compute shaders use to write it, and the OpenImageIO
+// type of one channel (decoding and writing image files).
 #pragma once
 
+#include <OpenImageIO/typedesc.h>
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
@@ -25,5 +27,6 @@ VkFormat vulkanFormat(TexelFormat format, ColorSpace color_space);
 uint32_t bytesPerTexel(TexelFormat format);
 TexelEncoding texelEncoding(TexelFormat format, ColorSpace color_space);
 std::string texelFormatName(TexelFormat format);
+OIIO::TypeDesc channelType(TexelFormat format);  // UINT8, UINT16, HALF or FLOAT
 
 }  // namespace tf
