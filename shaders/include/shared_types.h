@@ -13,13 +13,23 @@ using uvec4 = glm::uvec4;
 using uint = uint32_t;
 #endif
 
+// A function both languages compile (integer_hash.h, reference_types.h): inline in C++, written in
+// the subset C++ and GLSL share (scalars, functional casts, isnan/ceil/max from <cmath> and
+// <algorithm>).
+#ifdef __cplusplus
+#define SHARED_FUNCTION inline
+#else
+#define SHARED_FUNCTION
+#endif
+
 // Specialization constant ids of the scene pipelines.
 #define SPEC_TEXTURE_DIM 0
 #define SPEC_AFFINE 1
 #define SPEC_LAMBERT 2
 #define SPEC_DERIVATIVES 3   // custom modes: DERIVATIVES_SCREEN or DERIVATIVES_ANALYTIC
 #define SPEC_MAX_ANISO 4     // aniso-N: N; ewa: the eccentricity clamp
-#define SPEC_GBUFFER_PART 5  // gbuffer.frag: 0 = (u, v, du/dx, dv/dx), 1 = (du/dy, dv/dy, lod, 1)
+#define SPEC_GBUFFER_PART 5  // gbuffer.frag: 0 = (coord.xyz, object index + 1), 1 = (dx.xyz, 0),
+                             // 2 = (dy.xyz, 0), the derivatives in texels of level 0
 #define SPEC_WRAP_X 6        // the sampler's wrap mode per axis (WRAP_*), fixed for a scene: as
 #define SPEC_WRAP_Y 7        // constants the custom modes' wrap code folds to one path (custom
 #define SPEC_WRAP_Z 8        // trilinear 2.4x -> 1.7-1.9x hw-trilinear's time on lavapipe)
@@ -30,7 +40,7 @@ using uint = uint32_t;
 #define DERIVATIVES_SCREEN 0    // dFdx/dFdy of the interpolated coordinate, like the hardware
 #define DERIVATIVES_ANALYTIC 1  // the exact per-pixel Jacobian of the perspective mapping
 
-// Wrap modes as the custom filters see them (SPEC_WRAP_*, and SceneUniforms::wrap).
+// Wrap modes as the custom filters see them (SPEC_WRAP_*; WrapMode's values in C++).
 #define WRAP_REPEAT 0
 #define WRAP_MIRRORED_REPEAT 1
 #define WRAP_CLAMP_TO_EDGE 2
@@ -45,6 +55,10 @@ using uint = uint32_t;
 // weight rising from 0; below it on the first lattice point a pixel takes one probe (hwtap-aniso:
 // major < 1.25 minor).
 #define HWTAP_END_PROBE_START 0.125
+// safeLog2 (shaders/include/footprint.glsl, src/filters/footprint.cpp) clamps its argument to
+// these: a zero-size or NaN footprint is magnification, an infinite one the last level.
+#define SAFE_LOG2_MIN 1e-30
+#define SAFE_LOG2_MAX 1e30
 
 // Descriptor bindings of the scene pipelines (set 0, push descriptors).
 #define BINDING_SCENE 0
@@ -59,7 +73,6 @@ struct SceneUniforms {
   vec4 light_color_ambient;  // rgb: light colour, a: ambient term
   vec4 lod;                  // x: bias, y: min, z: max
   vec4 viewport;             // x: width, y: height
-  uvec4 wrap;                // x, y, z: WRAP_* per axis
   vec4 border_color;         // linear RGBA for WRAP_CLAMP_TO_BORDER
 };
 

@@ -4,13 +4,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shared_types.h"
+
 namespace tf {
 
 LodParams lodParamsOf(const SamplerDesc& sampler) { return {sampler.lod_bias, sampler.min_lod, sampler.max_lod}; }
 
 double safeLog2(double x) {
-  if (std::isnan(x) || x <= 1e-30) return std::log2(1e-30);
-  return std::log2(std::min(x, 1e30));
+  if (std::isnan(x) || x <= SAFE_LOG2_MIN) return std::log2(SAFE_LOG2_MIN);
+  return std::log2(std::min(x, SAFE_LOG2_MAX));
 }
 
 double clampLod(double lambda, const LodParams& lod, int level_count) {

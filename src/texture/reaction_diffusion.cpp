@@ -7,7 +7,7 @@
 
 #include "core/errors.h"
 #include "core/stop_request.h"
-#include "texture/procedural_hash.h"
+#include "integer_hash.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
 #include "vk/pipeline_cache.h"
@@ -18,7 +18,7 @@ namespace tf {
 namespace {
 
 double unitHash(uint32_t seed, uint32_t index, uint32_t axis) {
-  return double(hashUint(axis + hashUint(index + hashUint(seed))) >> 8) / 16777216.0;
+  return double(gpu::lowbias32(axis + gpu::lowbias32(index + gpu::lowbias32(seed))) >> 8) / 16777216.0;
 }
 
 // Distance along one axis of a torus of `period`.
@@ -86,7 +86,7 @@ std::vector<glm::dvec4> reactionDiffusionReference(const TextureDesc& desc) {
 gpu::ReactionDiffusionPush reactionDiffusionPush(const TextureDesc& desc) {
   const ReactionDiffusionDesc& rd = desc.procedural.reaction_diffusion;
   gpu::ReactionDiffusionPush push{};
-  push.size = {desc.size[0], desc.size[1], texelEncoding(desc.format, desc.color_space), 0};
+  push.size = {desc.size[0], desc.size[1], uint32_t(texelEncoding(desc.format, desc.color_space)), 0};
   push.rates = {rd.diffusion_u, rd.diffusion_v, rd.feed, rd.kill};
   push.step = {rd.time_step, 0, 0, 0};
   push.color_a = desc.procedural.color_a;

@@ -1,8 +1,6 @@
 // Texel format tables.
 #include "texture/texel_format.h"
 
-#include "shared_types.h"
-
 namespace tf {
 
 VkFormat vulkanFormat(TexelFormat format, ColorSpace color_space) {
@@ -26,14 +24,14 @@ uint32_t bytesPerTexel(TexelFormat format) {
   return 0;
 }
 
-uint32_t texelEncoding(TexelFormat format, ColorSpace color_space) {
+TexelEncoding texelEncoding(TexelFormat format, ColorSpace color_space) {
   switch (format) {
-    case TexelFormat::Rgba8: return color_space == ColorSpace::Srgb ? TEXEL_RGBA8_SRGB : TEXEL_RGBA8_UNORM;
-    case TexelFormat::Rgba16: return TEXEL_RGBA16_UNORM;
-    case TexelFormat::Rgba16F: return TEXEL_RGBA16F;
-    case TexelFormat::Rgba32F: return TEXEL_RGBA32F;
+    case TexelFormat::Rgba8: return color_space == ColorSpace::Srgb ? TexelEncoding::Rgba8Srgb : TexelEncoding::Rgba8Unorm;
+    case TexelFormat::Rgba16: return TexelEncoding::Rgba16Unorm;
+    case TexelFormat::Rgba16F: return TexelEncoding::Rgba16F;
+    case TexelFormat::Rgba32F: return TexelEncoding::Rgba32F;
   }
-  return TEXEL_RGBA8_UNORM;
+  return TexelEncoding::Rgba8Unorm;
 }
 
 std::string texelFormatName(TexelFormat format) {
@@ -44,6 +42,16 @@ std::string texelFormatName(TexelFormat format) {
     case TexelFormat::Rgba32F: return "rgba32f";
   }
   return "?";
+}
+
+OIIO::TypeDesc channelType(TexelFormat format) {
+  switch (format) {
+    case TexelFormat::Rgba8: return OIIO::TypeDesc::UINT8;
+    case TexelFormat::Rgba16: return OIIO::TypeDesc::UINT16;
+    case TexelFormat::Rgba16F: return OIIO::TypeDesc::HALF;
+    case TexelFormat::Rgba32F: return OIIO::TypeDesc::FLOAT;
+  }
+  return OIIO::TypeDesc::FLOAT;
 }
 
 }  // namespace tf
