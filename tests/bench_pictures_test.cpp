@@ -184,7 +184,8 @@ TEST_F(BenchPictures, CropStripShowsTheTruthAroundTheWindowWhereTheModesDifferMo
   }
   const double chosen = windowSpread(errors, 64, wx, wy, size);
   for (int y = 0; y + size <= 48; ++y)
-    for (int x = 0; x + size <= 64; ++x) ASSERT_LE(windowSpread(errors, 64, x, y, size), chosen + 1e-9) << x << "," << y;
+    for (int x = 0; x + size <= 64; ++x)
+      ASSERT_LE(windowSpread(errors, 64, x, y, size), chosen + 1e-9) << x << "," << y;
   EXPECT_GT(chosen, 0);
 }
 
@@ -210,7 +211,7 @@ TEST_F(BenchPictures, HtmlNamesOnlyImagesThatExistAndRendersInHeadlessChromium) 
   for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it)
     sources.insert((*it)[1]);
   EXPECT_EQ(sources, (std::set<std::string>{"error_vs_time.png", "pictures/checker-error.png",
-                                             "pictures/checker-crops.png", "pictures/checker-signed.png"}));
+                                            "pictures/checker-crops.png", "pictures/checker-signed.png"}));
   for (const auto& src : sources) EXPECT_TRUE(fs::is_regular_file(out() / src)) << src;
   EXPECT_EQ(html.find("http://"), std::string::npos) << "nothing from a network";
   EXPECT_EQ(html.find("https://"), std::string::npos);
@@ -218,10 +219,11 @@ TEST_F(BenchPictures, HtmlNamesOnlyImagesThatExistAndRendersInHeadlessChromium) 
 
   // Chromium (tools/deps.sh) draws it; a blank page is a single colour.
   const fs::path shot = *dir_ / "shot.png";
-  const std::string command = "timeout 120 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars "
-                              "--user-data-dir=" + (*dir_ / "chromium-profile").string() + " --screenshot=" +
-                              shot.string() + " --window-size=1400,2000 file://" + (out() / "report.html").string() +
-                              " >" + (*dir_ / "chromium.log").string() + " 2>&1";
+  const std::string command =
+      "timeout 120 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars "
+      "--user-data-dir=" +
+      (*dir_ / "chromium-profile").string() + " --screenshot=" + shot.string() + " --window-size=1400,2000 file://" +
+      (out() / "report.html").string() + " >" + (*dir_ / "chromium.log").string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << readFile(*dir_ / "chromium.log");
   Png8 png = readPng8(shot);
   EXPECT_EQ(png.width, 1400u);
@@ -325,16 +327,20 @@ TEST(BenchPlot, LabelsNeverOverlapAndOutliersAreMarkedOffScale) {
                      {"rmse", 0.02 * std::pow(1.3, i / 4)},
                      {"max_rmse", 0.05},
                      {"pass", true}});
-  modes.push_back(
-      {{"mode", "outlier"}, {"family", "hardware"}, {"time_ms", 1.0}, {"rmse", 2.5}, {"max_rmse", 0.05}, {"pass", false}});
-  nlohmann::json scene = {{"scene", "crowded"}, {"width", 64}, {"height", 48}, {"modes", modes},
-                          {"reference", {{"k_vs_4k_rmse", 0.001}}}};
+  modes.push_back({{"mode", "outlier"},
+                   {"family", "hardware"},
+                   {"time_ms", 1.0},
+                   {"rmse", 2.5},
+                   {"max_rmse", 0.05},
+                   {"pass", false}});
+  nlohmann::json scene = {
+      {"scene", "crowded"}, {"width", 64}, {"height", 48}, {"modes", modes}, {"reference", {{"k_vs_4k_rmse", 0.001}}}};
   nlohmann::json report = {{"device", "test"}, {"scenes", {scene, scene}}};
   report["scenes"][1]["scene"] = "crowded_with_a_name_long_enough_to_collide_with_its_neighbours_title";
   fs::path json = dir.write("r.json", report.dump());
-  const std::string command = std::string(kPlotPython) + " " + TEXFILTER_SOURCE_DIR +
-                              "/tools/plot_error_vs_time.py " + json.string() + " " + (dir / "p.png").string() + " " +
-                              (dir / "labels.json").string() + " 2>&1";
+  const std::string command = std::string(kPlotPython) + " " + TEXFILTER_SOURCE_DIR + "/tools/plot_error_vs_time.py " +
+                              json.string() + " " + (dir / "p.png").string() + " " + (dir / "labels.json").string() +
+                              " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0);
   Png8 png = readPng8(dir / "p.png");
   EXPECT_GE(png.width, 1200u);

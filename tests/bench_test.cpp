@@ -42,8 +42,8 @@ TEST(BenchCli, ReportHasEveryModeWithFiniteNumbers) {
   nlohmann::json report = readJson(out / "report.json");
   ASSERT_EQ(report["scenes"].size(), 1u);
   const auto& s = report["scenes"][0];
-  std::vector<std::string> expected = {"hw-nearest", "hw-trilinear", "hw-aniso-16", "trilinear", "aniso-16",
-                                       "line", "ewa", "oiio-trilinear", "oiio-aniso-16"};
+  std::vector<std::string> expected = {"hw-nearest", "hw-trilinear", "hw-aniso-16",    "trilinear",    "aniso-16",
+                                       "line",       "ewa",          "oiio-trilinear", "oiio-aniso-16"};
   ASSERT_EQ(s["modes"].size(), expected.size());
   std::ifstream md_in(out / "report.md");
   std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
@@ -113,8 +113,8 @@ TEST(BenchCli, PlotScriptWithoutMatplotlibExitsThree) {
     GTEST_SKIP() << "no python3 without matplotlib on PATH";
   TempDir dir;
   auto json = dir.write("r.json", R"({"scenes": []})");
-  std::string command = "python3 " + std::string(TEXFILTER_SOURCE_DIR) + "/tools/plot_error_vs_time.py " + json.string() +
-                        " " + (dir / "p.png").string() + " >/dev/null 2>&1";
+  std::string command = "python3 " + std::string(TEXFILTER_SOURCE_DIR) + "/tools/plot_error_vs_time.py " +
+                        json.string() + " " + (dir / "p.png").string() + " >/dev/null 2>&1";
   int status = std::system(command.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 3);
 }
@@ -122,8 +122,8 @@ TEST(BenchCli, PlotScriptWithoutMatplotlibExitsThree) {
 TEST(BenchCli, StressSuiteAtASmallSizeHasNoNanAndMeetsItsBounds) {
   TempDir dir;
   auto out = dir / "out";
-  CommandResult r = runCli("bench " + std::string(TEXFILTER_SOURCE_DIR) + "/scenes/stress/*.json --size 64x48 --runs 1 -o " +
-                           out.string());
+  CommandResult r = runCli("bench " + std::string(TEXFILTER_SOURCE_DIR) +
+                           "/scenes/stress/*.json --size 64x48 --runs 1 -o " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   nlohmann::json report = readJson(out / "report.json");
   EXPECT_GE(report["scenes"].size(), 10u);
@@ -225,8 +225,8 @@ TEST_F(BenchTest, OiioTrilinearScoresCloseToHardwareTrilinearOnAMinifiedChecker)
 TEST(BenchSceneField, ParsesBoundsAndReferenceSettings) {
   auto parse = [](const std::string& bench) {
     std::string text = kMinifiedChecker;
-    text.replace(text.find(R"("bench": {"max_rmse": {"default": 0.5}})"), std::string(R"("bench": {"max_rmse": {"default": 0.5}})").size(),
-                 R"("bench": )" + bench);
+    text.replace(text.find(R"("bench": {"max_rmse": {"default": 0.5}})"),
+                 std::string(R"("bench": {"max_rmse": {"default": 0.5}})").size(), R"("bench": )" + bench);
     return parseSceneText(text, "s.json");
   };
   SceneDesc s = parse(R"({"max_rmse": {"default": 0.2, "nearest": 0.5, "oiio-aniso-16": 0.1}, "reference_samples": 100,
@@ -248,7 +248,8 @@ TEST(BenchSceneField, ParsesBoundsAndReferenceSettings) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(error(R"({"max_rmse": {"nearst": 0.5}})").find("bench.max_rmse.nearst: unknown filter mode"), std::string::npos);
+  EXPECT_NE(error(R"({"max_rmse": {"nearst": 0.5}})").find("bench.max_rmse.nearst: unknown filter mode"),
+            std::string::npos);
   EXPECT_NE(error(R"({"max_rmse": -1})").find("bench.max_rmse"), std::string::npos);
   EXPECT_NE(error(R"({"reference_samples": 0})").find("bench.reference_samples"), std::string::npos);
   EXPECT_NE(error(R"({"samples": 4})").find("unknown key"), std::string::npos);

@@ -211,7 +211,8 @@ struct WorstLine {
 WorstLine parseWorstLine(const std::string& output) {
   WorstLine w;
   std::smatch m;
-  if (!std::regex_search(output, m, std::regex(R"(Max error\s+=?\s*([0-9.e+-]+) @ \((\d+), (\d+), (\w)\)\s+values are ([^\n]*))")))
+  if (!std::regex_search(output, m,
+                         std::regex(R"(Max error\s+=?\s*([0-9.e+-]+) @ \((\d+), (\d+), (\w)\)\s+values are ([^\n]*))")))
     return w;
   w.found = true;
   w.error = std::stod(m[1]);
@@ -230,7 +231,8 @@ TEST_F(CheckTest, TheWorstPixelIsPrintedWithIdiffsNumbers) {
   Png8 png = readPng8(golden("hw-nearest"));
   for (size_t p = 0; p < 10; ++p) png.rgba[p * 4 + 2] = uint8_t(std::clamp(png.rgba[p * 4 + 2] + 9, 0, 255));
   const size_t worst = 10 * 64 + 20;  // (20, 10), green, the one largest difference
-  png.rgba[worst * 4 + 1] = uint8_t(png.rgba[worst * 4 + 1] > 128 ? png.rgba[worst * 4 + 1] - 77 : png.rgba[worst * 4 + 1] + 77);
+  png.rgba[worst * 4 + 1] =
+      uint8_t(png.rgba[worst * 4 + 1] > 128 ? png.rgba[worst * 4 + 1] - 77 : png.rgba[worst * 4 + 1] + 77);
   writePngRgba8(golden("hw-nearest"), png.width, png.height, png.rgba);
   auto r = check();
   ASSERT_EQ(r.exit_code, 1) << r.output;
@@ -309,8 +311,8 @@ TEST_F(CheckTest, AMistypedGoldenFolderIsBadInputInOneLine) {
   EXPECT_NE(run(dir_ / "golde").output.find("no such folder"), std::string::npos);
   // One scene among several without goldens yet is still a failure to approve, not bad input.
   fs::copy_file(scene_, dir_ / "other.json");
-  auto r = runCli("check " + quoted(scene_) + " " + quoted(dir_ / "other.json") + " --golden " + quoted(dir_ / "golden") +
-                  " -o " + quoted(dir_ / "out"));
+  auto r = runCli("check " + quoted(scene_) + " " + quoted(dir_ / "other.json") + " --golden " +
+                  quoted(dir_ / "golden") + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("NO GOLDEN"), std::string::npos) << r.output;
 }
@@ -340,7 +342,8 @@ TEST_F(CheckTest, TheJsonReportAndTheImagesRecordHowTheyWereMade) {
     EXPECT_TRUE(result.at("max_difference").is_number_integer());
   }
   // The images say what they show and what made them (OpenImageIO reads the PNG text chunks).
-  for (const char* file : {"board-hw-trilinear-actual.png", "board-hw-trilinear-side-by-side.png", "board-hw-nearest.png"}) {
+  for (const char* file :
+       {"board-hw-trilinear-actual.png", "board-hw-trilinear-side-by-side.png", "board-hw-nearest.png"}) {
     SCOPED_TRACE(file);
     auto in = OIIO::ImageInput::open((dir_ / "out" / file).string());
     ASSERT_TRUE(in);
@@ -349,8 +352,8 @@ TEST_F(CheckTest, TheJsonReportAndTheImagesRecordHowTheyWereMade) {
     const std::string prefix = std::string("texfilter ") + TEXFILTER_VERSION + " (";
     EXPECT_EQ(software.substr(0, prefix.size()), prefix);
     EXPECT_EQ(spec.get_string_attribute("texfilter:scene"), "board");
-    EXPECT_EQ(spec.get_string_attribute("texfilter:mode"), std::string(file).find("nearest") != std::string::npos
-                                                                ? "hw-nearest" : "hw-trilinear");
+    EXPECT_EQ(spec.get_string_attribute("texfilter:mode"),
+              std::string(file).find("nearest") != std::string::npos ? "hw-nearest" : "hw-trilinear");
     EXPECT_EQ(spec.get_string_attribute("texfilter:device"), device);
     EXPECT_EQ(spec.get_string_attribute("texfilter:command"), command);
   }

@@ -134,7 +134,8 @@ class ChildProcess {
       if (std::chrono::steady_clock::now() > deadline) return -1;
       readSome(std::chrono::milliseconds(20));
     }
-    while (readSome(std::chrono::milliseconds(0))) {}
+    while (readSome(std::chrono::milliseconds(0))) {
+    }
     return exit_code_ ? *exit_code_ : -1;
   }
 
@@ -150,8 +151,8 @@ class ChildProcess {
   size_t openFds() const {
     std::error_code ec;
     size_t n = 0;
-    for (std::filesystem::directory_iterator it("/proc/" + std::to_string(pid_) + "/fd", ec), end;
-         !ec && it != end; it.increment(ec))
+    for (std::filesystem::directory_iterator it("/proc/" + std::to_string(pid_) + "/fd", ec), end; !ec && it != end;
+         it.increment(ec))
       ++n;
     return n;
   }

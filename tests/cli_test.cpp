@@ -107,8 +107,10 @@ TEST_F(CliTest, NoCommandHelpAndAMistypedCommandPrintTheUsageAndTheNearestComman
   auto check_help = runCli("help check");
   EXPECT_EQ(check_help.exit_code, 0) << check_help.output;
   EXPECT_NE(check_help.output.find("--golden"), std::string::npos) << check_help.output;
-  for (const auto& [typed, meant] : std::vector<std::pair<std::string, std::string>>{
-           {"rendr scene.json", "render"}, {"--device 0 chekc", "check"}, {"compar", "compare"}, {"help bnech", "bench"}}) {
+  for (const auto& [typed, meant] : std::vector<std::pair<std::string, std::string>>{{"rendr scene.json", "render"},
+                                                                                     {"--device 0 chekc", "check"},
+                                                                                     {"compar", "compare"},
+                                                                                     {"help bnech", "bench"}}) {
     SCOPED_TRACE(typed);
     auto r = runCli(typed);
     EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -122,12 +124,12 @@ TEST_F(CliTest, NoCommandHelpAndAMistypedCommandPrintTheUsageAndTheNearestComman
 }
 
 TEST_F(CliTest, UsageErrorsAreOneLineNamingTheCommand) {
-  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
-           {"render", "render: scenes is required"},
-           {"render x.json --size", "render: --size"},
-           {"check x.json", "check: --golden is required"},
-           {"render x.json --interp sideways", "render: --interp"},
-           {"render x.json --bogus", "render: "}}) {
+  for (const auto& [args, expected] :
+       std::vector<std::pair<std::string, std::string>>{{"render", "render: scenes is required"},
+                                                        {"render x.json --size", "render: --size"},
+                                                        {"check x.json", "check: --golden is required"},
+                                                        {"render x.json --interp sideways", "render: --interp"},
+                                                        {"render x.json --bogus", "render: "}}) {
     SCOPED_TRACE(args);
     auto r = runCli(args);
     EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -138,12 +140,14 @@ TEST_F(CliTest, UsageErrorsAreOneLineNamingTheCommand) {
 
 TEST_F(CliTest, FilterBeforeTheSceneTakesOneValue) {
   auto scene = dir_.write("scene.json", kScene);
-  auto r = runCli("render --filter hw-bilinear " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --exr --size 32x24");
+  auto r =
+      runCli("render --filter hw-bilinear " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --exr --size 32x24");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto files = outputFiles();
   std::sort(files.begin(), files.end());
   EXPECT_EQ(files, (std::vector<std::string>{"scene-hw-bilinear.exr", "scene-hw-bilinear.png"}));
-  auto two = runCli("render --filter hw-bilinear --filter hw-nearest " + quoted(scene) + " -o " + quoted(dir_ / "out2"));
+  auto two =
+      runCli("render --filter hw-bilinear --filter hw-nearest " + quoted(scene) + " -o " + quoted(dir_ / "out2"));
   EXPECT_EQ(two.exit_code, 0) << two.output;
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out2" / "scene-hw-nearest.png"));
   // The EXR says what it shows, like the PNGs.
@@ -199,8 +203,8 @@ class CliBadInputTest : public CliTest, public ::testing::WithParamInterface<Bad
 
 TEST_P(CliBadInputTest, ExitsTwoWithOneLineNamingTheField) {
   const BadInput& c = GetParam();
-  CommandResult r = c.args_or_json.rfind("!", 0) == 0 ? renderScene(kScene, c.args_or_json.substr(1))
-                                                      : renderScene(c.args_or_json);
+  CommandResult r =
+      c.args_or_json.rfind("!", 0) == 0 ? renderScene(kScene, c.args_or_json.substr(1)) : renderScene(c.args_or_json);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(c.expected), std::string::npos) << "message: " << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
@@ -218,7 +222,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "textures.checker.size"},
         BadInput{"NegativeHeight", std::string(kScene).replace(std::string(kScene).find("48"), 2, "-48"),
                  "image.height"},
-        BadInput{"InfiniteNumber", std::string(kScene).replace(std::string(kScene).find("[0, 1, 3]"), 9, "[0, 1e999, 3]"),
+        BadInput{"InfiniteNumber",
+                 std::string(kScene).replace(std::string(kScene).find("[0, 1, 3]"), 9, "[0, 1e999, 3]"),
                  "camera.position"},
         BadInput{"CameraAlongUp", std::string(kScene).replace(std::string(kScene).find("[0, 1, 3]"), 9, "[0, 5, 0]"),
                  "up vector"},
@@ -277,8 +282,9 @@ TEST_F(CliTest, UnknownDeviceIsABadInput) {
 
 TEST_F(CliTest, NoVulkanDriverExitsThreeWithAnInstallHint) {
   auto scene = dir_.write("s.json", kScene);
-  std::string command = "env VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json TEXFILTER_VALIDATE=0 " +
-                        std::string(TEXFILTER_CLI) + " render " + quoted(scene) + " -o " + quoted(dir_ / "out2") + " 2>&1";
+  std::string command =
+      "env VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json TEXFILTER_VALIDATE=0 " +
+      std::string(TEXFILTER_CLI) + " render " + quoted(scene) + " -o " + quoted(dir_ / "out2") + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   std::string output;
   char buffer[1024];

@@ -28,7 +28,8 @@ std::string scene(const std::string& texture, const std::string& objects, const 
 }
 
 const std::string kNoise = R"({"pattern": "noise", "size": [61, 37], "cells": 4})";
-const std::string kPlane = R"([{"shape": "plane", "texture": "t", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8]}])";
+const std::string kPlane =
+    R"([{"shape": "plane", "texture": "t", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8]}])";
 const std::string kHorizon = R"({"position": [0, 0.4, 3], "target": [0, 0, -10], "fov_y": 60, "near": 0.05})";
 const std::string kFront = R"({"position": [0, 0, 2.2], "target": [0, 0, 0], "fov_y": 60})";
 
@@ -65,22 +66,28 @@ INSTANTIATE_TEST_SUITE_P(
         CompareCase{"Magnification", scene(R"({"pattern": "noise", "size": [8, 8], "cells": 2})",
                                            R"([{"shape": "quad", "texture": "t"}])", kFront)},
         CompareCase{"Minification", scene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3],
-                                                      "transform": {"rotate": [-50, 20, 0]}}])", kFront)},
+                                                      "transform": {"rotate": [-50, 20, 0]}}])",
+                                          kFront)},
         CompareCase{"RepeatSeam", scene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [1.5, 1.5],
-                                                    "uv_offset": [-0.75, -0.75]}])", kFront)},
+                                                    "uv_offset": [-0.75, -0.75]}])",
+                                        kFront)},
         CompareCase{"MirroredRepeat", scene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3],
                                                         "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
                                             kFront, R"("sampler": {"wrap": "mirrored_repeat"},)")},
-        CompareCase{"ClampToEdgeAndBorder",
-                    scene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5],
+        CompareCase{
+            "ClampToEdgeAndBorder",
+            scene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5],
                                       "transform": {"rotate": [-40, 0, 0]}}])",
-                          kFront, R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)")},
-        CompareCase{"OddSizedTexture", scene(R"({"pattern": "noise", "size": [37, 23], "cells": 3})", kPlane, kHorizon)},
-        CompareCase{"OneTexel", scene(R"({"pattern": "checkerboard", "size": [1, 1], "color_a": [0.3, 0.5, 0.7]})", kPlane,
-                                      kHorizon)},
+                  kFront,
+                  R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)")},
+        CompareCase{"OddSizedTexture",
+                    scene(R"({"pattern": "noise", "size": [37, 23], "cells": 3})", kPlane, kHorizon)},
+        CompareCase{"OneTexel", scene(R"({"pattern": "checkerboard", "size": [1, 1], "color_a": [0.3, 0.5, 0.7]})",
+                                      kPlane, kHorizon)},
         CompareCase{"OneDimensional",
                     scene(R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]},
-                             {"position": 1, "color": [1, 0.5, 0.2]}]})", kPlane, kHorizon)},
+                             {"position": 1, "color": [1, 0.5, 0.2]}]})",
+                          kPlane, kHorizon)},
         CompareCase{"SolidTexture", scene(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
                                           R"([{"shape": "sphere", "texture": "t", "uv_scale": [0.7, 0.7, 0.7]}])",
                                           R"({"position": [0, 0.5, 2.4], "target": [0, 0, 0], "fov_y": 60})")},
@@ -109,8 +116,8 @@ TEST(SamplerToleranceTest, TrilinearBoundRejectsTheWrongLevel) {
   glm::dvec4 exact = mipLinear(t, f.coord, 2.0);
   EXPECT_TRUE(range.contains(glm::vec4(exact), 0));
   glm::dvec4 level0 = t.linear(f.coord, 0);
-  EXPECT_FALSE(range.contains(glm::vec4(level0), 2.0 / 255)) << "level 0 value " << level0.r << " range "
-                                                               << range.lo.r << ".." << range.hi.r;
+  EXPECT_FALSE(range.contains(glm::vec4(level0), 2.0 / 255))
+      << "level 0 value " << level0.r << " range " << range.lo.r << ".." << range.hi.r;
 }
 
 // The difference picture's scale comes from the data: the largest difference is on the scale
@@ -128,9 +135,9 @@ TEST(DifferencePictureTest, TheScaleIsChosenFromTheDataSoNothingClips) {
   for (double peak : {0.003, 0.3, 100.0}) {
     SCOPED_TRACE(peak);
     std::vector<float> a(4 * 4 * 4, 0.0f), b = a;
-    b[0 * 4 + 1] = float(peak);        // pixel (0, 0): the largest difference, in green
-    b[1 * 4 + 2] = float(peak / 2);    // pixel (1, 0): half of it
-    b[2 * 4 + 0] = std::nanf("");      // pixel (2, 0): not a number
+    b[0 * 4 + 1] = float(peak);      // pixel (0, 0): the largest difference, in green
+    b[1 * 4 + 2] = float(peak / 2);  // pixel (1, 0): half of it
+    b[2 * 4 + 0] = std::nanf("");    // pixel (2, 0): not a number
     double scale = 0;
     OIIO::ImageBuf picture = linearDifferencePicture(a, b, 4, 4, "test", &scale);
     EXPECT_GE(scale, peak);
@@ -205,11 +212,13 @@ TEST(CompareCommandTest, ExitsOneWhenAShaderLeavesTheBound) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 17, "lodFromShorterEdge");
   dir.write("shaders/filters/trilinear.frag", text);
-  auto scene_file = dir.write("plane.json", scene(R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8})", kPlane, kHorizon));
+  auto scene_file =
+      dir.write("plane.json", scene(R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8})", kPlane, kHorizon));
   auto good = runCli("compare '" + scene_file.string() + "' --filter trilinear -o '" + (dir / "good").string() + "'");
   EXPECT_EQ(good.exit_code, 0) << good.output;
-  auto bad = runCli("--shader-dir '" + (dir / "shaders").string() + "' compare '" + scene_file.string() +
-                    "' --filter trilinear -o '" + (dir / "bad").string() + "' --json '" + (dir / "r.json").string() + "'");
+  auto bad =
+      runCli("--shader-dir '" + (dir / "shaders").string() + "' compare '" + scene_file.string() +
+             "' --filter trilinear -o '" + (dir / "bad").string() + "' --json '" + (dir / "r.json").string() + "'");
   EXPECT_EQ(bad.exit_code, 1) << bad.output;
   EXPECT_NE(bad.output.find("trilinear vs hw-trilinear"), std::string::npos) << bad.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "bad/plane-trilinear-vs-hw-diff.png"));
@@ -234,13 +243,13 @@ TEST(CompareCommandTest, LavapipeLevelOfDetailIsHalfAPiecewiseLinearLog2OfRhoSqu
                "  x = min(x, 1e18);\n  int e;\n  float m = frexp(x * x, e);\n"
                "  return 0.5 * (float(e - 1) + (2.0 * m - 1.0));");
   dir.write("shaders/include/footprint.glsl", text);
-  auto scene_file = dir.write("plane.json", scene(R"({"pattern": "checkerboard", "size": [256, 256], "cells": 16})",
-                                                  kPlane, kHorizon));
+  auto scene_file = dir.write(
+      "plane.json", scene(R"({"pattern": "checkerboard", "size": [256, 256], "cells": 16})", kPlane, kHorizon));
   auto psnr = [&](const std::string& shader_dir, const std::string& name) {
     auto json_path = dir / (name + ".json");
-    auto r = runCli((shader_dir.empty() ? "" : "--shader-dir '" + shader_dir + "' ") + "compare '" +
-                    scene_file.string() + "' --filter trilinear -o '" + (dir / name).string() + "' --json '" +
-                    json_path.string() + "'");
+    auto r =
+        runCli((shader_dir.empty() ? "" : "--shader-dir '" + shader_dir + "' ") + "compare '" + scene_file.string() +
+               "' --filter trilinear -o '" + (dir / name).string() + "' --json '" + json_path.string() + "'");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     std::ifstream f(json_path);
     auto report = nlohmann::json::parse(f);

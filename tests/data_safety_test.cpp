@@ -4,8 +4,8 @@
 // size limit, RLIMIT_FSIZE with SIGXFSZ ignored); scene names cannot lead outside the output or
 // golden folder nor collide; symbolic links, devices and pipes are written through or into, never
 // replaced; SIGINT/SIGTERM leave no hidden temporary or scratch file.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mount.h>
 #include <sys/resource.h>
@@ -22,12 +22,12 @@
 #include <map>
 #include <set>
 
+#include "child_process.h"
 #include "core/errors.h"
 #include "core/output_error.h"
 #include "core/temporary_files.h"
 #include "eval/image_writer.h"
 #include "eval/mip_chain_writer.h"
-#include "child_process.h"
 #include "test_util.h"
 
 namespace tf::test {
@@ -151,7 +151,8 @@ TEST(DataSafety, EveryWriterOnAFullDiskThrowsOutputErrorKeepsThePreviousFileAndL
   const std::map<std::string, std::function<void(const fs::path&)>> writers = {
       {"image.png", [&](const fs::path& p) { writePngSrgb(p, 128, 128, rgba); }},
       {"image.exr", [&](const fs::path& p) { writeExrLinear(p, 128, 128, rgba); }},
-      {"image.tif", [&](const fs::path& p) {
+      {"image.tif",
+       [&](const fs::path& p) {
          writeImageAtomically(p, OIIO::ImageSpec(128, 128, 4, OIIO::TypeDesc::FLOAT), OIIO::TypeDesc::FLOAT,
                               rgba.data());
        }},
@@ -197,8 +198,8 @@ TEST(DataSafety, RenderOnAFullDiskExits4AndKeepsTheImages) {
   ASSERT_EQ(before.size(), 4u);
   dir.write("noise.json", noiseScene(2));
   full.fill();
-  auto second = runShell(full.shellPrefix() + TEXFILTER_CLI + " render " + quoted(scene) + " --exr -o " +
-                         quoted(full.path()));
+  auto second =
+      runShell(full.shellPrefix() + TEXFILTER_CLI + " render " + quoted(scene) + " --exr -o " + quoted(full.path()));
   EXPECT_EQ(second.exit_code, kExitWriteFailed) << second.output;
   EXPECT_EQ(lineCount(second.output), 1u) << second.output;
   EXPECT_NE(second.output.find("texfilter: " + (full.path() / "noise-hw-nearest.png").string()), std::string::npos)
@@ -210,8 +211,8 @@ TEST(DataSafety, CheckUpdateOnAFullDiskExits4ApprovesNothingAndKeepsTheGoldens) 
   TempDir dir;
   FullFolder golden(dir / "golden");
   auto scene = dir.write("noise.json", noiseScene(1));
-  auto first = runCli("check " + quoted(scene) + " --update --golden " + quoted(golden.path()) + " -o " +
-                      quoted(dir / "check"));
+  auto first =
+      runCli("check " + quoted(scene) + " --update --golden " + quoted(golden.path()) + " -o " + quoted(dir / "check"));
   ASSERT_EQ(first.exit_code, 0) << first.output;
   const fs::path folder = golden.path() / "noise";
   const std::string nearest = readFile(folder / "hw-nearest.png");
@@ -252,7 +253,8 @@ TEST(DataSafety, MipsOfATiledExrOnAFullDiskFailsInsteadOfHanging) {
 // A small scene of the given modes (a 32x32 checkerboard quad).
 std::string smallScene(const std::string& filters) {
   return R"({"image": {"width": 32, "height": 32}, "textures": {"t": {"type": "procedural", "pattern": "checkerboard",
-    "size": [16, 16]}}, "objects": [{"shape": "quad", "texture": "t"}], "filters": [)" + filters + "]}";
+    "size": [16, 16]}}, "objects": [{"shape": "quad", "texture": "t"}], "filters": [)" +
+         filters + "]}";
 }
 
 std::set<std::string> namesIn(const fs::path& dir) {
@@ -269,9 +271,9 @@ void writeSomePng(const fs::path& path) {
 TEST(DataSafety, CheckRefusesScenesNamedDotOrDotDotAndWritesOrRemovesNothingOutsideTheGoldenFolder) {
   TempDir dir;
   const fs::path golden = dir / "parent" / "golden";
-  writeSomePng(dir / "parent" / "holiday.png");            // beside --golden: not texfilter's
-  writeSomePng(golden / "other" / "hw-nearest.png");       // another scene's golden
-  writeSomePng(golden / "hw-bilinear.png");                // a PNG directly in --golden
+  writeSomePng(dir / "parent" / "holiday.png");       // beside --golden: not texfilter's
+  writeSomePng(golden / "other" / "hw-nearest.png");  // another scene's golden
+  writeSomePng(golden / "hw-bilinear.png");           // a PNG directly in --golden
   const auto parent_before = namesIn(dir / "parent");
   const auto golden_before = namesIn(golden);
   // "...json" is named ".." (GOLDEN/.. is the parent), "..json" is named "." (GOLDEN itself).
@@ -302,7 +304,8 @@ TEST(DataSafety, CheckUpdateRemovesOnlyGoldensOfModesItNoLongerRenders) {
   EXPECT_EQ(namesIn(folder),
             (std::set<std::string>{"HW-NEAREST.png", "hw-nearest.png", "notes.png", "readme.txt", "tolerance.json"}));
   // And a plain check neither compares nor calls stale what is not a golden.
-  auto again = runCli("check " + quoted(scene) + " --golden " + quoted(dir / "golden") + " -o " + quoted(dir / "check"));
+  auto again =
+      runCli("check " + quoted(scene) + " --golden " + quoted(dir / "golden") + " -o " + quoted(dir / "check"));
   EXPECT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(again.output.find("STALE"), std::string::npos) << again.output;
 }

@@ -5,10 +5,10 @@
 // end in exit 3 with a raw Vulkan message, an "internal error", or after decoding gigabytes; now
 // each is exit 2 with one line naming the scene file, the field and the limit, before anything
 // large is allocated: the child's peak resident memory is measured (wait4) and must stay small.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -65,7 +65,8 @@ const char* kScene = R"({
   "filters": ["FILTER"]
 })";
 
-std::string scene(const std::string& texture, int width = 32, int height = 32, const std::string& filter = "hw-bilinear") {
+std::string scene(const std::string& texture, int width = 32, int height = 32,
+                  const std::string& filter = "hw-bilinear") {
   std::string text = kScene;
   auto put = [&](const std::string& key, const std::string& value) { text.replace(text.find(key), key.size(), value); };
   put("WIDTH", std::to_string(width));
@@ -146,13 +147,15 @@ class DeviceLimitsTest : public ::testing::Test {
 // colour target is 4 GiB and ended in a raw allocation failure (exit 3).
 TEST_F(DeviceLimitsTest, AnImageWhoseColourTargetExceedsOneAllocationIsRefused) {
   fs::path file = dir_.write("huge.json", scene(kSmallTexture, 16384, 16384));
-  expectRefused(render(file), file.string() + ": image: a 16384x16384 RGBA32F colour target needs 4294967296 bytes, "
-                              "more than this device's maxMemoryAllocationSize");
+  expectRefused(render(file), file.string() +
+                                  ": image: a 16384x16384 RGBA32F colour target needs 4294967296 bytes, "
+                                  "more than this device's maxMemoryAllocationSize");
 }
 
 TEST_F(DeviceLimitsTest, ARgba32fTextureOfOneAllocationTooManyIsRefused) {
   fs::path file = dir_.write(
-      "tex.json", scene(R"({"type": "procedural", "pattern": "checkerboard", "size": [16384, 16384], "format": "rgba32f"})"));
+      "tex.json",
+      scene(R"({"type": "procedural", "pattern": "checkerboard", "size": [16384, 16384], "format": "rgba32f"})"));
   expectRefused(render(file), file.string() + ": textures.t.size: a 16384x16384 rgba32f texture");
 }
 
@@ -167,16 +170,15 @@ TEST_F(DeviceLimitsTest, AnImageFileTooLargeForTheDeviceIsRefusedFromItsHeader) 
 // error: vector::_M_default_append", exit 3); GIF is not an accepted format now
 // (texture/image_formats.h), so both are refused from their first bytes, before any decoder runs.
 TEST_F(DeviceLimitsTest, GifHeadersStatingImpossibleSizesAreOneLineErrors) {
-  for (const auto& [name, size, message] :
-       std::vector<std::tuple<std::string, std::array<uint16_t, 2>, std::string>>{
+  for (const auto& [name, size, message] : std::vector<std::tuple<std::string, std::array<uint16_t, 2>, std::string>>{
            {"wide.gif", {65535, 65535}, "GIF files are not accepted"},
            {"empty.gif", {0, 0}, "GIF files are not accepted"}}) {
     std::string gif = "GIF89a";
     for (uint16_t v : {size[0], size[1]}) gif += std::string{char(v & 0xFF), char(v >> 8)};
-    gif += std::string("\x00\x00\x00", 3);                                       // no colour table
-    gif += std::string("\x2c\x00\x00\x00\x00", 5);                               // image descriptor at 0,0
+    gif += std::string("\x00\x00\x00", 3);          // no colour table
+    gif += std::string("\x2c\x00\x00\x00\x00", 5);  // image descriptor at 0,0
     for (uint16_t v : {size[0], size[1]}) gif += std::string{char(v & 0xFF), char(v >> 8)};
-    gif += std::string("\x00\x02\x00\x3b", 4);                                   // LZW size 2, no data, trailer
+    gif += std::string("\x00\x02\x00\x3b", 4);  // LZW size 2, no data, trailer
     dir_.write(name, gif);
     fs::path file = dir_.write("gif.json", scene(R"({"type": "file", "path": ")" + name + "\"}"));
     expectRefused(render(file), file.string() + ": " + (dir_ / name).string() + ": textures.t.path: " + message);
@@ -187,7 +189,8 @@ TEST_F(DeviceLimitsTest, GifHeadersStatingImpossibleSizesAreOneLineErrors) {
 // (64 MiB, far under the 2 GiB) still renders.
 TEST_F(DeviceLimitsTest, ATextureUnderTheLimitsStillRenders) {
   fs::path file = dir_.write(
-      "edge.json", scene(R"({"type": "procedural", "pattern": "checkerboard", "size": [2048, 2048], "format": "rgba32f"})"));
+      "edge.json",
+      scene(R"({"type": "procedural", "pattern": "checkerboard", "size": [2048, 2048], "format": "rgba32f"})"));
   CliRun r = render(file);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "out/edge-hw-bilinear.png")) << r.output;
@@ -209,8 +212,9 @@ std::string manyObjects(const std::string& textures, const std::string& object, 
 }
 
 TEST_F(DeviceLimitsTest, SpheresWhoseMeshesExceedTheHeapAreRefusedBeforeAnyIsBuilt) {
-  fs::path file = dir_.write("spheres.json", manyObjects(R"("t": {"pattern": "checkerboard", "size": [16, 16]})",
-                                                         R"({"shape": "sphere", "texture": "t", "segments": 1024, "rings": 1024})", 64));
+  fs::path file = dir_.write(
+      "spheres.json", manyObjects(R"("t": {"pattern": "checkerboard", "size": [16, 16]})",
+                                  R"({"shape": "sphere", "texture": "t", "segments": 1024, "rings": 1024})", 64));
   expectRefused(render(file), file.string() + ": the scene needs about ");
   EXPECT_NE(render(file).output.find("more than this device's largest memory heap"), std::string::npos);
 }
@@ -226,10 +230,12 @@ TEST_F(DeviceLimitsTest, TexturesThatTogetherExceedTheHeapAreRefused) {
 // Each texture within its own steps * texels bound, two together past the scene's.
 TEST_F(DeviceLimitsTest, ReactionDiffusionStepsHaveOneBudgetPerScene) {
   std::string rd = R"({"pattern": "reaction_diffusion", "size": [4096, 4096], "reaction_diffusion": {"steps": 200}})";
-  fs::path two = dir_.write("two.json", manyObjects("\"a\": " + rd + ", \"b\": " + rd,
-                                                    R"({"shape": "quad", "texture": "a"}, {"shape": "quad", "texture": "b"})", 1));
-  expectRefused(render(two), two.string() + ": textures: the reaction_diffusion textures the objects use need 6710886400 "
-                                            "steps * texels together; the limit per scene is 4294967296");
+  fs::path two =
+      dir_.write("two.json", manyObjects("\"a\": " + rd + ", \"b\": " + rd,
+                                         R"({"shape": "quad", "texture": "a"}, {"shape": "quad", "texture": "b"})", 1));
+  expectRefused(render(two), two.string() +
+                                 ": textures: the reaction_diffusion textures the objects use need 6710886400 "
+                                 "steps * texels together; the limit per scene is 4294967296");
 }
 
 // A 300 KB description took 96 s and 3.4 GB in the contact sheet.

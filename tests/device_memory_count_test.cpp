@@ -23,12 +23,12 @@ class DeviceMemoryCountTest : public VulkanTest {
     for (int i = 0; i < objects; ++i) {
       if (i) list += ",\n";
       const std::string shape = shapes[i % 5];
-      const std::string detail = shape == "sphere" ? R"("segments": 8, "rings": 4, )"
+      const std::string detail = shape == "sphere"     ? R"("segments": 8, "rings": 4, )"
                                  : shape == "cylinder" ? R"("segments": 8, )"
                                                        : "";
       list += R"({"shape": ")" + shape + R"(", "texture": ")" + (i % 2 ? "b" : "a") + R"(", )" + detail +
-              R"("transform": {"translate": [)" + std::to_string((i % 50) * 0.1 - 2.5) +
-              ", " + std::to_string((i / 50) * 0.1 - 2.0) + R"(, -3], "scale": [0.04, 0.04, 0.04]}})";
+              R"("transform": {"translate": [)" + std::to_string((i % 50) * 0.1 - 2.5) + ", " +
+              std::to_string((i / 50) * 0.1 - 2.0) + R"(, -3], "scale": [0.04, 0.04, 0.04]}})";
     }
     const SceneDesc scene = loadSceneFile(dir_.write("scene" + std::to_string(objects) + ".json", R"({
       "image": {"width": 64, "height": 48},
@@ -38,7 +38,8 @@ class DeviceMemoryCountTest : public VulkanTest {
       "objects": [)" + list + R"(],
       "filters": ["hw-bilinear", "hw-trilinear", "trilinear", "sat"]})"));
     std::vector<FilterMode> modes;
-    for (const char* name : {"hw-bilinear", "hw-trilinear", "trilinear", "sat"}) modes.push_back(*parseFilterMode(name));
+    for (const char* name : {"hw-bilinear", "hw-trilinear", "trilinear", "sat"})
+      modes.push_back(*parseFilterMode(name));
     const uint64_t before = deviceMemoryAllocationCount();
     {
       SceneRenderer renderer(device(), shaders(), scene, modes);

@@ -7,8 +7,8 @@
 #include <set>
 
 #include "filters/cpu_filters.h"
-#include "render/scene_renderer.h"
 #include "render/sampler_factory.h"
+#include "render/scene_renderer.h"
 #include "scene/filter_registry.h"
 #include "scene/scene_parser.h"
 #include "vulkan_fixture.h"
@@ -53,7 +53,8 @@ TEST(FilterRegistry, NamesAreUniqueAndParseToTheirRows) {
       EXPECT_FALSE(parseFilterMode(row->name + "-4")) << row->name << " takes no N";
     }
   }
-  for (const char* name : {"", "hw-", "hw-sat", "hw-line", "hw-ewa", "hwtap-nearest", "hwtap-sat", "bicubic-x", "aniso-"})
+  for (const char* name :
+       {"", "hw-", "hw-sat", "hw-line", "hw-ewa", "hwtap-nearest", "hwtap-sat", "bicubic-x", "aniso-"})
     EXPECT_FALSE(parseFilterMode(name)) << name;
 }
 

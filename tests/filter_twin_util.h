@@ -10,12 +10,12 @@
 namespace tf::test {
 
 struct TwinComparison {
-  int pixels = 0;         // covered pixels compared
-  int outside = 0;        // pixels whose max channel difference exceeds the tolerance
-  double max_error = 0;   // over the pixels within the tolerance
-  double worst = 0;       // over all pixels
-  int non_finite = 0;     // device pixels that are NaN/Inf where the G-buffer coordinate is finite
-  int unbounded = 0;      // pixels whose G-buffer coordinate is not finite (skipped)
+  int pixels = 0;        // covered pixels compared
+  int outside = 0;       // pixels whose max channel difference exceeds the tolerance
+  double max_error = 0;  // over the pixels within the tolerance
+  double worst = 0;      // over all pixels
+  int non_finite = 0;    // device pixels that are NaN/Inf where the G-buffer coordinate is finite
+  int unbounded = 0;     // pixels whose G-buffer coordinate is not finite (skipped)
 };
 
 inline bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }

@@ -40,9 +40,9 @@ TEST(Gallery, EverySceneParsesWithADescriptionAndItsTopicsModes) {
     for (const auto& mode : scene.filters) modes.insert(mode.name);
   }
   // Between them the scenes use every family of filter the lecture covers.
-  for (const char* mode : {"hw-nearest", "hw-bilinear", "hw-nearest-mip-nearest", "hw-linear-mip-nearest",
-                           "hw-trilinear", "hw-aniso-16", "nearest", "bilinear", "trilinear", "aniso-16", "line",
-                           "ewa", "sat"})
+  for (const char* mode :
+       {"hw-nearest", "hw-bilinear", "hw-nearest-mip-nearest", "hw-linear-mip-nearest", "hw-trilinear", "hw-aniso-16",
+        "nearest", "bilinear", "trilinear", "aniso-16", "line", "ewa", "sat"})
     EXPECT_TRUE(modes.count(mode)) << mode;
 }
 
@@ -53,8 +53,7 @@ TEST(Gallery, SimulatedAndAcquiredTexturesAreUsed) {
     for (const auto& [name, texture] : scene.textures) {
       simulated |= texture.procedural.pattern == ProceduralPattern::ReactionDiffusion &&
                    texture.source == TextureSource::Procedural;
-      acquired |= texture.source == TextureSource::File &&
-                  texture.path.parent_path().filename() == "textures";
+      acquired |= texture.source == TextureSource::File && texture.path.parent_path().filename() == "textures";
     }
   }
   EXPECT_TRUE(simulated);
@@ -66,7 +65,8 @@ class ContactSheetTest : public ::testing::Test {
   fs::path scene(const std::string& name, const std::string& filters) {
     return dir_.write(name + ".json", R"({"description": "A test scene called )" + name + R"(.",
       "textures": {"c": {"pattern": "checkerboard", "size": [32, 32]}},
-      "objects": [{"shape": "quad", "texture": "c"}], "filters": [)" + filters + "]}");
+      "objects": [{"shape": "quad", "texture": "c"}], "filters": [)" +
+                                          filters + "]}");
   }
   TempDir dir_;
 };
@@ -90,7 +90,8 @@ TEST_F(ContactSheetTest, SeveralScenesGetOneSheetOfLabelledThumbnails) {
   // Labels are light text on the dark background: bright pixels exist above the first thumbnail.
   int bright = 0;
   for (int y = 0; y < 30; ++y)
-    for (int x = 0; x < in->spec().width; ++x) bright += pixels[(size_t(y) * in->spec().width + x) * in->spec().nchannels] > 150;
+    for (int x = 0; x < in->spec().width; ++x)
+      bright += pixels[(size_t(y) * in->spec().width + x) * in->spec().nchannels] > 150;
   EXPECT_GT(bright, 20) << "the first scene's title is drawn";
 }
 

@@ -1,7 +1,8 @@
 // Bad input the program must survive with exit 2 (or 3 for a missing device feature), a
 // one-line message and no partial output: a PNG header claiming 100000 x 100000 pixels, an EXR
-// header attribute larger than the file or another size than its value, an EXR with NaN and Inf texels (counted, or replaced with `sanitize: true`), unwritable output
-// folders, a scene of 10^6 objects, and a device without samplerAnisotropy.
+// header attribute larger than the file or another size than its value, an EXR with NaN and Inf texels (counted, or
+// replaced with `sanitize: true`), unwritable output folders, a scene of 10^6 objects, and a device without
+// samplerAnisotropy.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -14,8 +15,8 @@
 #include <fstream>
 #include <limits>
 
-#include "texture/image_file.h"
 #include "test_util.h"
+#include "texture/image_file.h"
 
 namespace tf::test {
 namespace {
@@ -31,9 +32,7 @@ uint32_t crc32(const std::string& bytes) {
   return ~crc;
 }
 
-std::string bigEndian(uint32_t v) {
-  return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
-}
+std::string bigEndian(uint32_t v) { return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; }
 
 std::string pngChunk(const std::string& type, const std::string& data) {
   return bigEndian(uint32_t(data.size())) + type + data + bigEndian(crc32(type + data));
@@ -68,10 +67,14 @@ class HardeningTest : public ::testing::Test {
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
   }
-  fs::path fileScene(const std::string& path, const std::string& extra = "", const std::string& filters = "\"hw-bilinear\"") {
-    return dir_.write("scene.json", R"({"image": {"width": 64, "height": 64}, "camera": {"position": [0, 0, 2.42], "fov_y": 45},
-      "textures": {"t": {"type": "file", "path": ")" + path + "\", \"color_space\": \"linear\"" + extra + R"(}},
-      "objects": [{"shape": "quad", "texture": "t"}], "filters": [)" + filters + "]}");
+  fs::path fileScene(const std::string& path, const std::string& extra = "",
+                     const std::string& filters = "\"hw-bilinear\"") {
+    return dir_.write("scene.json",
+                      R"({"image": {"width": 64, "height": 64}, "camera": {"position": [0, 0, 2.42], "fov_y": 45},
+      "textures": {"t": {"type": "file", "path": ")" +
+                          path + "\", \"color_space\": \"linear\"" + extra + R"(}},
+      "objects": [{"shape": "quad", "texture": "t"}], "filters": [)" +
+                          filters + "]}");
   }
   static size_t lines(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
   std::string expectRejected(const std::string& name, const std::string& data, const std::string& message);
@@ -104,7 +107,8 @@ TEST_F(HardeningTest, PngHeaderWithinTheLimitButNoPixelsIsACorruptFile) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("texfilter: " + (dir_ / "scene.json").string() + ": " + (dir_ / "short.png").string() +
                           ": textures.t.path: cannot decode image"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   // libpng itself may print "libpng error: Not enough image data" before our one line.
   EXPECT_EQ(lines(r.output.substr(r.output.find("texfilter: "))), 1u) << r.output;
   EXPECT_TRUE(files(dir_ / "out").empty());
@@ -245,8 +249,7 @@ TEST_F(HardeningTest, JpegCutShortOrStatingMorePixelsThanItCodesIsRejected) {
 TEST_F(HardeningTest, TiffWhoseStripsRunPastTheEndOfTheFileIsRejected) {
   const std::string data = noiseImage(dir_ / "ok.tif");
   ASSERT_FALSE(data.empty());
-  expectRejected("half.tif", data.substr(0, data.size() / 2),
-                 "not a valid TIFF file: directory 0, strip or tile ");
+  expectRejected("half.tif", data.substr(0, data.size() / 2), "not a valid TIFF file: directory 0, strip or tile ");
   auto ok = render(fileScene("ok.tif"));  // the whole file still loads
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
@@ -271,8 +274,8 @@ std::pair<int, long> runMeasured(const std::string& command) {
 // from its header: 3.2 GB resident and 7 s when filled, 190 MB and 0.3 s without).
 TEST_F(HardeningTest, HeaderPromisingMorePixelsThanTheFileHoldsFailsWithoutFillingMemory) {
   ASSERT_FALSE(validExr(dir_ / "ok.exr").empty());
-  auto [ok_code, ok_peak] = runMeasured(std::string(TEXFILTER_CLI) + " render " + quoted(fileScene("ok.exr")) +
-                                        " -o " + quoted(dir_ / "ok-out") + " >/dev/null 2>&1");
+  auto [ok_code, ok_peak] = runMeasured(std::string(TEXFILTER_CLI) + " render " + quoted(fileScene("ok.exr")) + " -o " +
+                                        quoted(dir_ / "ok-out") + " >/dev/null 2>&1");
   ASSERT_EQ(ok_code, 0);
   // 8000x8000 rgba32f (1 GB) passes the device's limits (a 16000x16000 one, 4.1 GB, is refused from
   // its header before any decoding), so this reaches the decoder with a buffer of 1 GB.
@@ -378,7 +381,8 @@ TEST_F(HardeningTest, OutputFolderThatRootCannotWriteEitherIsFoundBeforeRenderin
 
 TEST_F(HardeningTest, AMillionObjectsIsAClearLimitErrorNotAnOutOfMemoryKill) {
   std::string text = R"({"textures": {"c": {"size": [4, 4]}}, "filters": ["hw-nearest"], "objects": [)";
-  for (size_t i = 0; i < 1000000; ++i) text += i ? R"(,{"shape":"quad","texture":"c"})" : R"({"shape":"quad","texture":"c"})";
+  for (size_t i = 0; i < 1000000; ++i)
+    text += i ? R"(,{"shape":"quad","texture":"c"})" : R"({"shape":"quad","texture":"c"})";
   text += "]}";
   // 31 MB: beyond the 16 MiB file limit, so it is refused before parsing; a compact one of
   // "{}" objects reaches the object-count check (tests/scene_parser_test.cpp).

@@ -25,32 +25,43 @@ std::vector<TwinCase> cases() {
       {"HorizonPlane", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera), k2dModes},
       {"Magnification",
        twinSceneJson(R"({"pattern": "noise", "size": [8, 8], "cells": 2})", R"([{"shape": "quad", "texture": "t"}])",
-                 kTwinQuadCamera),
+                     kTwinQuadCamera),
        k2dModes},
       {"MinifiedTiltedQuad",
-       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3], "transform": {"rotate": [-50, 20, 0]}}])",
-                 kTwinQuadCamera),
+       twinSceneJson(
+           kTwinNoise,
+           R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3], "transform": {"rotate": [-50, 20, 0]}}])",
+           kTwinQuadCamera),
        k2dModes},
       {"MirroredWrap",
-       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3], "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
-                 kTwinQuadCamera, R"("sampler": {"wrap": "mirrored_repeat"},)"),
+       twinSceneJson(
+           kTwinNoise,
+           R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3], "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
+           kTwinQuadCamera, R"("sampler": {"wrap": "mirrored_repeat"},)"),
        k2dModes},
       {"ClampToEdgeAndBorder",
-       twinSceneJson(kTwinNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
-                 kTwinQuadCamera, R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
+       twinSceneJson(
+           kTwinNoise,
+           R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
+           kTwinQuadCamera,
+           R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
        k2dModes},
-      {"AnalyticDerivatives", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("derivatives": "analytic",)"), k2dModes},
-      {"AffineInterpolation", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("interpolation": "affine",)"), k2dModes},
-      {"LodBiasAndClamp", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
+      {"AnalyticDerivatives",
+       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("derivatives": "analytic",)"), k2dModes},
+      {"AffineInterpolation",
+       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("interpolation": "affine",)"), k2dModes},
+      {"LodBiasAndClamp",
+       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
        k2dModes},
       {"OneDimensionalRamp",
-       twinSceneJson(R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",
-                 kTwinPlane, kTwinHorizonCamera),
+       twinSceneJson(
+           R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",
+           kTwinPlane, kTwinHorizonCamera),
        {"hwtap-trilinear"}},
       {"SolidTexture",
        twinSceneJson(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
-                 R"([{"shape": "sphere", "texture": "t", "uv_scale": [0.7, 0.7, 0.7]}])",
-                 R"({"position": [0, 0.5, 2.4], "target": [0, 0, 0], "fov_y": 60})"),
+                     R"([{"shape": "sphere", "texture": "t", "uv_scale": [0.7, 0.7, 0.7]}])",
+                     R"({"position": [0, 0.5, 2.4], "target": [0, 0, 0], "fov_y": 60})"),
        {"hwtap-trilinear"}},
   };
 }
@@ -184,9 +195,8 @@ TEST(HardwareTapProbes, CountChangesWithoutASeam) {
   auto taps = [&](const CpuFootprint& f) { return cpuHardwareTapAniso(t, f, lod, 16); };
   auto ewa = [&](const CpuFootprint& f) { return cpuHardwareTapEwa(t, f, lod, 16); };
   auto texel_fetch = [&](const CpuFootprint& f) { return cpuAniso(t, f, lod, 16); };
-  for (auto [name, coarse, fine] :
-       {std::tuple{"hwtap-aniso-16", largestStep(taps, 2000), largestStep(taps, 16000)},
-        std::tuple{"hwtap-ewa", largestStep(ewa, 2000), largestStep(ewa, 16000)}}) {
+  for (auto [name, coarse, fine] : {std::tuple{"hwtap-aniso-16", largestStep(taps, 2000), largestStep(taps, 16000)},
+                                    std::tuple{"hwtap-ewa", largestStep(ewa, 2000), largestStep(ewa, 16000)}}) {
     SCOPED_TRACE(name);
     EXPECT_LT(fine, 0.25 * coarse) << "largest step " << coarse << " at 2000 steps, " << fine << " at 16000";
   }

@@ -223,8 +223,10 @@ TEST_F(HostileInputTest, IncludesNestedDeeperThan32AreAnErrorAndRepeatsAreNot) {
                i + 1 < 40 ? "#include \"d" + std::to_string(i + 1) + ".glsl\"\n" : "float deepest() { return 1.0; }\n");
   dir_.write("shaders/include/twice.glsl", "// no declarations, so it may be included twice\n");
   dir_.write("shaders/deep.frag", std::string(kFragmentHead) + "#include \"d0.glsl\"\n" + kFragmentMain);
-  dir_.write("shaders/shallow.frag", std::string(kFragmentHead) + "#include \"d30.glsl\"\n#include \"twice.glsl\"\n"
-                                                                  "#include \"twice.glsl\"\n" + kFragmentMain);
+  dir_.write("shaders/shallow.frag", std::string(kFragmentHead) +
+                                         "#include \"d30.glsl\"\n#include \"twice.glsl\"\n"
+                                         "#include \"twice.glsl\"\n" +
+                                         kFragmentMain);
   CompileOutcome deep = compileInChild(dir_ / "shaders", "deep.frag");
   EXPECT_FALSE(deep.ok);
   EXPECT_NE(deep.message.find("d31.glsl:1:"), std::string::npos) << deep.message;
@@ -281,10 +283,12 @@ std::string withBias(const std::string& bias) {
 TEST_F(HostileInputTest, ALodBiasBeyondTheDeviceLimitIsClampedWithAWarning) {
   fs::path beyond = dir_.write("beyond.json", withBias("100"));
   fs::path at_limit = dir_.write("limit.json", withBias("16"));
-  auto r = bounded("render " + quoted(beyond) + " " + quoted(at_limit) + " -o " + quoted(dir_ / "out") + " --no-contact-sheet");
+  auto r = bounded("render " + quoted(beyond) + " " + quoted(at_limit) + " -o " + quoted(dir_ / "out") +
+                   " --no-contact-sheet");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("warning: " + beyond.string() + ": sampler.lod_bias 100 is beyond this device's "
+  EXPECT_NE(r.output.find("warning: " + beyond.string() +
+                          ": sampler.lod_bias 100 is beyond this device's "
                           "maxSamplerLodBias (16); using 16"),
             std::string::npos)
       << r.output;
@@ -312,8 +316,8 @@ std::string withUv(const std::string& uv) {
 
 // uv_scale 1e30 gave NaN in 71% of the pixels of aniso and sat, and so did uv_offset 1e30 under
 // clamping; uv_scale is bounded by 65536 and uv_offset by 1048576 (scenes/README.md), and at the
-// bounds the custom modes stay finite under repeat and under clamping. (lavapipe's own anisotropic sampler takes 40 s for this image at the bound, so
-// hw-aniso is left out.)
+// bounds the custom modes stay finite under repeat and under clamping. (lavapipe's own anisotropic sampler takes 40 s
+// for this image at the bound, so hw-aniso is left out.)
 TEST_F(HostileInputTest, UvScaleAndOffsetBeyondTheirBoundsAreRejectedAndTheBoundsStayFinite) {
   for (const std::string uv : {"\"uv_scale\": 1e30", "\"uv_scale\": [2, -70000]", "\"uv_offset\": [1e30, 0]"}) {
     fs::path scene = dir_.write("huge.json", withUv(uv));

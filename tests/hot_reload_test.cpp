@@ -246,8 +246,15 @@ class WatchTest : public ::testing::Test {
   }
 
   std::unique_ptr<ChildProcess> startWatch(const std::string& extra = "") {
-    std::vector<std::string> argv = {TEXFILTER_CLI, "watch", scene_.string(), "-o", (dir_ / "out").string(),
-                                     "--shader-dir", (dir_ / "shaders").string(), "--timeout", "300"};
+    std::vector<std::string> argv = {TEXFILTER_CLI,
+                                     "watch",
+                                     scene_.string(),
+                                     "-o",
+                                     (dir_ / "out").string(),
+                                     "--shader-dir",
+                                     (dir_ / "shaders").string(),
+                                     "--timeout",
+                                     "300"};
     std::istringstream more(extra);
     for (std::string a; more >> a;) argv.push_back(a);
     auto child = std::make_unique<ChildProcess>(argv, std::vector<std::string>{"TEXFILTER_VALIDATE=1"});
@@ -342,8 +349,7 @@ TEST_F(WatchTest, EditErrorFixAndHeaderEdit) {
   std::string interface_text = readText(interface);
   writeByRename(interface, interface_text + "int broken_in_header = ;\n");
   line = waitReload(*child, 5);
-  EXPECT_NE(line.find("scene_interface.glsl:" + std::to_string(lineCount(interface_text) + 1) + ":"),
-            std::string::npos)
+  EXPECT_NE(line.find("scene_interface.glsl:" + std::to_string(lineCount(interface_text) + 1) + ":"), std::string::npos)
       << line;
   writeByRename(interface, interface_text + "// a comment\n");
   line = waitReload(*child, 6);
@@ -416,8 +422,15 @@ TEST_F(WatchTest, KeepsReloadingAfterTheShaderFolderIsRemovedAndMadeAgain) {
 // (a reaction-diffusion texture near its work limit, a minute or more on lavapipe) does not keep
 // `watch --timeout 3` alive until the simulation ends.
 TEST_F(WatchTest, TimeoutHoldsWhileAReloadIsStillRunning) {
-  std::vector<std::string> argv = {TEXFILTER_CLI, "watch", scene_.string(), "-o", (dir_ / "out").string(),
-                                   "--shader-dir", (dir_ / "shaders").string(), "--timeout", "3"};
+  std::vector<std::string> argv = {TEXFILTER_CLI,
+                                   "watch",
+                                   scene_.string(),
+                                   "-o",
+                                   (dir_ / "out").string(),
+                                   "--shader-dir",
+                                   (dir_ / "shaders").string(),
+                                   "--timeout",
+                                   "3"};
   ChildProcess child(argv, {"TEXFILTER_VALIDATE=1"});
   ASSERT_TRUE(child.waitForPrefix("watch: wrote", 60s)) << child.output();
   writeByRename(scene_, replaced(readText(scene_), R"("pattern": "checkerboard", "size": [64, 64],)",
@@ -439,8 +452,13 @@ TEST_F(WatchTest, SigtermStopsALongSimulationWithinSeconds) {
   const std::string quick_scene = readText(scene_);
   writeByRename(scene_, replaced(quick_scene, R"("pattern": "checkerboard", "size": [64, 64],)", long_texture));
   {
-    std::vector<std::string> argv = {TEXFILTER_CLI, "watch", scene_.string(), "-o", (dir_ / "first").string(),
-                                     "--shader-dir", (dir_ / "shaders").string()};
+    std::vector<std::string> argv = {TEXFILTER_CLI,
+                                     "watch",
+                                     scene_.string(),
+                                     "-o",
+                                     (dir_ / "first").string(),
+                                     "--shader-dir",
+                                     (dir_ / "shaders").string()};
     ChildProcess child(argv, {"TEXFILTER_VALIDATE=1"});
     ::poll(nullptr, 0, 3000);  // into the simulation (the handlers are installed at once)
     ASSERT_TRUE(child.running()) << child.output();
@@ -455,7 +473,8 @@ TEST_F(WatchTest, SigtermStopsALongSimulationWithinSeconds) {
   EXPECT_EQ(child->terminate(10s), 0) << child->output();
   EXPECT_NE(child->output().find("watch: stopped after 0 reloads"), std::string::npos) << child->output();
   for (const auto& entry : fs::directory_iterator(dir_ / "out"))
-    EXPECT_EQ(entry.path().filename().string().rfind('.', 0), std::string::npos) << "a hidden temporary: " << entry.path();
+    EXPECT_EQ(entry.path().filename().string().rfind('.', 0), std::string::npos)
+        << "a hidden temporary: " << entry.path();
 }
 
 TEST_F(WatchTest, MaxReloadsAndTimeoutBoundTheRun) {
@@ -481,8 +500,10 @@ TEST_F(WatchTest, FiftyEditCyclesLeakNeitherMemoryNorDescriptors) {
     bool error = i % 5 == 0;
     std::string tint = std::to_string(0.5 + 0.01 * i) + ", 1.0, 1.0, 1.0";
     std::string text = tinted(tint) + (error ? "float broken = ;\n" : "");
-    if (i % 2) writeByRename(frag_, text);
-    else writeInPlace(frag_, text);
+    if (i % 2)
+      writeByRename(frag_, text);
+    else
+      writeInPlace(frag_, text);
     std::string line = waitReload(*child, i);
     ASSERT_FALSE(line.empty());
     EXPECT_NE(line.find(error ? ": error" : ": ok in"), std::string::npos) << line;
@@ -497,8 +518,8 @@ TEST_F(WatchTest, FiftyEditCyclesLeakNeitherMemoryNorDescriptors) {
       EXPECT_LE(child->settledOpenFds(), fds_warm) << "cycle " << i;
     }
   }
-  std::cout << "RSS after 10 cycles " << rss_warm << " KiB, at most " << rss_max << " KiB over cycles 11.."
-            << kCycles << "; open fds " << fds_warm << "\n";
+  std::cout << "RSS after 10 cycles " << rss_warm << " KiB, at most " << rss_max << " KiB over cycles 11.." << kCycles
+            << "; open fds " << fds_warm << "\n";
   RecordProperty("rss_warm_kib", std::to_string(rss_warm));
   RecordProperty("rss_max_kib", std::to_string(rss_max));
   EXPECT_GT(rss_warm, 0);

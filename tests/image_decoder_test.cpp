@@ -13,10 +13,10 @@
 #include <fstream>
 #include <random>
 
-#include "test_util.h"
 #include "core/errors.h"
 #include "render/device_fit.h"
 #include "scene/scene_parser.h"
+#include "test_util.h"
 #include "texture/decoder_process.h"
 #include "texture/image_formats.h"
 #include "texture/open_image_files.h"
@@ -43,7 +43,8 @@ class ImageDecoderTest : public ::testing::Test {
   // A scene of one quad textured with `image` (a name in dir_).
   fs::path sceneFor(const std::string& image) {
     return dir_.write(image + ".json", R"({"image": {"width": 16, "height": 16},
-      "textures": {"t": {"type": "file", "path": ")" + image + R"("}},
+      "textures": {"t": {"type": "file", "path": ")" +
+                                           image + R"("}},
       "objects": [{"shape": "quad", "texture": "t"}], "filters": ["hw-bilinear"]})");
   }
   // `texfilter render` of `image`'s scene under a 120 s bound, `env` before it.
@@ -127,15 +128,15 @@ TEST_F(ImageDecoderTest, TheFormatIsJudgedByContentNotByName) {
   dir_.write("bmp-named.png", "BM" + std::string(200, '\0'));
   expectRefused(render("bmp-named.png"), "bmp-named.png", "BMP files are not accepted");
   // The signatures, one by one.
-  for (auto [bytes, format] : std::vector<std::pair<std::string, ImageFileFormat>>{
-           {"\x89PNG\r\n\x1a\n", ImageFileFormat::Png},
-           {"\xff\xd8\xff\xe0", ImageFileFormat::Jpeg},
-           {"\x76\x2f\x31\x01", ImageFileFormat::OpenExr},
-           {std::string("II\x2a\0", 4), ImageFileFormat::Tiff},
-           {std::string("MM\0\x2a", 4), ImageFileFormat::Tiff},
-           {std::string("II\x2b\0", 4), ImageFileFormat::Tiff},
-           {"#?RADIANCE\n", ImageFileFormat::RadianceHdr},
-           {"#?RGBE\n", ImageFileFormat::RadianceHdr}})
+  for (auto [bytes, format] :
+       std::vector<std::pair<std::string, ImageFileFormat>>{{"\x89PNG\r\n\x1a\n", ImageFileFormat::Png},
+                                                            {"\xff\xd8\xff\xe0", ImageFileFormat::Jpeg},
+                                                            {"\x76\x2f\x31\x01", ImageFileFormat::OpenExr},
+                                                            {std::string("II\x2a\0", 4), ImageFileFormat::Tiff},
+                                                            {std::string("MM\0\x2a", 4), ImageFileFormat::Tiff},
+                                                            {std::string("II\x2b\0", 4), ImageFileFormat::Tiff},
+                                                            {"#?RADIANCE\n", ImageFileFormat::RadianceHdr},
+                                                            {"#?RGBE\n", ImageFileFormat::RadianceHdr}})
     EXPECT_EQ(acceptedImageFormat(dir_.write("sig", bytes + std::string(16, '\0')), ""), format) << bytes;
   EXPECT_THROW(acceptedImageFormat(dir_.write("sig", "P6\n4 4\n255\n"), ""), InputError);
 }
@@ -150,10 +151,11 @@ TEST_F(ImageDecoderTest, TruncatedFilesOfEveryAcceptedFormatAreRefused) {
     OIIO::TypeDesc type;
     bool tiled;
   };
-  for (const Case& c : {Case{"a.png", 3, OIIO::TypeDesc::UINT8, false}, Case{"a16.png", 4, OIIO::TypeDesc::UINT16, false},
-                        Case{"a.jpg", 3, OIIO::TypeDesc::UINT8, false}, Case{"a.exr", 4, OIIO::TypeDesc::HALF, false},
-                        Case{"tiled.exr", 3, OIIO::TypeDesc::FLOAT, true}, Case{"a.tif", 3, OIIO::TypeDesc::UINT16, false},
-                        Case{"tiled.tif", 4, OIIO::TypeDesc::UINT8, true}, Case{"a.hdr", 3, OIIO::TypeDesc::FLOAT, false}}) {
+  for (const Case& c :
+       {Case{"a.png", 3, OIIO::TypeDesc::UINT8, false}, Case{"a16.png", 4, OIIO::TypeDesc::UINT16, false},
+        Case{"a.jpg", 3, OIIO::TypeDesc::UINT8, false}, Case{"a.exr", 4, OIIO::TypeDesc::HALF, false},
+        Case{"tiled.exr", 3, OIIO::TypeDesc::FLOAT, true}, Case{"a.tif", 3, OIIO::TypeDesc::UINT16, false},
+        Case{"tiled.tif", 4, OIIO::TypeDesc::UINT8, true}, Case{"a.hdr", 3, OIIO::TypeDesc::FLOAT, false}}) {
     SCOPED_TRACE(c.name);
     const fs::path whole = writeNoise(c.name, c.channels, c.type, c.tiled);
     const auto ok = render(c.name);
@@ -214,8 +216,8 @@ TEST_F(ImageDecoderTest, EachImageFileStartsTheDecoderOnce) {
   const fs::path log = dir_ / "starts.log";
   const fs::path real = fs::path(TEXFILTER_CLI).parent_path() / "texfilter-decode";
   ASSERT_TRUE(fs::exists(real)) << real;
-  const fs::path script =
-      dir_.write("logging.sh", "#!/bin/sh\necho \"$1 $3\" >> '" + log.string() + "'\nexec " + quote(real) + " \"$@\"\n");
+  const fs::path script = dir_.write(
+      "logging.sh", "#!/bin/sh\necho \"$1 $3\" >> '" + log.string() + "'\nexec " + quote(real) + " \"$@\"\n");
   ::chmod(script.c_str(), 0755);
   for (const std::string filters : {R"("hw-bilinear")", R"("hw-bilinear", "trilinear")"}) {
     fs::remove(log);
@@ -226,8 +228,8 @@ TEST_F(ImageDecoderTest, EachImageFileStartsTheDecoderOnce) {
                   {"shape": "quad", "texture": "c"}, {"shape": "quad", "texture": "a"}],
       "filters": [)" + filters + "]}");
     fs::remove_all(dir_ / "out");
-    const auto r = runShell(kCliEnv + "TEXFILTER_IMAGE_DECODER=" + quote(script) + " timeout 120 " + std::string(TEXFILTER_CLI) +
-                            " render " + quote(scene) + " -o " + quote(dir_ / "out"));
+    const auto r = runShell(kCliEnv + "TEXFILTER_IMAGE_DECODER=" + quote(script) + " timeout 120 " +
+                            std::string(TEXFILTER_CLI) + " render " + quote(scene) + " -o " + quote(dir_ / "out"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string starts = readFile(log);
     EXPECT_EQ(lineCount(starts), 3u) << filters << ": decoder starts:\n" << starts;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/constants.hpp>
 
 namespace tf {
 namespace {
@@ -26,10 +26,14 @@ struct Case {
 };
 
 std::vector<Case> allShapes() {
-  return {{"plane", shape(ShapeType::Plane)},         {"quad", shape(ShapeType::Quad)},
-          {"cube", shape(ShapeType::Cube)},           {"sphere", shape(ShapeType::Sphere)},
-          {"sphere_min", shape(ShapeType::Sphere, 3, 2)}, {"sphere_odd", shape(ShapeType::Sphere, 7, 5)},
-          {"cylinder", shape(ShapeType::Cylinder)},   {"cylinder_min", shape(ShapeType::Cylinder, 3)}};
+  return {{"plane", shape(ShapeType::Plane)},
+          {"quad", shape(ShapeType::Quad)},
+          {"cube", shape(ShapeType::Cube)},
+          {"sphere", shape(ShapeType::Sphere)},
+          {"sphere_min", shape(ShapeType::Sphere, 3, 2)},
+          {"sphere_odd", shape(ShapeType::Sphere, 7, 5)},
+          {"cylinder", shape(ShapeType::Cylinder)},
+          {"cylinder_min", shape(ShapeType::Cylinder, 3)}};
 }
 
 float surfaceArea(const Mesh& m) {
@@ -67,8 +71,7 @@ TEST(Mesh, WindingAndOrientation) {
     SCOPED_TRACE(c.name);
     const Mesh m = buildShapeMesh(c.object);
     for (size_t i = 0; i < m.indices.size(); i += 3) {
-      const Vertex &a = m.vertices[m.indices[i]], &b = m.vertices[m.indices[i + 1]],
-                   &d = m.vertices[m.indices[i + 2]];
+      const Vertex &a = m.vertices[m.indices[i]], &b = m.vertices[m.indices[i + 1]], &d = m.vertices[m.indices[i + 2]];
       const glm::vec3 e1 = b.position - a.position, e2 = d.position - a.position;
       const glm::vec3 n = glm::cross(e1, e2);
       ASSERT_GT(glm::length(n), 1e-6f) << "degenerate triangle " << i / 3;

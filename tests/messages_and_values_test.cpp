@@ -17,12 +17,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string sceneWithFilters(const std::string& filters, const std::string& texture =
-                                                             R"({"type": "procedural", "pattern": "checkerboard", "size": [16, 16]})") {
+std::string sceneWithFilters(
+    const std::string& filters,
+    const std::string& texture = R"({"type": "procedural", "pattern": "checkerboard", "size": [16, 16]})") {
   return R"({"image": {"width": 32, "height": 24}, "camera": {"position": [0, 1, 3], "target": [0, 0, 0]},
-    "textures": {"t": )" + texture + R"(},
+    "textures": {"t": )" +
+         texture + R"(},
     "objects": [{"shape": "plane", "texture": "t", "transform": {"scale": [4, 1, 4]}}],
-    "filters": )" + filters + "}";
+    "filters": )" +
+         filters + "}";
 }
 
 class MessagesAndValuesTest : public ::testing::Test {
@@ -73,8 +76,9 @@ TEST_F(MessagesAndValuesTest, NanAndInfiniteFloatOptionsAreRejected) {
 
 TEST_F(MessagesAndValuesTest, AFilterModeListedTwiceUnderAnySpellingIsRejected) {
   fs::path scene = dir_.write("s.json", sceneWithFilters(R"(["hw-bilinear"])"));
-  expectBadInput(runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --filter hw-bilinear,hw-bilinear"),
-                 "--filter: filter mode 'hw-bilinear' is listed twice");
+  expectBadInput(
+      runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --filter hw-bilinear,hw-bilinear"),
+      "--filter: filter mode 'hw-bilinear' is listed twice");
   expectBadInput(runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --filter hw-aniso-2,hw-aniso-02"),
                  "--filter: filter mode 'hw-aniso-02' (hw-aniso-2) is listed twice");
   fs::path twice = dir_.write("twice.json", sceneWithFilters(R"(["hw-aniso-2", "hw-aniso-02"])"));
@@ -140,8 +144,8 @@ TEST_F(MessagesAndValuesTest, CompareOnHardwareModesComparesTheirPairsOnly) {
 TEST_F(MessagesAndValuesTest, ImageErrorsNameTheSceneAndTheImage) {
   writePng(dir_ / "photo.png", 64, 64);
   fs::resize_file(dir_ / "photo.png", fs::file_size(dir_ / "photo.png") / 2);
-  fs::path scene = dir_.write("uses_photo.json",
-                              sceneWithFilters(R"(["hw-bilinear"])", R"({"type": "file", "path": "photo.png"})"));
+  fs::path scene =
+      dir_.write("uses_photo.json", sceneWithFilters(R"(["hw-bilinear"])", R"({"type": "file", "path": "photo.png"})"));
   auto r = runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out"));
   expectBadInput(r, scene.string() + ": " + (dir_ / "photo.png").string() + ": textures.t.path: ");
 }
@@ -152,14 +156,15 @@ TEST_F(MessagesAndValuesTest, AShaderErrorIsOneLinePerError) {
   std::string text = readFile(frag) + "float broken = ;\n";
   dir_.write("shaders/filters/hardware.frag", text);
   fs::path scene = dir_.write("s.json", sceneWithFilters(R"(["hw-bilinear"])"));
-  auto r = runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --shader-dir " + quoted(dir_ / "shaders"));
+  auto r =
+      runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --shader-dir " + quoted(dir_ / "shaders"));
   expectBadInput(r, "hardware.frag:" + std::to_string(lineCount(text)) + ":");
 }
 
 // A file name with bytes that are not UTF-8 is escaped, so the message is valid UTF-8.
 TEST_F(MessagesAndValuesTest, InvalidUtf8InAMessageIsEscaped) {
-  fs::path scene = dir_.write("bad\xff\xfe.json", sceneWithFilters(R"(["hw-bilinear"])",
-                                                                   R"({"type": "file", "path": "missing.png"})"));
+  fs::path scene = dir_.write("bad\xff\xfe.json",
+                              sceneWithFilters(R"(["hw-bilinear"])", R"({"type": "file", "path": "missing.png"})"));
   auto r = runCli("render " + quoted(scene) + " -o " + quoted(dir_ / "out"));
   expectBadInput(r, "bad\\xFF\\xFE.json");
   EXPECT_EQ(printableText(r.output), r.output) << "the output is printable UTF-8 already";
@@ -167,7 +172,11 @@ TEST_F(MessagesAndValuesTest, InvalidUtf8InAMessageIsEscaped) {
 
 TEST(PrintableText, EscapesInvalidUtf8AndControlsAndBoundsEachLine) {
   EXPECT_EQ(printableText("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80");
-  EXPECT_EQ(printableText("a\xff" "b\xc3" "c\xe0\x80\xaf" "d"), "a\\xFFb\\xC3c\\xE0\\x80\\xAFd")
+  EXPECT_EQ(printableText("a\xff"
+                          "b\xc3"
+                          "c\xe0\x80\xaf"
+                          "d"),
+            "a\\xFFb\\xC3c\\xE0\\x80\\xAFd")
       << "a stray byte, a cut sequence and an overlong form";
   EXPECT_EQ(printableText("\xed\xa0\x80"), "\\xED\\xA0\\x80") << "a UTF-16 surrogate";
   EXPECT_EQ(printableText("one\ntwo\x1b[31m\r"), "one\ntwo\\x1B[31m\\x0D");

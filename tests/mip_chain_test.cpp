@@ -87,7 +87,10 @@ int64_t maxDifference(const TexelImage& a, const TexelImage& b) {
   for (size_t i = 0; i < channels; ++i) {
     int64_t x = 0, y = 0;
     switch (a.format) {
-      case TexelFormat::Rgba8: x = a.bytes[i]; y = b.bytes[i]; break;
+      case TexelFormat::Rgba8:
+        x = a.bytes[i];
+        y = b.bytes[i];
+        break;
       case TexelFormat::Rgba16:
       case TexelFormat::Rgba16F: {
         uint16_t u, v;
@@ -166,7 +169,8 @@ struct Size2D {
 };
 
 TEST_F(MipChainTest, Rgba8OddAndNonPowerOfTwoSizesMatchTheReference) {
-  const Size2D sizes[] = {{1, 1}, {2, 1}, {3, 3}, {5, 7}, {255, 256}, {257, 257}, {1000, 3}, {4097, 1}, {1, 129}, {256, 128}};
+  const Size2D sizes[] = {{1, 1},     {2, 1},    {3, 3},    {5, 7},   {255, 256},
+                          {257, 257}, {1000, 3}, {4097, 1}, {1, 129}, {256, 128}};
   int64_t worst = 0;
   uint32_t seed = 1;
   for (const Size2D& s : sizes)
@@ -203,7 +207,8 @@ TEST_F(MipChainTest, ThreeDimensionalTexturesMatchTheReference) {
   int64_t worst8 = 0, worst16f = 0;
   uint32_t seed = 100;
   for (const Size3D& s : sizes) {
-    worst8 = std::max(worst8, checkChain(randomImage(s.w, s.h, s.d, TexelFormat::Rgba8, seed++), ColorSpace::Linear, 3));
+    worst8 =
+        std::max(worst8, checkChain(randomImage(s.w, s.h, s.d, TexelFormat::Rgba8, seed++), ColorSpace::Linear, 3));
     worst8 = std::max(worst8, checkChain(randomImage(s.w, s.h, s.d, TexelFormat::Rgba8, seed++), ColorSpace::Srgb, 3));
   }
   worst16f = checkChain(randomImage(17, 9, 5, TexelFormat::Rgba16F, seed++), ColorSpace::Linear, 3);
@@ -215,7 +220,8 @@ TEST_F(MipChainTest, SixteenBitAndFloatFormatsMatchTheReference) {
   for (TexelFormat format : {TexelFormat::Rgba16, TexelFormat::Rgba16F, TexelFormat::Rgba32F}) {
     int64_t worst = 0;
     uint32_t seed = 7;
-    for (const Size2D& s : sizes) worst = std::max(worst, checkChain(randomImage(s.w, s.h, 1, format, seed++), ColorSpace::Linear, 2));
+    for (const Size2D& s : sizes)
+      worst = std::max(worst, checkChain(randomImage(s.w, s.h, 1, format, seed++), ColorSpace::Linear, 2));
     if (format == TexelFormat::Rgba32F)
       worst = std::max(worst, checkChain(randomImage(17, 9, 5, format, seed++), ColorSpace::Linear, 3));
     std::cout << texelFormatName(format) << ": largest difference " << worst
@@ -259,7 +265,8 @@ TEST_F(MipChainTest, SingleWhiteTexelKeepsItsEnergyOnEveryLevel) {
     int dimension;
     uint32_t x, y, z;
   };
-  const Case cases[] = {{37, 23, 1, 2, 17, 5, 0}, {64, 64, 1, 2, 63, 0, 0}, {17, 9, 5, 3, 16, 8, 4}, {1001, 1, 1, 1, 500, 0, 0}};
+  const Case cases[] = {
+      {37, 23, 1, 2, 17, 5, 0}, {64, 64, 1, 2, 63, 0, 0}, {17, 9, 5, 3, 16, 8, 4}, {1001, 1, 1, 1, 500, 0, 0}};
   for (const Case& c : cases) {
     SCOPED_TRACE(std::to_string(c.w) + "x" + std::to_string(c.h) + "x" + std::to_string(c.d));
     const size_t white = (size_t(c.z) * c.h + c.y) * c.w + c.x;
@@ -341,11 +348,13 @@ void writeLevelsFile(const std::filesystem::path& path, uint32_t w, uint32_t h, 
     OIIO::ImageSpec spec(int(sizes[l].w), int(sizes[l].h), 4, OIIO::TypeDesc::UINT8);
     spec.tile_width = spec.tile_height = 64;
     spec.attribute("textureformat", "Plain Texture");
-    auto mode = l == 0 ? OIIO::ImageOutput::Create
-                       : (out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel : OIIO::ImageOutput::AppendSubimage);
+    auto mode = l == 0
+                    ? OIIO::ImageOutput::Create
+                    : (out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel : OIIO::ImageOutput::AppendSubimage);
     ASSERT_TRUE(out->open(path.string(), spec, mode)) << out->geterror();
     std::vector<uint8_t> pixels;
-    for (size_t i = 0; i < size_t(sizes[l].w) * sizes[l].h; ++i) pixels.insert(pixels.end(), colours[l].begin(), colours[l].end());
+    for (size_t i = 0; i < size_t(sizes[l].w) * sizes[l].h; ++i)
+      pixels.insert(pixels.end(), colours[l].begin(), colours[l].end());
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data())) << out->geterror();
   }
   ASSERT_TRUE(out->close());
@@ -391,7 +400,8 @@ TEST_F(MipFileTest, StoredLevelsAreUsedAsTheyAreUnlessRebuilt) {
   ASSERT_EQ(stored.size(), 7u);
   for (size_t l = 0; l < stored.size(); ++l)
     EXPECT_EQ(stored[l].bytes, solidImage(stored[l].width, stored[l].height, 1, TexelFormat::Rgba8,
-                                          {colours[l].begin(), colours[l].end()}).bytes)
+                                          {colours[l].begin(), colours[l].end()})
+                                   .bytes)
         << "level " << l << " is not the file's colour";
   ASSERT_FALSE(records_.empty());
   EXPECT_NE(records_.back().what.find("7 levels from the file"), std::string::npos) << records_.back().what;
@@ -400,7 +410,8 @@ TEST_F(MipFileTest, StoredLevelsAreUsedAsTheyAreUnlessRebuilt) {
   ASSERT_EQ(rebuilt.size(), 7u);
   for (size_t l = 0; l < rebuilt.size(); ++l)  // a solid level 0 stays that colour all the way down
     EXPECT_EQ(rebuilt[l].bytes, solidImage(rebuilt[l].width, rebuilt[l].height, 1, TexelFormat::Rgba8,
-                                           {colours[0].begin(), colours[0].end()}).bytes)
+                                           {colours[0].begin(), colours[0].end()})
+                                    .bytes)
         << "rebuilt level " << l;
   EXPECT_NE(records_.back().what.find("compute shaders: levels 1..6"), std::string::npos) << records_.back().what;
 }
@@ -409,13 +420,13 @@ TEST_F(MipFileTest, StoredLevelsAreUsedAsTheyAreUnlessRebuilt) {
 // no DDS writer, so the header is built here).
 void writeLevelsDds(const std::filesystem::path& path, uint32_t w, uint32_t h,
                     const std::vector<std::array<uint8_t, 4>>& colours) {
-  std::vector<uint32_t> header(32, 0u);  // "DDS " then the 124-byte DDS_HEADER
-  header[0] = 0x20534444u;               // "DDS "
-  header[1] = 124;                       // dwSize
+  std::vector<uint32_t> header(32, 0u);            // "DDS " then the 124-byte DDS_HEADER
+  header[0] = 0x20534444u;                         // "DDS "
+  header[1] = 124;                                 // dwSize
   header[2] = 0x1 | 0x2 | 0x4 | 0x1000 | 0x20000;  // CAPS | HEIGHT | WIDTH | PIXELFORMAT | MIPMAPCOUNT
   header[3] = h;
   header[4] = w;
-  header[5] = w * 4;  // pitch
+  header[5] = w * 4;                     // pitch
   header[7] = uint32_t(colours.size());  // dwMipMapCount
   header[19] = 32;                       // DDS_PIXELFORMAT.dwSize
   header[20] = 0x40 | 0x1;               // RGB | ALPHAPIXELS
@@ -447,7 +458,8 @@ TEST_F(MipFileTest, DdsFilesAreRefusedEvenWithAValidMipChain) {
     build(path, false);
     ADD_FAILURE() << "a DDS file was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("levels.dds: textures.levels.path: DDS files are not accepted"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("levels.dds: textures.levels.path: DDS files are not accepted"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -460,7 +472,8 @@ TEST_F(MipFileTest, APartialChainIsCompletedOnTheDevice) {
   ASSERT_EQ(levels.size(), 7u);
   for (size_t l = 0; l < levels.size(); ++l) {
     auto c = colours[std::min<size_t>(l, 2)];
-    EXPECT_EQ(levels[l].bytes, solidImage(levels[l].width, levels[l].height, 1, TexelFormat::Rgba8, {c.begin(), c.end()}).bytes)
+    EXPECT_EQ(levels[l].bytes,
+              solidImage(levels[l].width, levels[l].height, 1, TexelFormat::Rgba8, {c.begin(), c.end()}).bytes)
         << "level " << l;
   }
 }
@@ -492,7 +505,8 @@ std::vector<Size2D> fileLevelSizes(const std::filesystem::path& path) {
   std::vector<Size2D> sizes;
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) return sizes;
-  for (int l = 0; in->seek_subimage(0, l); ++l) sizes.push_back({uint32_t(in->spec().width), uint32_t(in->spec().height)});
+  for (int l = 0; in->seek_subimage(0, l); ++l)
+    sizes.push_back({uint32_t(in->spec().width), uint32_t(in->spec().height)});
   return sizes;
 }
 
@@ -553,9 +567,9 @@ TEST_F(MipCommandTest, BadInputsExitTwoNamingTheFile) {
 // `texfilter render --verbose` names where each chain came from and its memory overhead, and
 // --rebuild-mips builds a file's levels on the device.
 TEST_F(MipCommandTest, RenderReportsTheChainAndRebuildsOnRequest) {
-  writeLevelsFile(dir_ / "levels.tif", 64, 32, chainSizes(64, 32, 7),
-                  {levelColour(0), levelColour(1), levelColour(2), levelColour(3), levelColour(4), levelColour(5),
-                   levelColour(6)});
+  writeLevelsFile(
+      dir_ / "levels.tif", 64, 32, chainSizes(64, 32, 7),
+      {levelColour(0), levelColour(1), levelColour(2), levelColour(3), levelColour(4), levelColour(5), levelColour(6)});
   auto scene = dir_.write("scene.json", R"({"image": {"width": 32, "height": 24},
     "textures": {"levels": {"type": "file", "path": "levels.tif", "color_space": "linear"}},
     "objects": [{"shape": "quad", "texture": "levels"}], "filters": ["hw-trilinear"]})");

@@ -20,7 +20,7 @@
 namespace tf::test {
 namespace {
 
-constexpr int kSize = 512;    // level 0: 512x512, 10 levels
+constexpr int kSize = 512;  // level 0: 512x512, 10 levels
 constexpr int kLevels = 10;
 constexpr double kStep = 20;  // red of level L: 20 L (8-bit)
 
@@ -66,7 +66,7 @@ class MipLevelSelectionTest : public VulkanTest {
  protected:
   struct Result {
     int pixels = 0;
-    int wrong = 0;          // |measured - formula| > kTolerance
+    int wrong = 0;  // |measured - formula| > kTolerance
     double worst = 0;
     double min_level = 1e9, max_level = -1e9;
     int far_from_trilinear = 0;  // formula differs from trilinear's by more than one level

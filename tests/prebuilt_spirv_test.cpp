@@ -99,7 +99,8 @@ TEST_F(PrebuiltSpirvTest, ANewFileInTheShaderFolderCompilesEverything) {
   library.get("texture/copy_floor.comp");
   EXPECT_EQ(library.compiles(), 2);
   EXPECT_EQ(library.prebuiltLoads(), 0);
-  EXPECT_EQ(library.get("filters/nearest.frag").dependencies[1], fs::weakly_canonical(shaders() / "filters/footprint.glsl"));
+  EXPECT_EQ(library.get("filters/nearest.frag").dependencies[1],
+            fs::weakly_canonical(shaders() / "filters/footprint.glsl"));
 }
 
 // A truncated or missing SPIR-V file, or a missing manifest, compiles; the rest still loads.

@@ -169,7 +169,8 @@ TEST(ReactionDiffusionScene, BadSettingsNameTheField) {
     ADD_FAILURE() << "a 3D reaction_diffusion texture was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("textures.rd.pattern: the reaction_diffusion pattern needs a 2D texture"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(loadSceneFile(dir.write("other.json", R"({"textures": {"c": {"pattern": "checkerboard",
       "size": [8, 8], "reaction_diffusion": {}}}, "objects": [{"shape": "quad", "texture": "c"}],

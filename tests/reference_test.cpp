@@ -167,7 +167,8 @@ class ExactPixelIntegral {
     for (size_t c = 0; c + 1 < cuts.size(); ++c)
       for (int part = 0; part < 4; ++part) {
         double a = cuts[c] + (cuts[c + 1] - cuts[c]) * part / 4, b = cuts[c] + (cuts[c + 1] - cuts[c]) * (part + 1) / 4;
-        for (int n = 0; n < 3; ++n) sum += 0.5 * (b - a) * weights[n] * rowMean(px, 0.5 * (a + b) + 0.5 * (b - a) * nodes[n]);
+        for (int n = 0; n < 3; ++n)
+          sum += 0.5 * (b - a) * weights[n] * rowMean(px, 0.5 * (a + b) + 0.5 * (b - a) * nodes[n]);
       }
     return sum;
   }
@@ -262,8 +263,10 @@ TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazi
     double rms = std::sqrt(error_sq / (3.0 * checked)), noise = std::sqrt(noise_sq / (3.0 * checked));
     EXPECT_LT(rms, noise + 1e-5) << "error " << rms << " against K vs 4K " << noise;
     EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
-    if (std::string(c.name) == "magnification") EXPECT_LT(max_texels, 0.5);
-    else EXPECT_GT(max_texels, 20.0) << "the pixels' pre-images span many texels";
+    if (std::string(c.name) == "magnification")
+      EXPECT_LT(max_texels, 0.5);
+    else
+      EXPECT_GT(max_texels, 20.0) << "the pixels' pre-images span many texels";
   }
 }
 
@@ -281,7 +284,8 @@ TEST_F(ReferenceTest, KAndFourKAgreeFarBetterThanTrilinear) {
   ImageMetrics trilinear = compareImages(renderer.render(*parseFilterMode("hw-trilinear")).rgba, ref.rgba, &mask);
   EXPECT_EQ(ref.non_finite, 0u);
   EXPECT_GT(ref.max_samples, 4.0 * ref.min_axis * ref.min_axis) << "minified pixels take more samples";
-  EXPECT_LT(ref.k_vs_4k.rmse, 0.1 * trilinear.rmse) << "K vs 4K " << ref.k_vs_4k.rmse << ", trilinear " << trilinear.rmse;
+  EXPECT_LT(ref.k_vs_4k.rmse, 0.1 * trilinear.rmse)
+      << "K vs 4K " << ref.k_vs_4k.rmse << ", trilinear " << trilinear.rmse;
 }
 
 TEST_F(ReferenceTest, OffsetByWholePeriodsChangesNothing) {
@@ -292,7 +296,8 @@ TEST_F(ReferenceTest, OffsetByWholePeriodsChangesNothing) {
       "sampler": {"wrap": ["repeat", "mirrored_repeat"]},
       "textures": {"c": {"pattern": "noise", "size": [64, 64], "cells": 8}},
       "objects": [{"shape": "plane", "texture": "c", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8],
-                   "uv_offset": )" + offset + R"(}],
+                   "uv_offset": )" +
+                     offset + R"(}],
       "filters": ["hw-trilinear", "aniso-16"]})");
   };
   SceneDesc near_origin = scene("[0.25, 0.25]"), far = scene("[100000.25, 100000.25]");

@@ -42,9 +42,12 @@ std::string fullScreenQuadScene(const std::string& texture_json, const std::stri
   return R"({
     "image": {"width": 256, "height": 256},
     "camera": {"position": [0, 0, 1], "target": [0, 0, 0], "fov_y": 90, "near": 0.1, "far": 10},
-    "textures": {"t": )" + texture_json + R"(},
-    "objects": [{"shape": "quad", "texture": "t"}],)" + extra + R"(
-    "filters": [")" + filter + R"("]
+    "textures": {"t": )" +
+         texture_json + R"(},
+    "objects": [{"shape": "quad", "texture": "t"}],)" +
+         extra + R"(
+    "filters": [")" +
+         filter + R"("]
   })";
 }
 
@@ -77,7 +80,8 @@ TEST_F(RenderTest, MagnifiedTexelsKeepTheirColours) {
           want = (1 - w) * (1 - w) * texelColor(i, j) + w * (1 - w) * texelColor((i + 1) % 4, j) +
                  (1 - w) * w * texelColor(i, (j + 1) % 4) + w * w * texelColor((i + 1) % 4, (j + 1) % 4);
         }
-        for (int k = 0; k < 4; ++k) EXPECT_NEAR(got[k], want[k], nearest ? 1e-6f : 2.0f / 256) << "texel " << i << "," << j;
+        for (int k = 0; k < 4; ++k)
+          EXPECT_NEAR(got[k], want[k], nearest ? 1e-6f : 2.0f / 256) << "texel " << i << "," << j;
       }
   }
 }
@@ -120,7 +124,8 @@ class InterpolationTest : public RenderTest {
     return R"({
       "image": {"width": 256, "height": 256},
       "camera": {"position": [0, 0, 3.2], "target": [0, 0, 0], "fov_y": 60, "near": 0.1, "far": 10},
-      "interpolation": ")" + interpolation + R"(",
+      "interpolation": ")" +
+           interpolation + R"(",
       "sampler": {"wrap": "clamp_to_edge"},
       "textures": {"uv": {"type": "file", "path": "uv.exr", "color_space": "linear"}},
       "objects": [{"shape": "quad", "texture": "uv", "transform": {"rotate": [-60, 0, 0]}}],
@@ -169,7 +174,8 @@ TEST_F(InterpolationTest, PerspectiveMatchesAnalyticUvAndAffineDoesNot) {
       if (!uv) continue;
       ++checked;
       glm::vec4 pp = p.pixel(x, y), ap = a.pixel(x, y);
-      max_perspective_error = std::max({max_perspective_error, double(std::abs(pp.r - uv->x)), double(std::abs(pp.g - uv->y))});
+      max_perspective_error =
+          std::max({max_perspective_error, double(std::abs(pp.r - uv->x)), double(std::abs(pp.g - uv->y))});
       max_affine_error = std::max({max_affine_error, double(std::abs(ap.r - uv->x)), double(std::abs(ap.g - uv->y))});
     }
   EXPECT_GT(checked, 1000);
@@ -187,7 +193,8 @@ TEST_F(InterpolationTest, PerspectiveAndAffineAgreeAtTheVertices) {
   for (uint32_t y = 0; y < p.height; ++y)
     for (uint32_t x = 0; x < p.width; ++x)
       if (p.pixel(x, y).a > 0 && analyticUv(perspective, x, y))
-        peak = std::max({peak, std::abs(a.pixel(x, y).r - p.pixel(x, y).r), std::abs(a.pixel(x, y).g - p.pixel(x, y).g)});
+        peak =
+            std::max({peak, std::abs(a.pixel(x, y).r - p.pixel(x, y).r), std::abs(a.pixel(x, y).g - p.pixel(x, y).g)});
   EXPECT_GT(peak, 0.03f);
   // ... and vanishes towards the vertices, where both interpolate the same (u,v): 1.5% of the
   // quad's side from each corner it is a small fraction of the peak.

@@ -49,7 +49,8 @@ TEST(SatFilterTest, BoxAcrossTheRepeatSeamEqualsItsWrappedPieces) {
   expectBoxMean(t, {0.3, 0.1}, {1.6, 2.35});    // crosses both seams
   expectBoxMean(t, {-40.7, 13.2}, {9.3, 6.1});  // several periods, far from the origin
   expectBoxMean(t, {3.5, 2.5}, {0.5, 0.5});     // one texel: exactly that texel
-  EXPECT_NEAR(cpuSat(t, buildCpuSat(t), {{3.5 / 7, 2.5 / 5, 0}, {1, 0, 0}, {0, 1, 0}}).r, t.fetch({3, 2, 0}, 0).r, 1e-12);
+  EXPECT_NEAR(cpuSat(t, buildCpuSat(t), {{3.5 / 7, 2.5 / 5, 0}, {1, 0, 0}, {0, 1, 0}}).r, t.fetch({3, 2, 0}, 0).r,
+              1e-12);
 }
 
 TEST(SatFilterTest, MirroredClampAndBorderBoxes) {

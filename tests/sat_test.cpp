@@ -10,13 +10,13 @@
 
 #include "core/errors.h"
 #include "eval/sat_accuracy.h"
-#include "scene/filter_registry.h"
 #include "render/scene_renderer.h"
+#include "scene/filter_registry.h"
+#include "test_util.h"
 #include "texture/sat_builder.h"
 #include "texture/sat_query.h"
 #include "texture/sat_reference.h"
 #include "texture/texel_format.h"
-#include "test_util.h"
 #include "vulkan_fixture.h"
 
 namespace tf {
@@ -77,7 +77,7 @@ TEST(SatEncodingChoice, U32WhereTheImageSumFitsElseU64) {
   EXPECT_EQ(defaultSatEncoding(SatSource::Unorm8, 8192, 4096), SatEncoding::U64);
   EXPECT_EQ(defaultSatEncoding(SatSource::Unorm16, 256, 256), SatEncoding::U32);  // 65536 texels
   EXPECT_EQ(defaultSatEncoding(SatSource::Unorm16, 257, 256), SatEncoding::U64);
-  EXPECT_EQ(defaultSatEncoding(SatSource::Srgb8, 257, 255), SatEncoding::U32);    // 65535 texels
+  EXPECT_EQ(defaultSatEncoding(SatSource::Srgb8, 257, 255), SatEncoding::U32);  // 65535 texels
   EXPECT_EQ(defaultSatEncoding(SatSource::Srgb8, 1024, 1024), SatEncoding::U64);
   EXPECT_EQ(defaultSatEncoding(SatSource::Float, 16, 16), SatEncoding::F64Offset);
   EXPECT_EQ(satTableBytes(4096, 4096, SatEncoding::U32), 64u + 4097ull * 4097 * 16);
@@ -95,13 +95,13 @@ TEST_F(SatTest, BoxAverageOfKnownRectangles) {
       t[3] = 255;
     }
   GpuTexture texture = uploadSatSourceImage(device(), image, ColorSpace::Linear, "known");
-  const std::vector<SatBox> boxes = {{{0, 0}, {5, 3}}, {{1, 1}, {3, 3}}, {{4, 2}, {5, 3}}, {{2, 0}, {2, 3}},
-                                     {{3, 1}, {9, 9}}};
+  const std::vector<SatBox> boxes = {
+      {{0, 0}, {5, 3}}, {{1, 1}, {3, 3}}, {{4, 2}, {5, 3}}, {{2, 0}, {2, 3}}, {{3, 1}, {9, 9}}};
   // Sums of R over each box, by hand: rows are (1..5), (11..15), (21..25).
   const double r_sums[] = {195, 12 + 13 + 22 + 23, 25, 0, 14 + 15 + 24 + 25};
   const double areas[] = {15, 4, 1, 0, 4};
-  for (SatEncoding e : {SatEncoding::U32, SatEncoding::U64, SatEncoding::F32, SatEncoding::F32Offset,
-                        SatEncoding::F64Offset}) {
+  for (SatEncoding e :
+       {SatEncoding::U32, SatEncoding::U64, SatEncoding::F32, SatEncoding::F32Offset, SatEncoding::F64Offset}) {
     SCOPED_TRACE(satEncodingName(e));
     SatBuildOptions options;
     options.encoding = e;
@@ -145,7 +145,8 @@ TEST_F(SatTest, SrgbCodesSumAsLinear16Exactly) {
   SatReference reference(image, SatSource::Srgb8);
   for (size_t i = 0; i < boxes.size(); ++i)
     for (int c = 0; c < 4; ++c)
-      ASSERT_EQ(results[i].sum_stored[c], reference.boxSum(boxes[i].lo, boxes[i].hi)[c]) << "box " << i << " channel " << c;
+      ASSERT_EQ(results[i].sum_stored[c], reference.boxSum(boxes[i].lo, boxes[i].hi)[c])
+          << "box " << i << " channel " << c;
   EXPECT_EQ(results[0].sum_stored.r, 0.0);
   EXPECT_EQ(results[255].sum_stored.r, 65535.0);
   EXPECT_NEAR(results[128].mean.r, 0.2158605, 1e-5);  // srgbToLinear(128 / 255)
@@ -223,7 +224,6 @@ SceneDesc satScene(const std::vector<std::string>& filters, int dimension = 2) {
   scene.filters = modesOf(filters);
   return scene;
 }
-
 
 bool built(const SceneRenderer& renderer, const std::string& what) {
   for (const auto& r : renderer.buildRecords())

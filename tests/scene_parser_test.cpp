@@ -28,9 +28,8 @@ class ScenePaths {
   ScenePaths() {
     static std::atomic<int> counter{0};
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("tf_scene_parser_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" +
-            (info ? info->name() : "x"));
+    dir_ = fs::temp_directory_path() / ("tf_scene_parser_" + std::to_string(::getpid()) + "_" +
+                                        std::to_string(counter++) + "_" + (info ? info->name() : "x"));
     fs::create_directories(dir_);
   }
   ~ScenePaths() {
@@ -61,8 +60,7 @@ json minimalScene() {
 }
 
 // Loads `text` as scene file `name`; expects an InputError naming the file and `path`.
-std::string expectError(const std::string& text, const std::string& path,
-                        const std::string& name = "bad_scene.json") {
+std::string expectError(const std::string& text, const std::string& path, const std::string& name = "bad_scene.json") {
   ScenePaths paths;
   fs::path file = paths.write(name, text);
   try {
@@ -81,9 +79,7 @@ std::string expectError(const std::string& text, const std::string& path,
   return "";
 }
 
-std::string expectSceneError(const json& scene, const std::string& path) {
-  return expectError(scene.dump(), path);
-}
+std::string expectSceneError(const json& scene, const std::string& path) { return expectError(scene.dump(), path); }
 
 void expectContains(const std::string& message, const std::string& part) {
   EXPECT_NE(message.find(part), std::string::npos) << "wanted \"" << part << "\" in: " << message;
@@ -290,15 +286,14 @@ TEST(SceneParser, WrapAcceptsOneNameOrOneToThreeNames) {
   json scene = minimalScene();
   scene["sampler"]["wrap"] = "clamp_to_border";
   SceneDesc one = loadSceneFile(paths.write("wrap1.json", scene.dump()));
-  EXPECT_EQ(one.sampler.wrap, (std::array<WrapMode, 3>{WrapMode::ClampToBorder, WrapMode::ClampToBorder,
-                                                       WrapMode::ClampToBorder}));
+  EXPECT_EQ(one.sampler.wrap,
+            (std::array<WrapMode, 3>{WrapMode::ClampToBorder, WrapMode::ClampToBorder, WrapMode::ClampToBorder}));
   scene["sampler"]["wrap"] = {"repeat", "clamp_to_edge", "mirrored_repeat"};
   SceneDesc three = loadSceneFile(paths.write("wrap3.json", scene.dump()));
-  EXPECT_EQ(three.sampler.wrap, (std::array<WrapMode, 3>{WrapMode::Repeat, WrapMode::ClampToEdge,
-                                                         WrapMode::MirroredRepeat}));
+  EXPECT_EQ(three.sampler.wrap,
+            (std::array<WrapMode, 3>{WrapMode::Repeat, WrapMode::ClampToEdge, WrapMode::MirroredRepeat}));
   expectContains(errorWith("/sampler/wrap", json::array(), "sampler.wrap"), "1 to 3");
-  expectContains(errorWith("/sampler/wrap", {"repeat", "repeat", "repeat", "repeat"}, "sampler.wrap"),
-                 "1 to 3");
+  expectContains(errorWith("/sampler/wrap", {"repeat", "repeat", "repeat", "repeat"}, "sampler.wrap"), "1 to 3");
   expectContains(errorWith("/sampler/wrap", {"repeat", "clamp"}, "sampler.wrap[1]"), "clamp_to_edge");
 }
 
@@ -381,8 +376,7 @@ TEST(SceneParser, RootNotAnObject) {
 
 TEST(SceneParser, DuplicateKey) {
   std::string message = expectError(
-      R"({"objects": [{"shape": "quad", "shape": "cube"}], "textures": {}, "filters": []})",
-      "objects[0].shape");
+      R"({"objects": [{"shape": "quad", "shape": "cube"}], "textures": {}, "filters": []})", "objects[0].shape");
   expectContains(message, "duplicate key");
 }
 
@@ -398,18 +392,22 @@ TEST(SceneParser, UnknownKeys) {
   scene["colour"] = 1;
   expectContains(expectSceneError(scene, "colour"), "unknown key");
   expectContains(errorWith("/image/widht", 100, "image.widht"), "width, height");
-  expectSceneError([] {
-    json s = minimalScene();
-    s["objects"][0]["transform"] = {{"translate", {0, 0, 0}}, {"rotation", {0, 0, 0}}};
-    return s;
-  }(), "objects[0].transform.rotation");
+  expectSceneError(
+      [] {
+        json s = minimalScene();
+        s["objects"][0]["transform"] = {{"translate", {0, 0, 0}}, {"rotation", {0, 0, 0}}};
+        return s;
+      }(),
+      "objects[0].transform.rotation");
   expectContains(errorWith("/textures/checker/path", "x.png", "textures.checker.path"), "\"file\"");
-  expectSceneError([] {
-    json s = minimalScene();
-    s["textures"]["ramp"] = json::parse(R"({"pattern": "ramp", "size": [8],
+  expectSceneError(
+      [] {
+        json s = minimalScene();
+        s["textures"]["ramp"] = json::parse(R"({"pattern": "ramp", "size": [8],
         "stops": [{"position": 0, "color": [0,0,0]}, {"pos": 1, "color": [1,1,1]}]})");
-    return s;
-  }(), "textures.ramp.stops[1].pos");
+        return s;
+      }(),
+      "textures.ramp.stops[1].pos");
 }
 
 TEST(SceneParser, WrongTypes) {
@@ -421,8 +419,7 @@ TEST(SceneParser, WrongTypes) {
   expectContains(errorWith("/camera", true, "camera"), "expected an object, got true");
   expectContains(errorWith("/objects/0/texture", 3, "objects[0].texture"), "string");
   expectContains(errorWith("/filters/0", nullptr, "filters[0]"), "got null");
-  expectContains(errorWith("/objects/0/transform/scale", "big", "objects[0].transform.scale"),
-                 "positive");
+  expectContains(errorWith("/objects/0/transform/scale", "big", "objects[0].transform.scale"), "positive");
 }
 
 TEST(SceneParser, WrongArrayLengths) {
@@ -481,10 +478,8 @@ TEST(SceneParser, EnumsListAllowedValues) {
                  "checkerboard, grid, zone_plate, noise, ramp");
   expectContains(errorWith("/textures/checker/format", "rgb8", "textures.checker.format"),
                  "rgba8, rgba16, rgba16f, rgba32f");
-  expectContains(errorWith("/textures/checker/color_space", "SRGB", "textures.checker.color_space"),
-                 "srgb, linear");
-  expectContains(errorWith("/textures/checker/type", "image", "textures.checker.type"),
-                 "procedural, file");
+  expectContains(errorWith("/textures/checker/color_space", "SRGB", "textures.checker.color_space"), "srgb, linear");
+  expectContains(errorWith("/textures/checker/type", "image", "textures.checker.type"), "procedural, file");
 }
 
 TEST(SceneParser, InfiniteAndNanNumbers) {
@@ -512,8 +507,7 @@ TEST(SceneParser, NonIntegers) {
   expectContains(errorWith("/textures/checker/size/1", 63.9, "textures.checker.size[1]"), "integer");
   expectContains(errorWith("/textures/checker/cells", 2.5, "textures.checker.cells"), "integer");
   expectContains(errorWith("/textures/checker/seed", -1, "textures.checker.seed"), "integer from 0");
-  expectContains(errorWith("/textures/checker/seed", 4294967296ull, "textures.checker.seed"),
-                 "4294967295");
+  expectContains(errorWith("/textures/checker/seed", 4294967296ull, "textures.checker.seed"), "4294967295");
   expectContains(errorWith("/textures/checker/dimension", true, "textures.checker.dimension"), "integer");
 }
 
@@ -577,8 +571,7 @@ TEST(SceneParser, CameraChecks) {
 }
 
 TEST(SceneParser, ShadingChecks) {
-  expectContains(errorWith("/shading/light_direction", {0, 0, 0}, "shading.light_direction"),
-                 "zero length");
+  expectContains(errorWith("/shading/light_direction", {0, 0, 0}, "shading.light_direction"), "zero length");
   expectContains(errorWith("/shading/ambient", 1.5, "shading.ambient"), "from 0 to 1");
   expectContains(errorWith("/shading/ambient", -0.1, "shading.ambient"), "from 0 to 1");
   expectContains(errorWith("/shading/light_color", {1, -1, 1}, "shading.light_color[1]"), "non-negative");
@@ -595,13 +588,12 @@ TEST(SceneParser, SamplerChecks) {
 
 TEST(SceneParser, ColorChecks) {
   expectContains(errorWith("/background", {0, 0, 0, 2}, "background[3]"), "alpha from 0 to 1");
-  expectContains(errorWith("/textures/checker/color_a", {0, -0.5, 0}, "textures.checker.color_a[1]"),
-                 "non-negative");
+  expectContains(errorWith("/textures/checker/color_a", {0, -0.5, 0}, "textures.checker.color_a[1]"), "non-negative");
 }
 
 TEST(SceneParser, FileTextureMissing) {
-  std::string message = errorWith("/textures/photo", {{"type", "file"}, {"path", "nope/missing.png"}},
-                                  "textures.photo.path");
+  std::string message =
+      errorWith("/textures/photo", {{"type", "file"}, {"path", "nope/missing.png"}}, "textures.photo.path");
   expectContains(message, "not found");
   expectContains(message, "missing.png");
 }
@@ -643,25 +635,21 @@ TEST(SceneParser, FileTextureUnreadable) {
 }
 
 TEST(SceneParser, FileTextureOtherChecks) {
-  expectContains(errorWith("/textures/photo", {{"type", "file"}, {"path", ""}}, "textures.photo.path"),
-                 "non-empty");
-  expectContains(errorWith("/textures/photo", {{"type", "file"}, {"path", "a.png"}, {"size", {4}}},
-                           "textures.photo.size"),
-                 "unknown key for a file texture");
+  expectContains(errorWith("/textures/photo", {{"type", "file"}, {"path", ""}}, "textures.photo.path"), "non-empty");
+  expectContains(
+      errorWith("/textures/photo", {{"type", "file"}, {"path", "a.png"}, {"size", {4}}}, "textures.photo.size"),
+      "unknown key for a file texture");
   ScenePaths paths;
   paths.write("ok.png", "x");
   json scene = minimalScene();
-  scene["textures"]["photo"] = {{"type", "file"}, {"path", (paths.dir() / "ok.png").string()},
-                                {"dimension", 3}};
+  scene["textures"]["photo"] = {{"type", "file"}, {"path", (paths.dir() / "ok.png").string()}, {"dimension", 3}};
   expectContains(expectSceneError(scene, "textures.photo.dimension"), "from 1 to 2");
 }
 
 TEST(SceneParser, PatternMustFitDimension) {
-  expectContains(errorWith("/textures/checker", {{"pattern", "grid"}, {"size", {8, 8, 8}}},
-                           "textures.checker.pattern"),
+  expectContains(errorWith("/textures/checker", {{"pattern", "grid"}, {"size", {8, 8, 8}}}, "textures.checker.pattern"),
                  "grid pattern needs a 2D texture, but this texture is 3D");
-  expectContains(errorWith("/textures/checker", {{"pattern", "zone_plate"}, {"size", {8}}},
-                           "textures.checker.pattern"),
+  expectContains(errorWith("/textures/checker", {{"pattern", "zone_plate"}, {"size", {8}}}, "textures.checker.pattern"),
                  "needs a 2D texture");
   json ramp = json::parse(R"({"pattern": "ramp", "size": [8, 8],
       "stops": [{"position": 0, "color": [0,0,0]}, {"position": 1, "color": [1,1,1]}]})");
@@ -683,19 +671,18 @@ TEST(SceneParser, PatternMustFitDimension) {
 TEST(SceneParser, RampStops) {
   auto rampWith = [](const char* stops) {
     json scene = minimalScene();
-    scene["textures"]["ramp"] = json::parse(std::string(R"({"pattern": "ramp", "size": [8], "stops": )") +
-                                            stops + "}");
+    scene["textures"]["ramp"] = json::parse(std::string(R"({"pattern": "ramp", "size": [8], "stops": )") + stops + "}");
     return scene;
   };
   expectContains(expectSceneError(rampWith(R"([{"position": 0, "color": [0,0,0]}])"), "textures.ramp.stops"),
                  "2 to 256");
   expectContains(expectSceneError(rampWith(R"([{"position": 0, "color": [0,0,0]},
                                           {"position": 1.5, "color": [1,1,1]}])"),
-                             "textures.ramp.stops[1].position"),
+                                  "textures.ramp.stops[1].position"),
                  "from 0 to 1");
   expectContains(expectSceneError(rampWith(R"([{"position": 0.6, "color": [0,0,0]},
                                           {"position": 0.4, "color": [1,1,1]}])"),
-                             "textures.ramp.stops[1]"),
+                                  "textures.ramp.stops[1]"),
                  "must not decrease");
   expectContains(errorWith("/textures/checker/stops", json::array(), "textures.checker.stops"),
                  "only the ramp pattern");
@@ -703,8 +690,7 @@ TEST(SceneParser, RampStops) {
 
 TEST(SceneParser, TooManyTextures) {
   json scene = minimalScene();
-  for (size_t i = 0; i < kMaxTextures; ++i)
-    scene["textures"]["t" + std::to_string(i)] = {{"size", {4}}};
+  for (size_t i = 0; i < kMaxTextures; ++i) scene["textures"]["t" + std::to_string(i)] = {{"size", {4}}};
   expectContains(expectSceneError(scene, "textures"), "scene has 65 textures; the limit is 64");
 }
 
@@ -744,8 +730,7 @@ TEST(SceneParser, UndefinedTexture) {
 TEST(SceneParser, Filters) {
   expectContains(errorWith("/filters/0", "hw-bicubic", "filters[0]"), "hw-trilinear");
   expectContains(errorWith("/filters/0", "hw-aniso-32", "filters[0]"), "unknown filter mode");
-  expectContains(errorWith("/filters", {"hw-nearest", "hw-bilinear", "hw-nearest"}, "filters[2]"),
-                 "listed twice");
+  expectContains(errorWith("/filters", {"hw-nearest", "hw-bilinear", "hw-nearest"}, "filters[2]"), "listed twice");
   expectContains(errorWith("/filters", "hw-nearest", "filters"), "array");
 }
 

@@ -137,7 +137,8 @@ TEST_F(SceneSchemaTest, AnUnknownKeyAtAnyObjectFailsBoth) {
   ASSERT_EQ(verdicts[files[0].string()], "ok");
   EXPECT_NO_THROW(loadSceneFile(files[0]));
   for (size_t i = 1; i < files.size(); ++i) {
-    EXPECT_NE(verdicts[files[i].string()].find("bogus_key"), std::string::npos) << files[i] << ": " << verdicts[files[i].string()];
+    EXPECT_NE(verdicts[files[i].string()].find("bogus_key"), std::string::npos)
+        << files[i] << ": " << verdicts[files[i].string()];
     try {
       loadSceneFile(files[i]);
       ADD_FAILURE() << files[i] << ": the parser accepted an unknown key";

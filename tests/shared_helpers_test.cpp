@@ -30,7 +30,8 @@ std::vector<std::string> filesContaining(const std::string& marker, const std::v
       if (!entry.is_regular_file()) continue;
       std::ifstream in(entry.path(), std::ios::binary);
       std::string text((std::istreambuf_iterator<char>(in)), {});
-      if (text.find(marker) != std::string::npos) found.push_back(entry.path().lexically_relative(root).generic_string());
+      if (text.find(marker) != std::string::npos)
+        found.push_back(entry.path().lexically_relative(root).generic_string());
     }
   return found;
 }

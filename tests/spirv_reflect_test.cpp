@@ -28,7 +28,9 @@ class SpirvReflectTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { shaders_ = std::make_unique<ShaderLibrary>(defaultShaderDir()); }
   static void TearDownTestSuite() { shaders_.reset(); }
-  static PipelineLayoutDesc reflect(const std::string& shader) { return reflectLayout(shaders_->get(shader).spirv, shader); }
+  static PipelineLayoutDesc reflect(const std::string& shader) {
+    return reflectLayout(shaders_->get(shader).spirv, shader);
+  }
   static inline std::unique_ptr<ShaderLibrary> shaders_;
 };
 

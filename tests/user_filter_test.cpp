@@ -32,8 +32,10 @@ std::string sceneWith(const std::string& decl, const std::string& filters = R"([
   "camera": {"position": [0, 1, 0], "target": [0, 0, -6], "fov_y": 60, "near": 0.05, "far": 200},
   "textures": {"t": {"pattern": "checkerboard", "size": [64, 64], "cells": 8, "color_space": "srgb"}},
   "objects": [{"shape": "plane", "texture": "t", "transform": {"scale": [50, 1, 50]}, "uv_scale": [25, 25]}],
-  "filter_modes": {"mine": )" + decl + R"(},
-  "filters": )" + filters + "}";
+  "filter_modes": {"mine": )" +
+         decl + R"(},
+  "filters": )" +
+         filters + "}";
 }
 
 const char* kTrilinearFilter = R"(#version 460
@@ -111,7 +113,8 @@ TEST(UserFilterScene, BadDeclarationsNameTheField) {
     EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
   }
   // Names: not a built-in, not a reserved family prefix, a file-name-safe word.
-  for (const char* name : {"trilinear", "aniso-4", "hw-mine", "hwtap-mine", "oiio-mine", "Mine", "my_filter", "default", "9x"}) {
+  for (const char* name :
+       {"trilinear", "aniso-4", "hw-mine", "hwtap-mine", "oiio-mine", "Mine", "my_filter", "default", "9x"}) {
     std::string text = sceneWith(R"({"shader": "mine.frag"})", R"(["hw-trilinear"])");
     text.replace(text.find("\"mine\":"), 6, std::string("\"") + name + "\"");
     std::string error = parseError(dir, text);

@@ -17,9 +17,9 @@
 #include <glm/glm.hpp>
 
 #include "child_process.h"
-#include "test_util.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
+#include "test_util.h"
 #include "view/compositor.h"
 #include "view/orbit_camera.h"
 #include "view_types.h"
@@ -152,8 +152,7 @@ size_t countPixels(const fs::path& xwd, const std::function<bool(int, int, int)>
     const uint8_t* p = &data[size_t(i) * 4];
     return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3];
   };
-  uint32_t header = field(0), width = field(4), height = field(5), bpp = field(11), bpl = field(12),
-           colors = field(19);
+  uint32_t header = field(0), width = field(4), height = field(5), bpp = field(11), bpl = field(12), colors = field(19);
   if (bpp != 32) return 0;
   size_t offset = header + size_t(colors) * 12;
   size_t count = 0;
@@ -216,10 +215,10 @@ class ViewerTest : public ::testing::Test {
       if (::access(c, X_OK) == 0) xvfb = c;
     ASSERT_FALSE(xvfb.empty()) << "Xvfb is not installed; tools/deps.sh installs it (package xvfb)";
     fs::create_directories(dir_ / "fb");
-    xvfb_ = std::make_unique<ChildProcess>(
-        std::vector<std::string>{xvfb, "-displayfd", "3", "-screen", "0", "800x600x24", "-nolisten", "tcp", "-fbdir",
-                                 (dir_ / "fb").string()},
-        std::vector<std::string>{}, 3);
+    xvfb_ =
+        std::make_unique<ChildProcess>(std::vector<std::string>{xvfb, "-displayfd", "3", "-screen", "0", "800x600x24",
+                                                                "-nolisten", "tcp", "-fbdir", (dir_ / "fb").string()},
+                                       std::vector<std::string>{}, 3);
     auto number = xvfb_->readExtraLine(20s);
     ASSERT_TRUE(number && !number->empty()) << "Xvfb did not start: " << xvfb_->output();
     display_ = ":" + *number;
@@ -274,8 +273,7 @@ TEST_F(ViewerTest, KeysSwitchTwinSplitAndDifferenceAndScreenshotsShowThem) {
   std::string output;
   fs::path shots = dir_ / "shots";
   // trilinear, hw-trilinear (T), split (S), difference (D); a screenshot (C) of each.
-  ASSERT_EQ(runView("--frames 12 --screenshot-dir " + shots.string() + " --keys c,t,c,s,c,d,c,p,+,-,r,h", &output),
-            0)
+  ASSERT_EQ(runView("--frames 12 --screenshot-dir " + shots.string() + " --keys c,t,c,s,c,d,c,p,+,-,r,h", &output), 0)
       << output;
   EXPECT_EQ(output.find("validation:"), std::string::npos) << output;
   EXPECT_NE(output.find("Keys:"), std::string::npos) << "H prints the keys";

@@ -29,8 +29,8 @@ int run(const BenchBuildArgs& args, const GlobalOptions& global) {
   writeTextAtomically(dir / "bench_build.md", markdown);
   writeTextAtomically(dir / "bench_build.json",
                       benchBuildJson(rows, context.device().name(), args.options.runs).dump(2) + "\n");
-  std::cerr << "bench-build: wrote " << (dir / "bench_build.md").string() << " and " << (dir / "bench_build.json").string()
-            << "\n";
+  std::cerr << "bench-build: wrote " << (dir / "bench_build.md").string() << " and "
+            << (dir / "bench_build.json").string() << "\n";
   return kExitOk;
 }
 
@@ -38,9 +38,10 @@ int run(const BenchBuildArgs& args, const GlobalOptions& global) {
 
 std::function<int()> addBenchBuildCommand(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<BenchBuildArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "bench-build", "Time the compute mip chain against the vkCmdBlitImage chain, the CPU reference and the copy "
-                     "floor (and the summed-area table against its floor), RGBA8 (UNORM and sRGB) and RGBA16F");
+  CLI::App* cmd =
+      app.add_subcommand("bench-build",
+                         "Time the compute mip chain against the vkCmdBlitImage chain, the CPU reference and the copy "
+                         "floor (and the summed-area table against its floor), RGBA8 (UNORM and sRGB) and RGBA16F");
   cmd->add_option("--sizes", args->options.sizes, "Square texture sizes")
       ->delimiter(',')
       ->check(CLI::Range(1u, 16384u))

@@ -36,8 +36,8 @@ struct BenchArgs {
   int runs = 5;
   bool no_peer = false;
   int peer_threads = 2;
-  uint32_t reference_samples = 0;  // 0: the scene's
-  float reference_density = 0;     // 0: the scene's
+  uint32_t reference_samples = 0;   // 0: the scene's
+  float reference_density = 0;      // 0: the scene's
   uint32_t reference_max_axis = 0;  // 0: the scene's
   bool images = false;
   double error_budget = kDefaultErrorBudget;
@@ -80,8 +80,8 @@ std::string row(const Columns& w, const SceneBench& s, const ModeResult& r) {
   char line[1024];
   std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10.3f %10.3f %9.5f %7.2f %8.4f %7llu  %s", w.scene,
                 s.scene.c_str(), w.mode, r.name.c_str(), modeFamilyName(r.family), r.time_ms(), r.wall_ms,
-                r.metrics.rmse, r.metrics.psnr, r.metrics.max_abs, static_cast<unsigned long long>(r.metrics.non_finite),
-                r.pass ? "pass" : "FAIL");
+                r.metrics.rmse, r.metrics.psnr, r.metrics.max_abs,
+                static_cast<unsigned long long>(r.metrics.non_finite), r.pass ? "pass" : "FAIL");
   return line;
 }
 
@@ -133,8 +133,8 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
     };
     SceneBench s = benchScene(context.device(), context.shaders(), scene, options);
     for (const auto& r : s.modes) std::cout << row(columns, s, r) << "\n";
-    std::printf("%-*s reference: K >= %u (mean %.0f, max %.0f), K vs 4K RMSE %.6f, best RMSE %.5f: %s\n",
-                columns.scene, s.scene.c_str(), s.reference.min_axis * s.reference.min_axis, s.reference.mean_samples,
+    std::printf("%-*s reference: K >= %u (mean %.0f, max %.0f), K vs 4K RMSE %.6f, best RMSE %.5f: %s\n", columns.scene,
+                s.scene.c_str(), s.reference.min_axis * s.reference.min_axis, s.reference.mean_samples,
                 s.reference.max_samples, s.reference.k_vs_4k.rmse, s.best_rmse,
                 s.converged ? "converged" : "NOT converged");
     std::fflush(stdout);
@@ -173,8 +173,8 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   writeTextAtomically(dir / "report.json", benchJson(results, info).dump(2) + "\n");
   writeTextAtomically(dir / "report.md", benchMarkdown(results, info));
   writeTextAtomically(dir / "report.html", benchHtml(results, info));
-  std::cout << "wrote " << (dir / "report.html").string() << " (open it in a browser), "
-            << (dir / "report.md").string() << ", " << (dir / "report.json").string();
+  std::cout << "wrote " << (dir / "report.html").string() << " (open it in a browser), " << (dir / "report.md").string()
+            << ", " << (dir / "report.json").string();
   if (plot_skipped.empty()) std::cout << ", " << (dir / "error_vs_time.png").string();
   if (maps_skipped.empty()) std::cout << ", " << (dir / "pictures").string() << "/";
   std::cout << "\n";

@@ -172,7 +172,8 @@ std::function<int()> addCheckCommand(CLI::App& app, const GlobalOptions& global)
       "check",
       "Render each scene with each of its modes and compare with the golden PNGs DIR/<scene>/<mode>.png, within "
       "DIR/<scene>/tolerance.json (max_channel_difference in 8-bit steps, default 5; max_fraction_beyond, default "
-      "0.001). On a failure OUTPUT/<scene>-<mode>-side-by-side.png shows expected | actual | difference (pixels beyond the "
+      "0.001). On a failure OUTPUT/<scene>-<mode>-side-by-side.png shows expected | actual | difference (pixels beyond "
+      "the "
       "tolerance boxed), the expected and actual images are written beside it, and OUTPUT/index.html lists every "
       "failure in the folder; exit 1");
   cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
@@ -180,7 +181,8 @@ std::function<int()> addCheckCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_flag("--update", args->update,
                 "Approve: write the current images as the goldens (and a default tolerance.json where none is), "
                 "remove goldens of modes a scene no longer lists");
-  cmd->add_option("-o,--output", args->output_dir, "Folder for the failures' pictures and index.html")->capture_default_str();
+  cmd->add_option("-o,--output", args->output_dir, "Folder for the failures' pictures and index.html")
+      ->capture_default_str();
   cmd->add_option("--size", args->size,
                   "Render at WxH (default: the size of the scene's goldens; with --update and no goldens yet, the "
                   "scene's own)");

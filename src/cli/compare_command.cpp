@@ -86,7 +86,8 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
       OIIO::ImageBuf diff = linearDifferencePicture(images.custom.rgba, images.hardware.rgba, int(images.custom.width),
                                                     int(images.custom.height), "max |custom - hw| of RGB, linear");
       writePngRgba8(base.string() + "-vs-hw-diff.png", uint32_t(diff.spec().width), uint32_t(diff.spec().height),
-                    rgba8Bytes(diff), {scene.name, images.result.custom + " - " + images.result.hardware, run_info.device});
+                    rgba8Bytes(diff),
+                    {scene.name, images.result.custom + " - " + images.result.hardware, run_info.device});
     });
     for (const auto& r : results) {
       std::cout << row(columns, scene.name, r) << "\n";
@@ -95,19 +96,20 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
         std::cerr << "texfilter: " << scene.name << ": " << r.custom << " vs " << r.hardware
                   << " is outside its tolerance (" << r.criterion << ")\n";
       }
-      report_results.push_back({{"scene", scene.name},
-                        {"custom", r.custom},
-                        {"hardware", r.hardware},
-                        {"max_abs", r.metrics.max_abs},
-                        {"rmse", r.metrics.rmse},
-                        // null when the images are identical (PSNR infinite): JSON has no infinity.
-                        {"psnr", std::isfinite(r.metrics.psnr) ? nlohmann::ordered_json(r.metrics.psnr) : nullptr},
-                        {"pixels_outside", r.outside},
-                        {"fraction_outside", r.outside_fraction},
-                        {"non_finite_pixels", r.metrics.non_finite},
-                        {"criterion", r.criterion},
-                        {"fuzzy", r.fuzzy},
-                        {"pass", r.pass}});
+      report_results.push_back(
+          {{"scene", scene.name},
+           {"custom", r.custom},
+           {"hardware", r.hardware},
+           {"max_abs", r.metrics.max_abs},
+           {"rmse", r.metrics.rmse},
+           // null when the images are identical (PSNR infinite): JSON has no infinity.
+           {"psnr", std::isfinite(r.metrics.psnr) ? nlohmann::ordered_json(r.metrics.psnr) : nullptr},
+           {"pixels_outside", r.outside},
+           {"fraction_outside", r.outside_fraction},
+           {"non_finite_pixels", r.metrics.non_finite},
+           {"criterion", r.criterion},
+           {"fuzzy", r.fuzzy},
+           {"pass", r.pass}});
     }
   }
   std::cout << "images and differences (viridis over 0 to a scale chosen from each pair, drawn under it): "
@@ -131,7 +133,8 @@ std::function<int()> addCompareCommand(CLI::App& app, const GlobalOptions& globa
       "trilinear against the conformance-style bound (zero pixels outside), aniso-N against hw-aniso-N with a fuzzy "
       "PSNR >= 25 dB bound. Exit 1 when a pair fails");
   cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
-  cmd->add_option("-o,--output", args->output_dir, "Folder for the images and difference images")->capture_default_str();
+  cmd->add_option("-o,--output", args->output_dir, "Folder for the images and difference images")
+      ->capture_default_str();
   cmd->add_option("--json", args->json, "Also write every number as JSON to this file");
   addOverrideOptions(*cmd, args->overrides);
   return [args, &global]() { return run(*args, global); };

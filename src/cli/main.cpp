@@ -8,16 +8,16 @@
 #include <optional>
 
 #include "cli/bench_build_command.h"
+#include "cli/bench_command.h"
 #include "cli/check_command.h"
 #include "cli/command_suggestion.h"
-#include "cli/bench_command.h"
 #include "cli/compare_command.h"
 #include "cli/global_options.h"
 #include "cli/mips_command.h"
 #include "cli/render_command.h"
-#include "cli/view_command.h"
 #include "cli/sat_command.h"
 #include "cli/schema_command.h"
+#include "cli/view_command.h"
 #include "cli/watch_command.h"
 #include "core/errors.h"
 #include "core/output_error.h"
@@ -53,9 +53,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "texfilter " TEXFILTER_VERSION);
   app.require_subcommand(1);
   app.fallthrough();  // global options may also follow the command
-  app.footer("Exit codes: 0 success, 1 a comparison fell outside its tolerance, 2 bad input or usage, "
-             "3 Vulkan or device failure, 4 an output file could not be written (full disk; the previous file is "
-             "kept).");
+  app.footer(
+      "Exit codes: 0 success, 1 a comparison fell outside its tolerance, 2 bad input or usage, "
+      "3 Vulkan or device failure, 4 an output file could not be written (full disk; the previous file is "
+      "kept).");
   GlobalOptions global;
   addGlobalOptions(app, global);
   std::function<int()> selected;
@@ -75,7 +76,8 @@ int main(int argc, char** argv) {
   // Usage before parsing: no command, `help [COMMAND]`, and a mistyped command get the usage or the
   // nearest command rather than CLI11's "A subcommand is required".
   std::vector<std::string> commands;
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(sub->get_name());
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    commands.push_back(sub->get_name());
   std::string command_list;
   for (const auto& name : commands) command_list += (command_list.empty() ? "" : ", ") + name;
   std::optional<std::string> word = firstCommandWord(argc, argv, {"--device", "--shader-dir"});
@@ -100,8 +102,8 @@ int main(int argc, char** argv) {
   if (word && std::find(commands.begin(), commands.end(), *word) == commands.end()) {
     auto nearest = nearestCommand(*word, commands);
     std::cerr << "texfilter: '" << *word << "' is not a command"
-              << (nearest ? "; did you mean '" + *nearest + "'?" : std::string())
-              << " (commands: " << command_list << "; texfilter help COMMAND shows its options)\n";
+              << (nearest ? "; did you mean '" + *nearest + "'?" : std::string()) << " (commands: " << command_list
+              << "; texfilter help COMMAND shows its options)\n";
     return kExitBadInput;
   }
   try {

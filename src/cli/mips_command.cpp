@@ -35,8 +35,8 @@ std::string describeBytes(uint64_t bytes) {
 int run(const MipsArgs& args, const GlobalOptions& global) {
   const std::filesystem::path output(args.output);
   if (!isMipChainFileType(output))
-    throw InputError(args.output + ": -o: a mip chain is written as .tif or .exr, not '" +
-                     output.extension().string() + "'");
+    throw InputError(args.output + ": -o: a mip chain is written as .tif or .exr, not '" + output.extension().string() +
+                     "'");
   checkOutputFileFolder(output, "-o");
   CommandContext context(global);
 
@@ -65,9 +65,9 @@ int run(const MipsArgs& args, const GlobalOptions& global) {
   std::cout << args.output << ": " << texture.levels << " levels, " << texture.extent.width << "x"
             << texture.extent.height << " down to 1x1, " << texelFormatName(format) << (srgb ? " sRGB" : " linear")
             << "\n";
-  std::cout << "chain memory: " << describeBytes(memory.chain_bytes) << ", level 0 " << describeBytes(memory.level0_bytes)
-            << ", overhead " << std::fixed << std::setprecision(1) << 100.0 * memory.overhead()
-            << "% over level 0\n";
+  std::cout << "chain memory: " << describeBytes(memory.chain_bytes) << ", level 0 "
+            << describeBytes(memory.level0_bytes) << ", overhead " << std::fixed << std::setprecision(1)
+            << 100.0 * memory.overhead() << "% over level 0\n";
   return kExitOk;
 }
 
@@ -75,9 +75,10 @@ int run(const MipsArgs& args, const GlobalOptions& global) {
 
 std::function<int()> addMipsCommand(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<MipsArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "mips", "Build an image's mip chain on the device (compute shaders) and write every level into one "
-              "multi-level TIFF or EXR; prints the chain's memory and its overhead over level 0");
+  CLI::App* cmd =
+      app.add_subcommand("mips",
+                         "Build an image's mip chain on the device (compute shaders) and write every level into one "
+                         "multi-level TIFF or EXR; prints the chain's memory and its overhead over level 0");
   cmd->add_option("image", args->image, "Input image (PNG, JPEG, TIFF, EXR, ...; only level 0 is read)")->required();
   cmd->add_option("-o,--output", args->output, "Output file: .tif (texels as stored) or .exr (linear values)")
       ->required();

@@ -99,8 +99,8 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
         std::cout << base.string() << ".exr\n";
       }
       if (global.verbose)
-        std::cerr << scene.name << ": " << mode.name << " drawn in " << image.gpu_ms << " ms (GPU), "
-                  << image.wall_ms << " ms (submit to fence)\n";
+        std::cerr << scene.name << ": " << mode.name << " drawn in " << image.gpu_ms << " ms (GPU), " << image.wall_ms
+                  << " ms (submit to fence)\n";
     }
   }
   if (!sheet_path.empty()) {
@@ -116,7 +116,8 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
 
 std::function<int()> addRenderCommand(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "Render scenes with each of their filter modes into DIR/<scene>-<filter>.png");
+  CLI::App* cmd =
+      app.add_subcommand("render", "Render scenes with each of their filter modes into DIR/<scene>-<filter>.png");
   cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
   cmd->add_option("-o,--output", args->output_dir, "Output folder (created if missing)")->capture_default_str();
   addOverrideOptions(*cmd, args->overrides);

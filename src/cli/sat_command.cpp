@@ -170,13 +170,15 @@ std::function<int()> addSatCommands(CLI::App& app, const GlobalOptions& global) 
   cmd->footer(
       "The EXR holds 32-bit floats: a u32/u64 table (exact on the device) is rounded to 24 significant bits "
       "there, and an f64 table likewise; the file is for looking at, filters read the table itself. Metadata: "
-      "texfilter:sat_encoding, texfilter:sat_units, texfilter:sat_offset, texfilter:sat_range (value = stored / range).");
+      "texfilter:sat_encoding, texfilter:sat_units, texfilter:sat_offset, texfilter:sat_range (value = stored / "
+      "range).");
 
   auto accuracy = std::make_shared<AccuracyArgs>();
-  CLI::App* acc = app.add_subcommand(
-      "sat-accuracy", "Measure the summed-area table encodings on the numerical-stability cases against an exact "
-                      "CPU reference and print the error tables (and build times); exit 1 if an integer table "
-                      "is not exact");
+  CLI::App* acc =
+      app.add_subcommand("sat-accuracy",
+                         "Measure the summed-area table encodings on the numerical-stability cases against an exact "
+                         "CPU reference and print the error tables (and build times); exit 1 if an integer table "
+                         "is not exact");
   acc->add_option("--case", accuracy->cases, "Only these cases (default: all)")->allow_extra_args(false);
   acc->add_option("--boxes", accuracy->boxes, "Random boxes per class")->capture_default_str();
   acc->add_option("--time", accuracy->time, "Builds timed per table (0: no timing)")->capture_default_str();

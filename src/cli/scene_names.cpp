@@ -10,14 +10,14 @@ namespace tf {
 void checkSceneNamesForOutput(const std::vector<SceneDesc>& scenes) {
   std::map<std::string, const SceneDesc*> seen;
   for (const SceneDesc& scene : scenes) {
-    if (scene.name.empty() || scene.name == "." || scene.name == ".." ||
-        scene.name.find('/') != std::string::npos)
+    if (scene.name.empty() || scene.name == "." || scene.name == ".." || scene.name.find('/') != std::string::npos)
       throw InputError(scene.file.string() + ": the scene's name (the file name without .json) is '" + scene.name +
                        "', which cannot name output files or a golden folder; rename the file");
     auto [it, inserted] = seen.emplace(scene.name, &scene);
     if (!inserted)
-      throw InputError(scene.file.string() + ": has the same name '" + scene.name + "' (the file name without .json) as " +
-                       it->second->file.string() + "; its images would overwrite that scene's (rename one of the files)");
+      throw InputError(scene.file.string() + ": has the same name '" + scene.name +
+                       "' (the file name without .json) as " + it->second->file.string() +
+                       "; its images would overwrite that scene's (rename one of the files)");
   }
 }
 

@@ -14,7 +14,8 @@ uint32_t parseDimension(const std::string& text, const std::string& whole) {
   uint32_t value = 0;
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || ptr != text.data() + text.size() || value == 0 || value > kMaxImageSize)
-    throw InputError("--size: expected WxH with W and H in 1.." + std::to_string(kMaxImageSize) + ", got '" + whole + "'");
+    throw InputError("--size: expected WxH with W and H in 1.." + std::to_string(kMaxImageSize) + ", got '" + whole +
+                     "'");
   return value;
 }
 
@@ -23,7 +24,8 @@ uint32_t parseDimension(const std::string& text, const std::string& whole) {
 void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides) {
   // One value per --filter (comma-separated, the option may repeat), so that in
   // `render --filter hw-bilinear scene.json` the scene is not taken for a filter mode.
-  cmd.add_option("--filter", overrides.filters, "Filter modes to render instead of the scene's list: " + describeFilterModes())
+  cmd.add_option("--filter", overrides.filters,
+                 "Filter modes to render instead of the scene's list: " + describeFilterModes())
       ->delimiter(',')
       ->allow_extra_args(false);
   cmd.add_option("--size", overrides.size, "Image size WxH instead of the scene's image size");

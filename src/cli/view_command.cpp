@@ -6,9 +6,9 @@
 #include "cli/command_context.h"
 #include "cli/number_checks.h"
 #include "cli/scene_overrides.h"
+#include "cli/stop_signal.h"
 #include "core/errors.h"
 #include "scene/scene_parser.h"
-#include "cli/stop_signal.h"
 #include "view/viewer.h"
 
 namespace tf {
@@ -51,8 +51,9 @@ int run(const ViewArgs& args, const GlobalOptions& global) {
 std::function<int()> addViewCommand(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "view", "Show a scene in a window (X11) with keys to switch filter modes and compare them; shaders and the "
-              "scene file are hot-reloaded");
+      "view",
+      "Show a scene in a window (X11) with keys to switch filter modes and compare them; shaders and the "
+      "scene file are hot-reloaded");
   cmd->add_option("scene", args->scene, "Scene file (JSON, see scenes/README.md)")->required();
   addOverrideOptions(*cmd, args->overrides);
   cmd->add_flag("--rebuild-mips", args->rebuild_mips,

@@ -41,8 +41,8 @@ size_t renderAll(ReloadController& controller, const std::string& output_dir) {
   size_t count = 0;
   for (const auto& mode : scene.filters) {
     RenderedImage image = controller.renderer().render(mode);
-    writePngSrgb(std::filesystem::path(output_dir) / (scene.name + "-" + mode.name + ".png"), image.width,
-                 image.height, image.rgba);
+    writePngSrgb(std::filesystem::path(output_dir) / (scene.name + "-" + mode.name + ".png"), image.width, image.height,
+                 image.rgba);
     ++count;
   }
   return count;
@@ -160,8 +160,7 @@ std::function<int()> addWatchCommand(CLI::App& app, const GlobalOptions& global)
   addOverrideOptions(*cmd, args->overrides);
   cmd->add_flag("--rebuild-mips", args->rebuild_mips,
                 "Build mip chains on the device even for texture files that store their own MIP levels");
-  cmd->add_option("--max-reloads", args->max_reloads,
-                  "Exit (0) after N reloads, successful or not (default: no limit)")
+  cmd->add_option("--max-reloads", args->max_reloads, "Exit (0) after N reloads, successful or not (default: no limit)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--timeout", args->timeout_s,
                   "Exit (0) after watching for S seconds (default: until Ctrl-C or SIGTERM)")

@@ -38,8 +38,8 @@ inline uint16_t floatToHalf(float f) {
   const uint32_t abs = bits & 0x7fffffffu;
   if (abs >= 0x7f800000u) return uint16_t(sign | 0x7c00u | (abs > 0x7f800000u ? 0x200u : 0u));  // inf, nan
   if (abs >= 0x477ff000u) return uint16_t(sign | 0x7c00u);  // rounds past 65504: inf
-  if (abs < 0x38800000u) {  // below the smallest normal half: subnormal or zero
-    if (abs < 0x33000000u) return sign;  // below half the smallest subnormal (ties to even: 0)
+  if (abs < 0x38800000u) {                                  // below the smallest normal half: subnormal or zero
+    if (abs < 0x33000000u) return sign;                     // below half the smallest subnormal (ties to even: 0)
     const uint32_t exponent = abs >> 23;
     const uint32_t mantissa = (abs & 0x7fffffu) | 0x800000u;
     const uint32_t shift = 126 - exponent;  // 14..24

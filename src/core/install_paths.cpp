@@ -35,11 +35,16 @@ DataPaths readMarker(const fs::path& marker) {
     auto eq = line.find('=');
     if (eq == std::string::npos) throw InputError(marker.string() + ": expected key=value, got '" + line + "'");
     std::string key = line.substr(0, eq), value = line.substr(eq + 1);
-    if (key == "shaders") paths.shaders = value;
-    else if (key == "spirv") paths.spirv = value;
-    else if (key == "tools") paths.tools = value;
-    else if (key == "decoder") paths.decoder = value;
-    else throw InputError(marker.string() + ": unknown key '" + key + "'");
+    if (key == "shaders")
+      paths.shaders = value;
+    else if (key == "spirv")
+      paths.spirv = value;
+    else if (key == "tools")
+      paths.tools = value;
+    else if (key == "decoder")
+      paths.decoder = value;
+    else
+      throw InputError(marker.string() + ": unknown key '" + key + "'");
   }
   if (paths.shaders.empty() || paths.tools.empty())
     throw InputError(marker.string() + ": shaders= and tools= are required");

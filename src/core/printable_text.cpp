@@ -19,13 +19,13 @@ size_t utf8SequenceLength(std::string_view s) {
   if (lead >= 0xC2 && lead <= 0xDF) return continuation(1) ? 2 : 0;
   if (lead >= 0xE0 && lead <= 0xEF) {
     if (!continuation(1) || !continuation(2)) return 0;
-    if (lead == 0xE0 && b(1) < 0xA0) return 0;  // overlong
+    if (lead == 0xE0 && b(1) < 0xA0) return 0;   // overlong
     if (lead == 0xED && b(1) >= 0xA0) return 0;  // surrogate
     return 3;
   }
   if (lead >= 0xF0 && lead <= 0xF4) {
     if (!continuation(1) || !continuation(2) || !continuation(3)) return 0;
-    if (lead == 0xF0 && b(1) < 0x90) return 0;  // overlong
+    if (lead == 0xF0 && b(1) < 0x90) return 0;   // overlong
     if (lead == 0xF4 && b(1) >= 0x90) return 0;  // above U+10FFFF
     return 4;
   }

@@ -26,7 +26,6 @@
 #include "vk/shader_library.h"
 #include "vk/vk_check.h"
 
-
 namespace tf {
 
 namespace {
@@ -64,7 +63,8 @@ struct Variant {
 double processCpuSeconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) + 1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 class Timer {
@@ -188,10 +188,10 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, SatPipeli
                        VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT,
                        VK_ACCESS_2_TRANSFER_WRITE_BIT, 0, row.levels});
     recordCopyChainToImage(cmd, chain, layout, compute_image, 0, row.levels);
-    imageBarrier(cmd, {compute_image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                       VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, row.levels});
+    imageBarrier(
+        cmd, {compute_image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, row.levels});
   };
   MipChainJob job;  // the views of the run being recorded (the previous run has finished)
   Variant compute{chain_ready, [&](VkCommandBuffer cmd, const std::function<void()>& mark) {
@@ -214,7 +214,8 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, SatPipeli
                                               VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   const bool can_blit = device.formatSupports(vk_format, blit_features);
   if (can_blit) {
-    blit_image = plainImage(device, vk_format, size, row.levels, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    blit_image =
+        plainImage(device, vk_format, size, row.levels, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
     blit.part_first = false;
     blit.record = [&](VkCommandBuffer cmd, const std::function<void()>& mark) {
       imageBarrier(cmd, {blit_image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -222,9 +223,10 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, SatPipeli
                          VK_ACCESS_2_TRANSFER_WRITE_BIT, 0, 1});
       copyLevel0(cmd, texels, blit_image);
       mark();
-      imageBarrier(cmd, {blit_image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                         VK_ACCESS_2_TRANSFER_READ_BIT, 0, 1});
+      imageBarrier(cmd,
+                   {blit_image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                    VK_ACCESS_2_TRANSFER_READ_BIT, 0, 1});
       recordBlitMipChain(cmd, blit_image);
     };
     variants.push_back(&blit);
@@ -242,9 +244,10 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, SatPipeli
         imageBarrier(cmd, {source.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                            VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
         copyLevel0(cmd, texels, source);
-        imageBarrier(cmd, {source.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        imageBarrier(
+            cmd, {source.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
       });
       SatTable table = createSatTable(device, size, size, sat_source, sat_encoding);
       SatTable floor_table = createSatTable(device, size, size, sat_source, sat_encoding);
@@ -322,8 +325,9 @@ std::vector<BenchBuildRow> runBuildBenchmark(const Device& device, ShaderLibrary
   }
   std::vector<BenchBuildRow> rows;
   for (uint32_t size : options.sizes)
-    for (auto [format, cs] : {std::pair{TexelFormat::Rgba8, ColorSpace::Linear}, std::pair{TexelFormat::Rgba8, ColorSpace::Srgb},
-                              std::pair{TexelFormat::Rgba16F, ColorSpace::Linear}})
+    for (auto [format, cs] :
+         {std::pair{TexelFormat::Rgba8, ColorSpace::Linear}, std::pair{TexelFormat::Rgba8, ColorSpace::Srgb},
+          std::pair{TexelFormat::Rgba16F, ColorSpace::Linear}})
       rows.push_back(benchOne(device, builder, sat_pipelines ? &*sat_pipelines : nullptr, sat_error, size, format, cs,
                               options.runs, progress));
   return rows;

@@ -44,10 +44,10 @@ struct BenchBuildRow {
   uint64_t bytes_read = 0;     // by the chain's dispatches (and the copy floor's): levels 0..n-2
   uint64_t bytes_written = 0;  // levels 1..n-1
   // From level 0 in a buffer (where an upload leaves it) to every level in the image:
-  BenchTiming compute;     // part: the dispatches; then every level copied into the image
-  BenchTiming copy_floor;  // part: the floor's dispatches (same bytes, no filtering); then the copy
+  BenchTiming compute;              // part: the dispatches; then every level copied into the image
+  BenchTiming copy_floor;           // part: the floor's dispatches (same bytes, no filtering); then the copy
   std::optional<BenchTiming> blit;  // level 0 copied into the image, then part: the blit chain
-  double cpu_ms = 0;  // fp64 reference (texture/mip_reference), one thread, wall clock
+  double cpu_ms = 0;                // fp64 reference (texture/mip_reference), one thread, wall clock
   // Summed-area table of the same level 0 and its copy floor (part = gpu).
   std::optional<BenchTiming> sat;
   std::optional<BenchTiming> sat_floor;

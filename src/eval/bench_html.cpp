@@ -40,13 +40,14 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
   html << "<h2 id=\"" << htmlEscape(urlPath(s.scene)) << "\">" << htmlEscape(s.scene) << "</h2>\n";
   html << "<p class=\"meta\"><code>" << htmlEscape(s.file) << "</code>, " << s.width << "x" << s.height << ", "
        << s.reference.covered_pixels << " covered pixels; reference K vs 4K RMSE "
-       << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (" << (s.converged ? "converged" : "NOT converged") << "). "
-       << htmlEscape(s.description) << "</p>\n";
+       << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (" << (s.converged ? "converged" : "NOT converged")
+       << "). " << htmlEscape(s.description) << "</p>\n";
   html << "<table><tr><th>mode</th><th>kind</th><th>time ms</th><th>wall ms</th><th>RMSE</th><th>PSNR dB</th>"
           "<th>max error</th><th>NaN/Inf</th><th>max RMSE</th><th>result</th></tr>\n";
   for (const auto& r : s.modes)
-    html << "<tr>" << cell(r.name) << cell(modeFamilyName(r.family)) << cell(formatNumber("%.3f", r.time_ms())) << cell(formatNumber("%.3f", r.wall_ms))
-         << cell(formatNumber("%.5f", r.metrics.rmse)) << cell(formatNumber("%.2f", r.metrics.psnr)) << cell(formatNumber("%.4f", r.metrics.max_abs))
+    html << "<tr>" << cell(r.name) << cell(modeFamilyName(r.family)) << cell(formatNumber("%.3f", r.time_ms()))
+         << cell(formatNumber("%.3f", r.wall_ms)) << cell(formatNumber("%.5f", r.metrics.rmse))
+         << cell(formatNumber("%.2f", r.metrics.psnr)) << cell(formatNumber("%.4f", r.metrics.max_abs))
          << cell(std::to_string(r.metrics.non_finite)) << cell(r.bound ? formatNumber("%.4g", *r.bound) : "-")
          << cell(r.pass ? "pass" : "FAIL", !r.pass) << "</tr>\n";
   html << "</table>\n";
@@ -61,8 +62,10 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
     scale = formatNumber("%.3g", p.layout["error_map"]["vmax"].get<double>());
   figure(html, p.error_map, s.scene + ": error per mode",
          "Each mode's per-pixel error against the ground truth in linear light (RMS over R, G, B), one colour "
-         "scale for all panels (viridis, 0 to " + scale + ", the 99.5th percentile; brighter is clipped); grey: "
-         "no object, magenta: NaN/Inf.");
+         "scale for all panels (viridis, 0 to " +
+             scale +
+             ", the 99.5th percentile; brighter is clipped); grey: "
+             "no object, magenta: NaN/Inf.");
   std::string window;
   if (p.layout.contains("crops") && p.layout["crops"].contains("window")) {
     const auto& w = p.layout["crops"]["window"];
@@ -70,8 +73,9 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
              std::to_string(w[0].get<int>()) + ", " + std::to_string(w[1].get<int>()) + ")";
   }
   figure(html, p.crops, s.scene + ": crops",
-         "The " + window + " where the modes' errors differ most (boxed on the thumbnail), truth and each mode "
-         "enlarged with nearest neighbour: blur and aliasing show here.");
+         "The " + window +
+             " where the modes' errors differ most (boxed on the thumbnail), truth and each mode "
+             "enlarged with nearest neighbour: blur and aliasing show here.");
   figure(html, p.signed_map, s.scene + ": signed error",
          "Signed error (mean over R, G, B of mode - truth): red brighter than the truth, blue darker.");
 }

@@ -33,8 +33,8 @@ std::string samplesLine(const ReferenceImage& ref) {
   std::ostringstream s;
   s << "K = " << ref.min_axis * ref.min_axis << " samples per pixel at least (" << ref.min_axis << "x" << ref.min_axis
     << " strata, more where the pre-image is larger), mean " << formatNumber("%.0f", ref.mean_samples) << ", max "
-    << formatNumber("%.0f", ref.max_samples) << "; 4K = four nested passes, " << ref.total_samples << " samples in all, "
-    << ref.draws << " draws in " << formatNumber("%.1f", ref.seconds) << " s";
+    << formatNumber("%.0f", ref.max_samples) << "; 4K = four nested passes, " << ref.total_samples
+    << " samples in all, " << ref.draws << " draws in " << formatNumber("%.1f", ref.seconds) << " s";
   return s.str();
 }
 
@@ -47,15 +47,16 @@ std::string summaryMarkdown(const BenchSummary& summary, size_t scene_count) {
   md << "| scene | fastest within the budget | time ms | RMSE |\n|---|---|---|---|\n";
   for (const auto& c : summary.choices) {
     if (c.mode)
-      md << "| " << c.scene << " | " << *c.mode << " | " << formatNumber("%.3f", c.time_ms) << " | " << formatNumber("%.5f", c.rmse)
-         << " |\n";
+      md << "| " << c.scene << " | " << *c.mode << " | " << formatNumber("%.3f", c.time_ms) << " | "
+         << formatNumber("%.5f", c.rmse) << " |\n";
     else
       md << "| " << c.scene << " | none (most accurate: " << c.most_accurate << ") | - | "
          << formatNumber("%.5f", c.best_rmse) << " |\n";
   }
   md << "\n| mode | kind | on the frontier in |\n|---|---|---|\n";
   for (const auto& c : summary.frontier)
-    md << "| " << c.mode << " | " << modeFamilyName(c.family) << " | " << c.frontier_scenes << " of " << c.scenes << " scenes |\n";
+    md << "| " << c.mode << " | " << modeFamilyName(c.family) << " | " << c.frontier_scenes << " of " << c.scenes
+       << " scenes |\n";
   md << "\n";
   return md.str();
 }
@@ -63,8 +64,10 @@ std::string summaryMarkdown(const BenchSummary& summary, size_t scene_count) {
 nlohmann::json summaryJson(const BenchSummary& summary) {
   nlohmann::json frontier = nlohmann::json::array();
   for (const auto& c : summary.frontier)
-    frontier.push_back(
-        {{"mode", c.mode}, {"family", modeFamilyName(c.family)}, {"frontier_scenes", c.frontier_scenes}, {"scenes", c.scenes}});
+    frontier.push_back({{"mode", c.mode},
+                        {"family", modeFamilyName(c.family)},
+                        {"frontier_scenes", c.frontier_scenes},
+                        {"scenes", c.scenes}});
   nlohmann::json choices = nlohmann::json::array();
   for (const auto& c : summary.choices)
     choices.push_back({{"scene", c.scene},
@@ -87,7 +90,8 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
   md << "Device: " << info.run.device << ". Errors in linear light against the ground truth (the box-filtered "
      << "integral of level 0, bilinear, over each pixel's pre-image, by stratified supersampling), over the pixels an "
      << "object covers; scenes rendered unlit. Times: one warm-up, then the median of " << info.runs
-     << " runs taken round-robin over the modes (so a change in the machine's load falls on all of them); GPU = timestamps around the draw, wall = submit to fence (incl. the image copy); the CPU peer "
+     << " runs taken round-robin over the modes (so a change in the machine's load falls on all of them); GPU = "
+        "timestamps around the draw, wall = submit to fence (incl. the image copy); the CPU peer "
      << "(OpenImageIO) has wall clock only, on " << info.peer_threads << " threads. Tables are sorted by time (GPU for "
      << "device modes, wall for the CPU peer); ns/pixel divides it by the covered pixels. Extra memory: beyond the "
      << "base texture (level 0).\n\n";
@@ -104,9 +108,9 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
     for (const auto& r : s.modes)
       if (!r.pass) failing += (failing.empty() ? "" : ", ") + r.name;
     if (s.reference.non_finite) failing += std::string(failing.empty() ? "" : ", ") + "the reference";
-    md << "| " << s.scene << " | " << (s.pass ? "pass" : "**FAIL**") << " | " << formatNumber("%.5f", s.reference.k_vs_4k.rmse)
-       << " | " << formatNumber("%.5f", s.best_rmse) << " | " << (s.converged ? "yes" : "**no**") << " | "
-       << (failing.empty() ? "-" : failing) << " |\n";
+    md << "| " << s.scene << " | " << (s.pass ? "pass" : "**FAIL**") << " | "
+       << formatNumber("%.5f", s.reference.k_vs_4k.rmse) << " | " << formatNumber("%.5f", s.best_rmse) << " | "
+       << (s.converged ? "yes" : "**no**") << " | " << (failing.empty() ? "-" : failing) << " |\n";
   }
   md << "\n";
   md << summaryMarkdown(summarizeBench(scenes, info.error_budget), scenes.size());
@@ -120,27 +124,31 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
          << ").\n\n";
     md << "`" << s.file << "`, " << s.width << "x" << s.height << ", " << s.reference.covered_pixels
        << " covered pixels, base texture " << s.base_bytes << " bytes; footprints: longest axis "
-       << formatNumber("%.4g", s.max_major_texels) << " texels, anisotropy up to " << formatNumber("%.4g", s.max_anisotropy) << ", "
-       << s.degenerate_footprints << " degenerate.";
+       << formatNumber("%.4g", s.max_major_texels) << " texels, anisotropy up to "
+       << formatNumber("%.4g", s.max_anisotropy) << ", " << s.degenerate_footprints << " degenerate.";
     if (!s.description.empty()) md << " " << s.description;
     md << "\n\n";
     md << "Reference: " << samplesLine(s.reference) << ". Convergence: K vs 4K RMSE "
-       << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (max " << formatNumber("%.5f", s.reference.k_vs_4k.max_abs)
-       << ") against the best mode's RMSE " << formatNumber("%.5f", s.best_rmse) << ": "
-       << (s.converged ? "converged" : "**not converged**") << " (bound: " << kConvergenceFraction
-       << "x the best, or " << kConvergenceFloor << "x the reference's RMS value " << formatNumber("%.4g", s.reference_rms)
+       << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (max "
+       << formatNumber("%.5f", s.reference.k_vs_4k.max_abs) << ") against the best mode's RMSE "
+       << formatNumber("%.5f", s.best_rmse) << ": " << (s.converged ? "converged" : "**not converged**")
+       << " (bound: " << kConvergenceFraction << "x the best, or " << kConvergenceFloor
+       << "x the reference's RMS value " << formatNumber("%.4g", s.reference_rms)
        << " where that is larger). NaN/Inf pixels in the reference: " << s.reference.non_finite << ".\n\n";
     if (!s.peer_note.empty()) md << "CPU peer: " << s.peer_note << ".\n\n";
     md << "| mode | kind | time ms | GPU ms | wall ms | ns/pixel | RMSE | PSNR dB | max error | NaN/Inf | extra bytes "
           "| extra/base | max RMSE | result |\n";
     md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : s.modes) {
-      const double ns_per_pixel = s.reference.covered_pixels ? 1e6 * r.time_ms() / double(s.reference.covered_pixels) : 0;
+      const double ns_per_pixel =
+          s.reference.covered_pixels ? 1e6 * r.time_ms() / double(s.reference.covered_pixels) : 0;
       md << "| " << r.name << " | " << modeFamilyName(r.family) << " | " << formatNumber("%.3f", r.time_ms()) << " | "
-         << (r.family == ModeFamily::Cpu ? std::string("-") : formatNumber("%.3f", r.gpu_ms)) << " | " << formatNumber("%.3f", r.wall_ms) << " | "
-         << formatNumber("%.1f", ns_per_pixel) << " | " << formatNumber("%.5f", r.metrics.rmse) << " | " << formatNumber("%.2f", r.metrics.psnr) << " | " << formatNumber("%.4f", r.metrics.max_abs)
-         << " | " << r.metrics.non_finite << " | " << r.extra_bytes << (r.extra_what.empty() ? "" : " (" + r.extra_what + ")")
-         << " | " << formatNumber("%.3f", r.extra_ratio) << " | " << (r.bound ? formatNumber("%.4g", *r.bound) : std::string("-")) << " | "
+         << (r.family == ModeFamily::Cpu ? std::string("-") : formatNumber("%.3f", r.gpu_ms)) << " | "
+         << formatNumber("%.3f", r.wall_ms) << " | " << formatNumber("%.1f", ns_per_pixel) << " | "
+         << formatNumber("%.5f", r.metrics.rmse) << " | " << formatNumber("%.2f", r.metrics.psnr) << " | "
+         << formatNumber("%.4f", r.metrics.max_abs) << " | " << r.metrics.non_finite << " | " << r.extra_bytes
+         << (r.extra_what.empty() ? "" : " (" + r.extra_what + ")") << " | " << formatNumber("%.3f", r.extra_ratio)
+         << " | " << (r.bound ? formatNumber("%.4g", *r.bound) : std::string("-")) << " | "
          << (r.pass ? "pass" : "**FAIL**") << " |\n";
     }
     md << "\n";
@@ -192,34 +200,33 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
                           {"k_vs_4k_psnr", number(ref.k_vs_4k.psnr)}};
     nlohmann::json modes = nlohmann::json::array();
     for (const auto& r : s.modes) {
-      modes.push_back({{"mode", r.name},
-                       {"family", modeFamilyName(r.family)},
-                       {"time_ms", number(r.time_ms())},
-                       {"gpu_ms", r.family == ModeFamily::Cpu ? nlohmann::json(nullptr) : number(r.gpu_ms)},
-                       {"wall_ms", number(r.wall_ms)},
-                       {"ns_per_covered_pixel",
-                        number(ref.covered_pixels ? 1e6 * r.time_ms() / double(ref.covered_pixels) : 0.0)},
-                       {"gpu_ms_runs", r.gpu_ms_runs},
-                       {"wall_ms_runs", r.wall_ms_runs},
-                       {"rmse", number(r.metrics.rmse)},
-                       {"psnr", number(r.metrics.psnr)},
-                       {"max_abs", number(r.metrics.max_abs)},
-                       {"pixels", r.metrics.pixels},
-                       {"non_finite", r.metrics.non_finite},
-                       {"extra_bytes", r.extra_bytes},
-                       {"extra_ratio", number(r.extra_ratio)},
-                       {"extra_what", r.extra_what},
-                       {"max_rmse", r.bound ? number(*r.bound) : nlohmann::json(nullptr)},
-                       {"pass", r.pass}});
+      modes.push_back(
+          {{"mode", r.name},
+           {"family", modeFamilyName(r.family)},
+           {"time_ms", number(r.time_ms())},
+           {"gpu_ms", r.family == ModeFamily::Cpu ? nlohmann::json(nullptr) : number(r.gpu_ms)},
+           {"wall_ms", number(r.wall_ms)},
+           {"ns_per_covered_pixel", number(ref.covered_pixels ? 1e6 * r.time_ms() / double(ref.covered_pixels) : 0.0)},
+           {"gpu_ms_runs", r.gpu_ms_runs},
+           {"wall_ms_runs", r.wall_ms_runs},
+           {"rmse", number(r.metrics.rmse)},
+           {"psnr", number(r.metrics.psnr)},
+           {"max_abs", number(r.metrics.max_abs)},
+           {"pixels", r.metrics.pixels},
+           {"non_finite", r.metrics.non_finite},
+           {"extra_bytes", r.extra_bytes},
+           {"extra_ratio", number(r.extra_ratio)},
+           {"extra_what", r.extra_what},
+           {"max_rmse", r.bound ? number(*r.bound) : nlohmann::json(nullptr)},
+           {"pass", r.pass}});
     }
     scene["modes"] = modes;
     auto pictures = info.pictures.find(s.scene);
-    scene["pictures"] = pictures == info.pictures.end()
-                            ? nlohmann::json(nullptr)
-                            : nlohmann::json{{"error_map", pictures->second.error_map},
-                                             {"signed_map", pictures->second.signed_map},
-                                             {"crops", pictures->second.crops},
-                                             {"layout", pictures->second.layout}};
+    scene["pictures"] = pictures == info.pictures.end() ? nlohmann::json(nullptr)
+                                                        : nlohmann::json{{"error_map", pictures->second.error_map},
+                                                                         {"signed_map", pictures->second.signed_map},
+                                                                         {"crops", pictures->second.crops},
+                                                                         {"layout", pictures->second.layout}};
     list.push_back(scene);
   }
   root["scenes"] = list;
@@ -269,8 +276,8 @@ std::string plotErrorMaps(const std::filesystem::path& json_file, const std::fil
   return runPlotScript(errorMapScriptPath, {json_file.string(), exr_dir.string(), out_dir.string()});
 }
 
-std::optional<ScenePictures> readScenePictures(const std::filesystem::path& report_dir, const std::filesystem::path& dir,
-                                               const std::string& scene) {
+std::optional<ScenePictures> readScenePictures(const std::filesystem::path& report_dir,
+                                               const std::filesystem::path& dir, const std::string& scene) {
   std::ifstream in(report_dir / dir / (scene + "-pictures.json"));
   if (!in) return std::nullopt;
   ScenePictures pictures;
@@ -301,9 +308,11 @@ std::string benchSummaryText(const BenchSummary& summary) {
   for (const auto& c : summary.choices) {
     out << "  " << c.scene << ": ";
     if (c.mode)
-      out << *c.mode << " (" << formatNumber("%.3f", c.time_ms) << " ms, RMSE " << formatNumber("%.5f", c.rmse) << ")\n";
+      out << *c.mode << " (" << formatNumber("%.3f", c.time_ms) << " ms, RMSE " << formatNumber("%.5f", c.rmse)
+          << ")\n";
     else
-      out << "none; the most accurate is " << c.most_accurate << " (RMSE " << formatNumber("%.5f", c.best_rmse) << ")\n";
+      out << "none; the most accurate is " << c.most_accurate << " (RMSE " << formatNumber("%.5f", c.best_rmse)
+          << ")\n";
   }
   return out.str();
 }

@@ -31,9 +31,9 @@ struct BenchRunInfo {
   int runs = 5;
   int peer_threads = 2;
   double error_budget = kDefaultErrorBudget;
-  std::string plot;                                 // error_vs_time.png relative to the report, "" if none
-  std::map<std::string, ScenePictures> pictures;    // by scene name; a scene without is left out
-  std::string images_dir;                           // relative folder of --images, "" without
+  std::string plot;                               // error_vs_time.png relative to the report, "" if none
+  std::map<std::string, ScenePictures> pictures;  // by scene name; a scene without is left out
+  std::string images_dir;                         // relative folder of --images, "" without
 };
 
 std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunInfo& info);
@@ -50,8 +50,8 @@ std::string plotErrorMaps(const std::filesystem::path& json_file, const std::fil
                           const std::filesystem::path& out_dir);
 // The pictures plot_error_maps.py wrote for `scene` into `dir` (relative to `report_dir`), read from its
 // SCENE-pictures.json; nullopt when there is none.
-std::optional<ScenePictures> readScenePictures(const std::filesystem::path& report_dir, const std::filesystem::path& dir,
-                                               const std::string& scene);
+std::optional<ScenePictures> readScenePictures(const std::filesystem::path& report_dir,
+                                               const std::filesystem::path& dir, const std::string& scene);
 
 // The scripts and the interpreter they need: the Debian python3 with python3-matplotlib (the
 // default python3 on PATH may be another one); TEXFILTER_PLOT_PYTHON names a different one.

@@ -65,8 +65,9 @@ BenchSummary summarizeBench(const std::vector<SceneBench>& scenes, double error_
     summary.choices.push_back(choice);
   }
   for (auto& [name, c] : counts) summary.frontier.push_back(c);
-  std::stable_sort(summary.frontier.begin(), summary.frontier.end(),
-                   [](const FrontierCount& a, const FrontierCount& b) { return a.frontier_scenes > b.frontier_scenes; });
+  std::stable_sort(
+      summary.frontier.begin(), summary.frontier.end(),
+      [](const FrontierCount& a, const FrontierCount& b) { return a.frontier_scenes > b.frontier_scenes; });
   return summary;
 }
 

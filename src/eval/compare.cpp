@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <optional>
 
-
 #include "core/errors.h"
 #include "eval/sampler_tolerance.h"
 #include "filters/cpu_texture.h"
@@ -97,8 +96,11 @@ std::vector<PairResult> compareScene(const Device& device, ShaderLibrary& shader
     } else {
       r.fuzzy = true;
       const double min_psnr = custom_mode.traits().min_psnr_db;
-      r.criterion = "fuzzy: PSNR >= " + formatDb(min_psnr) + " dB (" +
-                    (custom_mode.traits().declared_by_scene ? "the scene's bound" : "the hardware's anisotropic filter is another algorithm") + ")";
+      r.criterion =
+          "fuzzy: PSNR >= " + formatDb(min_psnr) + " dB (" +
+          (custom_mode.traits().declared_by_scene ? "the scene's bound"
+                                                  : "the hardware's anisotropic filter is another algorithm") +
+          ")";
       r.pass = r.metrics.psnr >= min_psnr && r.metrics.non_finite == 0;
     }
     results.push_back(r);

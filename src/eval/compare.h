@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "eval/image_metrics.h"
-#include "scene/filter_registry.h"
 #include "render/scene_renderer.h"
+#include "scene/filter_registry.h"
 
 namespace tf {
 
@@ -20,13 +20,13 @@ class ShaderLibrary;
 struct PairResult {
   std::string custom;
   std::string hardware;
-  ImageMetrics metrics;          // hardware against custom
-  uint64_t outside = 0;          // pixels outside the bound (exact criterion)
+  ImageMetrics metrics;  // hardware against custom
+  uint64_t outside = 0;  // pixels outside the bound (exact criterion)
   double outside_fraction = 0;
-  uint64_t unbounded = 0;        // pixels whose G-buffer coordinate is not finite
+  uint64_t unbounded = 0;  // pixels whose G-buffer coordinate is not finite
   bool fuzzy = false;
   bool pass = false;
-  std::string criterion;         // what the pass/fail is judged by
+  std::string criterion;  // what the pass/fail is judged by
 };
 
 struct ComparedImages {

@@ -28,9 +28,11 @@ constexpr float kTextColor[4] = {0.55f, 0.55f, 0.55f, 1.0f};
 std::vector<float> downsample(const RenderedImage& image, uint32_t w, uint32_t h) {
   std::vector<float> out(size_t(w) * h * 4, 0.0f);
   for (uint32_t y = 0; y < h; ++y) {
-    uint32_t y0 = uint32_t(uint64_t(y) * image.height / h), y1 = std::max(y0 + 1, uint32_t(uint64_t(y + 1) * image.height / h));
+    uint32_t y0 = uint32_t(uint64_t(y) * image.height / h),
+             y1 = std::max(y0 + 1, uint32_t(uint64_t(y + 1) * image.height / h));
     for (uint32_t x = 0; x < w; ++x) {
-      uint32_t x0 = uint32_t(uint64_t(x) * image.width / w), x1 = std::max(x0 + 1, uint32_t(uint64_t(x + 1) * image.width / w));
+      uint32_t x0 = uint32_t(uint64_t(x) * image.width / w),
+               x1 = std::max(x0 + 1, uint32_t(uint64_t(x + 1) * image.width / w));
       double sum[4] = {0, 0, 0, 0};
       for (uint32_t sy = y0; sy < y1; ++sy)
         for (uint32_t sx = x0; sx < x1; ++sx)
@@ -145,8 +147,7 @@ bool ContactSheet::write(const std::filesystem::path& path, std::string* warning
   sheet.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT, pixels.data());
   writePngSrgb(path, uint32_t(width), uint32_t(height), pixels);
   if (!fonts && warning)
-    *warning = "no labels: OpenImageIO found no " + std::string(kFont) +
-               " font (apt-get install fonts-dejavu-core)";
+    *warning = "no labels: OpenImageIO found no " + std::string(kFont) + " font (apt-get install fonts-dejavu-core)";
   return fonts;
 }
 

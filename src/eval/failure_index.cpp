@@ -75,15 +75,16 @@ size_t writeFailureIndex(const fs::path& folder) {
   if (records.empty() && !fs::exists(index, ec)) return 0;
 
   std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>texfilter check: "
-       << records.size() << " failure(s)</title>\n<style>\nbody { font-family: sans-serif; background: #161618; "
-       << "color: #ddd; margin: 1.5em; }\nimg { max-width: 100%; image-rendering: pixelated; border: 1px solid #444; }\n"
-       << "a { color: #8cf; }\ncode { color: #fc8; }\nsection { margin-bottom: 2.5em; }\n</style>\n</head>\n<body>\n"
-       << "<h1>texfilter check: " << records.size() << " failure(s)</h1>\n"
-       << "<p>Each failing image: expected (the golden) | actual | the largest channel difference per pixel "
-       << "(viridis over 0 to the largest difference; the colour bar's white mark is the tolerance); magenta "
-       << "outlines the pixels beyond the tolerance. Written by " << htmlEscaped(softwareName()) << " on "
-       << htmlEscaped(utcDateNow()) << ".</p>\n";
+  html
+      << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>texfilter check: "
+      << records.size() << " failure(s)</title>\n<style>\nbody { font-family: sans-serif; background: #161618; "
+      << "color: #ddd; margin: 1.5em; }\nimg { max-width: 100%; image-rendering: pixelated; border: 1px solid #444; }\n"
+      << "a { color: #8cf; }\ncode { color: #fc8; }\nsection { margin-bottom: 2.5em; }\n</style>\n</head>\n<body>\n"
+      << "<h1>texfilter check: " << records.size() << " failure(s)</h1>\n"
+      << "<p>Each failing image: expected (the golden) | actual | the largest channel difference per pixel "
+      << "(viridis over 0 to the largest difference; the colour bar's white mark is the tolerance); magenta "
+      << "outlines the pixels beyond the tolerance. Written by " << htmlEscaped(softwareName()) << " on "
+      << htmlEscaped(utcDateNow()) << ".</p>\n";
   if (records.empty()) html << "<p>No failures are recorded in this folder.</p>\n";
   for (const fs::path& file : records) {
     nlohmann::json record;

@@ -12,8 +12,8 @@
 #include "core/statistics.h"
 #include "eval/oiio_peer.h"
 #include "filters/footprint.h"
-#include "scene/filter_registry.h"
 #include "render/scene_renderer.h"
+#include "scene/filter_registry.h"
 #include "texture/mip_chain.h"
 #include "vk/device.h"
 
@@ -39,8 +39,7 @@ BuiltMemory builtMemory(const SceneRenderer& renderer) {
   std::set<std::string> seen;
   for (size_t i = 0; i < renderer.scene().objects.size(); ++i) {
     const GpuTexture& texture = renderer.objectTexture(i);
-    if (seen.insert(texture.name).second)
-      memory.base += mipChainMemory(texture.extent, 1, texture.format).level0_bytes;
+    if (seen.insert(texture.name).second) memory.base += mipChainMemory(texture.extent, 1, texture.format).level0_bytes;
   }
   for (const auto& record : renderer.buildRecords()) {
     if (record.kind == BuildKind::MipChain) memory.mip_chain += record.bytes;
@@ -209,8 +208,8 @@ void finishScene(const SceneDesc& scene, const std::vector<bool>& mask, const Bu
     if (mask[p])
       for (int c = 0; c < 3; ++c) sum_sq += double(ref.rgba[p * 4 + c]) * ref.rgba[p * 4 + c];
   result.reference_rms = ref.covered_pixels ? std::sqrt(sum_sq / (3.0 * double(ref.covered_pixels))) : 0.0;
-  result.converged = ref.k_vs_4k.rmse <=
-                     std::max(kConvergenceFraction * result.best_rmse, kConvergenceFloor * result.reference_rms);
+  result.converged =
+      ref.k_vs_4k.rmse <= std::max(kConvergenceFraction * result.best_rmse, kConvergenceFloor * result.reference_rms);
   result.pass = all_pass && ref.non_finite == 0;
   result.reference.rgba.clear();
   result.reference.rgba.shrink_to_fit();

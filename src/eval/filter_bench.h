@@ -29,18 +29,19 @@ inline constexpr double kConvergenceFraction = 0.1;
 inline constexpr double kConvergenceFloor = 1e-3;
 
 struct BenchOptions {
-  int runs = 5;                             // timed runs after one warm-up
-  bool cpu_peer = true;                     // the OpenImageIO modes
+  int runs = 5;          // timed runs after one warm-up
+  bool cpu_peer = true;  // the OpenImageIO modes
   int peer_threads = 2;
-  std::optional<uint32_t> reference_samples;  // overrides the scene's bench.reference_samples
-  std::optional<float> reference_density;     // overrides bench.reference_density
+  std::optional<uint32_t> reference_samples;   // overrides the scene's bench.reference_samples
+  std::optional<float> reference_density;      // overrides bench.reference_density
   std::optional<uint32_t> reference_max_axis;  // overrides bench.reference_max_axis
   std::filesystem::path work_dir = std::filesystem::temp_directory_path();  // the peer's texture files
-  std::ostream* progress = nullptr;         // progress bar (a terminal)
-  std::ostream* log = nullptr;              // one line per step
+  std::ostream* progress = nullptr;                                         // progress bar (a terminal)
+  std::ostream* log = nullptr;                                              // one line per step
   // Receives every image (the reference as "reference", its first pass as "reference-K", the
   // coverage mask as "coverage", each mode by name), e.g. to write it.
-  std::function<void(const std::string& name, uint32_t width, uint32_t height, const std::vector<float>& rgba)> on_image;
+  std::function<void(const std::string& name, uint32_t width, uint32_t height, const std::vector<float>& rgba)>
+      on_image;
 };
 
 // Who filtered a bench mode: a hardware or custom mode on the device, or the CPU peer.
@@ -56,13 +57,13 @@ struct ModeResult {
   ImageMetrics metrics;
   std::vector<double> gpu_ms_runs;  // empty for the CPU peer
   std::vector<double> wall_ms_runs;
-  double gpu_ms = 0;                // medians
+  double gpu_ms = 0;  // medians
   double wall_ms = 0;
-  uint64_t extra_bytes = 0;         // memory beyond the base texture (mip chain, SAT)
-  double extra_ratio = 0;           // extra_bytes / base texture bytes
-  std::string extra_what;           // "mip chain", "summed-area table", "" ...
-  std::optional<double> bound;      // max RMSE the scene states for it
-  bool pass = false;                // no NaN/Inf and within the bound
+  uint64_t extra_bytes = 0;     // memory beyond the base texture (mip chain, SAT)
+  double extra_ratio = 0;       // extra_bytes / base texture bytes
+  std::string extra_what;       // "mip chain", "summed-area table", "" ...
+  std::optional<double> bound;  // max RMSE the scene states for it
+  bool pass = false;            // no NaN/Inf and within the bound
   // The time the table is sorted by: GPU timestamps for device modes, wall clock for the peer.
   double time_ms() const { return family == ModeFamily::Cpu ? wall_ms : gpu_ms; }
 };
@@ -75,7 +76,7 @@ struct SceneBench {
   uint32_t height = 0;
   uint64_t base_bytes = 0;  // level 0 of the scene's textures
   std::string device;
-  ReferenceImage reference;  // images dropped after scoring; the numbers stay
+  ReferenceImage reference;       // images dropped after scoring; the numbers stay
   std::vector<ModeResult> modes;  // sorted by time_ms()
   std::string peer_note;          // how the CPU peer was fed, or why it was left out
   // The footprints (G-buffer, texels of level 0) over the covered pixels: the longest pre-image
@@ -87,8 +88,8 @@ struct SceneBench {
   double best_rmse = 0;
   double reference_rms = 0;  // RMS of the reference's RGB over the covered pixels
   bool converged = false;    // K vs 4K RMSE <= max(kConvergenceFraction * best_rmse, kConvergenceFloor * RMS)
-  bool pass = false;       // every mode within its bound and finite, the reference finite (convergence is
-                           // reported beside it: a scene's bound cannot make the reference converge)
+  bool pass = false;         // every mode within its bound and finite, the reference finite (convergence is
+                             // reported beside it: a scene's bound cannot make the reference converge)
 };
 
 // Runs the scene (rendered unlit, so a pixel is the filtered texel value the error is about).

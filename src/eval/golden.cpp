@@ -50,7 +50,8 @@ GoldenTolerance loadTolerance(const fs::path& file) {
   try {
     json = nlohmann::json::parse(text.str(), seeKey);
   } catch (const nlohmann::json::exception&) {
-    throw InputError(file.string() + ": malformed JSON (expected {\"max_channel_difference\": 5, "
+    throw InputError(file.string() +
+                     ": malformed JSON (expected {\"max_channel_difference\": 5, "
                      "\"max_fraction_beyond\": 0.001})");
   }
   if (!duplicate.empty()) throw InputError(file.string() + ": " + duplicate + ": duplicate key");

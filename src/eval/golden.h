@@ -14,7 +14,7 @@ namespace tf {
 // Defaults chosen for this project (5/255 per channel, 0.1% of the pixels): lavapipe's renders are
 // identical from run to run, so the tolerance only absorbs other CPUs and driver builds.
 struct GoldenTolerance {
-  int max_channel_difference = 5;     // in 8-bit steps (0..255), any of R, G, B, A
+  int max_channel_difference = 5;      // in 8-bit steps (0..255), any of R, G, B, A
   double max_fraction_beyond = 0.001;  // of all pixels, 0..1
 };
 
@@ -32,10 +32,10 @@ struct Png8 {
 Png8 readPng8(const std::filesystem::path& file);
 
 struct GoldenComparison {
-  int max_difference = 0;   // largest channel difference, 8-bit steps
-  uint64_t beyond = 0;      // pixels with a channel difference above the tolerance
+  int max_difference = 0;  // largest channel difference, 8-bit steps
+  uint64_t beyond = 0;     // pixels with a channel difference above the tolerance
   uint64_t pixels = 0;
-  double fraction = 0;      // beyond / pixels
+  double fraction = 0;  // beyond / pixels
   bool size_matches = true;
   bool pass = false;
 };

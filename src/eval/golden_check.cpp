@@ -117,7 +117,7 @@ GoldenJudgement judgeAgainstGolden(const GoldenSet& set, const std::string& mode
   judgement.golden_image = readPng8(file->second);
   judgement.comparison =
       compareWithGolden(actual.rgba, actual.width, actual.height, judgement.golden_image, set.tolerance);
-  judgement.verdict = judgement.comparison.pass           ? GoldenVerdict::Pass
+  judgement.verdict = judgement.comparison.pass            ? GoldenVerdict::Pass
                       : !judgement.comparison.size_matches ? GoldenVerdict::SizeMismatch
                                                            : GoldenVerdict::BeyondTolerance;
   return judgement;
@@ -146,16 +146,19 @@ void removeEarlierFailure(const fs::path& base) {
 }
 
 GoldenFailureNote writeGoldenFailure(const GoldenJudgement& judgement, const SceneDesc& scene, const std::string& mode,
-                                     const fs::path& base, const ActualImage& actual,
-                                     const GoldenTolerance& tolerance, const ImageTags& tags, const RunInfo& run) {
+                                     const fs::path& base, const ActualImage& actual, const GoldenTolerance& tolerance,
+                                     const ImageTags& tags, const RunInfo& run) {
   GoldenFailureNote note;
   writePngRgba8(base.string() + kActualSuffix, actual.width, actual.height, actual.rgba, tags);
   if (judgement.verdict == GoldenVerdict::NoGolden) {
     note.message = "no golden image " + judgement.golden.string() + "; the image is " + base.string() + kActualSuffix +
                    " (run with --update to approve it)";
     writeFailureRecord(base,
-                       {{"scene", scene.name}, {"scene_file", scene.file.string()}, {"mode", mode},
-                        {"kind", goldenFailureKind(judgement.verdict)}, {"message", note.message},
+                       {{"scene", scene.name},
+                        {"scene_file", scene.file.string()},
+                        {"mode", mode},
+                        {"kind", goldenFailureKind(judgement.verdict)},
+                        {"message", note.message},
                         {"images", {{"actual", fileName(base, kActualSuffix)}}}},
                        run);
     return note;
@@ -164,7 +167,9 @@ GoldenFailureNote writeGoldenFailure(const GoldenJudgement& judgement, const Sce
   const GoldenComparison& c = judgement.comparison;
   writePngRgba8(base.string() + kExpectedSuffix, golden.width, golden.height, golden.rgba,
                 {scene.name, mode, "golden " + judgement.golden.string()});
-  nlohmann::ordered_json record{{"scene", scene.name}, {"scene_file", scene.file.string()}, {"mode", mode},
+  nlohmann::ordered_json record{{"scene", scene.name},
+                                {"scene_file", scene.file.string()},
+                                {"mode", mode},
                                 {"golden", judgement.golden.string()}};
   record["kind"] = goldenFailureKind(judgement.verdict);
   if (judgement.verdict == GoldenVerdict::SizeMismatch) {
@@ -194,9 +199,10 @@ GoldenFailureNote writeGoldenFailure(const GoldenJudgement& judgement, const Sce
   record["fraction"] = c.fraction;
   record["max_channel_difference"] = tolerance.max_channel_difference;
   record["max_fraction_beyond"] = tolerance.max_fraction_beyond;
-  record["bounding_box"] = detail.any_beyond ? nlohmann::ordered_json{{"x0", detail.x0}, {"y0", detail.y0},
-                                                                      {"x1", detail.x1}, {"y1", detail.y1}}
-                                             : nlohmann::ordered_json(nullptr);
+  record["bounding_box"] =
+      detail.any_beyond
+          ? nlohmann::ordered_json{{"x0", detail.x0}, {"y0", detail.y0}, {"x1", detail.x1}, {"y1", detail.y1}}
+          : nlohmann::ordered_json(nullptr);
   record["images"] = {{"side_by_side", fileName(base, kSideBySideSuffix)},
                       {"expected", fileName(base, kExpectedSuffix)},
                       {"actual", fileName(base, kActualSuffix)}};
@@ -216,8 +222,11 @@ std::string writeStaleGoldenRecord(const SceneDesc& scene, const std::string& mo
   const std::string message =
       file.string() + " is the golden of a mode the scene does not list (run with --update to remove it)";
   writeFailureRecord(base,
-                     {{"scene", scene.name}, {"scene_file", scene.file.string()}, {"mode", mode},
-                      {"kind", goldenFailureKind(GoldenVerdict::Stale)}, {"message", message}},
+                     {{"scene", scene.name},
+                      {"scene_file", scene.file.string()},
+                      {"mode", mode},
+                      {"kind", goldenFailureKind(GoldenVerdict::Stale)},
+                      {"message", message}},
                      run);
   return message;
 }

@@ -34,7 +34,8 @@ OIIO::ImageBuf enlarged(const OIIO::ImageBuf& image, int zoom) {
   for (int y = 0; y < spec.height; ++y)
     for (int x = 0; x < spec.width; ++x) {
       image.getpixel(x, y, pixel, 4);
-      OIIO::ImageBufAlgo::fill(out, {pixel, 4}, OIIO::ROI(x * zoom, (x + 1) * zoom, y * zoom, (y + 1) * zoom, 0, 1, 0, 4));
+      OIIO::ImageBufAlgo::fill(out, {pixel, 4},
+                               OIIO::ROI(x * zoom, (x + 1) * zoom, y * zoom, (y + 1) * zoom, 0, 1, 0, 4));
     }
   return out;
 }
@@ -93,7 +94,9 @@ std::string worstPixelLine(const WorstPixel& worst) {
   return line;
 }
 
-int sideBySideZoom(uint32_t width) { return width >= kSideBySidePanelWidth ? 1 : int((kSideBySidePanelWidth + width - 1) / width); }
+int sideBySideZoom(uint32_t width) {
+  return width >= kSideBySidePanelWidth ? 1 : int((kSideBySidePanelWidth + width - 1) / width);
+}
 
 void writeSideBySide(const std::filesystem::path& path, const std::vector<uint8_t>& actual, const Png8& golden,
                      const GoldenFailureDetail& detail, const GoldenTolerance& tolerance, const ImageTags& tags) {

@@ -16,16 +16,16 @@ namespace tf {
 
 struct WorstPixel {
   int x = 0, y = 0;
-  std::string channel;         // R, G, B or A
-  double error = 0;            // |golden - actual| in 0..1
+  std::string channel;                        // R, G, B or A
+  double error = 0;                           // |golden - actual| in 0..1
   std::array<float, 4> expected{}, actual{};  // the pixel's channels in 0..1
 };
 
 struct GoldenFailureDetail {
   WorstPixel worst;
-  bool any_beyond = false;     // a pixel beyond the tolerance exists (then the box is valid)
+  bool any_beyond = false;             // a pixel beyond the tolerance exists (then the box is valid)
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box of those pixels, inclusive
-  uint64_t oiio_beyond = 0;    // ImageBufAlgo::compare's count over the tolerance (= ours)
+  uint64_t oiio_beyond = 0;            // ImageBufAlgo::compare's count over the tolerance (= ours)
 };
 
 // `actual` and `golden` are 8-bit RGBA of the same size; golden is the first image, as idiff is

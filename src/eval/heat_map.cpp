@@ -15,12 +15,11 @@ namespace {
 // matplotlib 3.6's viridis (CC0, by Nathaniel Smith and Stefan van der Walt) sampled at
 // t = 0, 1/16, ..., 1 by matplotlib.colormaps['viridis']; linear interpolation in between.
 constexpr float kViridis[17][3] = {
-    {0.2670f, 0.0049f, 0.3294f}, {0.2823f, 0.0950f, 0.4173f}, {0.2788f, 0.1755f, 0.4834f},
-    {0.2590f, 0.2515f, 0.5247f}, {0.2297f, 0.3224f, 0.5457f}, {0.1994f, 0.3876f, 0.5546f},
-    {0.1727f, 0.4488f, 0.5579f}, {0.1490f, 0.5081f, 0.5573f}, {0.1276f, 0.5669f, 0.5506f},
-    {0.1206f, 0.6258f, 0.5335f}, {0.1579f, 0.6838f, 0.5017f}, {0.2461f, 0.7389f, 0.4520f},
-    {0.3692f, 0.7889f, 0.3829f}, {0.5160f, 0.8312f, 0.2943f}, {0.6785f, 0.8637f, 0.1895f},
-    {0.8456f, 0.8873f, 0.0997f}, {0.9932f, 0.9062f, 0.1439f}};
+    {0.2670f, 0.0049f, 0.3294f}, {0.2823f, 0.0950f, 0.4173f}, {0.2788f, 0.1755f, 0.4834f}, {0.2590f, 0.2515f, 0.5247f},
+    {0.2297f, 0.3224f, 0.5457f}, {0.1994f, 0.3876f, 0.5546f}, {0.1727f, 0.4488f, 0.5579f}, {0.1490f, 0.5081f, 0.5573f},
+    {0.1276f, 0.5669f, 0.5506f}, {0.1206f, 0.6258f, 0.5335f}, {0.1579f, 0.6838f, 0.5017f}, {0.2461f, 0.7389f, 0.4520f},
+    {0.3692f, 0.7889f, 0.3829f}, {0.5160f, 0.8312f, 0.2943f}, {0.6785f, 0.8637f, 0.1895f}, {0.8456f, 0.8873f, 0.0997f},
+    {0.9932f, 0.9062f, 0.1439f}};
 
 constexpr const char* kFont = "DejaVuSans";
 constexpr int kTextSize = 13;
@@ -105,8 +104,10 @@ OIIO::ImageBuf linearDifferencePicture(const std::vector<float>& a, const std::v
       worst = std::isfinite(d) && std::isfinite(worst) ? std::max(worst, d) : std::numeric_limits<double>::quiet_NaN();
     }
     values[p] = worst;
-    if (std::isfinite(worst)) max_value = std::max(max_value, worst);
-    else ++non_finite;
+    if (std::isfinite(worst))
+      max_value = std::max(max_value, worst);
+    else
+      ++non_finite;
   }
   const double scale = niceScale(max_value);
   if (scale_out) *scale_out = scale;

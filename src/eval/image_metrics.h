@@ -10,8 +10,8 @@ namespace tf {
 struct ImageMetrics {
   double max_abs = 0;
   double rmse = 0;
-  double psnr = 0;       // dB, peak 1.0; +inf when identical
-  uint64_t pixels = 0;   // compared
+  double psnr = 0;          // dB, peak 1.0; +inf when identical
+  uint64_t pixels = 0;      // compared
   uint64_t non_finite = 0;  // pixels of `a` with a NaN or Inf channel
 };
 

@@ -54,8 +54,8 @@ bool isMipChainFileType(const fs::path& path) {
 void writeMipChainFile(const fs::path& path, const std::vector<TexelImage>& levels, ColorSpace color_space,
                        bool uncompressed) {
   if (!isMipChainFileType(path))
-    throw InputError(path.string() + ": -o: a mip chain is written as .tif or .exr, not '" +
-                     path.extension().string() + "'");
+    throw InputError(path.string() + ": -o: a mip chain is written as .tif or .exr, not '" + path.extension().string() +
+                     "'");
   if (levels.empty()) throw InputError(path.string() + ": no levels to write");
   const bool exr = lowerExtension(path) == ".exr";
   const TexelFormat format = levels.front().format;

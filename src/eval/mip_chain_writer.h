@@ -18,7 +18,7 @@ bool isMipChainFileType(const std::filesystem::path& path);
 // texels as stored (sRGB bytes stay sRGB, tagged as such); EXR gets linear values (sRGB decoded,
 // unorm as fractions; half stays half, everything else float). Throws InputError naming the file.
 // `uncompressed`: no compression (scratch files: zip takes ~30x longer than the write).
-void writeMipChainFile(const std::filesystem::path& path, const std::vector<TexelImage>& levels,
-                       ColorSpace color_space, bool uncompressed = false);
+void writeMipChainFile(const std::filesystem::path& path, const std::vector<TexelImage>& levels, ColorSpace color_space,
+                       bool uncompressed = false);
 
 }  // namespace tf

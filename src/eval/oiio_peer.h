@@ -40,8 +40,7 @@ class OiioPeer {
 
   // Filters every covered pixel of `gbuffer` on `threads` threads (rows interleaved); uncovered
   // pixels get `background`. Returns linear RGBA; `wall_ms` gets the lookups' wall clock.
-  std::vector<float> filter(const GBuffer& gbuffer, OiioMode mode, int threads, glm::vec4 background,
-                            double* wall_ms);
+  std::vector<float> filter(const GBuffer& gbuffer, OiioMode mode, int threads, glm::vec4 background, double* wall_ms);
 
   // How the texture reached OIIO, for the report.
   std::string describe() const;

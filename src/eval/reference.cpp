@@ -38,8 +38,8 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   const size_t pixels = size_t(g.width) * g.height;
   const std::vector<bool> mask = coverageMask(g);
 
-  ref.min_axis = std::clamp(uint32_t(std::ceil(std::sqrt(double(options.min_samples)))), 1u,
-                            (1u << REFERENCE_MIN_AXIS_BITS) - 1u);
+  ref.min_axis =
+      std::clamp(uint32_t(std::ceil(std::sqrt(double(options.min_samples)))), 1u, (1u << REFERENCE_MIN_AXIS_BITS) - 1u);
   const uint32_t max_axis = std::clamp(options.max_axis, ref.min_axis, (1u << REFERENCE_MAX_AXIS_BITS) - 1u);
   const uint32_t density_code = std::clamp(uint32_t(std::lround(options.density * REFERENCE_DENSITY_SCALE)), 1u, 4095u);
   const double density = density_code / REFERENCE_DENSITY_SCALE;

@@ -15,10 +15,10 @@
 namespace tf {
 
 struct ReferenceOptions {
-  uint32_t min_samples = 256;    // K per pixel at least (rounded up to a square grid)
-  float density = 1.0f;          // K strata per texel along each edge of the pre-image
-  uint32_t max_axis = 256;       // K strata per axis at most (4095 at most)
-  double samples_per_draw = 8e6;  // splits the work into draws (progress, no long stalls)
+  uint32_t min_samples = 256;        // K per pixel at least (rounded up to a square grid)
+  float density = 1.0f;              // K strata per texel along each edge of the pre-image
+  uint32_t max_axis = 256;           // K strata per axis at most (4095 at most)
+  double samples_per_draw = 8e6;     // splits the work into draws (progress, no long stalls)
   std::ostream* progress = nullptr;  // a progress bar goes here (when it is a terminal)
   std::string label;                 // shown before the bar
 };
@@ -34,9 +34,9 @@ struct ReferenceImage {
   double max_samples = 0;         // K of the pixel with the most
   uint64_t total_samples = 0;     // all passes, all pixels
   uint32_t draws = 0;
-  double seconds = 0;             // wall clock of all draws
-  uint64_t non_finite = 0;        // covered pixels of the 4K image with a NaN/Inf channel
-  ImageMetrics k_vs_4k;           // first_pass against rgba over the covered pixels
+  double seconds = 0;       // wall clock of all draws
+  uint64_t non_finite = 0;  // covered pixels of the 4K image with a NaN/Inf channel
+  ImageMetrics k_vs_4k;     // first_pass against rgba over the covered pixels
 };
 
 // `gbuffer` (of the same renderer) gives the coverage mask and the footprints the work is planned

@@ -79,8 +79,10 @@ RunInfo collectRunInfo(const Device* device) {
 }
 
 nlohmann::ordered_json runInfoJson(const RunInfo& info) {
-  auto orNull = [](const std::string& s) { return s.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s); };
-  return {{"command", orNull(info.command_line)}, {"version", info.version}, {"git_commit", info.git_commit},
+  auto orNull = [](const std::string& s) {
+    return s.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s);
+  };
+  return {{"command", orNull(info.command_line)}, {"version", info.version},       {"git_commit", info.git_commit},
           {"device", orNull(info.device)},        {"driver", orNull(info.driver)}, {"date", info.date}};
 }
 
@@ -102,8 +104,8 @@ void tagImageSpec(OIIO::ImageSpec& spec, const ImageTags& tags) {
   spec.attribute("Software", softwareName());
   // TIFF/EXIF DateTime layout, which OpenImageIO maps into each format's own field.
   std::string date = utcDateNow();
-  spec.attribute("DateTime", date.substr(0, 4) + ":" + date.substr(5, 2) + ":" + date.substr(8, 2) + " " +
-                                 date.substr(11, 8));
+  spec.attribute("DateTime",
+                 date.substr(0, 4) + ":" + date.substr(5, 2) + ":" + date.substr(8, 2) + " " + date.substr(11, 8));
   spec.attribute("texfilter:commit", gitCommit());
   if (std::string line = commandLine(); !line.empty()) spec.attribute("texfilter:command", line);
   if (!tags.scene.empty()) spec.attribute("texfilter:scene", tags.scene);

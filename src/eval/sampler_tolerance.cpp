@@ -16,7 +16,8 @@ std::vector<glm::dvec3> coordinateOffsets(const CpuTexture& t, int level, double
   std::vector<glm::dvec3> out;
   for (int x = -1; x <= 1; ++x)
     for (int y = (t.dimension >= 2 ? -1 : 0); y <= (t.dimension >= 2 ? 1 : 0); ++y)
-      for (int z = (t.dimension == 3 ? -1 : 0); z <= (t.dimension == 3 ? 1 : 0); ++z) out.push_back(d * glm::dvec3(x, y, z));
+      for (int z = (t.dimension == 3 ? -1 : 0); z <= (t.dimension == 3 ? 1 : 0); ++z)
+        out.push_back(d * glm::dvec3(x, y, z));
   return out;
 }
 
@@ -29,8 +30,8 @@ ValueRange levelRange(const CpuTexture& t, glm::dvec3 coord, int level, bool lin
 
 }  // namespace
 
-ValueRange acceptedSamplerRange(const FilterMode& mode, const CpuTexture& t, const CpuFootprint& f, const LodParams& lod,
-                                const SamplerPrecision& precision) {
+ValueRange acceptedSamplerRange(const FilterMode& mode, const CpuTexture& t, const CpuFootprint& f,
+                                const LodParams& lod, const SamplerPrecision& precision) {
   const double delta = std::ldexp(1.0, -precision.sub_texel_bits);
   const double blend = std::ldexp(1.0, -precision.mipmap_bits);
   const SamplerState& sampler = mode.traits().sampler;

@@ -27,8 +27,8 @@ struct Rng {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return z ^ (z >> 31);
   }
-  double uniform() { return double(next() >> 11) * 0x1.0p-53; }       // [0, 1)
-  uint32_t below(uint32_t n) { return uint32_t(((next() >> 32) * n) >> 32); }  // [0, n)
+  double uniform() { return double(next() >> 11) * 0x1.0p-53; }                   // [0, 1)
+  uint32_t below(uint32_t n) { return uint32_t(((next() >> 32) * n) >> 32); }     // [0, n)
   uint32_t between(uint32_t lo, uint32_t hi) { return lo + below(hi - lo + 1); }  // [lo, hi]
 };
 
@@ -74,7 +74,9 @@ TexelImage floatImage(uint32_t w, uint32_t h, uint64_t seed, F value) {
   return image;
 }
 
-double logUniform(Rng& rng, double lo_exp, double hi_exp) { return std::pow(10.0, lo_exp + (hi_exp - lo_exp) * rng.uniform()); }
+double logUniform(Rng& rng, double lo_exp, double hi_exp) {
+  return std::pow(10.0, lo_exp + (hi_exp - lo_exp) * rng.uniform());
+}
 
 constexpr uint64_t kSeed = 20240611;
 
@@ -82,8 +84,8 @@ constexpr uint64_t kSeed = 20240611;
 
 std::vector<SatAccuracyCase> satAccuracyCases() {
   std::vector<SatAccuracyCase> cases;
-  auto add = [&](std::string name, std::string description, uint32_t w, uint32_t h, TexelFormat format,
-                 ColorSpace cs, std::function<TexelImage()> make, std::vector<glm::uvec2> focus = {}) {
+  auto add = [&](std::string name, std::string description, uint32_t w, uint32_t h, TexelFormat format, ColorSpace cs,
+                 std::function<TexelImage()> make, std::vector<glm::uvec2> focus = {}) {
     cases.push_back({std::move(name), std::move(description), w, h, format, cs, std::move(make), std::move(focus)});
   };
   const ColorSpace lin = ColorSpace::Linear;
@@ -93,8 +95,8 @@ std::vector<SatAccuracyCase> satAccuracyCases() {
       [] { return randomU8(16, 16384, kSeed + 2); });
   add("strip-rows-u16", "random 16-bit", 16384, 16, TexelFormat::Rgba16, lin,
       [] { return randomU16(16384, 16, kSeed + 3); });
-  add("all-255", "every channel 255: the largest 8-bit sum, 255 * 4096^2 < 2^32", 4096, 4096, TexelFormat::Rgba8,
-      lin, [] {
+  add("all-255", "every channel 255: the largest 8-bit sum, 255 * 4096^2 < 2^32", 4096, 4096, TexelFormat::Rgba8, lin,
+      [] {
         TexelImage image = blankImage(4096, 4096, TexelFormat::Rgba8);
         std::fill(image.bytes.begin(), image.bytes.end(), uint8_t(255));
         return image;
@@ -184,7 +186,8 @@ std::vector<std::pair<int, SatBox>> satAccuracyBoxes(const SatAccuracyCase& c, u
     boxes.push_back({kOneTexel, {f + glm::uvec2(1, 0), f + glm::uvec2(2, 1)}});  // its neighbour
     for (uint32_t i = 0; i < 16; ++i) {
       glm::uvec2 lo = f - glm::min(f, glm::uvec2(rng.below(8), rng.below(8)));
-      boxes.push_back({kSmallBoxes, {lo, glm::min(f + glm::uvec2(rng.between(1, 8), rng.between(1, 8)), glm::uvec2(w, h))}});
+      boxes.push_back(
+          {kSmallBoxes, {lo, glm::min(f + glm::uvec2(rng.between(1, 8), rng.between(1, 8)), glm::uvec2(w, h))}});
     }
   }
   return boxes;
@@ -213,11 +216,11 @@ GpuTexture uploadSatSourceImage(const Device& device, const TexelImage& image, C
     region.imageExtent = texture.extent;
     vkCmdCopyBufferToImage(cmd, staging.handle(), texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
                            &region);
-    imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                       VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    imageBarrier(
+        cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
   });
   return texture;
 }
@@ -349,8 +352,10 @@ SatTiming timeSatBuild(SatPipelines& pipelines, const GpuTexture& texture, SatEn
   timing.what = std::to_string(table.width) + "x" + std::to_string(table.height) + " " +
                 texelFormatName(texture.format) + " (" + satEncodingName(encoding) + ")";
   timing.table_bytes = table.bytes();
-  timing.build_ms = median([&](VkCommandBuffer cmd) { recordSatBuild(cmd, pipelines, table, texture.image.view(), scratch); });
-  timing.copy_ms = median([&](VkCommandBuffer cmd) { recordSatCopyFloor(cmd, pipelines, table, texture.image.view()); });
+  timing.build_ms =
+      median([&](VkCommandBuffer cmd) { recordSatBuild(cmd, pipelines, table, texture.image.view(), scratch); });
+  timing.copy_ms =
+      median([&](VkCommandBuffer cmd) { recordSatCopyFloor(cmd, pipelines, table, texture.image.view()); });
   return timing;
 }
 

@@ -25,8 +25,8 @@ struct SatAccuracyCase {
   uint32_t height = 0;
   TexelFormat format = TexelFormat::Rgba8;
   ColorSpace color_space = ColorSpace::Linear;
-  std::function<TexelImage()> make;   // deterministic
-  std::vector<glm::uvec2> focus;      // texels that boxes are also placed on (the bright texel)
+  std::function<TexelImage()> make;  // deterministic
+  std::vector<glm::uvec2> focus;     // texels that boxes are also placed on (the bright texel)
 };
 
 // Every case, in report order.
@@ -47,8 +47,8 @@ struct SatAccuracyRow {
   uint32_t height = 0;
   SatEncoding encoding = SatEncoding::U32;
   uint64_t table_bytes = 0;
-  bool integer = false;       // errors are absolute, in value units (and must be 0)
-  bool exact_sums = false;    // integer: every box sum equals the exact integer sum
+  bool integer = false;     // errors are absolute, in value units (and must be 0)
+  bool exact_sums = false;  // integer: every box sum equals the exact integer sum
   size_t boxes = 0;
   // Per box class: the largest error of a box mean over its boxes and the four channels.
   // Float data: |mean - exact| / (box mean of |value|), i.e. relative to the box mean for
@@ -72,7 +72,7 @@ std::vector<SatAccuracyRow> measureSatAccuracy(SatPipelines& pipelines, const Sa
 std::string formatSatAccuracyTable(const std::vector<SatAccuracyRow>& rows);
 
 struct SatTiming {
-  std::string what;   // "4096x4096 rgba8 (u32)"
+  std::string what;  // "4096x4096 rgba8 (u32)"
   uint64_t table_bytes = 0;
   double build_ms = 0;  // median GPU time of recordSatBuild
   double copy_ms = 0;   // median GPU time of recordSatCopyFloor

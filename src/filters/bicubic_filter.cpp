@@ -10,7 +10,8 @@ namespace {
 // The weights of the texels at offsets -1, 0, 1, 2 from floor(p), t = fract(p).
 glm::dvec4 bsplineWeights(double t) {
   double s = 1.0 - t;
-  return glm::dvec4(s * s * s, 4.0 - 6.0 * t * t + 3.0 * t * t * t, 4.0 - 6.0 * s * s + 3.0 * s * s * s, t * t * t) / 6.0;
+  return glm::dvec4(s * s * s, 4.0 - 6.0 * t * t + 3.0 * t * t * t, 4.0 - 6.0 * s * s + 3.0 * s * s * s, t * t * t) /
+         6.0;
 }
 
 }  // namespace

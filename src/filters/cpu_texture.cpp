@@ -30,8 +30,14 @@ bool wrapTexel(int& i, int size, WrapMode mode) {
 glm::dvec4 CpuTexture::fetch(glm::ivec3 t, int level) const {
   const glm::ivec3 size = sizes[level];
   bool inside = wrapTexel(t.x, size.x, wrap[0]);
-  if (dimension >= 2) inside = wrapTexel(t.y, size.y, wrap[1]) && inside; else t.y = 0;
-  if (dimension == 3) inside = wrapTexel(t.z, size.z, wrap[2]) && inside; else t.z = 0;
+  if (dimension >= 2)
+    inside = wrapTexel(t.y, size.y, wrap[1]) && inside;
+  else
+    t.y = 0;
+  if (dimension == 3)
+    inside = wrapTexel(t.z, size.z, wrap[2]) && inside;
+  else
+    t.z = 0;
   if (!inside) return border;
   return levels[level][(size_t(t.z) * size.y + t.y) * size.x + t.x];
 }
@@ -110,7 +116,8 @@ CpuTexture readBackTexture(const Device& device, const GpuTexture& texture, cons
     cpu.sizes.push_back(glm::ivec3(e.width, e.height, e.depth));
     auto raw = readImageLevel(device, texture.image, level, bytes);
     std::vector<glm::dvec4> texels(raw.size() / bytes);
-    for (size_t i = 0; i < texels.size(); ++i) texels[i] = decodeTexel(&raw[i * bytes], texture.format, texture.color_space);
+    for (size_t i = 0; i < texels.size(); ++i)
+      texels[i] = decodeTexel(&raw[i * bytes], texture.format, texture.color_space);
     cpu.levels.push_back(std::move(texels));
   }
   return cpu;

@@ -37,8 +37,7 @@ Terms prefixTerms(int x, int size, WrapMode mode) {
       if (x < 0) return {double(x), 0.0, 1, 0};
       if (x <= size) return {1.0, 0.0, x, 0};
       return {double(1 + x - size), double(size - x), size, size - 1};
-    case WrapMode::ClampToBorder:
-      return {1.0, 0.0, std::clamp(x, 0, size), 0};
+    case WrapMode::ClampToBorder: return {1.0, 0.0, std::clamp(x, 0, size), 0};
   }
   return {1.0, 0.0, 0, 0};
 }
@@ -62,8 +61,8 @@ CpuSat buildCpuSat(const CpuTexture& t) {
   sat.entries.assign(size_t(sat.width + 1) * (sat.height + 1), glm::dvec4(0));
   for (int y = 1; y <= sat.height; ++y)
     for (int x = 1; x <= sat.width; ++x)
-      sat.entries[size_t(y) * (sat.width + 1) + x] = t.levels[0][size_t(y - 1) * sat.width + (x - 1)] +
-                                                     sat.at(x - 1, y) + sat.at(x, y - 1) - sat.at(x - 1, y - 1);
+      sat.entries[size_t(y) * (sat.width + 1) + x] =
+          t.levels[0][size_t(y - 1) * sat.width + (x - 1)] + sat.at(x - 1, y) + sat.at(x, y - 1) - sat.at(x - 1, y - 1);
   return sat;
 }
 

@@ -55,16 +55,16 @@ class FileWatcher {
   void addWatch(const std::filesystem::path& dir, bool recursive, const std::string& file);
   void addTree(const std::filesystem::path& dir);
   void addRoot(const std::filesystem::path& dir, bool recursive, const std::string& file);
-  void rearm(const std::filesystem::path& dir);  // a folder appeared: re-watch the roots it is
+  void rearm(const std::filesystem::path& dir);   // a folder appeared: re-watch the roots it is
   void forget(const std::filesystem::path& dir);  // a folder went away: drop it and those below
   bool isWatched(const std::filesystem::path& dir) const;
-  bool readEvents();  // false when nothing was there to read
+  bool readEvents();                                    // false when nothing was there to read
   void markChanged(const std::filesystem::path& path);  // pending, and the settle clock restarts
 
   int fd_ = -1;
   std::chrono::milliseconds settle_;
   std::chrono::milliseconds max_hold_;  // the longest a pending change waits for writes to stop
-  std::map<int, WatchedDir> dirs_;  // by inotify watch descriptor
+  std::map<int, WatchedDir> dirs_;      // by inotify watch descriptor
   std::vector<Root> roots_;
   std::set<std::filesystem::path> pending_;
   std::chrono::steady_clock::time_point last_event_{};     // the last event for a watched file

@@ -69,8 +69,8 @@ ReloadController::~ReloadController() {
 
 void ReloadController::buildRenderer(const SceneDesc& scene) {
   // Built beside the old one: if anything fails the old renderer is untouched.
-  auto renderer = std::make_unique<SceneRenderer>(device_, shaders_, scene, options_.modes_for(scene),
-                                                  options_.rebuild_mips);
+  auto renderer =
+      std::make_unique<SceneRenderer>(device_, shaders_, scene, options_.modes_for(scene), options_.rebuild_mips);
   for (const auto& mode : scene.filters) renderer->prepare(mode);
   VK_CHECK(vkDeviceWaitIdle(device_.device()));
   renderer_ = std::move(renderer);
@@ -229,8 +229,10 @@ std::string formatReloadReport(const ReloadReport& report, uint64_t index) {
     };
     list("changed", report.changed);
     list("rebuilt", report.rebuilt_shaders);
-    if (report.scene_reloaded) out << "; scene reloaded";
-    else if (report.renderer_rebuilt) out << "; renderer rebuilt";
+    if (report.scene_reloaded)
+      out << "; scene reloaded";
+    else if (report.renderer_rebuilt)
+      out << "; renderer rebuilt";
     else if (report.pipelines_dropped > 0)
       out << " (" << report.pipelines_dropped << (report.pipelines_dropped == 1 ? " pipeline" : " pipelines")
           << " dropped)";

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "reload/file_watcher.h"
-#include "scene/filter_registry.h"
 #include "render/scene_renderer.h"
+#include "scene/filter_registry.h"
 #include "scene/scene.h"
 
 namespace tf {
@@ -89,7 +89,7 @@ class ReloadController {
   const Device& device_;
   ShaderLibrary& shaders_;
   ReloadOptions options_;
-  std::filesystem::path shader_dir_;  // canonical
+  std::filesystem::path shader_dir_;                    // canonical
   std::set<std::filesystem::path> user_shader_inputs_;  // canonical; see isUserShaderInput
   FileWatcher watcher_;
   SceneDesc scene_;

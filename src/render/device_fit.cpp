@@ -3,12 +3,12 @@
 // (gpu_texture.cpp) filled from a storage buffer of level 0 (procedural) or a staging buffer.
 #include "render/device_fit.h"
 
+#include <vulkan/vulkan.h>
 #include <algorithm>
 #include <array>
 #include <optional>
 #include <set>
 #include <vector>
-#include <vulkan/vulkan.h>
 
 #include "core/errors.h"
 #include "render/mesh.h"
@@ -22,8 +22,8 @@ namespace tf {
 
 namespace {
 
-constexpr uint64_t kColorTargetBytesPerPixel = 16;  // VK_FORMAT_R32G32B32A32_SFLOAT
-constexpr uint64_t kDepthBytesPerPixel = 4;         // VK_FORMAT_D32_SFLOAT
+constexpr uint64_t kColorTargetBytesPerPixel = 16;    // VK_FORMAT_R32G32B32A32_SFLOAT
+constexpr uint64_t kDepthBytesPerPixel = 4;           // VK_FORMAT_D32_SFLOAT
 constexpr uint64_t kReactionDiffusionStateBytes = 8;  // (u, v) floats per texel
 
 // Bytes of an image of `extent` with (when `mip_chain`) every level down to 1 texel.
@@ -75,8 +75,9 @@ uint64_t checkTexture(const Checker& check, const DeviceCapacity& device, const 
   std::array<uint64_t, 3> extent{desc.size[0], desc.size[1], desc.size[2]};
   TexelFormat format = desc.format;
   std::vector<std::string> axis_fields;
-  const uint32_t limit = desc.dimension == 1 ? device.max_image_1d : desc.dimension == 3 ? device.max_image_3d
-                                                                                         : device.max_image_2d;
+  const uint32_t limit = desc.dimension == 1   ? device.max_image_1d
+                         : desc.dimension == 3 ? device.max_image_3d
+                                               : device.max_image_2d;
   if (desc.source == TextureSource::File) {
     // The header only: a 16384^2 EXR was decoded (8.6 GB) before the device refused it. A decoder
     // kept in `files` decodes the pixels later, once the whole scene has been checked.
@@ -142,8 +143,9 @@ void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, 
   check.axis("image.width", scene.width, device.max_image_2d, "maxImageDimension2D");
   check.axis("image.height", scene.height, device.max_image_2d, "maxImageDimension2D");
   // The colour target and the buffer it is read back into are one allocation each.
-  check.allocation("image", "a " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
-                                " RGBA32F colour target", uint64_t(scene.width) * scene.height * kColorTargetBytesPerPixel);
+  check.allocation("image",
+                   "a " + std::to_string(scene.width) + "x" + std::to_string(scene.height) + " RGBA32F colour target",
+                   uint64_t(scene.width) * scene.height * kColorTargetBytesPerPixel);
   const uint64_t pixels = uint64_t(scene.width) * scene.height;
   uint64_t total = pixels * (kColorTargetBytesPerPixel + kDepthBytesPerPixel);
   std::set<std::string> used;
@@ -151,8 +153,8 @@ void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, 
   for (const auto& name : used) total += checkTexture(check, device, scene.textures.at(name), mip_chain, sat, files);
   // The scene's budget: the largest device-local heap. 256 spheres of 1024x1024 segments (15 GB
   // of meshes) or 64 procedural 8192^2 textures ended in a raw vkAllocateMemory failure.
-  std::string largest = "the image (" + std::to_string(pixels * (kColorTargetBytesPerPixel + kDepthBytesPerPixel)) +
-                        " bytes)";
+  std::string largest =
+      "the image (" + std::to_string(pixels * (kColorTargetBytesPerPixel + kDepthBytesPerPixel)) + " bytes)";
   uint64_t largest_bytes = 0;
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const uint64_t bytes = meshBytes(scene.objects[i]);
@@ -165,8 +167,8 @@ void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, 
   if (device.largest_device_heap && total > device.largest_device_heap)
     check.fail("the scene needs about " + std::to_string(total) + " bytes on the device (image, textures" +
                std::string(mip_chain ? " with mip chains" : "") + (sat ? ", summed-area tables" : "") +
-               ", meshes), more than this device's largest memory heap " +
-               std::to_string(device.largest_device_heap) + "; the largest mesh is " + largest);
+               ", meshes), more than this device's largest memory heap " + std::to_string(device.largest_device_heap) +
+               "; the largest mesh is " + largest);
 }
 
 DeviceCapacity deviceCapacity(const Device& device) {

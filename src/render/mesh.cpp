@@ -43,8 +43,7 @@ Mesh sphere(int segments_in, int rings_in) {
   const auto rings = static_cast<uint32_t>(std::max(2, rings_in));
   Mesh m;
   // North pole: one vertex per segment, u at the segment centre.
-  for (uint32_t j = 0; j < segs; ++j)
-    m.vertices.push_back({{0, 1, 0}, {0, 1, 0}, {(j + 0.5f) / segs, 0.0f}});
+  for (uint32_t j = 0; j < segs; ++j) m.vertices.push_back({{0, 1, 0}, {0, 1, 0}, {(j + 0.5f) / segs, 0.0f}});
   // Interior rows 1..rings-1, segs+1 columns (seam duplicated).
   const auto firstRow = static_cast<uint32_t>(m.vertices.size());
   for (uint32_t i = 1; i < rings; ++i) {
@@ -58,8 +57,7 @@ Mesh sphere(int segments_in, int rings_in) {
   const uint32_t cols = segs + 1, lastRow = firstRow + (rings - 2) * cols;
   // South pole.
   const auto south = static_cast<uint32_t>(m.vertices.size());
-  for (uint32_t j = 0; j < segs; ++j)
-    m.vertices.push_back({{0, -1, 0}, {0, -1, 0}, {(j + 0.5f) / segs, 1.0f}});
+  for (uint32_t j = 0; j < segs; ++j) m.vertices.push_back({{0, -1, 0}, {0, -1, 0}, {(j + 0.5f) / segs, 1.0f}});
   for (uint32_t j = 0; j < segs; ++j)  // north fan
     m.indices.insert(m.indices.end(), {j, firstRow + j, firstRow + j + 1});
   addGrid(m, firstRow, rings - 1, cols);

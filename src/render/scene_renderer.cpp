@@ -9,10 +9,10 @@
 #include "core/errors.h"
 #include "render/camera.h"
 #include "render/device_fit.h"
-#include "texture/open_image_files.h"
 #include "render/sampler_factory.h"
 #include "sat_types.h"
 #include "shared_types.h"
+#include "texture/open_image_files.h"
 #include "vk/device.h"
 #include "vk/shader_library.h"
 #include "vk/vk_check.h"
@@ -50,7 +50,9 @@ glm::vec4 borderColor(BorderColor color) {
 // the offset by whole periods (1 for repeat, 2 for mirrored repeat), done here in double.
 glm::vec3 reducedOffset(glm::vec3 offset, const SamplerDesc& sampler) {
   for (int axis = 0; axis < 3; ++axis) {
-    double period = sampler.wrap[axis] == WrapMode::Repeat ? 1.0 : sampler.wrap[axis] == WrapMode::MirroredRepeat ? 2.0 : 0.0;
+    double period = sampler.wrap[axis] == WrapMode::Repeat           ? 1.0
+                    : sampler.wrap[axis] == WrapMode::MirroredRepeat ? 2.0
+                                                                     : 0.0;
     if (period > 0) {
       double o = offset[axis];
       offset[axis] = float(o - std::floor(o / period) * period);
@@ -90,8 +92,9 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
     if (mode.twoDimensionalOnly())
       for (const auto& object : scene_.objects)
         if (scene_.textures.at(object.texture).dimension != 2)
-          throw InputError(scene_.file.string() + ": filters: '" + mode.name + "' filters 2D textures only, but texture '" +
-                           object.texture + "' is " + std::to_string(scene_.textures.at(object.texture).dimension) + "D");
+          throw InputError(scene_.file.string() + ": filters: '" + mode.name +
+                           "' filters 2D textures only, but texture '" + object.texture + "' is " +
+                           std::to_string(scene_.textures.at(object.texture).dimension) + "D");
   for (const auto& mode : modes)
     if (mode.traits().sampler.anisotropic && !device.features().samplerAnisotropy)
       throw DeviceError(device.name() + " does not support samplerAnisotropy, needed by " + mode.name +
@@ -145,7 +148,8 @@ SceneRenderer::SceneRenderer(const Device& device, ShaderLibrary& shaders, const
   vertices_ = uploadBuffer(device, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   indices_ = uploadBuffer(device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 
-  scene_uniforms_ = Buffer(device, sizeof(gpu::SceneUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true, "scene uniforms");
+  scene_uniforms_ =
+      Buffer(device, sizeof(gpu::SceneUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true, "scene uniforms");
   updateSceneUniforms();
 
   createTargets();
@@ -219,10 +223,10 @@ void SceneRenderer::createDummyTextures() {
       VkClearColorValue black{};
       VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
       vkCmdClearColorImage(cmd, dummy.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
-      imageBarrier(cmd, {dummy.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+      imageBarrier(
+          cmd, {dummy.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     }
   });
 }
@@ -254,10 +258,16 @@ const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, i
   if (it != pipelines_.end()) return device_.pipelines().get(shaders_, *it->second);
 
   GraphicsPipelineDesc desc;
-  desc.spec_constants = {{SPEC_TEXTURE_DIM, uint32_t(dimension)}, {SPEC_AFFINE, affine}, {SPEC_LAMBERT, lambert},
-                         {SPEC_DERIVATIVES, derivatives},     {SPEC_MAX_ANISO, param},  {SPEC_GBUFFER_PART, param},
-                         {SPEC_WRAP_X, wrapId(scene_.sampler.wrap[0])}, {SPEC_WRAP_Y, wrapId(scene_.sampler.wrap[1])},
-                         {SPEC_WRAP_Z, wrapId(scene_.sampler.wrap[2])}, {SPEC_SAT_TABLE_ENCODING, param}};
+  desc.spec_constants = {{SPEC_TEXTURE_DIM, uint32_t(dimension)},
+                         {SPEC_AFFINE, affine},
+                         {SPEC_LAMBERT, lambert},
+                         {SPEC_DERIVATIVES, derivatives},
+                         {SPEC_MAX_ANISO, param},
+                         {SPEC_GBUFFER_PART, param},
+                         {SPEC_WRAP_X, wrapId(scene_.sampler.wrap[0])},
+                         {SPEC_WRAP_Y, wrapId(scene_.sampler.wrap[1])},
+                         {SPEC_WRAP_Z, wrapId(scene_.sampler.wrap[2])},
+                         {SPEC_SAT_TABLE_ENCODING, param}};
   desc.vertex_input.stride = sizeof(Vertex);
   desc.vertex_input.attributes = {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
                                   {VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
@@ -274,7 +284,8 @@ const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, i
 
 const Sampler& SceneRenderer::samplerFor(const FilterMode& mode) {
   auto it = samplers_.find(mode.name);
-  if (it == samplers_.end()) it = samplers_.emplace(mode.name, Sampler(device_, samplerInfoFor(mode, scene_.sampler))).first;
+  if (it == samplers_.end())
+    it = samplers_.emplace(mode.name, Sampler(device_, samplerInfoFor(mode, scene_.sampler))).first;
   return it->second;
 }
 
@@ -285,7 +296,8 @@ void SceneRenderer::prepare(const FilterMode& mode) {
   if (mode.needsSat()) sat_fragments_.insert(fragment);
   samplerFor(mode);
   for (const auto& object : objects_)
-    pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, maxAnisotropyOf(mode, scene_.sampler)));
+    pipelineFor(fragment, object.texture->dimension,
+                objectParam(fragment, object, maxAnisotropyOf(mode, scene_.sampler)));
 }
 
 const SatTable& SceneRenderer::satOf(const ObjectBuffers& object) const {
@@ -303,16 +315,16 @@ void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
   recordPass(cmd, fragmentShaderFor(mode), maxAnisotropyOf(mode, scene_.sampler), samplerFor(mode));
 }
 
-void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param,
-                               const Sampler& sampler, const std::array<uint32_t, 3>& draw_params) {
+void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param, const Sampler& sampler,
+                               const std::array<uint32_t, 3>& draw_params) {
   imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
   imageBarrier(cmd, {depth_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                      VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
-                     0, 1, VK_IMAGE_ASPECT_DEPTH_BIT});
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, 0,
+                     1, VK_IMAGE_ASPECT_DEPTH_BIT});
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = color_.view();
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -348,11 +360,12 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
       const GpuTexture& t = object.texture->dimension == d + 1 ? *object.texture : dummy_[d];
       images[d] = {sampler.handle(), t.image.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     }
-    pipeline.pushDescriptors(cmd, {writeBuffer(BINDING_SCENE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &scene_info),
-                                   writeBuffer(BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &object_info),
-                                   writeImage(BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[0]),
-                                   writeImage(BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[1]),
-                                   writeImage(BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[2])});
+    pipeline.pushDescriptors(cmd,
+                             {writeBuffer(BINDING_SCENE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &scene_info),
+                              writeBuffer(BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &object_info),
+                              writeImage(BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[0]),
+                              writeImage(BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[1]),
+                              writeImage(BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[2])});
     gpu::DrawPush push{i, draw_params[0], draw_params[1], draw_params[2]};
     if (sat_fragments_.count(fragment)) {
       // The `sat` mode reads this object's table by device address (param0, param1).
@@ -380,22 +393,27 @@ RenderedImage SceneRenderer::render(const FilterMode& mode) {
   return renderPass([&](VkCommandBuffer cmd) { recordDraw(cmd, mode); }, untrusted);
 }
 
-RenderedImage SceneRenderer::renderPass(const std::function<void(VkCommandBuffer)>& record, const std::string& untrusted) {
+RenderedImage SceneRenderer::renderPass(const std::function<void(VkCommandBuffer)>& record,
+                                        const std::string& untrusted) {
   RenderedImage result;
   result.width = scene_.width;
   result.height = scene_.height;
-  result.wall_ms = 1e3 * device_.submitAndWaitLimited([&](VkCommandBuffer cmd) {
-    vkCmdResetQueryPool(cmd, queries_, 0, 2);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_, 0);
-    record(cmd);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, queries_, 1);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {scene_.width, scene_.height, 1};
-    vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
-    bufferBarrier(cmd, readback_.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  }, untrusted);
+  result.wall_ms =
+      1e3 * device_.submitAndWaitLimited(
+                [&](VkCommandBuffer cmd) {
+                  vkCmdResetQueryPool(cmd, queries_, 0, 2);
+                  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_, 0);
+                  record(cmd);
+                  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, queries_, 1);
+                  VkBufferImageCopy region{};
+                  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                  region.imageExtent = {scene_.width, scene_.height, 1};
+                  vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(),
+                                         1, &region);
+                  bufferBarrier(cmd, readback_.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+                },
+                untrusted);
   uint64_t stamps[2] = {0, 0};
   VK_CHECK(vkGetQueryPoolResults(device_.device(), queries_, 0, 2, sizeof(stamps), stamps, sizeof(uint64_t),
                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
@@ -428,7 +446,8 @@ GBuffer SceneRenderer::renderGBuffer() {
 RenderedImage SceneRenderer::renderShader(const std::string& fragment, uint32_t param,
                                           const std::array<uint32_t, 3>& draw_params) {
   const Sampler& sampler = samplerFor(*parseFilterMode("nearest"));  // the shader fetches texels itself
-  for (const auto& object : objects_) pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, param));
+  for (const auto& object : objects_)
+    pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, param));
   return renderPass([&](VkCommandBuffer cmd) { recordPass(cmd, fragment, param, sampler, draw_params); });
 }
 

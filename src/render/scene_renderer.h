@@ -13,8 +13,8 @@
 #include <tuple>
 #include <vector>
 
-#include "scene/filter_registry.h"
 #include "render/mesh.h"
+#include "scene/filter_registry.h"
 #include "scene/scene.h"
 #include "texture/gpu_texture.h"
 #include "texture/sat_builder.h"

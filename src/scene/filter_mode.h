@@ -77,14 +77,14 @@ struct FilterModeRow {
   // Position in the viewer's mode list (1 = first), 0 = offered only when the scene lists it;
   // a row that takes_anisotropy is offered as NAME-16.
   int viewer_order = 0;
-  bool declared_by_scene = false;  // a scene file's `filter_modes` entry
+  bool declared_by_scene = false;        // a scene file's `filter_modes` entry
   std::optional<double> bench_max_rmse;  // its `max_rmse` (texfilter bench's bound)
 };
 
 // A mode as a scene or a command line names it.
 struct FilterMode {
-  std::string name;          // canonical name ("hw-aniso-02" is hw-aniso-2), used in file names
-  int max_anisotropy = 0;    // N of NAME-N; 0: the scene sampler's max_anisotropy
+  std::string name;        // canonical name ("hw-aniso-02" is hw-aniso-2), used in file names
+  int max_anisotropy = 0;  // N of NAME-N; 0: the scene sampler's max_anisotropy
   std::shared_ptr<const FilterModeRow> row;
 
   const FilterModeRow& traits() const { return *row; }

@@ -73,18 +73,23 @@ Rows makeRows() {
   const TwinJudgement psnr = TwinJudgement::Psnr;
   std::vector<FilterModeRow> rows = {
       // The device's sampler, configured per mode (render/sampler_factory.cpp).
-      hardware("hw-nearest", "the sampler's nearest texel of level 0", K::Nearest, {T::Nearest, M::Nearest, L::Level0}, 2),
-      hardware("hw-bilinear", "the sampler's bilinear filter on level 0", K::Bilinear, {T::Linear, M::Nearest, L::Level0}, 4),
+      hardware("hw-nearest", "the sampler's nearest texel of level 0", K::Nearest, {T::Nearest, M::Nearest, L::Level0},
+               2),
+      hardware("hw-bilinear", "the sampler's bilinear filter on level 0", K::Bilinear,
+               {T::Linear, M::Nearest, L::Level0}, 4),
       hardware("hw-nearest-mip-nearest", "the sampler's nearest texel of the nearest level", K::NearestMipNearest,
                {T::Nearest, M::Nearest, L::SceneClamp}, 6),
       hardware("hw-linear-mip-nearest", "the sampler's bilinear filter on the nearest level", K::LinearMipNearest,
                {T::Linear, M::Nearest, L::SceneClamp}, 8),
-      hardware("hw-trilinear", "the sampler's trilinear filter", K::Trilinear, {T::Linear, M::Linear, L::SceneClamp}, 10),
+      hardware("hw-trilinear", "the sampler's trilinear filter", K::Trilinear, {T::Linear, M::Linear, L::SceneClamp},
+               10),
       hardware("hw-aniso", "the sampler's anisotropic filter (N: maxAnisotropy)", K::Aniso,
                {T::Linear, M::Linear, L::SceneClamp, true}, 12, true),
       // Ours, from texel fetches: the driver-independent reference of each algorithm.
-      custom("nearest", "nearest texel of level 0", K::Nearest, "nearest.frag", 1, {.mip_chain = false, .partner = "hw-nearest"}),
-      custom("bilinear", "bilinear on level 0", K::Bilinear, "bilinear.frag", 3, {.mip_chain = false, .partner = "hw-bilinear"}),
+      custom("nearest", "nearest texel of level 0", K::Nearest, "nearest.frag", 1,
+             {.mip_chain = false, .partner = "hw-nearest"}),
+      custom("bilinear", "bilinear on level 0", K::Bilinear, "bilinear.frag", 3,
+             {.mip_chain = false, .partner = "hw-bilinear"}),
       custom("nearest-mip-nearest", "nearest texel of the level the longer edge picks", K::NearestMipNearest,
              "nearest_mip_nearest.frag", 5, {.partner = "hw-nearest-mip-nearest"}),
       custom("linear-mip-nearest", "bilinear on the level the longer edge picks", K::LinearMipNearest,
@@ -126,8 +131,8 @@ std::optional<int> parseAnisotropy(const std::string& digits) {
 
 std::optional<FilterMode> matchRow(const std::string& name, const std::shared_ptr<const FilterModeRow>& row) {
   if (name == row->name) return modeOfRow(row);
-  if (!row->takes_anisotropy || name.size() <= row->name.size() + 1 || name.compare(0, row->name.size(), row->name) != 0 ||
-      name[row->name.size()] != '-')
+  if (!row->takes_anisotropy || name.size() <= row->name.size() + 1 ||
+      name.compare(0, row->name.size(), row->name) != 0 || name[row->name.size()] != '-')
     return {};
   auto n = parseAnisotropy(name.substr(row->name.size() + 1));
   if (!n) return {};
@@ -203,7 +208,8 @@ std::vector<FilterMode> viewerOfferedModes() {
   Rows offered;
   for (const auto& row : builtInFilterModeRows())
     if (row->viewer_order > 0) offered.push_back(row);
-  std::stable_sort(offered.begin(), offered.end(), [](const auto& a, const auto& b) { return a->viewer_order < b->viewer_order; });
+  std::stable_sort(offered.begin(), offered.end(),
+                   [](const auto& a, const auto& b) { return a->viewer_order < b->viewer_order; });
   std::vector<FilterMode> modes;
   for (const auto& row : offered)
     modes.push_back(row->takes_anisotropy ? *matchRow(row->name + "-16", row) : modeOfRow(row));

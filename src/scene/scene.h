@@ -22,11 +22,11 @@ enum class ColorSpace { Srgb, Linear };
 enum class TextureSource { File, Procedural };
 
 enum class ProceduralPattern {
-  Checkerboard,  // 1D, 2D or 3D: alternating cells of color_a / color_b
-  GridLines,     // 2D: lines of color_a on color_b
-  ZonePlate,     // 2D: cos(k * r^2) rings, frequency rising to Nyquist at the edge
-  ValueNoise,    // 1D, 2D or 3D: fractal value noise between color_a and color_b
-  Ramp,          // 1D: piecewise-linear colour ramp through `stops`
+  Checkerboard,       // 1D, 2D or 3D: alternating cells of color_a / color_b
+  GridLines,          // 2D: lines of color_a on color_b
+  ZonePlate,          // 2D: cos(k * r^2) rings, frequency rising to Nyquist at the edge
+  ValueNoise,         // 1D, 2D or 3D: fractal value noise between color_a and color_b
+  Ramp,               // 1D: piecewise-linear colour ramp through `stops`
   ReactionDiffusion,  // 2D: Gray-Scott system stepped by a compute shader (`reaction_diffusion`)
 };
 
@@ -48,31 +48,31 @@ struct ReactionDiffusionDesc {
   float diffusion_v = 0.5f;
   float time_step = 1.0f;
   int spots = 16;
-  float spot_radius = 0.05f;            // fraction of the texture width
+  float spot_radius = 0.05f;  // fraction of the texture width
 };
 
 struct ProceduralDesc {
   ProceduralPattern pattern = ProceduralPattern::Checkerboard;
-  int cells = 8;                        // checkerboard / grid: cells per axis
-  float line_width = 0.05f;             // grid: fraction of a cell
-  float frequency = 1.0f;               // zone plate: 1 = Nyquist reached at the edge
-  int octaves = 4;                      // value noise
-  uint32_t seed = 1;                    // value noise
-  glm::vec4 color_a{1.0f};              // linear RGBA
+  int cells = 8;             // checkerboard / grid: cells per axis
+  float line_width = 0.05f;  // grid: fraction of a cell
+  float frequency = 1.0f;    // zone plate: 1 = Nyquist reached at the edge
+  int octaves = 4;           // value noise
+  uint32_t seed = 1;         // value noise
+  glm::vec4 color_a{1.0f};   // linear RGBA
   glm::vec4 color_b{0.0f, 0.0f, 0.0f, 1.0f};
-  std::vector<RampStop> stops;          // ramp
+  std::vector<RampStop> stops;  // ramp
   ReactionDiffusionDesc reaction_diffusion;
 };
 
 struct TextureDesc {
   std::string name;
   TextureSource source = TextureSource::Procedural;
-  int dimension = 2;                    // 1, 2 or 3
+  int dimension = 2;  // 1, 2 or 3
   ColorSpace color_space = ColorSpace::Srgb;
   TexelFormat format = TexelFormat::Rgba8;  // for files: taken from the file unless given
   bool format_given = false;
-  std::filesystem::path path;           // File: resolved against the scene file's folder
-  bool sanitize = false;                // File: replace NaN/Inf texels with 0 at load time
+  std::filesystem::path path;             // File: resolved against the scene file's folder
+  bool sanitize = false;                  // File: replace NaN/Inf texels with 0 at load time
   std::array<uint32_t, 3> size{1, 1, 1};  // Procedural: texels per axis (unused axes are 1)
   ProceduralDesc procedural;
 };
@@ -114,12 +114,12 @@ struct TransformDesc {
 
 struct ObjectDesc {
   ShapeType shape = ShapeType::Quad;
-  std::string texture;             // name in SceneDesc::textures
+  std::string texture;  // name in SceneDesc::textures
   TransformDesc transform;
-  glm::vec3 uv_scale{1.0f};        // (u,v) for 1D/2D textures, (u,v,w) of object space for 3D
+  glm::vec3 uv_scale{1.0f};  // (u,v) for 1D/2D textures, (u,v,w) of object space for 3D
   glm::vec3 uv_offset{0.0f};
-  int segments = 32;               // sphere/cylinder: around the axis
-  int rings = 16;                  // sphere: pole to pole
+  int segments = 32;  // sphere/cylinder: around the axis
+  int rings = 16;     // sphere: pole to pole
 };
 
 enum class ShadingModel { Unlit, Lambert };
@@ -145,8 +145,8 @@ struct BenchDesc {
 };
 
 struct SceneDesc {
-  std::string name;                // file stem, used in output file names
-  std::filesystem::path file;      // the scene file, for messages
+  std::string name;            // file stem, used in output file names
+  std::filesystem::path file;  // the scene file, for messages
   std::string description;
   uint32_t width = 512;
   uint32_t height = 512;
@@ -168,7 +168,7 @@ inline constexpr size_t kMaxObjects = 4096;
 inline constexpr size_t kMaxTextures = 64;
 inline constexpr uint32_t kMaxImageSize = 16384;
 inline constexpr int kMaxSegments = 1024;
-inline constexpr size_t kMaxDescriptionBytes = 4096;  // `description`, drawn in the contact sheet
+inline constexpr size_t kMaxDescriptionBytes = 4096;   // `description`, drawn in the contact sheet
 inline constexpr size_t kMaxDeclaredFilterModes = 32;  // `filter_modes`
 // A declared mode's name: lower case, digits and '-', starting with a letter (it names files).
 inline constexpr const char* kDeclaredFilterNamePattern = "^[a-z][a-z0-9-]{0,47}$";

@@ -25,9 +25,10 @@ enum class SceneObject {
 };
 
 inline constexpr SceneObject kSceneObjects[] = {
-    SceneObject::Root,      SceneObject::Image,    SceneObject::Camera,            SceneObject::Shading,
-    SceneObject::Sampler,   SceneObject::ProceduralTexture, SceneObject::FileTexture, SceneObject::RampStop,
-    SceneObject::ReactionDiffusion, SceneObject::Object, SceneObject::Transform, SceneObject::Bench,
+    SceneObject::Root,          SceneObject::Image,     SceneObject::Camera,
+    SceneObject::Shading,       SceneObject::Sampler,   SceneObject::ProceduralTexture,
+    SceneObject::FileTexture,   SceneObject::RampStop,  SceneObject::ReactionDiffusion,
+    SceneObject::Object,        SceneObject::Transform, SceneObject::Bench,
     SceneObject::FilterModeDecl};
 
 using KeyList = std::vector<std::string_view>;

@@ -14,8 +14,7 @@ struct Named {
   T value;
 };
 
-inline constexpr Named<ColorSpace> kColorSpaces[] = {{"srgb", ColorSpace::Srgb},
-                                                     {"linear", ColorSpace::Linear}};
+inline constexpr Named<ColorSpace> kColorSpaces[] = {{"srgb", ColorSpace::Srgb}, {"linear", ColorSpace::Linear}};
 inline constexpr Named<TextureSource> kTextureSources[] = {{"procedural", TextureSource::Procedural},
                                                            {"file", TextureSource::File}};
 inline constexpr Named<ProceduralPattern> kPatterns[] = {{"checkerboard", ProceduralPattern::Checkerboard},
@@ -32,10 +31,9 @@ inline constexpr Named<WrapMode> kWrapModes[] = {{"repeat", WrapMode::Repeat},
                                                  {"mirrored_repeat", WrapMode::MirroredRepeat},
                                                  {"clamp_to_edge", WrapMode::ClampToEdge},
                                                  {"clamp_to_border", WrapMode::ClampToBorder}};
-inline constexpr Named<BorderColor> kBorderColors[] = {
-    {"transparent_black", BorderColor::TransparentBlack},
-    {"opaque_black", BorderColor::OpaqueBlack},
-    {"opaque_white", BorderColor::OpaqueWhite}};
+inline constexpr Named<BorderColor> kBorderColors[] = {{"transparent_black", BorderColor::TransparentBlack},
+                                                       {"opaque_black", BorderColor::OpaqueBlack},
+                                                       {"opaque_white", BorderColor::OpaqueWhite}};
 inline constexpr Named<ShapeType> kShapes[] = {{"plane", ShapeType::Plane},
                                                {"quad", ShapeType::Quad},
                                                {"cube", ShapeType::Cube},

@@ -31,7 +31,7 @@ constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{16} << 20;  // 16 M
 constexpr size_t kMaxJsonDepth = 64;
 constexpr size_t kMaxRampStops = 256;
 constexpr size_t kMaxTextureNameLength = 64;
-constexpr uint64_t kMaxPixels = uint64_t{16384} * 16384;               // image width * height
+constexpr uint64_t kMaxPixels = uint64_t{16384} * 16384;                  // image width * height
 constexpr uint64_t kMaxTexels = uint64_t{kMaxImageSize} * kMaxImageSize;  // one procedural texture
 constexpr int64_t kMaxCells = 65536;
 constexpr size_t kMaxQuotedChars = 80;
@@ -40,9 +40,7 @@ constexpr size_t kMaxQuotedChars = 80;
 // Message formatting
 
 // JSON-escaped and quoted, so user text (a key, a path) keeps a message on one line.
-std::string quote(const std::string& text) {
-  return json(text).dump(-1, ' ', false, json::error_handler_t::replace);
-}
+std::string quote(const std::string& text) { return json(text).dump(-1, ' ', false, json::error_handler_t::replace); }
 
 // Control characters (a newline in a file name, say) would break the one-line promise.
 std::string oneLine(std::string text) {
@@ -96,8 +94,7 @@ std::string countPhrase(size_t min, size_t max) {
 
 bool isPlainKey(const std::string& key) {
   auto plain = [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   };
   return !key.empty() && std::all_of(key.begin(), key.end(), plain);
 }
@@ -107,9 +104,7 @@ std::string childPath(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
-std::string indexPath(const std::string& parent, size_t index) {
-  return parent + "[" + std::to_string(index) + "]";
-}
+std::string indexPath(const std::string& parent, size_t index) { return parent + "[" + std::to_string(index) + "]"; }
 
 [[noreturn]] void throwAt(const fs::path& file, const std::string& path, const std::string& what) {
   throw InputError(oneLine(file.string() + ": " + (path.empty() ? "<root>" : path) + ": " + what));
@@ -131,15 +126,11 @@ class Node {
   const std::string& path() const { return path_; }
   const fs::path& file() const { return *file_; }
 
-  Node child(const std::string& key, const json& value) const {
-    return Node(value, childPath(path_, key), *file_);
-  }
+  Node child(const std::string& key, const json& value) const { return Node(value, childPath(path_, key), *file_); }
   Node element(size_t index) const { return Node((*value_)[index], indexPath(path_, index), *file_); }
 
   [[noreturn]] void fail(const std::string& what) const { throwAt(*file_, path_, what); }
-  [[noreturn]] void expected(const std::string& what) const {
-    fail("expected " + what + ", got " + describe(*value_));
-  }
+  [[noreturn]] void expected(const std::string& what) const { fail("expected " + what + ", got " + describe(*value_)); }
 
  private:
   const json* value_;
@@ -198,24 +189,26 @@ float readFloatWhere(const Node& n, Pred ok, const std::string& expectation) {
 }
 
 float readFloat(const Node& n) {
-  return readFloatWhere(n, [](float) { return true; }, "a finite number");
+  return readFloatWhere(
+      n, [](float) { return true; }, "a finite number");
 }
 float readPositive(const Node& n) {
-  return readFloatWhere(n, [](float x) { return x > 0.0f; }, "a positive finite number");
+  return readFloatWhere(
+      n, [](float x) { return x > 0.0f; }, "a positive finite number");
 }
 float readNonNegative(const Node& n) {
-  return readFloatWhere(n, [](float x) { return x >= 0.0f; }, "a non-negative finite number");
+  return readFloatWhere(
+      n, [](float x) { return x >= 0.0f; }, "a non-negative finite number");
 }
 float readUnit(const Node& n) {
-  return readFloatWhere(n, [](float x) { return x >= 0.0f && x <= 1.0f; }, "a number from 0 to 1");
+  return readFloatWhere(
+      n, [](float x) { return x >= 0.0f && x <= 1.0f; }, "a number from 0 to 1");
 }
 
 // An integral number (512 and 512.0 both count) in [lo, hi].
 int64_t readInteger(const Node& n, int64_t lo, int64_t hi) {
   const json& v = n.value();
-  auto bad = [&]() {
-    n.expected("an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
-  };
+  auto bad = [&]() { n.expected("an integer from " + std::to_string(lo) + " to " + std::to_string(hi)); };
   if (!v.is_number()) bad();
   if (v.is_number_unsigned()) {
     uint64_t u = v.get<uint64_t>();
@@ -228,9 +221,7 @@ int64_t readInteger(const Node& n, int64_t lo, int64_t hi) {
     return i;
   }
   double d = v.get<double>();
-  if (!std::isfinite(d) || std::floor(d) != d || d < static_cast<double>(lo) ||
-      d > static_cast<double>(hi))
-    bad();
+  if (!std::isfinite(d) || std::floor(d) != d || d < static_cast<double>(lo) || d > static_cast<double>(hi)) bad();
   return static_cast<int64_t>(d);
 }
 
@@ -297,12 +288,12 @@ void checkCameraFrame(const ObjectNode& obj, const CameraDesc& camera) {
   glm::dvec3 position(camera.position), target(camera.target), up(camera.up);
   glm::dvec3 view = target - position;
   double extent = std::max({1.0, length(position), length(target)});
-  if (length(view) <= 1e-6 * extent)
-    obj.failAt("target", "camera position and target are the same point");
+  if (length(view) <= 1e-6 * extent) obj.failAt("target", "camera position and target are the same point");
   if (length(up) == 0.0) obj.failAt("up", "up vector has zero length");
   if (length(glm::cross(view, up)) <= 1e-4 * length(view) * length(up))
-    obj.failAt("up", "camera looks along its up vector (the view direction target - position is "
-                     "parallel to up)");
+    obj.failAt("up",
+               "camera looks along its up vector (the view direction target - position is "
+               "parallel to up)");
 }
 
 void parseCamera(const Node& n, CameraDesc& camera) {
@@ -311,14 +302,15 @@ void parseCamera(const Node& n, CameraDesc& camera) {
   if (auto v = obj.get("target")) camera.target = readVec3(*v);
   if (auto v = obj.get("up")) camera.up = readVec3(*v);
   if (auto v = obj.get("fov_y"))
-    camera.fov_y_degrees = readFloatWhere(*v, [](float x) { return x > 0.0f && x < 180.0f; },
-                                          "a vertical field of view in degrees, above 0 and below 180");
+    camera.fov_y_degrees = readFloatWhere(
+        *v, [](float x) { return x > 0.0f && x < 180.0f; },
+        "a vertical field of view in degrees, above 0 and below 180");
   if (auto v = obj.get("near")) camera.near_plane = readPositive(*v);
   if (auto v = obj.get("far")) camera.far_plane = readFloat(*v);
   if (!(camera.far_plane > camera.near_plane))
-    obj.failAt(obj.get("far") ? "far" : "near",
-               "far (" + formatNumber(camera.far_plane) + ") must be greater than near (" +
-                   formatNumber(camera.near_plane) + ")");
+    obj.failAt(obj.get("far") ? "far" : "near", "far (" + formatNumber(camera.far_plane) +
+                                                    ") must be greater than near (" + formatNumber(camera.near_plane) +
+                                                    ")");
   checkCameraFrame(obj, camera);
 }
 
@@ -340,8 +332,7 @@ void parseWrap(const Node& n, std::array<WrapMode, 3>& wrap) {
     return;
   }
   if (!n.value().is_array()) n.expected("a wrap mode name or an array of 1 to 3 names (u, v, w)");
-  auto modes = readArray(n, 1, 3, "wrap mode names (u, v, w)",
-                         [](const Node& e) { return readEnum(e, kWrapModes); });
+  auto modes = readArray(n, 1, 3, "wrap mode names (u, v, w)", [](const Node& e) { return readEnum(e, kWrapModes); });
   for (size_t axis = 0; axis < 3; ++axis) wrap[axis] = modes[std::min(axis, modes.size() - 1)];
 }
 
@@ -349,26 +340,24 @@ void parseSampler(const Node& n, SamplerDesc& sampler) {
   ObjectNode obj(n, sceneKeys(SceneObject::Sampler));
   if (auto v = obj.get("wrap")) parseWrap(*v, sampler.wrap);
   if (auto v = obj.get("max_anisotropy"))
-    sampler.max_anisotropy = readFloatWhere(*v, [](float x) { return x >= 1.0f && x <= 16.0f; },
-                                            "a number from 1 to 16");
+    sampler.max_anisotropy = readFloatWhere(
+        *v, [](float x) { return x >= 1.0f && x <= 16.0f; }, "a number from 1 to 16");
   if (auto v = obj.get("lod_bias")) sampler.lod_bias = readFloat(*v);
   if (auto v = obj.get("min_lod")) sampler.min_lod = readNonNegative(*v);
   if (auto v = obj.get("max_lod")) sampler.max_lod = readNonNegative(*v);
   if (sampler.min_lod > sampler.max_lod)
-    obj.failAt(obj.get("min_lod") ? "min_lod" : "max_lod",
-               "min_lod (" + formatNumber(sampler.min_lod) + ") must not exceed max_lod (" +
-                   formatNumber(sampler.max_lod) + ")");
+    obj.failAt(obj.get("min_lod") ? "min_lod" : "max_lod", "min_lod (" + formatNumber(sampler.min_lod) +
+                                                               ") must not exceed max_lod (" +
+                                                               formatNumber(sampler.max_lod) + ")");
   if (auto v = obj.get("border_color")) sampler.border_color = readEnum(*v, kBorderColors);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Textures
 
-
 void checkTextureName(const Node& n, const std::string& name) {
   auto allowed = [](char c) { return isPlainKey(std::string(1, c)) || c == '.'; };
-  if (name.empty() || name.size() > kMaxTextureNameLength ||
-      !std::all_of(name.begin(), name.end(), allowed))
+  if (name.empty() || name.size() > kMaxTextureNameLength || !std::all_of(name.begin(), name.end(), allowed))
     n.fail("a texture name must be 1 to 64 letters, digits, '_', '-' or '.'");
 }
 
@@ -376,23 +365,21 @@ void checkTextureName(const Node& n, const std::string& name) {
 // explicit dimension, one size applies to every axis.
 void parseTextureSize(const ObjectNode& obj, TextureDesc& tex) {
   Node sizeNode = obj.require("size", " (texels per axis, e.g. [256, 256])");
-  auto size = readArray(sizeNode, 1, 3, "positive integer sizes", [](const Node& e) {
-    return static_cast<uint32_t>(readInteger(e, 1, kMaxImageSize));
-  });
+  auto size = readArray(sizeNode, 1, 3, "positive integer sizes",
+                        [](const Node& e) { return static_cast<uint32_t>(readInteger(e, 1, kMaxImageSize)); });
   auto dimNode = obj.get("dimension");
   size_t dimension = dimNode ? static_cast<size_t>(readInteger(*dimNode, 1, 3)) : size.size();
   if (size.size() != 1 && size.size() != dimension)
-    sizeNode.fail("has " + std::to_string(size.size()) + " sizes but dimension is " +
-                  std::to_string(dimension) + "; give " + std::to_string(dimension) +
-                  " sizes, or one size for every axis");
+    sizeNode.fail("has " + std::to_string(size.size()) + " sizes but dimension is " + std::to_string(dimension) +
+                  "; give " + std::to_string(dimension) + " sizes, or one size for every axis");
   uint64_t texels = 1;
   for (size_t axis = 0; axis < dimension; ++axis) {
     tex.size[axis] = size.size() == 1 ? size[0] : size[axis];
     texels *= tex.size[axis];
   }
   if (texels > kMaxTexels)
-    sizeNode.fail("texture has " + std::to_string(texels) + " texels; the limit is " +
-                  std::to_string(kMaxTexels) + " (16384 x 16384)");
+    sizeNode.fail("texture has " + std::to_string(texels) + " texels; the limit is " + std::to_string(kMaxTexels) +
+                  " (16384 x 16384)");
   tex.dimension = static_cast<int>(dimension);
 }
 
@@ -404,8 +391,8 @@ void checkPatternDimension(const ObjectNode& obj, const TextureDesc& tex) {
                    ? 2
                    : 0;
   if (needed != 0 && tex.dimension != needed)
-    obj.failAt("pattern", "the " + obj.require("pattern").value().get<std::string>() +
-                              " pattern needs a " + std::to_string(needed) + "D texture, but this texture is " +
+    obj.failAt("pattern", "the " + obj.require("pattern").value().get<std::string>() + " pattern needs a " +
+                              std::to_string(needed) + "D texture, but this texture is " +
                               std::to_string(tex.dimension) + "D");
 }
 
@@ -421,9 +408,8 @@ std::vector<RampStop> parseStops(const Node& n) {
   auto stops = readArray(n, 2, kMaxRampStops, "stops ({\"position\", \"color\"})", parseStop);
   for (size_t i = 1; i < stops.size(); ++i)
     if (stops[i].position < stops[i - 1].position)
-      n.element(i).fail("stop positions must not decrease: this stop is at " +
-                        formatNumber(stops[i].position) + ", the previous one at " +
-                        formatNumber(stops[i - 1].position));
+      n.element(i).fail("stop positions must not decrease: this stop is at " + formatNumber(stops[i].position) +
+                        ", the previous one at " + formatNumber(stops[i - 1].position));
   return stops;
 }
 
@@ -444,21 +430,23 @@ void parseReactionDiffusion(const Node& n, TextureDesc& tex) {
     rd.diffusion_v = d[1];
   }
   if (auto v = obj.get("time_step"))
-    rd.time_step = readFloatWhere(*v, [](float x) { return x > 0.0f && x <= 1.0f; }, "a number above 0 and at most 1");
+    rd.time_step = readFloatWhere(
+        *v, [](float x) { return x > 0.0f && x <= 1.0f; }, "a number above 0 and at most 1");
   if (auto v = obj.get("spots")) rd.spots = static_cast<int>(readInteger(*v, 1, 256));
   if (auto v = obj.get("spot_radius"))
-    rd.spot_radius = readFloatWhere(*v, [](float x) { return x > 0.0f && x <= 0.5f; },
-                                    "a fraction of the texture width, above 0 and at most 0.5");
+    rd.spot_radius = readFloatWhere(
+        *v, [](float x) { return x > 0.0f && x <= 0.5f; }, "a fraction of the texture width, above 0 and at most 0.5");
 }
 
 void checkReactionDiffusionSize(const ObjectNode& obj, const TextureDesc& tex) {
   if (tex.size[0] > kMaxReactionDiffusionSize || tex.size[1] > kMaxReactionDiffusionSize)
-    obj.failAt("size", "a reaction_diffusion texture is at most " + std::to_string(kMaxReactionDiffusionSize) +
-                           " x " + std::to_string(kMaxReactionDiffusionSize) + " texels");
+    obj.failAt("size", "a reaction_diffusion texture is at most " + std::to_string(kMaxReactionDiffusionSize) + " x " +
+                           std::to_string(kMaxReactionDiffusionSize) + " texels");
   uint64_t work = uint64_t(tex.size[0]) * tex.size[1] * uint64_t(tex.procedural.reaction_diffusion.steps);
   if (work > kMaxReactionDiffusionWork)
     obj.failAt("reaction_diffusion", "steps * texels is " + std::to_string(work) + "; the limit is " +
-                                         std::to_string(kMaxReactionDiffusionWork) + " (fewer steps or a smaller size)");
+                                         std::to_string(kMaxReactionDiffusionWork) +
+                                         " (fewer steps or a smaller size)");
 }
 
 // One budget for the whole scene: each texture within kMaxReactionDiffusionWork still let 64 of
@@ -486,8 +474,8 @@ void parseProcedural(const ObjectNode& obj, TextureDesc& tex) {
   checkPatternDimension(obj, tex);
   if (auto v = obj.get("cells")) p.cells = static_cast<int>(readInteger(*v, 1, kMaxCells));
   if (auto v = obj.get("line_width"))
-    p.line_width = readFloatWhere(*v, [](float x) { return x > 0.0f && x <= 1.0f; },
-                                  "a fraction of a cell, above 0 and at most 1");
+    p.line_width = readFloatWhere(
+        *v, [](float x) { return x > 0.0f && x <= 1.0f; }, "a fraction of a cell, above 0 and at most 1");
   if (auto v = obj.get("frequency")) p.frequency = readPositive(*v);
   if (auto v = obj.get("octaves")) p.octaves = static_cast<int>(readInteger(*v, 1, 16));
   if (auto v = obj.get("seed"))
@@ -562,8 +550,7 @@ void parseTextures(const Node& n, SceneDesc& scene) {
   if (!n.value().is_object()) n.expected("an object mapping texture names to textures");
   if (n.value().empty()) n.fail("at least one texture is required");
   if (n.value().size() > kMaxTextures)
-    n.fail("scene has " + std::to_string(n.value().size()) + " textures; the limit is " +
-           std::to_string(kMaxTextures));
+    n.fail("scene has " + std::to_string(n.value().size()) + " textures; the limit is " + std::to_string(kMaxTextures));
   for (const auto& item : n.value().items()) {
     Node texNode = n.child(item.key(), item.value());
     checkTextureName(texNode, item.key());
@@ -604,8 +591,9 @@ void parseTransform(const Node& n, TransformDesc& transform) {
 constexpr float kMaxUvMagnitude = 65536.0f;
 
 float readUvScaleComponent(const Node& n) {
-  return readFloatWhere(n, [](float x) { return x != 0.0f && std::fabs(x) <= kMaxUvMagnitude; },
-                        "a non-zero number from -65536 to 65536");
+  return readFloatWhere(
+      n, [](float x) { return x != 0.0f && std::fabs(x) <= kMaxUvMagnitude; },
+      "a non-zero number from -65536 to 65536");
 }
 
 glm::vec3 readUvScale(const Node& n) {
@@ -622,7 +610,8 @@ constexpr float kMaxUvOffset = 1048576.0f;
 
 glm::vec3 readUvOffset(const Node& n) {
   auto o = readArray(n, 2, 3, "numbers from -1048576 to 1048576", [](const Node& e) {
-    return readFloatWhere(e, [](float x) { return std::fabs(x) <= kMaxUvOffset; }, "a number from -1048576 to 1048576");
+    return readFloatWhere(
+        e, [](float x) { return std::fabs(x) <= kMaxUvOffset; }, "a number from -1048576 to 1048576");
   });
   return {o[0], o[1], o.size() == 3 ? o[2] : 0.0f};
 }
@@ -660,8 +649,7 @@ void parseObjects(const Node& n, SceneDesc& scene) {
   if (!n.value().is_array()) n.expected("an array of objects");
   // Before looking at any element, so a huge scene fails fast.
   if (n.value().size() > kMaxObjects)
-    n.fail("scene has " + std::to_string(n.value().size()) + " objects; the limit is " +
-           std::to_string(kMaxObjects));
+    n.fail("scene has " + std::to_string(n.value().size()) + " objects; the limit is " + std::to_string(kMaxObjects));
   if (n.value().empty()) n.fail("at least one object is required");
   scene.objects.reserve(n.value().size());
   for (size_t i = 0; i < n.value().size(); ++i) scene.objects.push_back(parseObject(n.element(i), scene));
@@ -729,9 +717,11 @@ std::shared_ptr<const FilterModeRow> parseFilterModeDecl(const Node& n, const st
     row.judgement = TwinJudgement::Conformance;
     if (auto psnr = obj.get("min_psnr_db")) {
       row.judgement = TwinJudgement::Psnr;
-      row.min_psnr_db = readFloatWhere(*psnr, [](float x) { return x > 0.0f && x <= 200.0f; }, "a number of dB in (0, 200]");
+      row.min_psnr_db = readFloatWhere(
+          *psnr, [](float x) { return x > 0.0f && x <= 200.0f; }, "a number of dB in (0, 200]");
     } else if (hw->traits().sampler.anisotropic) {
-      v->fail("the conformance bound does not cover " + partner + " (the hardware's anisotropic filter is its own "
+      v->fail("the conformance bound does not cover " + partner +
+              " (the hardware's anisotropic filter is its own "
               "algorithm); add min_psnr_db to judge by PSNR");
     }
   } else if (obj.get("min_psnr_db")) {
@@ -746,14 +736,17 @@ const KeyList kReservedPrefixes = {"hw-", "hwtap-", "oiio-"};
 void parseFilterModeDecls(const Node& n, SceneDesc& scene) {
   if (!n.value().is_object()) n.expected("an object mapping filter mode names to {\"shader\": ...}");
   if (n.value().size() > kMaxDeclaredFilterModes)
-    n.fail("declares " + std::to_string(n.value().size()) + " modes; at most " + std::to_string(kMaxDeclaredFilterModes));
+    n.fail("declares " + std::to_string(n.value().size()) + " modes; at most " +
+           std::to_string(kMaxDeclaredFilterModes));
   for (const auto& item : n.value().items()) {
     Node e = n.child(item.key(), item.value());
     const std::string& name = item.key();
     if (!validDeclaredName(name))
-      e.fail("filter mode name " + quote(name) + ": expected a lower-case letter, then letters, digits or '-' (at most 48)");
+      e.fail("filter mode name " + quote(name) +
+             ": expected a lower-case letter, then letters, digits or '-' (at most 48)");
     for (auto prefix : kReservedPrefixes)
-      if (name.rfind(prefix, 0) == 0) e.fail("filter mode name " + quote(name) + ": the prefix " + std::string(prefix) + " is reserved");
+      if (name.rfind(prefix, 0) == 0)
+        e.fail("filter mode name " + quote(name) + ": the prefix " + std::string(prefix) + " is reserved");
     if (parseFilterMode(name) || name == "default" || name == "reference")
       e.fail("filter mode name " + quote(name) + " is taken by a built-in mode; choose another");
     auto row = parseFilterModeDecl(e, name, scene);
@@ -787,7 +780,8 @@ void parseMaxRmse(const Node& n, BenchDesc& bench, const std::vector<std::shared
     bench.max_rmse = readPositive(n);
     return;
   }
-  if (!n.value().is_object()) n.expected("a positive number or an object mapping mode names (and \"default\") to bounds");
+  if (!n.value().is_object())
+    n.expected("a positive number or an object mapping mode names (and \"default\") to bounds");
   for (const auto& item : n.value().items()) {
     Node e = n.child(item.key(), item.value());
     double bound = readPositive(e);
@@ -812,8 +806,8 @@ void parseBench(const Node& n, SceneDesc& scene) {
   if (auto v = obj.get("max_rmse")) parseMaxRmse(*v, bench, scene.declared_filter_modes);
   if (auto v = obj.get("reference_samples")) bench.reference_samples = static_cast<uint32_t>(readInteger(*v, 1, 65025));
   if (auto v = obj.get("reference_density"))
-    bench.reference_density = readFloatWhere(*v, [](float x) { return x >= 0.0625f && x <= 64.0f; },
-                                             "a number from 0.0625 to 64 (samples per texel)");
+    bench.reference_density = readFloatWhere(
+        *v, [](float x) { return x >= 0.0625f && x <= 64.0f; }, "a number from 0.0625 to 64 (samples per texel)");
   if (auto v = obj.get("reference_max_axis"))
     bench.reference_max_axis = static_cast<uint32_t>(readInteger(*v, 1, 4095));
 }
@@ -862,8 +856,8 @@ class JsonChecker {
   bool parse_error(std::size_t position, const std::string&, const json::exception& e) {
     bool syntax = dynamic_cast<const json::parse_error*>(&e) != nullptr;
     throwAt(file_, path(),
-            std::string(syntax ? "malformed JSON: " : "invalid JSON: ") + withoutExceptionTag(e.what()) +
-                " (byte " + std::to_string(position) + ")");
+            std::string(syntax ? "malformed JSON: " : "invalid JSON: ") + withoutExceptionTag(e.what()) + " (byte " +
+                std::to_string(position) + ")");
   }
 
  private:
@@ -949,7 +943,6 @@ std::string readSceneText(const fs::path& file) {
   if (text.empty()) throwFile(file, "the scene file is empty (0 bytes), expected a JSON object");
   return text;
 }
-
 
 SceneDesc parseSceneRoot(const json& root, const fs::path& file) {
   ObjectNode obj(Node(root, "", file), sceneKeys(SceneObject::Root), "unknown key", kSchemaKey);

@@ -46,44 +46,48 @@ std::map<std::string, json> propertiesOf(SceneObject object) {
   const int64_t size = kMaxImageSize;
   switch (object) {
     case SceneObject::Root:
-      return {{"description", {{"type", "string"}, {"maxLength", int64_t(kMaxDescriptionBytes)}}},  // bytes in the parser
-              {"image", ref(SceneObject::Image)},
-              {"camera", ref(SceneObject::Camera)},
-              {"background", color(true)},
-              {"interpolation", names(kInterpolations)},
-              {"derivatives", names(kDerivativeSources)},
-              {"shading", ref(SceneObject::Shading)},
-              {"sampler", ref(SceneObject::Sampler)},
-              {"textures",
-               {{"type", "object"},
-                {"minProperties", 1},
-                {"maxProperties", kMaxTextures},
-                {"propertyNames", {{"pattern", "^[A-Za-z0-9_.-]{1,64}$"}}},
-                {"additionalProperties", {{"$ref", "#/definitions/texture"}}}}},
-              {"objects", arrayOf(ref(SceneObject::Object), 1, kMaxObjects)},
-              {"filter_modes", withText({{"type", "object"},
-                                         {"maxProperties", kMaxDeclaredFilterModes},
-                                         {"propertyNames", {{"pattern", kDeclaredFilterNamePattern}}},
-                                         {"additionalProperties", ref(SceneObject::FilterModeDecl)}},
-                                        "the scene's own filter modes (GLSL files), by name (docs/writing-a-filter.md)")},
-              {"filters", withText({{"type", "array"},
-                                    {"items", {{"type", "string"}}},
-                                    {"minItems", 1},
-                                    {"uniqueItems", true}},
-                                   "filter mode names: " + describeFilterModes())},
-              {"bench", ref(SceneObject::Bench)}};
+      return {
+          {"description", {{"type", "string"}, {"maxLength", int64_t(kMaxDescriptionBytes)}}},  // bytes in the parser
+          {"image", ref(SceneObject::Image)},
+          {"camera", ref(SceneObject::Camera)},
+          {"background", color(true)},
+          {"interpolation", names(kInterpolations)},
+          {"derivatives", names(kDerivativeSources)},
+          {"shading", ref(SceneObject::Shading)},
+          {"sampler", ref(SceneObject::Sampler)},
+          {"textures",
+           {{"type", "object"},
+            {"minProperties", 1},
+            {"maxProperties", kMaxTextures},
+            {"propertyNames", {{"pattern", "^[A-Za-z0-9_.-]{1,64}$"}}},
+            {"additionalProperties", {{"$ref", "#/definitions/texture"}}}}},
+          {"objects", arrayOf(ref(SceneObject::Object), 1, kMaxObjects)},
+          {"filter_modes", withText({{"type", "object"},
+                                     {"maxProperties", kMaxDeclaredFilterModes},
+                                     {"propertyNames", {{"pattern", kDeclaredFilterNamePattern}}},
+                                     {"additionalProperties", ref(SceneObject::FilterModeDecl)}},
+                                    "the scene's own filter modes (GLSL files), by name (docs/writing-a-filter.md)")},
+          {"filters",
+           withText({{"type", "array"}, {"items", {{"type", "string"}}}, {"minItems", 1}, {"uniqueItems", true}},
+                    "filter mode names: " + describeFilterModes())},
+          {"bench", ref(SceneObject::Bench)}};
     case SceneObject::Image: return {{"width", integer(1, size)}, {"height", integer(1, size)}};
     case SceneObject::Camera:
-      return {{"position", vec3()}, {"target", vec3()}, {"up", vec3()},
-              {"fov_y", {{"type", "number"}, {"exclusiveMinimum", 0}, {"exclusiveMaximum", 180}}},
+      return {{"position", vec3()}, {"target", vec3()},
+              {"up", vec3()},       {"fov_y", {{"type", "number"}, {"exclusiveMinimum", 0}, {"exclusiveMaximum", 180}}},
               {"near", positive()}, {"far", number()}};
     case SceneObject::Shading:
-      return {{"model", names(kShadingModels)}, {"light_direction", vec3()}, {"light_color", color(false)},
+      return {{"model", names(kShadingModels)},
+              {"light_direction", vec3()},
+              {"light_color", color(false)},
               {"ambient", numberIn(0, 1)}};
     case SceneObject::Sampler:
       return {{"wrap", {{"anyOf", {names(kWrapModes), arrayOf(names(kWrapModes), 1, 3)}}}},
-              {"max_anisotropy", numberIn(1, 16)}, {"lod_bias", number()}, {"min_lod", nonNegative()},
-              {"max_lod", nonNegative()}, {"border_color", names(kBorderColors)}};
+              {"max_anisotropy", numberIn(1, 16)},
+              {"lod_bias", number()},
+              {"min_lod", nonNegative()},
+              {"max_lod", nonNegative()},
+              {"border_color", names(kBorderColors)}};
     case SceneObject::ProceduralTexture:
       return {{"type", {{"const", "procedural"}}},
               {"pattern", names(kPatterns)},
@@ -125,7 +129,8 @@ std::map<std::string, json> propertiesOf(SceneObject object) {
               {"segments", integer(3, kMaxSegments)},
               {"rings", integer(2, kMaxSegments)}};
     case SceneObject::Transform:
-      return {{"translate", vec3()}, {"rotate", vec3()},
+      return {{"translate", vec3()},
+              {"rotate", vec3()},
               {"scale", {{"anyOf", {positive(), arrayOf(nonNegative(), 3, 3)}}}}};
     case SceneObject::Bench:
       return {{"max_rmse", {{"anyOf", {positive(), {{"type", "object"}, {"additionalProperties", positive()}}}}}},
@@ -133,14 +138,15 @@ std::map<std::string, json> propertiesOf(SceneObject object) {
               {"reference_density", numberIn(0.0625, 64)},
               {"reference_max_axis", integer(1, 4095)}};
     case SceneObject::FilterModeDecl:
-      return {{"shader", withText({{"type", "string"}, {"minLength", 1}},
-                                  "the filter's fragment shader (GLSL), relative to the scene file")},
-              {"needs", withText(arrayOf({{"enum", {"mip_chain", "sat"}}}, 0, 2), "what the filter reads besides level 0")},
-              {"two_dimensional_only", {{"type", "boolean"}}},
-              {"compare_with", withText({{"type", "string"}}, "a hardware mode (hw-*) for `texfilter compare`")},
-              {"min_psnr_db", withText(numberIn(0, 200), "judge the comparison by PSNR instead of the conformance bound")},
-              {"max_rmse", positive()},
-              {"description", {{"type", "string"}, {"maxLength", 200}}}};
+      return {
+          {"shader", withText({{"type", "string"}, {"minLength", 1}},
+                              "the filter's fragment shader (GLSL), relative to the scene file")},
+          {"needs", withText(arrayOf({{"enum", {"mip_chain", "sat"}}}, 0, 2), "what the filter reads besides level 0")},
+          {"two_dimensional_only", {{"type", "boolean"}}},
+          {"compare_with", withText({{"type", "string"}}, "a hardware mode (hw-*) for `texfilter compare`")},
+          {"min_psnr_db", withText(numberIn(0, 200), "judge the comparison by PSNR instead of the conformance bound")},
+          {"max_rmse", positive()},
+          {"description", {{"type", "string"}, {"maxLength", 200}}}};
   }
   return {};
 }
@@ -183,14 +189,16 @@ json sceneSchema() {
   for (SceneObject object : kSceneObjects)
     if (object != SceneObject::Root) definitions[std::string(sceneObjectName(object))] = objectSchema(object);
   // A texture is a file texture when its "type" says so, else procedural (the default type).
-  definitions["texture"] = {{"if", {{"type", "object"}, {"required", {"type"}}, {"properties", {{"type", {{"const", "file"}}}}}}},
-                            {"then", ref(SceneObject::FileTexture)},
-                            {"else", ref(SceneObject::ProceduralTexture)}};
+  definitions["texture"] = {
+      {"if", {{"type", "object"}, {"required", {"type"}}, {"properties", {{"type", {{"const", "file"}}}}}}},
+      {"then", ref(SceneObject::FileTexture)},
+      {"else", ref(SceneObject::ProceduralTexture)}};
   json schema = objectSchema(SceneObject::Root);
   schema["properties"][std::string(kSchemaKey)] = {{"type", "string"}, {"description", "this file's JSON Schema"}};
   json root = {{"$schema", "http://json-schema.org/draft-07/schema#"},
                {"title", "texfilter scene"},
-               {"description", "A texfilter scene file (scenes/README.md). Made by `texfilter schema` from the parser's tables."}};
+               {"description",
+                "A texfilter scene file (scenes/README.md). Made by `texfilter schema` from the parser's tables."}};
   root.update(schema);
   root["definitions"] = definitions;
   return root;

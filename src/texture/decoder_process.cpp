@@ -60,7 +60,9 @@ class RecordReader {
         timed_out_ = true;
         return false;
       }
-      struct pollfd pfd {fd_, POLLIN, 0};
+      struct pollfd pfd {
+        fd_, POLLIN, 0
+      };
       const int ready = ::poll(&pfd, 1, int(std::min<int64_t>(left, 250)));
       throwIfStopRequested();  // SIGINT/SIGTERM interrupt poll (no SA_RESTART), or a 250 ms tick
       if (ready <= 0) continue;
@@ -152,9 +154,9 @@ struct StagedDecoder::Run {
     // limit, up to which the program raises it once the header states the image's size: what the
     // largest image this call accepts needs (or the override).
     const uint64_t largest = uint64_t(max_dimension) * max_dimension * 16;
-    const uint64_t ceiling_mb = limits.memory_mb                                 ? limits.memory_mb
+    const uint64_t ceiling_mb = limits.memory_mb                              ? limits.memory_mb
                                 : !staged && request == DecodeRequest::Header ? kDecoderBaseMemoryMB
-                                                                                 : decoderMemoryLimitMB(largest);
+                                                                              : decoderMemoryLimitMB(largest);
     start_mb = std::min(ceiling_mb, limits.memory_mb ? limits.memory_mb : kDecoderBaseMemoryMB);
     limit_mb = start_mb;
     const rlimit memory{rlim_t(start_mb) << 20, rlim_t(ceiling_mb) << 20};
@@ -165,11 +167,15 @@ struct StagedDecoder::Run {
     const bool limit_memory = true;
 #endif
 
-    const std::string mode = staged                            ? "staged"
+    const std::string mode = staged                             ? "staged"
                              : request == DecodeRequest::Header ? "header"
                              : request == DecodeRequest::Image  ? "image"
                                                                 : "levels";
-    std::vector<std::string> args = {program.string(), mode, path.string(), field, std::to_string(max_dimension),
+    std::vector<std::string> args = {program.string(),
+                                     mode,
+                                     path.string(),
+                                     field,
+                                     std::to_string(max_dimension),
                                      format ? std::to_string(int(*format)) : "-1"};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -202,8 +208,7 @@ struct StagedDecoder::Run {
         if (fd >= 0) ::close(fd);
       throw InputError(where + "cannot start the texture decoder: fork: " + std::strerror(error_number));
     }
-    if (pid == 0)
-      execChild(argv[0], argv.data(), envp.data(), fds[1], commands[1], parent, memory, cpu, limit_memory);
+    if (pid == 0) execChild(argv[0], argv.data(), envp.data(), fds[1], commands[1], parent, memory, cpu, limit_memory);
     ++g_starts;
     if (!staged && request != DecodeRequest::Header) ++g_decodes;
     ::close(fds[1]);

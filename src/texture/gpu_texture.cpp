@@ -72,11 +72,11 @@ void createAndFill(const Device& device, ShaderLibrary& shaders, GpuTexture& tex
                        VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, 0,
                        texture.levels});
     recordCopyChainToImage(cmd, chain, layout, texture.image, 0, texture.levels);
-    imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                       VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, texture.levels});
+    imageBarrier(
+        cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, texture.levels});
   });
 
   if (!records) return;
@@ -120,13 +120,14 @@ GpuTexture uploadTexture(const Device& device, ShaderLibrary& shaders, const Hos
 
   const uint32_t full = fullMipLevelCount(texture.extent);
   uint32_t stored = options.mip_chain && !options.rebuild_mips ? uint32_t(host.levels.size()) : 1;
-  if (stored > full) throw InputError(host.name + ": " + std::to_string(stored) + " levels given, a full chain has " +
-                                      std::to_string(full));
+  if (stored > full)
+    throw InputError(host.name + ": " + std::to_string(stored) + " levels given, a full chain has " +
+                     std::to_string(full));
   for (uint32_t level = 0; level < stored; ++level) {
     const TexelImage& image = host.levels[level];
     VkExtent3D e = mipExtent(texture.extent, level);
-    if (image.width != e.width || image.height != e.height || image.depth != e.depth || image.format != texture.format ||
-        image.bytes.size() != texelCount(e) * bytesPerTexel(texture.format))
+    if (image.width != e.width || image.height != e.height || image.depth != e.depth ||
+        image.format != texture.format || image.bytes.size() != texelCount(e) * bytesPerTexel(texture.format))
       throw InputError(host.name + ": level " + std::to_string(level) + " is not the size or format of a mip level");
   }
   texture.levels = options.mip_chain ? full : 1;
@@ -135,7 +136,8 @@ GpuTexture uploadTexture(const Device& device, ShaderLibrary& shaders, const Hos
   const MipBufferLayout layout = mipBufferLayout(texture.extent, texture.levels, texture.format,
                                                  device.properties().limits.minStorageBufferOffsetAlignment);
   Buffer chain(device, layout.bytes, chainBufferUsage(), true);
-  for (uint32_t level = 0; level < stored; ++level) writeMipLevel(chain.mapped(), layout, level, host.levels[level].bytes.data());
+  for (uint32_t level = 0; level < stored; ++level)
+    writeMipLevel(chain.mapped(), layout, level, host.levels[level].bytes.data());
   createAndFill(device, shaders, texture, chain, layout, stored, nullptr, options, "texture (file upload)", records);
   return texture;
 }

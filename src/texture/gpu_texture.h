@@ -36,19 +36,19 @@ enum class BuildKind { Texture, MipChain, SummedAreaTable };
 
 struct BuildRecord {
   std::string texture;
-  std::string what;      // "texture (procedural)", "texture (file)", "mip chain (compute, 12 levels)", ...
-  uint64_t bytes = 0;    // device memory of what was built (a mip chain: the levels below 0)
+  std::string what;    // "texture (procedural)", "texture (file)", "mip chain (compute, 12 levels)", ...
+  uint64_t bytes = 0;  // device memory of what was built (a mip chain: the levels below 0)
   double milliseconds = 0;
-  uint64_t chain_bytes = 0;   // mip chains: every level, level 0 included
-  double chain_overhead = 0;  // mip chains: memory beyond level 0 over level 0 (1/3 in 2D, 1/7 in 3D)
+  uint64_t chain_bytes = 0;        // mip chains: every level, level 0 included
+  double chain_overhead = 0;       // mip chains: memory beyond level 0 over level 0 (1/3 in 2D, 1/7 in 3D)
   uint64_t non_finite_texels = 0;  // file textures: texels with a NaN/Inf channel, in every level read
   bool sanitized = false;          // ... which `sanitize: true` replaced with 0
   BuildKind kind = BuildKind::Texture;
 };
 
 struct TextureBuildOptions {
-  bool mip_chain = false;     // build every level down to 1x1 (compute shaders on the device)
-  bool rebuild_mips = false;  // ignore MIP levels stored in a texture file and build them instead
+  bool mip_chain = false;           // build every level down to 1x1 (compute shaders on the device)
+  bool rebuild_mips = false;        // ignore MIP levels stored in a texture file and build them instead
   OpenImageFiles* files = nullptr;  // decoders waiting after the scene's header checks (open_image_files.h)
 };
 

@@ -11,14 +11,13 @@
 #include <map>
 #include <vector>
 
-
 namespace tf {
 
 namespace {
 
 constexpr uint32_t kExrMagic = 20000630;  // 76 2f 31 01
 constexpr uint32_t kExrMultipartFlag = 0x1000;
-constexpr size_t kExrMaxName = 256;       // 255 characters with the long-names flag, and the null
+constexpr size_t kExrMaxName = 256;  // 255 characters with the long-names flag, and the null
 const char kPngSignature[8] = {char(0x89), 'P', 'N', 'G', '\r', '\n', char(0x1a), '\n'};
 
 // "not a valid FORMAT file: WHAT claims N bytes, but the file ends M bytes later ...".
@@ -42,12 +41,14 @@ bool readName(std::ifstream& in, std::string& out) {
 // The size of each attribute type OpenEXR 3.1 reads a fixed number of bytes of, whatever size
 // the file states (TypedAttribute<T>::readValueFrom).
 std::optional<uint32_t> exrFixedSize(const std::string& type) {
-  static const std::map<std::string, uint32_t> sizes = {
-      {"box2i", 16},  {"box2f", 16},    {"chromaticities", 32}, {"compression", 1}, {"double", 8},
-      {"envmap", 1},  {"float", 4},     {"int", 4},             {"keycode", 28},    {"lineOrder", 1},
-      {"m33f", 36},   {"m33d", 72},     {"m44f", 64},           {"m44d", 128},      {"rational", 8},
-      {"tiledesc", 9}, {"timecode", 8}, {"v2i", 8},             {"v2f", 8},         {"v2d", 16},
-      {"v3i", 12},    {"v3f", 12},      {"v3d", 24},            {"deepImageState", 1}};
+  static const std::map<std::string, uint32_t> sizes = {{"box2i", 16},      {"box2f", 16},   {"chromaticities", 32},
+                                                        {"compression", 1}, {"double", 8},   {"envmap", 1},
+                                                        {"float", 4},       {"int", 4},      {"keycode", 28},
+                                                        {"lineOrder", 1},   {"m33f", 36},    {"m33d", 72},
+                                                        {"m44f", 64},       {"m44d", 128},   {"rational", 8},
+                                                        {"tiledesc", 9},    {"timecode", 8}, {"v2i", 8},
+                                                        {"v2f", 8},         {"v2d", 16},     {"v3i", 12},
+                                                        {"v3f", 12},        {"v3d", 24},     {"deepImageState", 1}};
   auto it = sizes.find(type);
   if (it == sizes.end()) return std::nullopt;
   return it->second;
@@ -138,8 +139,8 @@ std::optional<std::string> jpegProblem(std::ifstream& in, uint64_t file_size) {
   std::streambuf& buf = *in.rdbuf();
   constexpr int kEof = std::char_traits<char>::eof();
   uint32_t width = 0, height = 0;
-  bool huffman = false;       // arithmetic coding can spend less than a bit on a block
-  uint64_t coded_bytes = 0;   // entropy-coded data, all scans
+  bool huffman = false;      // arithmetic coding can spend less than a bit on a block
+  uint64_t coded_bytes = 0;  // entropy-coded data, all scans
   // Each scan is a pass over the whole image: libjpeg decoded a progressive file of thousands
   // of repeated scans for 56 s. libjpeg's own progressive script has 10 scans for three
   // components (jpeg_simple_progression); a file needs far fewer than this bound.
@@ -293,7 +294,8 @@ std::optional<std::string> headerSizeProblem(const std::filesystem::path& path) 
   if (magic == kExrMagic) return exrProblem(in, file_size);
   const bool little = std::memcmp(start, "II", 2) == 0, big = std::memcmp(start, "MM", 2) == 0;
   if (little || big) {  // TIFF: byte order, then 42 (BigTIFF: 43)
-    const int version = little ? uint8_t(start[2]) | uint8_t(start[3]) << 8 : uint8_t(start[2]) << 8 | uint8_t(start[3]);
+    const int version =
+        little ? uint8_t(start[2]) | uint8_t(start[3]) << 8 : uint8_t(start[2]) << 8 | uint8_t(start[3]);
     if (version == 42 || version == 43) return tiffProblem(in, file_size, big, version == 43);
   }
   if (uint8_t(start[0]) == 0xFF && uint8_t(start[1]) == 0xD8) {  // JPEG start of image

@@ -33,9 +33,21 @@ TexelFormat formatFor(OIIO::TypeDesc type) {
 void writeOne(uint8_t* dst, TexelFormat format) {
   switch (format) {
     case TexelFormat::Rgba8: *dst = 255; break;
-    case TexelFormat::Rgba16: { uint16_t v = 65535; std::memcpy(dst, &v, 2); break; }
-    case TexelFormat::Rgba16F: { uint16_t v = 0x3c00; std::memcpy(dst, &v, 2); break; }
-    case TexelFormat::Rgba32F: { float v = 1.0f; std::memcpy(dst, &v, 4); break; }
+    case TexelFormat::Rgba16: {
+      uint16_t v = 65535;
+      std::memcpy(dst, &v, 2);
+      break;
+    }
+    case TexelFormat::Rgba16F: {
+      uint16_t v = 0x3c00;
+      std::memcpy(dst, &v, 2);
+      break;
+    }
+    case TexelFormat::Rgba32F: {
+      float v = 1.0f;
+      std::memcpy(dst, &v, 4);
+      break;
+    }
   }
 }
 
@@ -84,7 +96,8 @@ TexelImage readCurrentLevel(OIIO::ImageInput& input, uint32_t max_dimension, con
   const OIIO::ImageSpec& spec = input.spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw InputError(where + "the image header has no pixels");
-  if (spec.depth > 1) throw InputError(where + "volume images are not supported (depth " + std::to_string(spec.depth) + ")");
+  if (spec.depth > 1)
+    throw InputError(where + "volume images are not supported (depth " + std::to_string(spec.depth) + ")");
   if (static_cast<uint64_t>(spec.width) > max_dimension || static_cast<uint64_t>(spec.height) > max_dimension)
     throw InputError(where + "image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                      ", larger than the device limit of " + std::to_string(max_dimension) + " per axis");
@@ -133,7 +146,7 @@ ImageFileFormat checkImageFileBeforeDecoding(const std::filesystem::path& path, 
 }
 
 TexelImage decodeImageFile(const std::filesystem::path& path, uint32_t max_dimension, const std::string& field,
-                         std::optional<TexelFormat> format) {
+                           std::optional<TexelFormat> format) {
   std::string where = path.string() + ": " + field + ": ";
   auto input = openImage(path, where);
   TexelImage image = readCurrentLevel(*input, max_dimension, where, format);
@@ -142,7 +155,7 @@ TexelImage decodeImageFile(const std::filesystem::path& path, uint32_t max_dimen
 }
 
 ImageFileHeader decodeImageFileHeader(const std::filesystem::path& path, const std::string& field,
-                                    std::optional<TexelFormat> format) {
+                                      std::optional<TexelFormat> format) {
   std::string where = path.string() + ": " + field + ": ";
   auto input = openImage(path, where);
   const OIIO::ImageSpec& spec = input->spec();
@@ -157,7 +170,7 @@ ImageFileHeader decodeImageFileHeader(const std::filesystem::path& path, const s
 }
 
 std::vector<TexelImage> decodeImageFileLevels(const std::filesystem::path& path, uint32_t max_dimension,
-                                            const std::string& field, std::optional<TexelFormat> format) {
+                                              const std::string& field, std::optional<TexelFormat> format) {
   std::string where = path.string() + ": " + field + ": ";
   auto input = openImage(path, where);
   std::vector<TexelImage> levels;
@@ -172,15 +185,15 @@ std::vector<TexelImage> decodeImageFileLevels(const std::filesystem::path& path,
     const uint32_t expect_h = std::max(1u, height >> std::min(miplevel, 31));
     const OIIO::ImageSpec& spec = input->spec();
     if (uint32_t(miplevel) >= full)
-      throw InputError(where + "the file has more MIP levels than the " + std::to_string(full) + " of a full chain for " +
-                       std::to_string(width) + "x" + std::to_string(height));
+      throw InputError(where + "the file has more MIP levels than the " + std::to_string(full) +
+                       " of a full chain for " + std::to_string(width) + "x" + std::to_string(height));
     if (spec.width != int(expect_w) || spec.height != int(expect_h) || spec.depth > 1)
       throw InputError(where + "MIP level " + std::to_string(miplevel) + " is " + std::to_string(spec.width) + "x" +
                        std::to_string(spec.height) + ", but a chain from " + std::to_string(width) + "x" +
                        std::to_string(height) + " needs " + std::to_string(expect_w) + "x" + std::to_string(expect_h) +
                        " (each level max(1, floor(size/2)) of the one above)");
-    levels.push_back(readCurrentLevel(*input, max_dimension, where + "MIP level " + std::to_string(miplevel) + ": ",
-                                      chain_format));
+    levels.push_back(
+        readCurrentLevel(*input, max_dimension, where + "MIP level " + std::to_string(miplevel) + ": ", chain_format));
   }
   input->close();
   return levels;

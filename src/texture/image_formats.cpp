@@ -22,13 +22,26 @@ std::string otherFormatName(const std::string& h) {
     size_t length;
     const char* name;
   };
-  static const Signature kOthers[] = {
-      {"BM", 2, "BMP"},         {"DDS ", 4, "DDS"},       {"GIF8", 4, "GIF"},   {"\0\0\1\0", 4, "ICO"},
-      {"FORM", 4, "IFF"},       {"8BPS", 4, "PSD"},       {"\xab\x67\x08\x2f", 4, "Zfile"},
-      {"\x2f\x08\x67\xab", 4, "Zfile"}, {"\x01\xda", 2, "SGI"}, {"SIMPLE", 6, "FITS"}, {"\x80\x2a\x5f\xd7", 4, "Cineon"},
-      {"SDPX", 4, "DPX"},       {"XPDS", 4, "DPX"},       {"\x53\x80\xf6\x34", 4, "Softimage PIC"},
-      {"gimp xcf", 8, "GIMP XCF"}, {"\0\0\0\x0cjP  ", 8, "JPEG 2000"}, {"\xff\x4f\xff\x51", 4, "JPEG 2000"},
-      {"\0\0\0\x0cJXL ", 8, "JPEG XL"}, {"\xff\x0a", 2, "JPEG XL"}, {"qoif", 4, "QOI"}};
+  static const Signature kOthers[] = {{"BM", 2, "BMP"},
+                                      {"DDS ", 4, "DDS"},
+                                      {"GIF8", 4, "GIF"},
+                                      {"\0\0\1\0", 4, "ICO"},
+                                      {"FORM", 4, "IFF"},
+                                      {"8BPS", 4, "PSD"},
+                                      {"\xab\x67\x08\x2f", 4, "Zfile"},
+                                      {"\x2f\x08\x67\xab", 4, "Zfile"},
+                                      {"\x01\xda", 2, "SGI"},
+                                      {"SIMPLE", 6, "FITS"},
+                                      {"\x80\x2a\x5f\xd7", 4, "Cineon"},
+                                      {"SDPX", 4, "DPX"},
+                                      {"XPDS", 4, "DPX"},
+                                      {"\x53\x80\xf6\x34", 4, "Softimage PIC"},
+                                      {"gimp xcf", 8, "GIMP XCF"},
+                                      {"\0\0\0\x0cjP  ", 8, "JPEG 2000"},
+                                      {"\xff\x4f\xff\x51", 4, "JPEG 2000"},
+                                      {"\0\0\0\x0cJXL ", 8, "JPEG XL"},
+                                      {"\xff\x0a", 2, "JPEG XL"},
+                                      {"qoif", 4, "QOI"}};
   for (const Signature& s : kOthers)
     if (startsWith(h, s.bytes, s.length)) return s.name;
   if (h.size() >= 12 && std::memcmp(h.data(), "RIFF", 4) == 0 && std::memcmp(h.data() + 8, "WEBP", 4) == 0)

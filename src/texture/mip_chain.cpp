@@ -70,8 +70,8 @@ MipChainMemory mipChainMemory(VkExtent3D extent, uint32_t levels, TexelFormat fo
   return memory;
 }
 
-void recordCopyChainToImage(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,
-                            const Image& image, uint32_t first, uint32_t count) {
+void recordCopyChainToImage(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout, const Image& image,
+                            uint32_t first, uint32_t count) {
   std::vector<VkBufferImageCopy> regions;
   for (uint32_t level = first; level < first + count; ++level) {
     const MipLevelLayout& l = layout.levels.at(level);
@@ -145,8 +145,8 @@ MipChainJob MipChainBuilder::recordLevels(VkCommandBuffer cmd, const Buffer& cha
     const bool three_d = d.extent.depth > 1 || s.extent.depth > 1;
     auto taps = [](uint32_t n) { return n == 1 ? 1u : n % 2 == 0 ? 2u : 3u; };
     const bool column = d.row_vecs == 1 && d.extent.height > 1;
-    const Pipeline& p = pipeline(copy_floor, encoding,
-                                 {taps(s.extent.width), taps(s.extent.height), taps(s.extent.depth)}, column);
+    const Pipeline& p =
+        pipeline(copy_floor, encoding, {taps(s.extent.width), taps(s.extent.height), taps(s.extent.depth)}, column);
     p.bind(cmd);
     // Bands: destination rows (1D/2D) or slices (3D) whose source and destination fit a binding.
     const uint32_t units = three_d ? d.extent.depth : d.extent.height;

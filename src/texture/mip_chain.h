@@ -60,8 +60,8 @@ MipChainMemory mipChainMemory(VkExtent3D extent, uint32_t levels, TexelFormat fo
 
 // Records copies of levels [first, first + count) of a chain buffer into `image`, whose levels
 // are in TRANSFER_DST_OPTIMAL.
-void recordCopyChainToImage(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,
-                            const Image& image, uint32_t first, uint32_t count);
+void recordCopyChainToImage(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout, const Image& image,
+                            uint32_t first, uint32_t count);
 
 // The source views the recorded dispatches use; keep it until the commands have run.
 class MipChainJob {
@@ -101,8 +101,8 @@ class MipChainBuilder {
   // taps: per axis (x, y, z) 1, 2 or 3, as SPEC_MIP_TAPS_*; column: SPEC_MIP_COLUMN.
   const Pipeline& pipeline(bool copy_floor, uint32_t encoding, std::tuple<uint32_t, uint32_t, uint32_t> taps,
                            bool column);
-  MipChainJob recordLevels(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout,
-                           uint32_t encoding, uint32_t base_level, bool copy_floor);
+  MipChainJob recordLevels(VkCommandBuffer cmd, const Buffer& chain, const MipBufferLayout& layout, uint32_t encoding,
+                           uint32_t base_level, bool copy_floor);
 
   const Device& device_;
   ShaderLibrary& shaders_;

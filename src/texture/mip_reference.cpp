@@ -24,8 +24,7 @@ class Decoder {
   }
   double operator()(size_t i) const {
     switch (image_.format) {
-      case TexelFormat::Rgba8:
-        return srgb_ && i % 4 != 3 ? srgb_lut_[image_.bytes[i]] : double(image_.bytes[i]);
+      case TexelFormat::Rgba8: return srgb_ && i % 4 != 3 ? srgb_lut_[image_.bytes[i]] : double(image_.bytes[i]);
       case TexelFormat::Rgba16: {
         uint16_t v;
         std::memcpy(&v, &image_.bytes[i * 2], 2);

@@ -90,9 +90,7 @@ std::vector<glm::dvec4> proceduralReference(const TextureDesc& desc) {
           case ProceduralPattern::ValueNoise:
             color = glm::mix(b, a, valueNoise(pos, desc.dimension, cells, std::max(p.octaves, 1), p.seed));
             break;
-          case ProceduralPattern::Ramp:
-            color = rampColor(p.stops, pos.x);
-            break;
+          case ProceduralPattern::Ramp: color = rampColor(p.stops, pos.x); break;
           case ProceduralPattern::ReactionDiffusion:  // handled above
             break;
         }

@@ -42,11 +42,12 @@ gpu::ProceduralPush proceduralPush(const TextureDesc& desc) {
 
 void prepareProceduralTexture(const Device& device, ShaderLibrary& shaders, const TextureDesc& desc,
                               ProceduralJob& job) {
-  if (desc.procedural.pattern == ProceduralPattern::ReactionDiffusion) simulateReactionDiffusion(device, shaders, desc, job);
+  if (desc.procedural.pattern == ProceduralPattern::ReactionDiffusion)
+    simulateReactionDiffusion(device, shaders, desc, job);
 }
 
-void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
-                             const TextureDesc& desc, const Buffer& texels, ProceduralJob& job) {
+void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders, const TextureDesc& desc,
+                             const Buffer& texels, ProceduralJob& job) {
   if (desc.procedural.pattern == ProceduralPattern::ReactionDiffusion) {
     recordReactionDiffusionColor(cmd, desc, texels, job);
     return;
@@ -66,10 +67,10 @@ void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLi
   VkDescriptorBufferInfo stop_info{job.stops.handle(), 0, VK_WHOLE_SIZE};
   job.pipeline->bind(cmd);
   job.pipeline->pushDescriptors(cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &texel_info),
-                                     writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &stop_info)});
+                                      writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &stop_info)});
   job.pipeline->pushConstants(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, groupCount(desc.size[0], PROCEDURAL_GROUP_SIZE), groupCount(desc.size[1], PROCEDURAL_GROUP_SIZE),
                 desc.size[2]);
-  }
+}
 
 }  // namespace tf

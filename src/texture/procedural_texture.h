@@ -32,7 +32,7 @@ void prepareProceduralTexture(const Device& device, ShaderLibrary& shaders, cons
 
 // Records the dispatch that fills `texels` (size >= texel count * bytes per texel); `job` is the
 // one prepareProceduralTexture filled.
-void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders,
-                             const TextureDesc& desc, const Buffer& texels, ProceduralJob& job);
+void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLibrary& shaders, const TextureDesc& desc,
+                             const Buffer& texels, ProceduralJob& job);
 
 }  // namespace tf

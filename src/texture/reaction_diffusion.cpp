@@ -133,9 +133,9 @@ void simulateReactionDiffusion(const Device& device, ShaderLibrary& shaders, con
       job.step_pipeline->bind(cmd);
       job.step_pipeline->pushConstants(cmd, &push, sizeof(push));
       for (int i = first; i < last; ++i) {
-        job.step_pipeline->pushDescriptors(cmd,
-                                          {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[i % 2]),
-                                           writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[(i + 1) % 2])});
+        job.step_pipeline->pushDescriptors(
+            cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[i % 2]),
+                  writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info[(i + 1) % 2])});
         vkCmdDispatch(cmd, groups_x, groups_y, 1);
         memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -158,7 +158,7 @@ void recordReactionDiffusionColor(VkCommandBuffer cmd, const TextureDesc& desc, 
                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   job.pipeline->bind(cmd);
   job.pipeline->pushDescriptors(cmd, {writeBuffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &state_info),
-                                     writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &texel_info)});
+                                      writeBuffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &texel_info)});
   job.pipeline->pushConstants(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, groups_x, groups_y, 1);
 }

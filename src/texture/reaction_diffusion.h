@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
+#include <glm/glm.hpp>
 
 #include "reaction_diffusion_types.h"
 #include "scene/scene.h"

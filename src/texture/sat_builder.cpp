@@ -21,7 +21,7 @@ constexpr VkBufferUsageFlags kAddressable =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
 
 uint32_t encodingId(SatEncoding encoding) { return uint32_t(encoding); }  // SAT_ENCODING_*
-uint32_t sourceId(SatSource source) { return uint32_t(source); }            // SAT_SOURCE_*
+uint32_t sourceId(SatSource source) { return uint32_t(source); }          // SAT_SOURCE_*
 
 std::string sourceName(SatSource source) {
   switch (source) {
@@ -96,9 +96,7 @@ uint32_t satMaxStoredValue(SatSource source) {
   return 0;
 }
 
-bool satEncodingIsInteger(SatEncoding encoding) {
-  return encoding == SatEncoding::U32 || encoding == SatEncoding::U64;
-}
+bool satEncodingIsInteger(SatEncoding encoding) { return encoding == SatEncoding::U32 || encoding == SatEncoding::U64; }
 
 uint32_t satEntryBytes(SatEncoding encoding) {
   return (encoding == SatEncoding::U64 || encoding == SatEncoding::F64Offset) ? 32 : 16;
@@ -118,7 +116,8 @@ SatPipelines::SatPipelines(const Device& device, ShaderLibrary& shaders) : devic
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features12};
   vkGetPhysicalDeviceFeatures2(device.physical(), &features);
   if (!device.features().shaderInt64 || !device.features().shaderFloat64 || !features12.bufferDeviceAddress)
-    throw DeviceError(device.name() + " lacks shaderInt64, shaderFloat64 or bufferDeviceAddress, which the "
+    throw DeviceError(device.name() +
+                      " lacks shaderInt64, shaderFloat64 or bufferDeviceAddress, which the "
                       "summed-area tables need; lavapipe (apt-get install mesa-vulkan-drivers) has all three");
   srgb_table_ = Buffer(device, 256 * sizeof(uint32_t), kAddressable, true);
   std::memcpy(srgb_table_.mapped(), srgbLinear16Table().data(), 256 * sizeof(uint32_t));
@@ -136,8 +135,7 @@ const Pipeline& SatPipelines::get(const std::string& shader, SatEncoding encodin
   return device_.pipelines().compute(shaders_, shader, spec);
 }
 
-SatTable createSatTable(const Device& device, uint32_t width, uint32_t height, SatSource source,
-                        SatEncoding encoding) {
+SatTable createSatTable(const Device& device, uint32_t width, uint32_t height, SatSource source, SatEncoding encoding) {
   if (width == 0 || height == 0) throw InputError("summed-area table: the texture has no texels");
   if (satEncodingIsInteger(encoding) && !satSourceIsInteger(source))
     throw InputError("summed-area table: encoding " + satEncodingName(encoding) + " cannot hold " + sourceName(source) +
@@ -204,10 +202,9 @@ void recordSatBuild(VkCommandBuffer cmd, SatPipelines& pipelines, const SatTable
     p.pushConstants(cmd, &push, sizeof(push));
     return p;
   };
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT |
-                                                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
-                                                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  memoryBarrier(
+      cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   pass("texture/sat_rows.comp", true);
   vkCmdDispatch(cmd, groupCount(table.height, 8), 1, 1);
   computeToCompute(cmd);
@@ -216,10 +213,10 @@ void recordSatBuild(VkCommandBuffer cmd, SatPipelines& pipelines, const SatTable
   computeToCompute(cmd);
   pass("texture/sat_columns.comp", true);
   vkCmdDispatch(cmd, groupCount(strips, 8), 1, 1);
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
-                    VK_PIPELINE_STAGE_2_COPY_BIT,
-                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+  memoryBarrier(
+      cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
 void recordSatCopyFloor(VkCommandBuffer cmd, SatPipelines& pipelines, const SatTable& table, VkImageView source) {
@@ -283,11 +280,29 @@ std::vector<double> readSatEntries(const Device& device, const SatTable& table) 
     for (int c = 0; c < 4; ++c) {
       double v = 0;
       switch (table.encoding) {
-        case SatEncoding::U32: { uint32_t u; std::memcpy(&u, p + 4 * c, 4); v = u; break; }
-        case SatEncoding::U64: { uint64_t u; std::memcpy(&u, p + 8 * c, 8); v = double(u); break; }
+        case SatEncoding::U32: {
+          uint32_t u;
+          std::memcpy(&u, p + 4 * c, 4);
+          v = u;
+          break;
+        }
+        case SatEncoding::U64: {
+          uint64_t u;
+          std::memcpy(&u, p + 8 * c, 8);
+          v = double(u);
+          break;
+        }
         case SatEncoding::F32:
-        case SatEncoding::F32Offset: { float f; std::memcpy(&f, p + 4 * c, 4); v = f; break; }
-        case SatEncoding::F64Offset: { std::memcpy(&v, p + 8 * c, 8); break; }
+        case SatEncoding::F32Offset: {
+          float f;
+          std::memcpy(&f, p + 4 * c, 4);
+          v = f;
+          break;
+        }
+        case SatEncoding::F64Offset: {
+          std::memcpy(&v, p + 8 * c, 8);
+          break;
+        }
       }
       out[e * 4 + c] = v;
     }

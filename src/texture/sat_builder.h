@@ -112,8 +112,7 @@ class SatPipelines {
 // Allocates a table for a width x height texture. Throws InputError when the encoding cannot
 // hold the source (u32 for an image whose sum may pass 2^32, an integer encoding for float
 // data) or the table exceeds the device's largest allocation.
-SatTable createSatTable(const Device& device, uint32_t width, uint32_t height, SatSource source,
-                        SatEncoding encoding);
+SatTable createSatTable(const Device& device, uint32_t width, uint32_t height, SatSource source, SatEncoding encoding);
 SatScratch createSatScratch(const Device& device, const SatTable& table);
 
 // Records the build of `table` from `source` (a 2D view of the texture's format, in

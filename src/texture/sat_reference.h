@@ -51,9 +51,9 @@ class SatReference {
   uint32_t width_ = 0;
   uint32_t height_ = 0;
   glm::dvec4 range_{1.0};
-  std::vector<int64_t> integer_;    // integer sources: exact prefix sums
-  std::vector<__int128> fixed_;     // float sources: prefix sums of value * 2^64
-  std::vector<__int128> abs_fixed_; // float sources with negative values: of |value| * 2^64
+  std::vector<int64_t> integer_;     // integer sources: exact prefix sums
+  std::vector<__int128> fixed_;      // float sources: prefix sums of value * 2^64
+  std::vector<__int128> abs_fixed_;  // float sources with negative values: of |value| * 2^64
 };
 
 }  // namespace tf

@@ -26,7 +26,8 @@ uint32_t bytesPerTexel(TexelFormat format) {
 
 TexelEncoding texelEncoding(TexelFormat format, ColorSpace color_space) {
   switch (format) {
-    case TexelFormat::Rgba8: return color_space == ColorSpace::Srgb ? TexelEncoding::Rgba8Srgb : TexelEncoding::Rgba8Unorm;
+    case TexelFormat::Rgba8:
+      return color_space == ColorSpace::Srgb ? TexelEncoding::Rgba8Srgb : TexelEncoding::Rgba8Unorm;
     case TexelFormat::Rgba16: return TexelEncoding::Rgba16Unorm;
     case TexelFormat::Rgba16F: return TexelEncoding::Rgba16F;
     case TexelFormat::Rgba32F: return TexelEncoding::Rgba32F;

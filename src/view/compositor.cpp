@@ -94,10 +94,10 @@ void Compositor::recordCompose(VkCommandBuffer cmd, uint32_t mode, float gain) {
   VkDescriptorBufferInfo glyphs{glyphs_.handle(), 0, VK_WHOLE_SIZE};
   VkDescriptorBufferInfo text{text_.handle(), 0, VK_WHOLE_SIZE};
   pipeline_->pushDescriptors(cmd, {writeImage(COMPOSE_BINDING_CUSTOM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &custom),
-                                  writeImage(COMPOSE_BINDING_HARDWARE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &hardware),
-                                  writeImage(COMPOSE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out),
-                                  writeBuffer(COMPOSE_BINDING_GLYPHS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &glyphs),
-                                  writeBuffer(COMPOSE_BINDING_TEXT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &text)});
+                                   writeImage(COMPOSE_BINDING_HARDWARE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &hardware),
+                                   writeImage(COMPOSE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out),
+                                   writeBuffer(COMPOSE_BINDING_GLYPHS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &glyphs),
+                                   writeBuffer(COMPOSE_BINDING_TEXT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &text)});
   gpu::ComposePush push{mode, width_ / 2, gain, 0};
   pipeline_->pushConstants(cmd, &push, sizeof(push));
   vkCmdDispatch(cmd, groupCount(width_, COMPOSE_GROUP_SIZE), groupCount(height_, COMPOSE_GROUP_SIZE), 1);

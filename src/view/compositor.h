@@ -62,8 +62,8 @@ class Compositor {
   Image slots_[2];  // custom, hardware
   Image output_;
   const Pipeline* pipeline_ = nullptr;  // the device's cached one
-  Buffer glyphs_;  // the atlas (glyph_atlas.h), written once
-  Buffer text_;    // a gpu::ComposeText, written by setText
+  Buffer glyphs_;                       // the atlas (glyph_atlas.h), written once
+  Buffer text_;                         // a gpu::ComposeText, written by setText
   std::string text_missing_;
 };
 

@@ -25,8 +25,9 @@ std::vector<float> rasterizeGlyphAtlas(std::string* missing) {
     OIIO::ImageBuf cell(OIIO::ImageSpec(w, h, 1, OIIO::TypeDesc::FLOAT));
     OIIO::ImageBufAlgo::zero(cell);
     const char c = char(COMPOSE_GLYPH_FIRST + i);
-    if (c != ' ') OIIO::ImageBufAlgo::render_text(cell, 0, kBaseline, std::string(1, c), kFontSize, kFont,
-                                               OIIO::cspan<float>(&white, 1));
+    if (c != ' ')
+      OIIO::ImageBufAlgo::render_text(cell, 0, kBaseline, std::string(1, c), kFontSize, kFont,
+                                      OIIO::cspan<float>(&white, 1));
     cell.get_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, &atlas[size_t(i) * w * h]);
   }
   return atlas;

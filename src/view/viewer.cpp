@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "core/errors.h"
-#include "core/stop_request.h"
 #include "core/output_error.h"
+#include "core/stop_request.h"
 #include "eval/image_writer.h"
 #include "reload/reload_controller.h"
 #include "render/scene_renderer.h"
@@ -41,10 +41,10 @@ struct KeyName {
   const char* name;
   int key;
 };
-const KeyName kKeyNames[] = {{"right", GLFW_KEY_RIGHT}, {"left", GLFW_KEY_LEFT}, {"t", GLFW_KEY_T},
-                             {"s", GLFW_KEY_S},         {"d", GLFW_KEY_D},       {"p", GLFW_KEY_P},
-                             {"+", GLFW_KEY_EQUAL},     {"-", GLFW_KEY_MINUS},   {"r", GLFW_KEY_R},
-                             {"c", GLFW_KEY_C},         {"h", GLFW_KEY_H},       {"q", GLFW_KEY_Q},
+const KeyName kKeyNames[] = {{"right", GLFW_KEY_RIGHT},  {"left", GLFW_KEY_LEFT}, {"t", GLFW_KEY_T},
+                             {"s", GLFW_KEY_S},          {"d", GLFW_KEY_D},       {"p", GLFW_KEY_P},
+                             {"+", GLFW_KEY_EQUAL},      {"-", GLFW_KEY_MINUS},   {"r", GLFW_KEY_R},
+                             {"c", GLFW_KEY_C},          {"h", GLFW_KEY_H},       {"q", GLFW_KEY_Q},
                              {"escape", GLFW_KEY_ESCAPE}};
 
 std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
@@ -157,8 +157,7 @@ std::optional<std::pair<size_t, size_t>> Viewer::twinPair(size_t index) const {
     return std::nullopt;
   }
   for (size_t i = 0; i < modes_.size(); ++i)
-    if (!modes_[i].isHardware() && hardwarePartner(modes_[i], declared) == mode)
-      return std::make_pair(i, index);
+    if (!modes_[i].isHardware() && hardwarePartner(modes_[i], declared) == mode) return std::make_pair(i, index);
   return std::nullopt;
 }
 
@@ -318,7 +317,7 @@ void Viewer::applyReload(const ReloadReport& report) {
 
 const Image& Viewer::sourceImage() const {
   return state_.layout == Layout::Single && !compositor_->ready() ? controller_->renderer().colorTarget()
-                                                                   : compositor_->output();
+                                                                  : compositor_->output();
 }
 
 // Lines of at most `columns` characters: the text's own lines, the long ones cut into pieces.
@@ -384,9 +383,9 @@ void Viewer::recordBlit(VkCommandBuffer cmd, uint32_t image_index) {
   VkImage target = swapchain_->image(image_index);
   VkExtent2D window = swapchain_->extent();
   const SceneDesc& scene = controller_->scene();
-  imageBarrier(cmd, {target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-                     VK_ACCESS_2_TRANSFER_WRITE_BIT});
+  imageBarrier(
+      cmd, {target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
   VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
   const VkClearColorValue& border = controller_->errorState().empty() ? kBorderOk : kBorderError;
   vkCmdClearColorImage(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &border, 1, &range);
@@ -541,8 +540,10 @@ void Viewer::run() {
     }
     ++loops;
     bool idle = !dirty_ && !scripted && !options_.frames && window_->events().empty();
-    if (idle) window_->waitEvents(0.05);  // an idle viewer sleeps, but still polls the watcher
-    else window_->pollEvents();
+    if (idle)
+      window_->waitEvents(0.05);  // an idle viewer sleeps, but still polls the watcher
+    else
+      window_->pollEvents();
 
     if (auto report = controller_->poll(std::chrono::milliseconds(0))) applyReload(*report);
     handleInput();

@@ -11,10 +11,10 @@
 
 #include <vulkan/vulkan.h>
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,9 +38,9 @@ struct ViewerOptions {
   std::filesystem::path scene_file;
   std::function<SceneDesc(const std::filesystem::path&)> load_scene;  // with the command's overrides
   bool rebuild_mips = false;
-  uint64_t frames = 0;                  // stop after this many presented frames (0: when closed)
-  bool resize_test = false;             // resize the window every few frames
-  std::vector<int> keys;                // GLFW key codes pressed one per frame from the start
+  uint64_t frames = 0;       // stop after this many presented frames (0: when closed)
+  bool resize_test = false;  // resize the window every few frames
+  std::vector<int> keys;     // GLFW key codes pressed one per frame from the start
   std::filesystem::path screenshot_dir = ".";
   float diff_gain = 8.0f;
 };

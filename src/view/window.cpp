@@ -65,8 +65,8 @@ VkSurfaceKHR Window::createSurface(VkInstance instance) {
   VkSurfaceKHR surface = VK_NULL_HANDLE;
   VkResult result = glfwCreateWindowSurface(instance, window_, nullptr, &surface);
   if (result != VK_SUCCESS)
-    throw DeviceError(std::string("cannot create a Vulkan surface for the window (") + vkResultName(result) + "): " +
-                      g_glfw_error);
+    throw DeviceError(std::string("cannot create a Vulkan surface for the window (") + vkResultName(result) +
+                      "): " + g_glfw_error);
   return surface;
 }
 

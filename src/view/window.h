@@ -16,10 +16,10 @@ namespace tf {
 struct InputEvent {
   enum class Type { Key, Drag, Scroll };
   Type type = Type::Key;
-  int key = 0;        // Key: a GLFW_KEY_* code
-  int mods = 0;       // Key: GLFW_MOD_* bits
-  double dx = 0;      // Drag: cursor motion in pixels with the left button held; Scroll: 0
-  double dy = 0;      // Drag: as dx; Scroll: wheel steps (positive away from the user)
+  int key = 0;    // Key: a GLFW_KEY_* code
+  int mods = 0;   // Key: GLFW_MOD_* bits
+  double dx = 0;  // Drag: cursor motion in pixels with the left button held; Scroll: 0
+  double dy = 0;  // Drag: as dx; Scroll: wheel steps (positive away from the user)
 };
 
 class Window {

@@ -46,8 +46,8 @@ bool layerAvailable(const char* name) {
                      [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
 }
 
-VkInstance createBareInstance(const std::vector<const char*>& layers,
-                              const std::vector<const char*>& extensions, const void* next) {
+VkInstance createBareInstance(const std::vector<const char*>& layers, const std::vector<const char*>& extensions,
+                              const void* next) {
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "texfilter";
   app.apiVersion = VK_API_VERSION_1_3;
@@ -61,8 +61,8 @@ VkInstance createBareInstance(const std::vector<const char*>& layers,
   VkInstance instance = VK_NULL_HANDLE;
   VkResult result = vkCreateInstance(&info, nullptr, &instance);
   if (result == VK_ERROR_INCOMPATIBLE_DRIVER || result == VK_ERROR_INITIALIZATION_FAILED)
-    throw DeviceError(std::string("no Vulkan 1.3 driver could be loaded (") + vkResultName(result) +
-                      "); " + kInstallHint);
+    throw DeviceError(std::string("no Vulkan 1.3 driver could be loaded (") + vkResultName(result) + "); " +
+                      kInstallHint);
   VK_CHECK(result);
   return instance;
 }
@@ -83,10 +83,9 @@ Device::Device(const DeviceOptions& options) {
   if (options.hide_sampler_anisotropy) features_.samplerAnisotropy = VK_FALSE;
   createDevice(options);
   if (options.verbose) {
-    std::cerr << "device: " << properties_.deviceName << " (" << deviceTypeName(properties_.deviceType)
-              << ", Vulkan " << VK_API_VERSION_MAJOR(properties_.apiVersion) << "."
-              << VK_API_VERSION_MINOR(properties_.apiVersion) << "."
-              << VK_API_VERSION_PATCH(properties_.apiVersion) << ")"
+    std::cerr << "device: " << properties_.deviceName << " (" << deviceTypeName(properties_.deviceType) << ", Vulkan "
+              << VK_API_VERSION_MAJOR(properties_.apiVersion) << "." << VK_API_VERSION_MINOR(properties_.apiVersion)
+              << "." << VK_API_VERSION_PATCH(properties_.apiVersion) << ")"
               << (validationEnabled() ? ", validation on" : "") << "\n";
   }
 }
@@ -114,8 +113,7 @@ Device::~Device() {
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Device::debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                      VkDebugUtilsMessageTypeFlagsEXT,
-                                                     const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                     void* user) {
+                                                     const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   auto* self = static_cast<Device*>(user);
   if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
     const char* message = data && data->pMessage ? data->pMessage : "(no message)";
@@ -141,8 +139,8 @@ void Device::createInstance(const DeviceOptions& options) {
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
   VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                   VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                                VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
@@ -190,7 +188,10 @@ void Device::choosePhysicalDevice(const std::string& selector) {
   if (selector.empty()) {
     physical_ = devices.front();
     for (auto d : devices)
-      if (driverId(d) == VK_DRIVER_ID_MESA_LLVMPIPE) { physical_ = d; break; }
+      if (driverId(d) == VK_DRIVER_ID_MESA_LLVMPIPE) {
+        physical_ = d;
+        break;
+      }
   } else if (std::all_of(selector.begin(), selector.end(), ::isdigit)) {
     size_t index = std::stoul(selector);
     if (index >= devices.size())
@@ -199,7 +200,10 @@ void Device::choosePhysicalDevice(const std::string& selector) {
     physical_ = devices[index];
   } else {
     for (auto d : devices)
-      if (lower(nameOf(d)).find(lower(selector)) != std::string::npos) { physical_ = d; break; }
+      if (lower(nameOf(d)).find(lower(selector)) != std::string::npos) {
+        physical_ = d;
+        break;
+      }
     if (!physical_)
       throw InputError("--device: no device name contains '" + selector + "' (texfilter devices lists them)");
   }
@@ -209,8 +213,8 @@ void Device::choosePhysicalDevice(const std::string& selector) {
   if (properties_.apiVersion < VK_API_VERSION_1_3)
     throw DeviceError(std::string(properties_.deviceName) + " supports only Vulkan " +
                       std::to_string(VK_API_VERSION_MAJOR(properties_.apiVersion)) + "." +
-                      std::to_string(VK_API_VERSION_MINOR(properties_.apiVersion)) +
-                      "; texfilter needs 1.3; " + kInstallHint);
+                      std::to_string(VK_API_VERSION_MINOR(properties_.apiVersion)) + "; texfilter needs 1.3; " +
+                      kInstallHint);
 }
 
 void Device::createDevice(const DeviceOptions& options) {
@@ -266,8 +270,9 @@ void Device::createDevice(const DeviceOptions& options) {
   std::vector<VkExtensionProperties> available(available_count);
   VK_CHECK(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &available_count, available.data()));
   for (const char* extension : extensions) {
-    bool found = std::any_of(available.begin(), available.end(),
-                             [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, extension) == 0; });
+    bool found = std::any_of(available.begin(), available.end(), [&](const VkExtensionProperties& e) {
+      return std::strcmp(e.extensionName, extension) == 0;
+    });
     if (!found)
       throw DeviceError(name() + " lacks " + extension + ", which texfilter's pipelines use" +
                         (std::strcmp(extension, VK_KHR_SWAPCHAIN_EXTENSION_NAME) == 0 ? " (for the window)" : "") +
@@ -307,7 +312,9 @@ double Device::submitAndWaitLimited(const std::function<void(VkCommandBuffer)>& 
   VkCommandBuffer cmd = VK_NULL_HANDLE;
   VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
   struct Free {
-    VkDevice d; VkCommandPool p; VkCommandBuffer c;
+    VkDevice d;
+    VkCommandPool p;
+    VkCommandBuffer c;
     ~Free() { vkFreeCommandBuffers(d, p, 1, &c); }
   } free_guard{device_, command_pool_, cmd};
 

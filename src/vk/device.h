@@ -16,11 +16,11 @@ namespace tf {
 class PipelineCache;
 
 struct DeviceOptions {
-  std::string device_selector;           // "" = lavapipe if present, else an index or a name part
-  bool validation = false;               // enable VK_LAYER_KHRONOS_validation
-  bool verbose = false;                  // print the chosen device
+  std::string device_selector;                   // "" = lavapipe if present, else an index or a name part
+  bool validation = false;                       // enable VK_LAYER_KHRONOS_validation
+  bool verbose = false;                          // print the chosen device
   std::vector<const char*> instance_extensions;  // e.g. the ones GLFW needs for a window
-  bool swapchain = false;                // enable VK_KHR_swapchain on the device
+  bool swapchain = false;                        // enable VK_KHR_swapchain on the device
   // The longest a draw of a scene-declared (untrusted) filter may take; past it the program
   // stops (exit 3): a shader that loops for ever cannot hang it.
   double untrusted_draw_limit_s = 60;
@@ -90,8 +90,7 @@ class Device {
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                       VkDebugUtilsMessageTypeFlagsEXT types,
-                                                      const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                      void* user);
+                                                      const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
   void createInstance(const DeviceOptions& options);
   void choosePhysicalDevice(const std::string& selector);
   void createDevice(const DeviceOptions& options);

@@ -49,7 +49,8 @@ class PipelineCache {
 
   // The pipeline of `shader` (its path in `shaders`) with `spec`, built on first use or when the
   // shader's generation changed since.
-  const Pipeline& compute(ShaderLibrary& shaders, const std::string& shader, const std::vector<SpecConstant>& spec = {});
+  const Pipeline& compute(ShaderLibrary& shaders, const std::string& shader,
+                          const std::vector<SpecConstant>& spec = {});
   // The same for a graphics pipeline; desc's shader names are looked up in `shaders` (its SPIR-V
   // pointers are ignored).
   const Pipeline& graphics(ShaderLibrary& shaders, const GraphicsPipelineDesc& desc);

@@ -119,8 +119,8 @@ void Pipeline::pushConstants(VkCommandBuffer cmd, const void* data, uint32_t siz
 
 void Pipeline::pushDescriptors(VkCommandBuffer cmd, const std::vector<VkWriteDescriptorSet>& writes) const {
   if (!push_descriptor_) {
-    push_descriptor_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
-        vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+    push_descriptor_ =
+        reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
     if (!push_descriptor_) throw DeviceError("vkCmdPushDescriptorSetKHR is not available (VK_KHR_push_descriptor)");
   }
   push_descriptor_(cmd, bind_point_, layout_, 0, static_cast<uint32_t>(writes.size()), writes.data());
@@ -150,9 +150,9 @@ Pipeline createComputePipeline(const Device& device, const std::vector<uint32_t>
 
 Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc) {
   VkDevice vk = device.device();
-  PipelineLayoutDesc layout_desc =
-      mergeLayouts(reflectLayout(*desc.vertex_spirv, desc.vertex_name),
-                   reflectLayout(*desc.fragment_spirv, desc.fragment_name), desc.vertex_name + " + " + desc.fragment_name);
+  PipelineLayoutDesc layout_desc = mergeLayouts(reflectLayout(*desc.vertex_spirv, desc.vertex_name),
+                                                reflectLayout(*desc.fragment_spirv, desc.fragment_name),
+                                                desc.vertex_name + " + " + desc.fragment_name);
   auto [set_layout, layout] = createLayouts(vk, layout_desc);
   LayoutGuard guard{vk, set_layout, layout};
   ShaderModule vert(vk, *desc.vertex_spirv);
@@ -199,8 +199,8 @@ Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc
   depth.depthWriteEnable = has_depth;
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
   VkPipelineColorBlendAttachmentState blend_attachment{};
-  blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                    VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  blend_attachment.colorWriteMask =
+      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = 1;
   blend.pAttachments = &blend_attachment;

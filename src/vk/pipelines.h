@@ -32,7 +32,7 @@ struct GraphicsPipelineDesc {
   const std::vector<uint32_t>* vertex_spirv = nullptr;
   const std::vector<uint32_t>* fragment_spirv = nullptr;
   std::string vertex_name = "vertex shader", fragment_name = "fragment shader";  // for messages
-  std::vector<SpecConstant> spec_constants;  // given to both stages
+  std::vector<SpecConstant> spec_constants;                                      // given to both stages
   VertexInputDesc vertex_input;
   VkFormat color_format = VK_FORMAT_R32G32B32A32_SFLOAT;
   VkFormat depth_format = VK_FORMAT_D32_SFLOAT;  // VK_FORMAT_UNDEFINED: no depth
@@ -45,7 +45,11 @@ class Pipeline {
   Pipeline() = default;
   Pipeline(VkDevice device, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSetLayout set_layout,
            VkPipelineBindPoint bind_point, PipelineLayoutDesc layout_desc)
-      : device_(device), pipeline_(pipeline), layout_(layout), set_layout_(set_layout), bind_point_(bind_point),
+      : device_(device),
+        pipeline_(pipeline),
+        layout_(layout),
+        set_layout_(set_layout),
+        bind_point_(bind_point),
         layout_desc_(std::move(layout_desc)) {}
   ~Pipeline();
   Pipeline(Pipeline&& other) noexcept;

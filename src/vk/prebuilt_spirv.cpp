@@ -147,7 +147,8 @@ std::optional<CompiledShader> PrebuiltSpirv::load(const std::string& relative_pa
   if (shader.dependencies.empty()) return fail(manifest_path.string() + ": lists no source");
   const fs::path spv_path = spirv_dir_ / (relative_path + ".spv");
   auto spirv = readBytes(spv_path);
-  if (!spirv || spirv->size() < 20 || spirv->size() % 4 != 0) return fail(spv_path.string() + " is missing or truncated");
+  if (!spirv || spirv->size() < 20 || spirv->size() % 4 != 0)
+    return fail(spv_path.string() + " is missing or truncated");
   shader.spirv.resize(spirv->size() / 4);
   std::copy(spirv->begin(), spirv->end(), reinterpret_cast<char*>(shader.spirv.data()));
   if (shader.spirv[0] != kSpirvMagic) return fail(spv_path.string() + " is not SPIR-V");

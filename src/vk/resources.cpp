@@ -37,9 +37,9 @@ Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage
   // Host-visible buffers are read back (images, the G-buffer) or written once: cached memory
   // where the device has it (reads from uncached write-combined memory are slow on discrete GPUs).
   const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-  alloc.memoryTypeIndex =
-      !host_visible ? device.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)
-                    : device.findMemoryTypePreferring(req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT, host);
+  alloc.memoryTypeIndex = !host_visible ? device.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)
+                                        : device.findMemoryTypePreferring(
+                                              req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT, host);
   VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
   ++g_allocations;
   VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
@@ -89,8 +89,7 @@ uint32_t fullMipLevelCount(VkExtent3D e) {
 }
 
 VkExtent3D mipExtent(VkExtent3D base, uint32_t level) {
-  return {std::max(1u, base.width >> level), std::max(1u, base.height >> level),
-          std::max(1u, base.depth >> level)};
+  return {std::max(1u, base.width >> level), std::max(1u, base.height >> level), std::max(1u, base.depth >> level)};
 }
 
 VkImageViewType viewTypeFor(VkImageType type) {
@@ -207,8 +206,8 @@ void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& b) {
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 src_stage,
-                   VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                   VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
   VkBufferMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
   barrier.srcStageMask = src_stage;
   barrier.srcAccessMask = src_access;

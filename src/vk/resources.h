@@ -31,7 +31,10 @@ class Buffer {
   VkDeviceSize size() const { return size_; }
   void* mapped() const { return mapped_; }
   VkDeviceAddress deviceAddress() const { return address_; }  // 0 without SHADER_DEVICE_ADDRESS
-  template <class T> T* as() const { return static_cast<T*>(mapped_); }
+  template <class T>
+  T* as() const {
+    return static_cast<T*>(mapped_);
+  }
 
  private:
   void release();
@@ -92,7 +95,9 @@ class ImageView {
  public:
   ImageView() = default;
   ImageView(VkDevice device, VkImageView view) : device_(device), view_(view) {}
-  ~ImageView() { if (view_) vkDestroyImageView(device_, view_, nullptr); }
+  ~ImageView() {
+    if (view_) vkDestroyImageView(device_, view_, nullptr);
+  }
   ImageView(ImageView&& o) noexcept : device_(o.device_), view_(o.view_) { o.view_ = VK_NULL_HANDLE; }
   ImageView& operator=(ImageView&& o) noexcept;
   ImageView(const ImageView&) = delete;
@@ -108,7 +113,9 @@ class Sampler {
  public:
   Sampler() = default;
   Sampler(const Device& device, const VkSamplerCreateInfo& info);
-  ~Sampler() { if (sampler_) vkDestroySampler(device_, sampler_, nullptr); }
+  ~Sampler() {
+    if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+  }
   Sampler(Sampler&& o) noexcept : device_(o.device_), sampler_(o.sampler_) { o.sampler_ = VK_NULL_HANDLE; }
   Sampler& operator=(Sampler&& o) noexcept;
   Sampler(const Sampler&) = delete;
@@ -134,8 +141,8 @@ struct ImageBarrier {
 };
 
 void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& barrier);
-void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 src_stage,
-                   VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                   VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
 // A global memory barrier (all resources) between two stages.
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                    VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);

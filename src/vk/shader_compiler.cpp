@@ -172,7 +172,8 @@ CompiledShader ShaderCompiler::compile(const fs::path& relative_path) const {
     // A filter written against the filter-author interface without its entry point (or with
     // another signature): glslang's message names a mangled prototype; say what is expected.
     if (log.find("No function definition") != std::string::npos && log.find("filterTexture(") != std::string::npos)
-      throw ShaderCompileError(name + ":1: error: no definition of 'vec4 filterTexture(Footprint f)', which a filter "
+      throw ShaderCompileError(name +
+                               ":1: error: no definition of 'vec4 filterTexture(Footprint f)', which a filter "
                                "including texfilter/filter_v1.glsl must define (docs/writing-a-filter.md)");
     throw ShaderCompileError(name + ": link failed: " + errorLines(log));
   }

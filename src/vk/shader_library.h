@@ -74,7 +74,7 @@ class ShaderLibrary {
   void bump(const std::string& relative_path);
 
   std::optional<PrebuiltSpirv> prebuilt_;  // dropped at the first hot reload
-  std::string no_prebuilt_why_;           // why prebuilt_ is empty
+  std::string no_prebuilt_why_;            // why prebuilt_ is empty
   std::map<std::string, CompiledShader> cache_;
   std::map<std::string, uint64_t> generations_;
   uint64_t epoch_ = 0;

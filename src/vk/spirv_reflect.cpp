@@ -164,9 +164,18 @@ Module parse(const std::vector<uint32_t>& words, const std::string& shader) {
       case kOpEntryPoint:
         if (count > 1) m.stages |= stageOf(in[1]);
         break;
-      case kOpTypeBool: case kOpTypeInt: case kOpTypeFloat: case kOpTypeVector: case kOpTypeMatrix:
-      case kOpTypeImage: case kOpTypeSampler: case kOpTypeSampledImage: case kOpTypeArray:
-      case kOpTypeRuntimeArray: case kOpTypeStruct: case kOpTypePointer:
+      case kOpTypeBool:
+      case kOpTypeInt:
+      case kOpTypeFloat:
+      case kOpTypeVector:
+      case kOpTypeMatrix:
+      case kOpTypeImage:
+      case kOpTypeSampler:
+      case kOpTypeSampledImage:
+      case kOpTypeArray:
+      case kOpTypeRuntimeArray:
+      case kOpTypeStruct:
+      case kOpTypePointer:
         if (count > 1) m.types[in[1]] = std::move(in);
         break;
       case kOpConstant:

@@ -7,7 +7,8 @@ namespace tf {
 
 const char* vkResultName(VkResult result) {
   switch (result) {
-#define TF_CASE(r) case r: return #r;
+#define TF_CASE(r) \
+  case r: return #r;
     TF_CASE(VK_SUCCESS)
     TF_CASE(VK_NOT_READY)
     TF_CASE(VK_TIMEOUT)
@@ -30,14 +31,13 @@ const char* vkResultName(VkResult result) {
     TF_CASE(VK_SUBOPTIMAL_KHR)
     TF_CASE(VK_ERROR_OUT_OF_DATE_KHR)
 #undef TF_CASE
-    default:
-      return "VK_ERROR_UNKNOWN";
+    default: return "VK_ERROR_UNKNOWN";
   }
 }
 
 void throwVulkanError(VkResult result, const char* call, const char* file, int line) {
-  throw DeviceError(std::string(call) + " failed with " + vkResultName(result) + " at " + file +
-                    ":" + std::to_string(line));
+  throw DeviceError(std::string(call) + " failed with " + vkResultName(result) + " at " + file + ":" +
+                    std::to_string(line));
 }
 
 }  // namespace tf

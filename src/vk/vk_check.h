@@ -13,9 +13,8 @@ const char* vkResultName(VkResult result);
 
 }  // namespace tf
 
-#define VK_CHECK(call)                                                         \
-  do {                                                                         \
-    VkResult vk_check_result_ = (call);                                        \
-    if (vk_check_result_ != VK_SUCCESS)                                        \
-      ::tf::throwVulkanError(vk_check_result_, #call, __FILE__, __LINE__);     \
+#define VK_CHECK(call)                                                                                       \
+  do {                                                                                                       \
+    VkResult vk_check_result_ = (call);                                                                      \
+    if (vk_check_result_ != VK_SUCCESS) ::tf::throwVulkanError(vk_check_result_, #call, __FILE__, __LINE__); \
   } while (0)
