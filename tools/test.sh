@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Second command of README: install what is missing, build, run the whole test suite (CTest;
+# Second command of README: install what is missing, check the C++ formatting
+# (tools/check_format.sh), build, run the whole test suite (CTest;
 # every Vulkan test runs under the Khronos validation layer), then the sanitizer build's suites
 # (tools/test_sanitize.sh) and a bounded fuzz run (tools/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+tools/deps.sh
+tools/check_format.sh
 tools/build.sh
 tools/gallery_textures.sh
 ctest --preset default --test-dir "${BUILD_DIR:-build}" -j "$(nproc)"
