@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "eval/gbuffer_pass.h"
 #include "filters/cpu_filters.h"
 #include "render/scene_renderer.h"
 
@@ -25,7 +26,7 @@ inline TwinComparison compareWithTwin(const Device& device, ShaderLibrary& shade
   FilterMode mode = *parseFilterMode(mode_name);
   SceneRenderer renderer(device, shaders, scene, {mode});
   RenderedImage gpu = renderer.render(mode);
-  GBuffer g = renderer.renderGBuffer();
+  GBuffer g = renderGBuffer(renderer);
   std::vector<CpuTexture> textures;
   for (size_t i = 0; i < scene.objects.size(); ++i)
     textures.push_back(readBackTexture(device, renderer.objectTexture(i), scene.sampler));

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "eval/gbuffer_pass.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
 #include "test_util.h"
@@ -86,7 +87,7 @@ class MipLevelSelectionTest : public VulkanTest {
     FilterMode mode = *parseFilterMode(mode_name);
     SceneRenderer renderer(device(), shaders(), scene, {mode});
     RenderedImage image = renderer.render(mode);
-    GBuffer g = renderer.renderGBuffer();
+    GBuffer g = renderGBuffer(renderer);
     Result r;
     for (uint32_t y = 0; y < g.height; ++y)
       for (uint32_t x = 0; x < g.width; ++x) {

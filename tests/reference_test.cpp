@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "cli/scene_overrides.h"
+#include "eval/gbuffer_pass.h"
 #include "eval/reference.h"
 #include "filters/cpu_texture.h"
 #include "render/camera.h"
@@ -28,7 +29,7 @@ SceneDesc sceneFrom(const std::string& text) { return parseSceneText(text, "test
 class ReferenceTest : public VulkanTest {
  protected:
   static ReferenceImage reference(SceneRenderer& renderer, uint32_t min_samples = 64) {
-    GBuffer g = renderer.renderGBuffer();
+    GBuffer g = renderGBuffer(renderer);
     ReferenceOptions options;
     options.min_samples = min_samples;
     return renderReference(renderer, g, options);
@@ -52,7 +53,7 @@ TEST_F(ReferenceTest, ConstantTextureGivesTheConstant) {
   ReferenceImage ref = reference(renderer);
   ASSERT_GT(ref.covered_pixels, 1000u);
   EXPECT_EQ(ref.non_finite, 0u);
-  GBuffer g = renderer.renderGBuffer();
+  GBuffer g = renderGBuffer(renderer);
   double worst = 0;
   for (uint32_t y = 0; y < ref.height; ++y)
     for (uint32_t x = 0; x < ref.width; ++x)
@@ -117,7 +118,7 @@ TEST_F(ReferenceTest, TiltedQuadMatchesTheCpuIntegralThroughTheInverseProjection
                  "uv_offset": [0.3, 0.1]}],
     "filters": ["hw-trilinear"]})");
   SceneRenderer renderer(device(), shaders(), scene, scene.filters);
-  GBuffer g = renderer.renderGBuffer();
+  GBuffer g = renderGBuffer(renderer);
   ReferenceImage ref = reference(renderer, 256);
   CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
   int checked = 0;
@@ -239,7 +240,7 @@ TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazi
                                 R"(, "textures": {"n": )" + c.texture + R"(}, "objects": [)" + c.object +
                                 R"(], "filters": ["hw-trilinear"]})");
     SceneRenderer renderer(device(), shaders(), scene, scene.filters);
-    GBuffer g = renderer.renderGBuffer();
+    GBuffer g = renderGBuffer(renderer);
     ReferenceImage ref = reference(renderer);
     CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
     ExactPixelIntegral exact(scene, texture);
@@ -278,7 +279,7 @@ TEST_F(ReferenceTest, KAndFourKAgreeFarBetterThanTrilinear) {
     "objects": [{"shape": "plane", "texture": "c", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8]}],
     "filters": ["hw-trilinear"]})");
   SceneRenderer renderer(device(), shaders(), scene, scene.filters);
-  GBuffer g = renderer.renderGBuffer();
+  GBuffer g = renderGBuffer(renderer);
   ReferenceImage ref = reference(renderer);
   std::vector<bool> mask = coverageMask(g);
   ImageMetrics trilinear = compareImages(renderer.render(*parseFilterMode("hw-trilinear")).rgba, ref.rgba, &mask);

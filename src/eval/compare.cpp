@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/errors.h"
+#include "eval/gbuffer_pass.h"
 #include "eval/sampler_tolerance.h"
 #include "filters/cpu_texture.h"
 #include "vk/device.h"
@@ -46,7 +47,7 @@ std::vector<PairResult> compareScene(const Device& device, ShaderLibrary& shader
     all.push_back(*twin);
   }
   SceneRenderer renderer(device, shaders, scene, all);
-  GBuffer g = renderer.renderGBuffer();
+  GBuffer g = renderGBuffer(renderer);
   std::vector<CpuTexture> textures;
   for (size_t i = 0; i < scene.objects.size(); ++i)
     textures.push_back(readBackTexture(device, renderer.objectTexture(i), scene.sampler));

@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/statistics.h"
+#include "eval/gbuffer_pass.h"
 #include "eval/oiio_peer.h"
 #include "filters/footprint.h"
 #include "render/scene_renderer.h"
@@ -242,7 +243,7 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
   SceneRenderer renderer(device, shaders, scene, modesToBuild(modes, peer));
   const BuiltMemory memory = builtMemory(renderer);
   result.base_bytes = memory.base;
-  GBuffer g = renderer.renderGBuffer();
+  GBuffer g = renderGBuffer(renderer);
   const std::vector<bool> mask = coverageMask(g);
   footprintStats(g, result);
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/gbuffer_pass.h"
 #include "render/scene_renderer.h"
 
 namespace tf {

@@ -67,7 +67,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   for (uint32_t pass = 0; pass < REFERENCE_PASSES; ++pass)
     for (uint32_t band = 0; band < bands; ++band) {
       throwIfStopRequested();  // a draw per band: SIGINT/SIGTERM under watch/view ends it here
-      RenderedImage img = renderer.renderShader(kReferenceShader, 0, {pass | band << 2, bands, packed});
+      RenderedImage img = renderer.renderShader(kReferenceShader, PassConstants{}, {pass | band << 2, bands, packed});
       for (size_t p = 0; p < pixels; ++p) {
         if (!mask[p]) continue;
         const float* c = &img.rgba[p * 4];

@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <vector>
 
+#include "eval/gbuffer_pass.h"
 #include "eval/image_metrics.h"
 #include "render/scene_renderer.h"
 

@@ -28,10 +28,12 @@ constexpr const char* kVertexShader = "scene.vert";
 // The mode's fragment shader, as the shader library names it.
 std::string fragmentShaderFor(const FilterMode& mode) { return mode.traits().fragment_shader.generic_string(); }
 
-// The aniso-N / ewa parameter (SPEC_MAX_ANISO): N for a mode that takes one, else ewa's limit.
-uint32_t maxAnisotropyOf(const FilterMode& mode, const SamplerDesc& sampler) {
-  if (mode.traits().takes_anisotropy) return uint32_t(mode.anisotropy(sampler.max_anisotropy));
-  return EWA_MAX_ECCENTRICITY;
+// A filter mode's pass constants: SPEC_MAX_ANISO is N for a mode that takes one, else ewa's limit.
+PassConstants constantsOf(const FilterMode& mode, const SamplerDesc& sampler) {
+  PassConstants constants;
+  constants.max_anisotropy = mode.traits().takes_anisotropy ? uint32_t(mode.anisotropy(sampler.max_anisotropy))
+                                                            : uint32_t(EWA_MAX_ECCENTRICITY);
+  return constants;
 }
 
 uint32_t wrapId(WrapMode wrap) { return uint32_t(wrap); }  // WRAP_*
@@ -249,11 +251,12 @@ void SceneRenderer::createTargets() {
                      "scene readback");
 }
 
-const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param) {
+const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, int dimension,
+                                           const PassConstants& constants) {
   bool affine = scene_.interpolation == Interpolation::Affine;
   bool lambert = scene_.shading.model == ShadingModel::Lambert;
   uint32_t derivatives = uint32_t(scene_.derivatives);  // DERIVATIVES_*
-  PipelineKey key{fragment_shader, dimension, affine, lambert, derivatives, param};
+  PipelineKey key{fragment_shader, dimension, affine, lambert, derivatives, constants};
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return device_.pipelines().get(shaders_, *it->second);
 
@@ -262,12 +265,12 @@ const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, i
                          {SPEC_AFFINE, affine},
                          {SPEC_LAMBERT, lambert},
                          {SPEC_DERIVATIVES, derivatives},
-                         {SPEC_MAX_ANISO, param},
-                         {SPEC_GBUFFER_PART, param},
+                         {SPEC_MAX_ANISO, constants.max_anisotropy},
+                         {SPEC_GBUFFER_PART, constants.gbuffer_part},
                          {SPEC_WRAP_X, wrapId(scene_.sampler.wrap[0])},
                          {SPEC_WRAP_Y, wrapId(scene_.sampler.wrap[1])},
                          {SPEC_WRAP_Z, wrapId(scene_.sampler.wrap[2])},
-                         {SPEC_SAT_TABLE_ENCODING, param}};
+                         {SPEC_SAT_TABLE_ENCODING, constants.sat_encoding}};
   desc.vertex_input.stride = sizeof(Vertex);
   desc.vertex_input.attributes = {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
                                   {VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
@@ -297,7 +300,7 @@ void SceneRenderer::prepare(const FilterMode& mode) {
   samplerFor(mode);
   for (const auto& object : objects_)
     pipelineFor(fragment, object.texture->dimension,
-                objectParam(fragment, object, maxAnisotropyOf(mode, scene_.sampler)));
+                objectConstants(fragment, object, constantsOf(mode, scene_.sampler)));
 }
 
 const SatTable& SceneRenderer::satOf(const ObjectBuffers& object) const {
@@ -306,17 +309,18 @@ const SatTable& SceneRenderer::satOf(const ObjectBuffers& object) const {
   return *sat;
 }
 
-uint32_t SceneRenderer::objectParam(const std::string& fragment, const ObjectBuffers& object, uint32_t param) const {
-  // The `sat` mode's constant is the encoding of this object's table.
-  return sat_fragments_.count(fragment) ? uint32_t(satOf(object).encoding) : param;
+PassConstants SceneRenderer::objectConstants(const std::string& fragment, const ObjectBuffers& object,
+                                             PassConstants constants) const {
+  if (sat_fragments_.count(fragment)) constants.sat_encoding = uint32_t(satOf(object).encoding);
+  return constants;
 }
 
 void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
-  recordPass(cmd, fragmentShaderFor(mode), maxAnisotropyOf(mode, scene_.sampler), samplerFor(mode));
+  recordPass(cmd, fragmentShaderFor(mode), constantsOf(mode, scene_.sampler), samplerFor(mode));
 }
 
-void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param, const Sampler& sampler,
-                               const std::array<uint32_t, 3>& draw_params) {
+void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
+                               const Sampler& sampler, const std::array<uint32_t, 3>& draw_params) {
   imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
@@ -353,7 +357,8 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
   VkDescriptorBufferInfo object_info{object_data_.handle(), 0, VK_WHOLE_SIZE};
   for (uint32_t i = 0; i < objects_.size(); ++i) {
     const ObjectBuffers& object = objects_[i];
-    const Pipeline& pipeline = pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, param));
+    const Pipeline& pipeline =
+        pipelineFor(fragment, object.texture->dimension, objectConstants(fragment, object, constants));
     pipeline.bind(cmd);
     VkDescriptorImageInfo images[3];
     for (int d = 0; d < 3; ++d) {
@@ -423,32 +428,31 @@ RenderedImage SceneRenderer::renderPass(const std::function<void(VkCommandBuffer
   return result;
 }
 
-GBuffer SceneRenderer::renderGBuffer() {
-  constexpr const char* kGBufferShader = "eval/gbuffer.frag";
-  FilterMode nearest = *parseFilterMode("nearest");
-  const Sampler& sampler = samplerFor(nearest);
-  GBuffer gbuffer;
-  gbuffer.width = scene_.width;
-  gbuffer.height = scene_.height;
-  std::vector<float>* parts[3] = {&gbuffer.coord, &gbuffer.dx, &gbuffer.dy};
-  SceneDesc saved = scene_;
-  scene_.background = glm::vec4(0.0f);  // w = 0 marks the background
-  updateSceneUniforms();
-  for (uint32_t part = 0; part < 3; ++part) {
-    for (const auto& object : objects_) pipelineFor(kGBufferShader, object.texture->dimension, part);
-    *parts[part] = renderPass([&](VkCommandBuffer cmd) { recordPass(cmd, kGBufferShader, part, sampler); }).rgba;
-  }
-  scene_ = saved;
-  updateSceneUniforms();
-  return gbuffer;
-}
-
-RenderedImage SceneRenderer::renderShader(const std::string& fragment, uint32_t param,
-                                          const std::array<uint32_t, 3>& draw_params) {
+RenderedImage SceneRenderer::renderShader(const std::string& fragment, const PassConstants& constants,
+                                          const std::array<uint32_t, 3>& draw_params,
+                                          const std::optional<glm::vec4>& background) {
   const Sampler& sampler = samplerFor(*parseFilterMode("nearest"));  // the shader fetches texels itself
   for (const auto& object : objects_)
-    pipelineFor(fragment, object.texture->dimension, objectParam(fragment, object, param));
-  return renderPass([&](VkCommandBuffer cmd) { recordPass(cmd, fragment, param, sampler, draw_params); });
+    pipelineFor(fragment, object.texture->dimension, objectConstants(fragment, object, constants));
+  const glm::vec4 scene_background = scene_.background;
+  if (background) {
+    scene_.background = *background;
+    updateSceneUniforms();
+  }
+  auto restore = [&] {
+    if (!background) return;
+    scene_.background = scene_background;
+    updateSceneUniforms();
+  };
+  RenderedImage image;
+  try {
+    image = renderPass([&](VkCommandBuffer cmd) { recordPass(cmd, fragment, constants, sampler, draw_params); });
+  } catch (...) {
+    restore();
+    throw;
+  }
+  restore();
+  return image;
 }
 
 size_t SceneRenderer::dropPipelinesUsing(const std::set<std::string>& shaders) {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -41,19 +42,14 @@ struct RenderedImage {
   }
 };
 
-// Per pixel: the texture coordinate and its derivatives (in texels of level 0) exactly as the
-// custom modes see them, and which object covers the pixel; RGBA float each, row 0 at the top.
-struct GBuffer {
-  uint32_t width = 0;
-  uint32_t height = 0;
-  std::vector<float> coord;  // xyz, w = object index + 1 (0: background)
-  std::vector<float> dx;     // xyz
-  std::vector<float> dy;     // xyz
-  int object(uint32_t x, uint32_t y) const { return int(coord[(size_t(y) * width + x) * 4 + 3]) - 1; }
-  glm::vec3 at(const std::vector<float>& v, uint32_t x, uint32_t y) const {
-    const float* p = &v[(size_t(y) * width + x) * 4];
-    return {p[0], p[1], p[2]};
-  }
+// The specialization constants of one pass besides the scene's own (texture dimension,
+// interpolation, shading, derivatives, wrap), each from its own field; a shader reads those it
+// declares (shaders/include/shared_types.h).
+struct PassConstants {
+  uint32_t max_anisotropy = 0;  // SPEC_MAX_ANISO: aniso-N's N, ewa's eccentricity clamp
+  uint32_t gbuffer_part = 0;    // SPEC_GBUFFER_PART: the part eval/gbuffer.frag writes (0, 1, 2)
+  uint32_t sat_encoding = 0;    // SPEC_SAT_TABLE_ENCODING: set per object from its table (sat.frag)
+  auto operator<=>(const PassConstants&) const = default;
 };
 
 // What a set of filter modes needs built for the scene's textures.
@@ -81,13 +77,14 @@ class SceneRenderer {
   void recordDraw(VkCommandBuffer cmd, const FilterMode& mode);
   const Image& colorTarget() const { return color_; }
 
-  // The G-buffer pass (shaders/eval/gbuffer.frag), for CPU twins and CPU peers.
-  GBuffer renderGBuffer();
-
   // Draws every object with any scene fragment shader (a ShaderLibrary path such as
-  // "eval/reference.frag") and reads the image back, timed like render(). `param` is its
-  // SPEC_MAX_ANISO / SPEC_GBUFFER_PART constant, `draw_params` fill DrawPush::param0..2.
-  RenderedImage renderShader(const std::string& fragment, uint32_t param, const std::array<uint32_t, 3>& draw_params);
+  // "eval/reference.frag" or "eval/gbuffer.frag") and reads the image back, timed like render().
+  // `draw_params` fill DrawPush::param0..2; `background` replaces the scene's clear colour for
+  // this pass (the G-buffer marks uncovered pixels with w = 0). The evaluation passes
+  // (eval/gbuffer_pass.h, eval/reference.h) are built on this.
+  RenderedImage renderShader(const std::string& fragment, const PassConstants& constants,
+                             const std::array<uint32_t, 3>& draw_params = {},
+                             const std::optional<glm::vec4>& background = std::nullopt);
 
   // Interactive changes (viewer): camera, interpolation, LOD bias. Not while a draw is in flight.
   void setCamera(const CameraDesc& camera);
@@ -117,17 +114,18 @@ class SceneRenderer {
     uint32_t index_count = 0;
     const GpuTexture* texture = nullptr;
   };
-  // fragment shader, texture dimension, affine, lambert, derivative source, mode parameter
-  using PipelineKey = std::tuple<std::string, int, bool, bool, uint32_t, uint32_t>;
+  // fragment shader, texture dimension, affine, lambert, derivative source, the pass's constants
+  using PipelineKey = std::tuple<std::string, int, bool, bool, uint32_t, PassConstants>;
 
-  const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension, uint32_t param);
-  // The pipeline parameter an object is drawn with: `param`, or for the sat shader its table's encoding.
-  uint32_t objectParam(const std::string& fragment, const ObjectBuffers& object, uint32_t param) const;
+  const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension, const PassConstants& constants);
+  // The constants an object is drawn with: the pass's, with its table's encoding for the sat shader.
+  PassConstants objectConstants(const std::string& fragment, const ObjectBuffers& object,
+                                PassConstants constants) const;
   // The object's summed-area table; InputError when the renderer built none for its texture.
   const SatTable& satOf(const ObjectBuffers& object) const;
   const Sampler& samplerFor(const FilterMode& mode);
-  void recordPass(VkCommandBuffer cmd, const std::string& fragment, uint32_t param, const Sampler& sampler,
-                  const std::array<uint32_t, 3>& draw_params = {});
+  void recordPass(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
+                  const Sampler& sampler, const std::array<uint32_t, 3>& draw_params = {});
   // `untrusted`: names the work when it is a scene-declared filter's (Device::submitAndWaitLimited).
   RenderedImage renderPass(const std::function<void(VkCommandBuffer)>& record, const std::string& untrusted = "");
   void createTargets();
