@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "mip_types.h"
+#include "reference_types.h"
 #include "sat_types.h"
 #include "shared_types.h"
 #include "view_types.h"
@@ -49,6 +50,17 @@ TEST_F(SpirvReflectTest, SceneVertexAndFilterFragmentMergeTheirStages) {
   EXPECT_EQ(merged.push_constant_size, sizeof(gpu::DrawPush));
   EXPECT_EQ(merged.push_constant_stages, kVertex | kFragment);
   EXPECT_EQ(vert.bindings.size(), 2u);  // the vertex stage declares no textures
+}
+
+// The reference pass declares its own push block (SCENE_PUSH_TYPE): the layout covers it, in both
+// stages, as scene.vert reads its first member.
+TEST_F(SpirvReflectTest, ReferencePassPushesItsOwnBlock) {
+  const PipelineLayoutDesc merged =
+      mergeLayouts(reflect("scene.vert"), reflect("eval/reference.frag"), "scene.vert + eval/reference.frag");
+  EXPECT_EQ(reflect("eval/reference.frag").push_constant_size, sizeof(gpu::ReferencePush));
+  EXPECT_EQ(merged.push_constant_size, sizeof(gpu::ReferencePush));
+  EXPECT_GT(sizeof(gpu::ReferencePush), sizeof(gpu::DrawPush));
+  EXPECT_EQ(merged.push_constant_stages, kVertex | kFragment);
 }
 
 TEST_F(SpirvReflectTest, MipDownsampleReadsATexelBufferAndWritesAStorageBuffer) {

@@ -16,7 +16,7 @@ set(TEXFILTER_VULKAN_SUITES
   PrebuiltSpirvTest ReactionDiffusionTest ReferenceTest RenderTest ReportJson SatCommand SatTest UserFilterCli
   UserFilterScene ViewerTest ViewerWithoutDisplay WatchTest)
 set(TEXFILTER_HOST_SUITES
-  SharedHelpers FragmentContract TexelFormatTable SpirvReflectTest SpirvReflectCompiledTest BenchSummary DifferencePictureTest FileWatcher FilterRegistry FuzzRegression Gallery GoldenCheckTest
+  SharedHelpers FragmentContract TexelFormatTable SpirvReflectTest PassPushTest SpirvReflectCompiledTest BenchSummary DifferencePictureTest FileWatcher FilterRegistry FuzzRegression Gallery GoldenCheckTest
   HardwareTapModes HardwareTapProbes ImageDecoderTest Mesh MipReference OrbitCamera PrebuiltSpirv PrintableText
   ReactionDiffusionScene ReactionDiffusionTwin SamplerToleranceTest SanitizeTexels SatEncodingChoice SatFilterTest
   SceneParser SceneSchema SceneSchemaTest SchemaCommand ShaderLibraryReload)

@@ -12,11 +12,13 @@
 // texels times the density (ny likewise), within [min, max] per axis; each stratum into 2x2
 // sub-strata, of which pass p takes one (a per-stratum random rotation), jittered. A draw does the
 // stratum rows j = band (mod bands). Output: rgb = the mean of the draw's samples (shaded), a =
-// their count; src/eval/reference.cpp sums the draws. Parameters: shaders/include/reference_types.h.
+// their count; src/eval/reference.cpp sums the draws. Parameters: ReferencePush
+// (shaders/include/reference_types.h).
 #extension GL_GOOGLE_include_directive : require
+#include "reference_types.h"
+#define SCENE_PUSH_TYPE ReferencePush
 #include "texel_access.glsl"
 #include "integer_hash.h"
-#include "reference_types.h"
 
 float unitFloat(uint h) { return float(h >> 8) * (1.0 / 16777216.0); }
 
@@ -33,12 +35,12 @@ vec3 nearOrigin(vec3 c) {
 }
 
 void main() {
-  uint pass_index = draw.param0 & 3u;
-  int band = int(draw.param0 >> 2);
-  int bands = max(int(draw.param1), 1);
-  int lo = int(draw.param2 & ((1u << REFERENCE_MIN_AXIS_BITS) - 1u));
-  int hi = int((draw.param2 >> REFERENCE_MIN_AXIS_BITS) & ((1u << REFERENCE_MAX_AXIS_BITS) - 1u));
-  float density = float(draw.param2 >> REFERENCE_DENSITY_SHIFT) / REFERENCE_DENSITY_SCALE;
+  uint pass_index = draw.pass_index;
+  int band = int(draw.band);
+  int bands = max(int(draw.bands), 1);
+  int lo = int(draw.min_axis);
+  int hi = int(draw.max_axis);
+  float density = draw.density;
 
   // Screen-linear numerator and denominator, and their (exact) screen derivatives.
   vec3 q;

@@ -1,10 +1,6 @@
 // The per-draw parameters of the ground-truth pass (shaders/eval/reference.frag), shared by C++
-// (src/eval/reference.cpp) and GLSL. They travel in DrawPush's three parameter slots, so one
-// pipeline serves every pass and band:
-//   param0 = pass (0..REFERENCE_PASSES-1) | band << 2
-//   param1 = band count
-//   param2 = min samples per axis | max samples per axis << 8 | density in 1/16 per texel << 20
-// strataAlong is the shader's, and the host's when it plans the draws.
+// (src/eval/reference.cpp) and GLSL: its push block ReferencePush, so one pipeline serves every
+// pass and band. strataAlong is the shader's, and the host's when it plans the draws.
 #ifndef TEXFILTER_REFERENCE_TYPES_H
 #define TEXFILTER_REFERENCE_TYPES_H
 
@@ -24,10 +20,19 @@ using std::max;
 // four passes together one with 4K.
 #define REFERENCE_PASSES 4
 
-#define REFERENCE_MIN_AXIS_BITS 8   // 1..255 samples per axis at least
-#define REFERENCE_MAX_AXIS_BITS 12  // 1..4095 samples per axis at most
-#define REFERENCE_DENSITY_SHIFT 20  // 12 bits: 1/16 .. 255.9 samples per texel along an edge
-#define REFERENCE_DENSITY_SCALE 16.0
+// Strata per axis at most: the shader's per-stratum seed (row * 4096 + column) is unique below it.
+#define REFERENCE_MAX_AXIS 4095
+
+// The pass's push constants (in place of DrawPush; object_index first, where scene.vert reads it).
+struct ReferencePush {
+  uint object_index;  // set per object by the renderer
+  uint pass_index;    // 0 .. REFERENCE_PASSES-1: which sub-stratum of each stratum
+  uint band;          // this draw takes the stratum rows j = band (mod bands)
+  uint bands;
+  uint min_axis;  // strata per axis at least (1 .. REFERENCE_MAX_AXIS)
+  uint max_axis;  // strata per axis at most (min_axis .. REFERENCE_MAX_AXIS)
+  float density;  // strata per texel along an edge of the pre-image
+};
 
 // Strata along an edge of `texels` texels of the pre-image: texels * density, within [lo, hi].
 SHARED_FUNCTION int strataAlong(float texels, int lo, int hi, float density) {

@@ -13,6 +13,11 @@ layout(constant_id = SPEC_WRAP_Z) const uint WRAP_Z = WRAP_REPEAT;
 
 layout(std140, set = 0, binding = BINDING_SCENE) uniform SceneBlock { SceneUniforms scene; };
 layout(std430, set = 0, binding = BINDING_OBJECTS) readonly buffer ObjectBlock { ObjectData objects[]; };
-layout(push_constant) uniform PushBlock { DrawPush draw; };
+// A pass with push constants of its own defines SCENE_PUSH_TYPE (a struct whose first member is
+// uint object_index) before including this; the filter modes take DrawPush.
+#ifndef SCENE_PUSH_TYPE
+#define SCENE_PUSH_TYPE DrawPush
+#endif
+layout(push_constant) uniform PushBlock { SCENE_PUSH_TYPE draw; };
 
 #endif

@@ -10,7 +10,8 @@ GBuffer renderGBuffer(SceneRenderer& renderer) {
   for (uint32_t part = 0; part < 3; ++part) {
     PassConstants constants;
     constants.gbuffer_part = part;
-    RenderedImage image = renderer.renderShader(kGBufferShader, constants, {}, glm::vec4(0.0f));  // w = 0: background
+    RenderedImage image =
+        renderer.renderShader(kGBufferShader, constants, PassPush{}, glm::vec4(0.0f));  // w = 0: background
     gbuffer.width = image.width;
     gbuffer.height = image.height;
     *parts[part] = std::move(image.rgba);

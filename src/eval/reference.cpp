@@ -39,10 +39,10 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   const std::vector<bool> mask = coverageMask(g);
 
   ref.min_axis =
-      std::clamp(uint32_t(std::ceil(std::sqrt(double(options.min_samples)))), 1u, (1u << REFERENCE_MIN_AXIS_BITS) - 1u);
-  const uint32_t max_axis = std::clamp(options.max_axis, ref.min_axis, (1u << REFERENCE_MAX_AXIS_BITS) - 1u);
-  const uint32_t density_code = std::clamp(uint32_t(std::lround(options.density * REFERENCE_DENSITY_SCALE)), 1u, 4095u);
-  const double density = density_code / REFERENCE_DENSITY_SCALE;
+      std::clamp(uint32_t(std::ceil(std::sqrt(double(options.min_samples)))), 1u, uint32_t(REFERENCE_MAX_AXIS));
+  const uint32_t max_axis = std::clamp(options.max_axis, ref.min_axis, uint32_t(REFERENCE_MAX_AXIS));
+  // Strata per texel, at least 1/16 (a pre-image of 16 texels gets one stratum per axis).
+  const float density = std::max(options.density, 1.0f / 16.0f);
 
   // Plan: the pass-0 samples of every covered pixel, from the G-buffer's footprints.
   double per_pass = 0;
@@ -56,7 +56,11 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
     }
   const uint32_t bands =
       std::clamp(uint32_t(std::ceil(per_pass / std::max(options.samples_per_draw, 1.0))), 1u, max_axis);
-  const uint32_t packed = ref.min_axis | max_axis << REFERENCE_MIN_AXIS_BITS | density_code << REFERENCE_DENSITY_SHIFT;
+  gpu::ReferencePush push{};
+  push.bands = bands;
+  push.min_axis = ref.min_axis;
+  push.max_axis = max_axis;
+  push.density = density;
 
   std::vector<double> sum(pixels * 3, 0.0), first(pixels * 3, 0.0);
   std::vector<double> count(pixels, 0.0), first_count(pixels, 0.0);
@@ -67,7 +71,9 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   for (uint32_t pass = 0; pass < REFERENCE_PASSES; ++pass)
     for (uint32_t band = 0; band < bands; ++band) {
       throwIfStopRequested();  // a draw per band: SIGINT/SIGTERM under watch/view ends it here
-      RenderedImage img = renderer.renderShader(kReferenceShader, PassConstants{}, {pass | band << 2, bands, packed});
+      push.pass_index = pass;
+      push.band = band;
+      RenderedImage img = renderer.renderShader(kReferenceShader, PassConstants{}, PassPush(push));
       for (size_t p = 0; p < pixels; ++p) {
         if (!mask[p]) continue;
         const float* c = &img.rgba[p * 4];

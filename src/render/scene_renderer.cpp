@@ -316,11 +316,12 @@ PassConstants SceneRenderer::objectConstants(const std::string& fragment, const 
 }
 
 void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
-  recordPass(cmd, fragmentShaderFor(mode), constantsOf(mode, scene_.sampler), samplerFor(mode));
+  recordPass(cmd, fragmentShaderFor(mode), constantsOf(mode, scene_.sampler), samplerFor(mode), PassPush{},
+             scene_.background);
 }
 
 void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
-                               const Sampler& sampler, const std::array<uint32_t, 3>& draw_params) {
+                               const Sampler& sampler, const PassPush& push, const glm::vec4& clear_color) {
   imageBarrier(cmd, {color_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
@@ -334,7 +335,7 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  std::memcpy(color.clearValue.color.float32, &scene_.background, sizeof(float) * 4);
+  std::memcpy(color.clearValue.color.float32, &clear_color, sizeof(float) * 4);
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = depth_.view();
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -371,14 +372,14 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
                               writeImage(BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[0]),
                               writeImage(BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[1]),
                               writeImage(BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[2])});
-    gpu::DrawPush push{i, draw_params[0], draw_params[1], draw_params[2]};
+    std::vector<std::byte> block = push.forObject(i);
     if (sat_fragments_.count(fragment)) {
-      // The `sat` mode reads this object's table by device address (param0, param1).
+      // The `sat` mode reads this object's table by device address (DrawPush param0, param1).
       const VkDeviceAddress address = satOf(object).address();
-      push.param0 = uint32_t(address);
-      push.param1 = uint32_t(address >> 32);
+      gpu::DrawPush draw{i, uint32_t(address), uint32_t(address >> 32), 0};
+      block = PassPush(draw).forObject(i);
     }
-    pipeline.pushConstants(cmd, &push, sizeof(push));
+    pipeline.pushConstants(cmd, block.data(), uint32_t(block.size()));
     VkDeviceSize offset = 0;
     VkBuffer vertex_buffer = vertices_.handle();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
@@ -429,30 +430,12 @@ RenderedImage SceneRenderer::renderPass(const std::function<void(VkCommandBuffer
 }
 
 RenderedImage SceneRenderer::renderShader(const std::string& fragment, const PassConstants& constants,
-                                          const std::array<uint32_t, 3>& draw_params,
-                                          const std::optional<glm::vec4>& background) {
+                                          const PassPush& push, const std::optional<glm::vec4>& background) {
   const Sampler& sampler = samplerFor(*parseFilterMode("nearest"));  // the shader fetches texels itself
   for (const auto& object : objects_)
     pipelineFor(fragment, object.texture->dimension, objectConstants(fragment, object, constants));
-  const glm::vec4 scene_background = scene_.background;
-  if (background) {
-    scene_.background = *background;
-    updateSceneUniforms();
-  }
-  auto restore = [&] {
-    if (!background) return;
-    scene_.background = scene_background;
-    updateSceneUniforms();
-  };
-  RenderedImage image;
-  try {
-    image = renderPass([&](VkCommandBuffer cmd) { recordPass(cmd, fragment, constants, sampler, draw_params); });
-  } catch (...) {
-    restore();
-    throw;
-  }
-  restore();
-  return image;
+  const glm::vec4 clear_color = background.value_or(scene_.background);
+  return renderPass([&](VkCommandBuffer cmd) { recordPass(cmd, fragment, constants, sampler, push, clear_color); });
 }
 
 size_t SceneRenderer::dropPipelinesUsing(const std::set<std::string>& shaders) {

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <memory>
@@ -12,11 +14,13 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "render/mesh.h"
 #include "scene/filter_registry.h"
 #include "scene/scene.h"
+#include "shared_types.h"
 #include "texture/gpu_texture.h"
 #include "texture/sat_builder.h"
 #include "vk/pipeline_cache.h"
@@ -52,6 +56,28 @@ struct PassConstants {
   auto operator<=>(const PassConstants&) const = default;
 };
 
+// A pass's push constants: a shader's own block (a struct shared with GLSL whose first member is
+// uint object_index, which scene.vert reads and the renderer sets per object), or DrawPush.
+class PassPush {
+ public:
+  PassPush() : PassPush(gpu::DrawPush{}) {}
+  template <class Block>
+  explicit PassPush(const Block& block) : bytes_(sizeof(Block)) {
+    static_assert(std::is_trivially_copyable_v<Block> && std::is_standard_layout_v<Block>);
+    static_assert(offsetof(Block, object_index) == 0 && sizeof(Block::object_index) == sizeof(uint32_t));
+    std::memcpy(bytes_.data(), &block, sizeof(Block));
+  }
+  // The block as drawn for object `index`.
+  std::vector<std::byte> forObject(uint32_t index) const {
+    std::vector<std::byte> bytes = bytes_;
+    std::memcpy(bytes.data(), &index, sizeof(index));
+    return bytes;
+  }
+
+ private:
+  std::vector<std::byte> bytes_;
+};
+
 // What a set of filter modes needs built for the scene's textures.
 struct ResourcePlan {
   bool mip_chain = false;
@@ -79,11 +105,10 @@ class SceneRenderer {
 
   // Draws every object with any scene fragment shader (a ShaderLibrary path such as
   // "eval/reference.frag" or "eval/gbuffer.frag") and reads the image back, timed like render().
-  // `draw_params` fill DrawPush::param0..2; `background` replaces the scene's clear colour for
-  // this pass (the G-buffer marks uncovered pixels with w = 0). The evaluation passes
+  // `push` is the shader's push block; `background` replaces the scene's clear colour for this
+  // pass (the G-buffer marks uncovered pixels with w = 0). The evaluation passes
   // (eval/gbuffer_pass.h, eval/reference.h) are built on this.
-  RenderedImage renderShader(const std::string& fragment, const PassConstants& constants,
-                             const std::array<uint32_t, 3>& draw_params = {},
+  RenderedImage renderShader(const std::string& fragment, const PassConstants& constants, const PassPush& push = {},
                              const std::optional<glm::vec4>& background = std::nullopt);
 
   // Interactive changes (viewer): camera, interpolation, LOD bias. Not while a draw is in flight.
@@ -125,7 +150,7 @@ class SceneRenderer {
   const SatTable& satOf(const ObjectBuffers& object) const;
   const Sampler& samplerFor(const FilterMode& mode);
   void recordPass(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
-                  const Sampler& sampler, const std::array<uint32_t, 3>& draw_params = {});
+                  const Sampler& sampler, const PassPush& push, const glm::vec4& clear_color);
   // `untrusted`: names the work when it is a scene-declared filter's (Device::submitAndWaitLimited).
   RenderedImage renderPass(const std::function<void(VkCommandBuffer)>& record, const std::string& untrusted = "");
   void createTargets();
