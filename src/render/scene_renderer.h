@@ -1,28 +1,24 @@
-// Renders a scene offscreen on the device with one filter mode at a time: builds only the
-// textures (and mip chains) the scene's modes need, draws every object, reads the linear float
-// image back, and times the draw with GPU timestamps.
+// Renders a scene offscreen on the device with one filter mode (or evaluation shader) at a time:
+// the scene's resources (render/scene_resources.h: only what its modes need), draws of every
+// object recorded through the device's pipeline cache (here), and the timed readback
+// (render/render_target.h).
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstring>
-#include <functional>
 #include <map>
-#include <memory>
 #include <optional>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <type_traits>
 #include <vector>
 
-#include "render/mesh.h"
+#include "render/render_target.h"
+#include "render/scene_resources.h"
 #include "scene/filter_registry.h"
 #include "scene/scene.h"
 #include "shared_types.h"
-#include "texture/gpu_texture.h"
-#include "texture/sat_builder.h"
 #include "vk/pipeline_cache.h"
 #include "vk/pipelines.h"
 #include "vk/resources.h"
@@ -31,20 +27,6 @@ namespace tf {
 
 class Device;
 class ShaderLibrary;
-
-struct RenderedImage {
-  uint32_t width = 0;
-  uint32_t height = 0;
-  std::vector<float> rgba;  // linear, row 0 at the top
-  double gpu_ms = 0;        // timestamps around the draw
-  double wall_ms = 0;       // submit to fence
-
-  glm::vec4 pixel(uint32_t x, uint32_t y) const {
-    if (x >= width || y >= height) throw std::out_of_range("pixel outside the image");
-    const float* p = &rgba[(size_t(y) * width + x) * 4];
-    return {p[0], p[1], p[2], p[3]};
-  }
-};
 
 // The specialization constants of one pass besides the scene's own (texture dimension,
 // interpolation, shading, derivatives, wrap), each from its own field; a shader reads those it
@@ -78,20 +60,12 @@ class PassPush {
   std::vector<std::byte> bytes_;
 };
 
-// What a set of filter modes needs built for the scene's textures.
-struct ResourcePlan {
-  bool mip_chain = false;
-  bool sat = false;
-};
-ResourcePlan planResources(const std::vector<FilterMode>& modes);
-
 class SceneRenderer {
  public:
   // `modes` are all the modes this renderer will be asked for; resources are built for them.
   // rebuild_mips: build mip chains on the device even for files that store their own levels.
   SceneRenderer(const Device& device, ShaderLibrary& shaders, const SceneDesc& scene,
                 const std::vector<FilterMode>& modes, bool rebuild_mips = false);
-  ~SceneRenderer();
 
   // Renders, waits, reads the image back; times the draw with GPU timestamps.
   RenderedImage render(const FilterMode& mode);
@@ -101,7 +75,7 @@ class SceneRenderer {
   // Records the draw of every object into the renderer's colour target; afterwards the target
   // is in TRANSFER_SRC_OPTIMAL (for readback or a blit to a window). Call prepare() first.
   void recordDraw(VkCommandBuffer cmd, const FilterMode& mode);
-  const Image& colorTarget() const { return color_; }
+  const Image& colorTarget() const { return target_.color(); }
 
   // Draws every object with any scene fragment shader (a ShaderLibrary path such as
   // "eval/reference.frag" or "eval/gbuffer.frag") and reads the image back, timed like render().
@@ -117,11 +91,11 @@ class SceneRenderer {
   // Clamped to the device's maxSamplerLodBias, like the scene's own bias (with a warning).
   void setLodBias(float bias);
 
-  const std::vector<BuildRecord>& buildRecords() const { return build_records_; }
+  const std::vector<BuildRecord>& buildRecords() const { return resources_.buildRecords(); }
   // The texture object `index` is drawn with.
-  const GpuTexture& objectTexture(size_t index) const { return *objects_.at(index).texture; }
+  const GpuTexture& objectTexture(size_t index) const { return *resources_.objects().at(index).texture; }
   // The summed-area table of `texture` (a scene texture name); nullptr unless a mode needs SATs.
-  const SatTable* satFor(const std::string& texture) const;
+  const SatTable* satFor(const std::string& texture) const { return resources_.satFor(texture); }
   const SceneDesc& scene() const { return scene_; }
 
   // Forgets this renderer's pipelines; they are looked up in the device's cache again on next use
@@ -133,55 +107,29 @@ class SceneRenderer {
   std::set<std::string> pipelineShaders() const;
 
  private:
-  struct ObjectBuffers {
-    int32_t vertex_offset = 0;  // into vertices_ (vertexOffset of the draw)
-    uint32_t first_index = 0;   // into indices_
-    uint32_t index_count = 0;
-    const GpuTexture* texture = nullptr;
-  };
+  static SceneDesc checkedScene(const Device& device, const SceneDesc& scene, const std::vector<FilterMode>& modes);
   // fragment shader, texture dimension, affine, lambert, derivative source, the pass's constants
   using PipelineKey = std::tuple<std::string, int, bool, bool, uint32_t, PassConstants>;
 
   const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension, const PassConstants& constants);
   // The constants an object is drawn with: the pass's, with its table's encoding for the sat shader.
-  PassConstants objectConstants(const std::string& fragment, const ObjectBuffers& object,
-                                PassConstants constants) const;
+  PassConstants objectConstants(const std::string& fragment, const SceneObject& object, PassConstants constants) const;
   // The object's summed-area table; InputError when the renderer built none for its texture.
-  const SatTable& satOf(const ObjectBuffers& object) const;
+  const SatTable& satOf(const SceneObject& object) const;
   const Sampler& samplerFor(const FilterMode& mode);
   void recordPass(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
                   const Sampler& sampler, const PassPush& push, const glm::vec4& clear_color);
-  // `untrusted`: names the work when it is a scene-declared filter's (Device::submitAndWaitLimited).
-  RenderedImage renderPass(const std::function<void(VkCommandBuffer)>& record, const std::string& untrusted = "");
-  void createTargets();
-  void updateSceneUniforms();
+  void updateSceneUniforms() { resources_.updateSceneUniforms(scene_); }
   float clampedLodBias(float bias) const;
-  void createDummyTextures();
-  void buildSummedAreaTables();
 
   const Device& device_;
   ShaderLibrary& shaders_;
-  SceneDesc scene_;
-  ResourcePlan plan_;
-  std::map<std::string, GpuTexture> textures_;
-  std::unique_ptr<SatPipelines> sat_pipelines_;
-  std::map<std::string, SatTable> sats_;  // plan_.sat: one per texture in textures_
-  GpuTexture dummy_[3];
-  std::vector<ObjectBuffers> objects_;
-  // Every object's vertices and indices in one buffer each: two allocations whatever the number
-  // of objects (maxMemoryAllocationCount may be as low as 4096, the scene's object limit).
-  Buffer vertices_;
-  Buffer indices_;
-  Buffer scene_uniforms_;
-  Buffer object_data_;
-  Image color_;
-  Image depth_;
-  Buffer readback_;
-  VkQueryPool queries_ = VK_NULL_HANDLE;
+  SceneDesc scene_;  // as drawn: the lod bias clamped, the viewer's camera and interpolation
+  SceneResources resources_;
+  RenderTarget target_;
   std::map<PipelineKey, PipelineCache::Entry*> pipelines_;  // this renderer's entries of the device's cache
   std::map<std::string, Sampler> samplers_;
   std::set<std::string> sat_fragments_;  // the fragment shaders of modes that read a SAT
-  std::vector<BuildRecord> build_records_;
 };
 
 }  // namespace tf
