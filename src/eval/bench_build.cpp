@@ -111,14 +111,16 @@ class Timer {
   VkQueryPool pool_ = VK_NULL_HANDLE;
 };
 
-Buffer hostBuffer(const Device& device, const TexelImage& image, VkBufferUsageFlags usage) {
-  Buffer buffer(device, image.bytes.size(), usage, true);
+Buffer hostBuffer(const Device& device, const TexelImage& image, VkBufferUsageFlags usage, const std::string& name) {
+  Buffer buffer(device, image.bytes.size(), usage, true, name);
   std::memcpy(buffer.mapped(), image.bytes.data(), image.bytes.size());
   return buffer;
 }
 
-Image plainImage(const Device& device, VkFormat format, uint32_t size, uint32_t levels, VkImageUsageFlags usage) {
+Image plainImage(const Device& device, VkFormat format, uint32_t size, uint32_t levels, VkImageUsageFlags usage,
+                 const std::string& name) {
   ImageDesc desc;
+  desc.name = name;
   desc.format = format;
   desc.extent = {size, size, 1};
   desc.mip_levels = levels;
@@ -168,16 +170,18 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, SatPipeli
   // Compute chain and its copy floor: level 0 in a device-local chain buffer, as after an upload.
   const MipBufferLayout layout =
       mipBufferLayout(extent, row.levels, format, device.properties().limits.minStorageBufferOffsetAlignment);
-  Buffer chain(device, layout.bytes, kMipChainBufferUsage, false);
+  Buffer chain(device, layout.bytes, kMipChainBufferUsage, false, "bench-build mip chain");
   {
-    Buffer staging(device, layout.levels[0].offset + layout.levels[0].bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    Buffer staging(device, layout.levels[0].offset + layout.levels[0].bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true,
+                   "bench-build mip chain staging");
     writeMipLevel(staging.mapped(), layout, 0, level0.bytes.data());
     device.submitAndWait([&](VkCommandBuffer cmd) {
       VkBufferCopy region{0, 0, staging.size()};
       vkCmdCopyBuffer(cmd, staging.handle(), chain.handle(), 1, &region);
     });
   }
-  Image compute_image = plainImage(device, vk_format, size, row.levels, VK_IMAGE_USAGE_SAMPLED_BIT);
+  Image compute_image =
+      plainImage(device, vk_format, size, row.levels, VK_IMAGE_USAGE_SAMPLED_BIT, "bench-build compute chain image");
   auto chain_ready = [&](VkCommandBuffer cmd) {
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT | VK_ACCESS_2_MEMORY_READ_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -207,7 +211,7 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, SatPipeli
   variants = {&compute, &floor};
 
   // vkCmdBlitImage chain: level 0 copied from a buffer into the image, then blitted down.
-  Buffer texels = hostBuffer(device, level0, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  Buffer texels = hostBuffer(device, level0, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "bench-build level 0 texels");
   Image blit_image;
   Variant blit;
   const VkFormatFeatureFlags2 blit_features = VK_FORMAT_FEATURE_2_BLIT_SRC_BIT | VK_FORMAT_FEATURE_2_BLIT_DST_BIT |
@@ -215,7 +219,8 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, SatPipeli
   const bool can_blit = device.formatSupports(vk_format, blit_features);
   if (can_blit) {
     blit_image =
-        plainImage(device, vk_format, size, row.levels, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+        plainImage(device, vk_format, size, row.levels, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                   "bench-build blit chain image");
     blit.part_first = false;
     blit.record = [&](VkCommandBuffer cmd, const std::function<void()>& mark) {
       imageBarrier(cmd, {blit_image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -239,7 +244,7 @@ BenchBuildRow benchOne(const Device& device, MipChainBuilder& builder, SatPipeli
     try {
       const SatSource sat_source = satSourceFor(format, color_space);
       const SatEncoding sat_encoding = defaultSatEncoding(sat_source, size, size);
-      Image source = plainImage(device, vk_format, size, 1, VK_IMAGE_USAGE_SAMPLED_BIT);
+      Image source = plainImage(device, vk_format, size, 1, VK_IMAGE_USAGE_SAMPLED_BIT, "bench-build sat source");
       device.submitAndWait([&](VkCommandBuffer cmd) {
         imageBarrier(cmd, {source.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                            VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});

@@ -205,8 +205,10 @@ GpuTexture uploadSatSourceImage(const Device& device, const TexelImage& image, C
   desc.format = vulkanFormat(image.format, color_space);
   desc.extent = texture.extent;
   desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  desc.name = "summed-area table source '" + name + "'";
   texture.image = Image(device, desc);
-  Buffer staging(device, image.bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  Buffer staging(device, image.bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true,
+                 "staging of summed-area table source '" + name + "'");
   std::memcpy(staging.mapped(), image.bytes.data(), image.bytes.size());
   device.submitAndWait([&](VkCommandBuffer cmd) {
     imageBarrier(cmd, {texture.image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,

@@ -135,7 +135,7 @@ GpuTexture uploadTexture(const Device& device, ShaderLibrary& shaders, const Hos
   // device builds the rest in place (lavapipe's memory is all host memory).
   const MipBufferLayout layout = mipBufferLayout(texture.extent, texture.levels, texture.format,
                                                  device.properties().limits.minStorageBufferOffsetAlignment);
-  Buffer chain(device, layout.bytes, chainBufferUsage(), true);
+  Buffer chain(device, layout.bytes, chainBufferUsage(), true, "mip chain staging of texture '" + host.name + "'");
   for (uint32_t level = 0; level < stored; ++level)
     writeMipLevel(chain.mapped(), layout, level, host.levels[level].bytes.data());
   createAndFill(device, shaders, texture, chain, layout, stored, nullptr, options, "texture (file upload)", records);
@@ -200,7 +200,8 @@ GpuTexture buildTexture(const Device& device, ShaderLibrary& shaders, const Text
   Buffer texels;
   if (padded)
     texels = Buffer(device, texelCount(texture.extent) * bytesPerTexel(texture.format),
-                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false);
+                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false,
+                    "procedural texels of texture '" + desc.name + "'");
   ProceduralJob job;
   prepareProceduralTexture(device, shaders, desc, job);
   auto fill = [&](VkCommandBuffer cmd) {

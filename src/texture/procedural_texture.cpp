@@ -54,7 +54,8 @@ void recordProceduralTexture(VkCommandBuffer cmd, const Device& device, ShaderLi
   }
   job.pipeline = &device.pipelines().compute(shaders, "texture/procedural.comp");
 
-  job.stops = Buffer(device, sizeof(gpu::RampStopGpu) * PROCEDURAL_MAX_STOPS, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  job.stops = Buffer(device, sizeof(gpu::RampStopGpu) * PROCEDURAL_MAX_STOPS, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
+                     "ramp stops of texture '" + desc.name + "'");
   auto* stops = job.stops.as<gpu::RampStopGpu>();
   const auto& src = desc.procedural.stops;
   for (size_t i = 0; i < PROCEDURAL_MAX_STOPS; ++i) {

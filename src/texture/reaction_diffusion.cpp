@@ -109,9 +109,11 @@ void simulateReactionDiffusion(const Device& device, ShaderLibrary& shaders, con
   // The initial state goes straight into the first buffer (host-visible, coherent: the writes
   // are visible to the submission that follows).
   std::vector<glm::vec2> initial = reactionDiffusionInitialState(desc);
-  job.state[0] = Buffer(device, state_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  job.state[0] = Buffer(device, state_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
+                        "reaction-diffusion state 0 of texture '" + desc.name + "'");
   std::memcpy(job.state[0].mapped(), initial.data(), state_bytes);
-  job.state[1] = Buffer(device, state_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
+  job.state[1] = Buffer(device, state_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false,
+                        "reaction-diffusion state 1 of texture '" + desc.name + "'");
 
   job.step_pipeline = &device.pipelines().compute(shaders, "texture/reaction_diffusion_step.comp");
   job.pipeline = &device.pipelines().compute(shaders, "texture/reaction_diffusion_color.comp");

@@ -119,7 +119,7 @@ SatPipelines::SatPipelines(const Device& device, ShaderLibrary& shaders) : devic
     throw DeviceError(device.name() +
                       " lacks shaderInt64, shaderFloat64 or bufferDeviceAddress, which the "
                       "summed-area tables need; lavapipe (apt-get install mesa-vulkan-drivers) has all three");
-  srgb_table_ = Buffer(device, 256 * sizeof(uint32_t), kAddressable, true);
+  srgb_table_ = Buffer(device, 256 * sizeof(uint32_t), kAddressable, true, "summed-area table sRGB to linear16 table");
   std::memcpy(srgb_table_.mapped(), srgbLinear16Table().data(), 256 * sizeof(uint32_t));
 }
 
@@ -156,14 +156,17 @@ SatTable createSatTable(const Device& device, uint32_t width, uint32_t height, S
   table.encoding = encoding;
   table.source = source;
   table.range = satValueRange(source);
-  table.buffer = Buffer(device, bytes, kAddressable | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false);
+  table.buffer = Buffer(
+      device, bytes, kAddressable | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false,
+      "summed-area table " + std::to_string(width) + "x" + std::to_string(height) + " " + satEncodingName(encoding));
   return table;
 }
 
 SatScratch createSatScratch(const Device& device, const SatTable& table) {
   SatScratch scratch;
-  scratch.strip_sums = Buffer(device, uint64_t(stripCount(table.width)) * table.height * 32, kAddressable, false);
-  scratch.row_totals = Buffer(device, uint64_t(table.height) * 32, kAddressable, false);
+  scratch.strip_sums = Buffer(device, uint64_t(stripCount(table.width)) * table.height * 32, kAddressable, false,
+                              "summed-area table strip sums");
+  scratch.row_totals = Buffer(device, uint64_t(table.height) * 32, kAddressable, false, "summed-area table row totals");
   return scratch;
 }
 
@@ -246,7 +249,8 @@ SatTable buildSat(SatPipelines& pipelines, const GpuTexture& texture, const SatB
   const SatEncoding encoding = options.encoding.value_or(defaultSatEncoding(source, width, height));
   SatTable table = createSatTable(device, width, height, source, encoding);
   SatScratch scratch = createSatScratch(device, table);
-  Buffer header(device, sizeof(gpu::SatHeader), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  Buffer header(device, sizeof(gpu::SatHeader), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true,
+                "summed-area table header of texture '" + texture.name + "'");
   table.build_ms = 1e3 * device.submitAndWait([&](VkCommandBuffer cmd) {
     recordSatBuild(cmd, pipelines, table, texture.image.view(), scratch);
     VkBufferCopy region{0, 0, sizeof(gpu::SatHeader)};
@@ -265,7 +269,7 @@ SatTable buildSat(SatPipelines& pipelines, const GpuTexture& texture, const SatB
 }
 
 std::vector<double> readSatEntries(const Device& device, const SatTable& table) {
-  Buffer host(device, table.bytes(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  Buffer host(device, table.bytes(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "summed-area table readback");
   device.submitAndWait([&](VkCommandBuffer cmd) {
     VkBufferCopy region{0, 0, table.bytes()};
     vkCmdCopyBuffer(cmd, table.buffer.handle(), host.handle(), 1, &region);

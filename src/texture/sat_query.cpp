@@ -13,10 +13,10 @@ std::vector<SatBoxResult> querySatBoxes(SatPipelines& pipelines, const SatTable&
   if (boxes.empty()) return {};
   const Device& device = pipelines.device();
   const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
-  Buffer box_buffer(device, boxes.size() * sizeof(glm::uvec4), usage, true);
+  Buffer box_buffer(device, boxes.size() * sizeof(glm::uvec4), usage, true, "summed-area table query boxes");
   auto* dst = box_buffer.as<glm::uvec4>();
   for (size_t i = 0; i < boxes.size(); ++i) dst[i] = {boxes[i].lo, boxes[i].hi};
-  Buffer results(device, boxes.size() * 2 * sizeof(glm::dvec4), usage, true);
+  Buffer results(device, boxes.size() * 2 * sizeof(glm::dvec4), usage, true, "summed-area table query results");
 
   gpu::SatQueryPush push{};
   auto split = [](VkDeviceAddress a, uint32_t& lo, uint32_t& hi) {

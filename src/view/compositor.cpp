@@ -21,9 +21,10 @@ Compositor::Compositor(const Device& device, ShaderLibrary& shaders) : device_(d
   if (!device.formatSupports(kFormat, VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT))
     throw DeviceError(device.name() + " cannot use R32G32B32A32_SFLOAT as a storage image (viewer compositor)");
   std::vector<float> atlas = rasterizeGlyphAtlas(&text_missing_);
-  glyphs_ = Buffer(device, atlas.size() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  glyphs_ =
+      Buffer(device, atlas.size() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, "compositor glyph atlas");
   std::memcpy(glyphs_.mapped(), atlas.data(), atlas.size() * sizeof(float));
-  text_ = Buffer(device, sizeof(gpu::ComposeText), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  text_ = Buffer(device, sizeof(gpu::ComposeText), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, "compositor text");
   setText({});
 }
 
@@ -54,9 +55,12 @@ void Compositor::resize(uint32_t width, uint32_t height) {
   desc.format = kFormat;
   desc.extent = {width, height, 1};
   desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  desc.name = "compositor custom slot";
   slots_[0] = Image(device_, desc);
+  desc.name = "compositor hardware slot";
   slots_[1] = Image(device_, desc);
   desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  desc.name = "compositor output";
   output_ = Image(device_, desc);
   width_ = width;
   height_ = height;

@@ -12,7 +12,8 @@ std::vector<uint8_t> readImageLevel(const Device& device, const Image& image, ui
                                     VkImageLayout layout) {
   VkExtent3D extent = mipExtent(image.desc().extent, level);
   VkDeviceSize size = VkDeviceSize(extent.width) * extent.height * extent.depth * bytes_per_texel;
-  Buffer staging(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  Buffer staging(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true,
+                 "readback of " + (image.desc().name.empty() ? std::string("an image") : image.desc().name));
   device.submitAndWait([&](VkCommandBuffer cmd) {
     imageBarrier(cmd, {image.handle(), layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                        VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
