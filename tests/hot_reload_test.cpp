@@ -245,7 +245,8 @@ class WatchTest : public ::testing::Test {
     image_ = dir_ / "out/scene-hw-bilinear.png";
   }
 
-  std::unique_ptr<ChildProcess> startWatch(const std::string& extra = "") {
+  // Starts `watch` on the scene with `extra` arguments and --timeout `timeout_s`; waits for the first image.
+  std::unique_ptr<ChildProcess> startWatch(const std::string& extra = "", int timeout_s = 300) {
     std::vector<std::string> argv = {TEXFILTER_CLI,
                                      "watch",
                                      scene_.string(),
@@ -254,7 +255,7 @@ class WatchTest : public ::testing::Test {
                                      "--shader-dir",
                                      (dir_ / "shaders").string(),
                                      "--timeout",
-                                     "300"};
+                                     std::to_string(timeout_s)};
     std::istringstream more(extra);
     for (std::string a; more >> a;) argv.push_back(a);
     auto child = std::make_unique<ChildProcess>(argv, std::vector<std::string>{"TEXFILTER_VALIDATE=1"});
@@ -422,23 +423,14 @@ TEST_F(WatchTest, KeepsReloadingAfterTheShaderFolderIsRemovedAndMadeAgain) {
 // (a reaction-diffusion texture near its work limit, a minute or more on lavapipe) does not keep
 // `watch --timeout 3` alive until the simulation ends.
 TEST_F(WatchTest, TimeoutHoldsWhileAReloadIsStillRunning) {
-  std::vector<std::string> argv = {TEXFILTER_CLI,
-                                   "watch",
-                                   scene_.string(),
-                                   "-o",
-                                   (dir_ / "out").string(),
-                                   "--shader-dir",
-                                   (dir_ / "shaders").string(),
-                                   "--timeout",
-                                   "3"};
-  ChildProcess child(argv, {"TEXFILTER_VALIDATE=1"});
-  ASSERT_TRUE(child.waitForPrefix("watch: wrote", 60s)) << child.output();
+  auto child = startWatch("", 3);
+  if (HasFailure()) return;  // no first image
   writeByRename(scene_, replaced(readText(scene_), R"("pattern": "checkerboard", "size": [64, 64],)",
                                  R"("pattern": "reaction_diffusion", "size": [2048, 2048],
                                     "reaction_diffusion": {"steps": 1000},)"));
-  EXPECT_EQ(child.wait(60s), 0) << child.output();
-  EXPECT_NE(child.output().find("watch: --timeout passed while a reload was still running"), std::string::npos)
-      << child.output();
+  EXPECT_EQ(child->wait(60s), 0) << child->output();
+  EXPECT_NE(child->output().find("watch: --timeout passed while a reload was still running"), std::string::npos)
+      << child->output();
 }
 
 // SIGTERM while a long reaction-diffusion simulation runs (2048x2048, 1000 steps: more than 100 s
