@@ -44,6 +44,10 @@ TEST(SharedHelpers, EachHelperIsWrittenOnceInItsSharedHeader) {
             std::vector<std::string>{"shaders/include/reference_types.h"});
   EXPECT_EQ(filesContaining("log2(1e-30", everywhere), std::vector<std::string>{});
   EXPECT_EQ(filesContaining("min(x, 1e30", everywhere), std::vector<std::string>{});
+  // The divisor guard (safeDivisor) and the probe offsets along an axis (probeOffsetAlongAxis).
+  EXPECT_EQ(filesContaining(", 1e-30)", everywhere), std::vector<std::string>{});
+  EXPECT_EQ(filesContaining("(float(k) + 0.5) / float(n) - 0.5", everywhere),
+            std::vector<std::string>{"shaders/include/footprint.glsl"});
   // The summed-area box clamp (the scene parser's uv_offset bound of the same size is another limit).
   EXPECT_EQ(filesContaining("1048576", {"shaders", "src/filters", "src/texture"}),
             std::vector<std::string>{"shaders/include/sat_types.h"});
@@ -65,6 +69,10 @@ TEST(SharedHelpers, CppSideFollowsTheSharedDefinitions) {
   EXPECT_EQ(safeLog2(std::nan("")), std::log2(SAFE_LOG2_MIN));
   EXPECT_EQ(safeLog2(std::numeric_limits<double>::infinity()), std::log2(SAFE_LOG2_MAX));
   EXPECT_EQ(safeLog2(8.0), 3.0);
+  // safeDivisor keeps a divisor at SAFE_DIVISOR_MIN or above and passes larger ones through.
+  EXPECT_EQ(safeDivisor(0.0), SAFE_DIVISOR_MIN);
+  EXPECT_EQ(safeDivisor(-1.0), SAFE_DIVISOR_MIN);
+  EXPECT_EQ(safeDivisor(0.25), 0.25);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ void main() {
   Ellipse e = footprintEllipse(f);
   float minor = max(e.minor, e.major / float(MAX_ANISO));
   float lambda = clampLod(safeLog2(minor));
-  int n = int(clamp(ceil(e.major / max(minor, 1e-30)), 1.0, float(MAX_ANISO)));
+  int n = int(clamp(ceil(e.major / safeDivisor(minor)), 1.0, float(MAX_ANISO)));
   vec2 axis = e.major_dir * e.major / vec2(levelSize(0).xy);  // normalized units
   out_color = shade(probesAlongAxis(f.coord, axis, n, lambda));
 }

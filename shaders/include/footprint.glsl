@@ -64,6 +64,9 @@ float safeLog2(float x) {
   return log2(min(x, SAFE_LOG2_MAX));
 }
 
+// A divisor that is never 0 (SAFE_DIVISOR_MIN at least).
+float safeDivisor(float x) { return max(x, SAFE_DIVISOR_MIN); }
+
 // The lecture's level selection D = max(|d/dx|, |d/dy|) in texels (Vulkan's rho), d = log2 D.
 float lodFromLongerEdge(Footprint f) { return safeLog2(max(length(f.dx), length(f.dy))); }
 // The lecture's "even more accurate" variant: the shorter edge of the pre-image.
@@ -82,14 +85,15 @@ vec4 mipLinear(vec3 coord, float lambda) {
   return mix(a, linearTexel(coord, hi), t);
 }
 
+// Where probe k of n spread evenly over an axis lies, in units of the axis around its middle:
+// (k + 0.5) / n - 0.5 (probesAlongAxis, hardwareTapsAlongAxis in hardware_taps.glsl).
+float probeOffsetAlongAxis(int k, int n) { return (float(k) + 0.5) / float(n) - 0.5; }
+
 // The mean of n trilinear probes at level lambda spread evenly over `axis` (normalized units)
-// around coord, at offsets ((k + 0.5) / n - 0.5) * axis, equal weights: aniso's and line's kernel.
+// around coord, at offsets probeOffsetAlongAxis(k, n) * axis, equal weights: aniso's and line's kernel.
 vec4 probesAlongAxis(vec3 coord, vec2 axis, int n, float lambda) {
   vec4 sum = vec4(0.0);
-  for (int k = 0; k < n; ++k) {
-    float t = (float(k) + 0.5) / float(n) - 0.5;
-    sum += mipLinear(coord + vec3(axis * t, 0.0), lambda);
-  }
+  for (int k = 0; k < n; ++k) sum += mipLinear(coord + vec3(axis * probeOffsetAlongAxis(k, n), 0.0), lambda);
   return sum / float(n);
 }
 

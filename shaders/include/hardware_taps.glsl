@@ -14,13 +14,10 @@ vec4 hardwareTap(vec3 coord, float lambda) {
   return textureLod(texture_2d, coord.xy, lambda);
 }
 
-// probesAlongAxis with hardware probes: the mean of n probes at offsets ((k + 0.5)/n - 0.5) * axis.
+// probesAlongAxis with hardware probes: the mean of n probes at offsets probeOffsetAlongAxis(k, n) * axis.
 vec4 hardwareTapsAlongAxis(vec3 coord, vec2 axis, int n, float lambda) {
   vec4 sum = vec4(0.0);
-  for (int k = 0; k < n; ++k) {
-    float t = (float(k) + 0.5) / float(n) - 0.5;
-    sum += hardwareTap(coord + vec3(axis * t, 0.0), lambda);
-  }
+  for (int k = 0; k < n; ++k) sum += hardwareTap(coord + vec3(axis * probeOffsetAlongAxis(k, n), 0.0), lambda);
   return sum / float(n);
 }
 
@@ -36,7 +33,7 @@ vec4 hardwareTapsAlongAxis(vec3 coord, vec2 axis, int n, float lambda) {
 // 1 for a box. K is capped at max_k.
 vec4 hardwareTapsOnSegment(vec3 coord, vec2 dir, float half_len, float spacing, float falloff, float lambda,
                            int max_k) {
-  float q = half_len / max(spacing, 1e-30);
+  float q = half_len / safeDivisor(spacing);
   int k_max = int(min(floor(q), float(max_k)));
   float phi = clamp(q - float(k_max), 0.0, 1.0);
   float psi = max(phi - HWTAP_END_PROBE_START, 0.0) / (1.0 - HWTAP_END_PROBE_START);

@@ -59,6 +59,9 @@ using uint = uint32_t;
 // these: a zero-size or NaN footprint is magnification, an infinite one the last level.
 #define SAFE_LOG2_MIN 1e-30
 #define SAFE_LOG2_MAX 1e30
+// safeDivisor (the same files) raises a divisor of the footprint formulas (a minor axis, a probe
+// spacing) to at least this, so that a zero-size footprint divides by it instead of by 0.
+#define SAFE_DIVISOR_MIN 1e-30
 
 // Descriptor bindings of the scene pipelines (set 0, push descriptors).
 #define BINDING_SCENE 0

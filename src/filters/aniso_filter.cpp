@@ -10,7 +10,7 @@ glm::dvec4 cpuAniso(const CpuTexture& t, const CpuFootprint& f, const LodParams&
   Ellipse e = footprintEllipse(f);
   double minor = std::max(e.minor, e.major / max_aniso);
   double lambda = clampLod(safeLog2(minor), lod, t.levelCount());
-  int n = int(std::clamp(std::ceil(e.major / std::max(minor, 1e-30)), 1.0, double(max_aniso)));
+  int n = int(std::clamp(std::ceil(e.major / safeDivisor(minor)), 1.0, double(max_aniso)));
   glm::dvec2 axis = e.major_dir * e.major / glm::dvec2(t.sizes[0]);
   return probesAlongAxis(t, f.coord, axis, n, lambda);
 }

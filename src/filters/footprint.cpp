@@ -15,6 +15,8 @@ double safeLog2(double x) {
   return std::log2(std::min(x, SAFE_LOG2_MAX));
 }
 
+double safeDivisor(double x) { return std::max(x, SAFE_DIVISOR_MIN); }
+
 double clampLod(double lambda, const LodParams& lod, int level_count) {
   lambda = std::clamp(lambda + lod.bias, lod.min, lod.max);
   return std::clamp(lambda, 0.0, double(level_count - 1));

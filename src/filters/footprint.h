@@ -25,6 +25,7 @@ struct LodParams {
 LodParams lodParamsOf(const SamplerDesc& sampler);
 
 double safeLog2(double x);
+double safeDivisor(double x);  // x, at least SAFE_DIVISOR_MIN
 double clampLod(double lambda, const LodParams& lod, int level_count);
 double lodFromLongerEdge(const CpuFootprint& f);
 double lodFromShorterEdge(const CpuFootprint& f);

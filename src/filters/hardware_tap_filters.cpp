@@ -20,7 +20,7 @@ struct SegmentProbes {
 };
 
 SegmentProbes segmentProbes(double half_len, double spacing, int max_k) {
-  double q = half_len / std::max(spacing, 1e-30);
+  double q = half_len / safeDivisor(spacing);
   SegmentProbes p;
   p.k_max = int(std::min(std::floor(q), double(max_k)));
   p.phi = std::clamp(q - p.k_max, 0.0, 1.0);
