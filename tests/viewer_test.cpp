@@ -244,6 +244,22 @@ class ViewerTest : public ::testing::Test {
     *output = child->output();
     return code;
   }
+  // The screenshots the keys c,t,c,s,c (and d,c after them, with `difference`) take of the scene's
+  // trilinear mode: the custom mode, its hardware twin, the split and the difference, each 96 wide.
+  struct Screenshots {
+    Rgb8Image custom, hardware, split, diff;
+  };
+  static void readScreenshots(const fs::path& shots, bool difference, const std::string& output, Screenshots& s) {
+    s.custom = readPng(shots / "scene-trilinear-1.png");
+    s.hardware = readPng(shots / "scene-hw-trilinear-2.png");
+    s.split = readPng(shots / "scene-split-hw-trilinear-3.png");
+    ASSERT_EQ(s.custom.width, 96) << output;
+    ASSERT_EQ(s.hardware.width, 96) << output;
+    ASSERT_EQ(s.split.width, 96) << output;
+    if (!difference) return;
+    s.diff = readPng(shots / "scene-diff-hw-trilinear-4.png");
+    ASSERT_EQ(s.diff.width, 96) << output;
+  }
 
   TempDir dir_;
   std::unique_ptr<ChildProcess> xvfb_;
@@ -277,14 +293,9 @@ TEST_F(ViewerTest, KeysSwitchTwinSplitAndDifferenceAndScreenshotsShowThem) {
       << output;
   EXPECT_EQ(output.find("validation:"), std::string::npos) << output;
   EXPECT_NE(output.find("Keys:"), std::string::npos) << "H prints the keys";
-  Rgb8Image custom = readPng(shots / "scene-trilinear-1.png");
-  Rgb8Image hardware = readPng(shots / "scene-hw-trilinear-2.png");
-  Rgb8Image split = readPng(shots / "scene-split-hw-trilinear-3.png");
-  Rgb8Image diff = readPng(shots / "scene-diff-hw-trilinear-4.png");
-  ASSERT_EQ(custom.width, 96) << output;
-  ASSERT_EQ(hardware.width, 96) << output;
-  ASSERT_EQ(split.width, 96) << output;
-  ASSERT_EQ(diff.width, 96) << output;
+  Screenshots s;
+  ASSERT_NO_FATAL_FAILURE(readScreenshots(shots, true, output, s));
+  const Rgb8Image &custom = s.custom, &hardware = s.hardware, &split = s.split, &diff = s.diff;
   EXPECT_NE(custom.pixels, hardware.pixels) << "a custom mode and its hardware twin differ somewhere";
   for (int y = kLabelRows; y < 64; ++y)  // the labels above differ (ScreenshotsAreLabelled...)
     for (int x = 0; x < 96; ++x) {
@@ -306,12 +317,9 @@ TEST_F(ViewerTest, ScreenshotsAreLabelledWithTheModeNamesInBothHalvesOfTheSplit)
   std::string output;
   fs::path shots = dir_ / "shots";
   ASSERT_EQ(runView("--frames 8 --screenshot-dir " + shots.string() + " --keys c,t,c,s,c", &output), 0) << output;
-  Rgb8Image custom = readPng(shots / "scene-trilinear-1.png");
-  Rgb8Image hardware = readPng(shots / "scene-hw-trilinear-2.png");
-  Rgb8Image split = readPng(shots / "scene-split-hw-trilinear-3.png");
-  ASSERT_EQ(custom.width, 96) << output;
-  ASSERT_EQ(hardware.width, 96) << output;
-  ASSERT_EQ(split.width, 96) << output;
+  Screenshots s;
+  ASSERT_NO_FATAL_FAILURE(readScreenshots(shots, false, output, s));
+  const Rgb8Image &custom = s.custom, &hardware = s.hardware, &split = s.split;
   std::vector<bool> custom_ink = labelInk(custom, 0, 96), hardware_ink = labelInk(hardware, 0, 96);
   EXPECT_GE(inkCount(custom_ink), 30u) << "'trilinear' is written in the top left";
   EXPECT_GE(inkCount(hardware_ink), 30u);

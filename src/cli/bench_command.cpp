@@ -88,9 +88,8 @@ std::string row(const Columns& w, const SceneBench& s, const ModeResult& r) {
 int run(const BenchArgs& args, const GlobalOptions& global) {
   if (args.runs < 1) throw InputError("--runs: expected at least 1");
   if (!(args.error_budget > 0)) throw InputError("--error-budget: expected an RMSE above 0");
-  std::vector<SceneDesc> scenes;
-  for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
-  checkSceneNamesForOutput(scenes);  // images are DIR/<scene name>-<mode>: one set per scene
+  // Images are DIR/<scene name>-<mode>: one set per scene.
+  std::vector<SceneDesc> scenes = loadScenesForOutput(args.scenes, args.overrides);
   const std::filesystem::path dir(args.output_dir);
   ensureWritableDirectory(dir);
   if (args.images) ensureWritableDirectory(dir / "images");
@@ -198,7 +197,7 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
       "DIR/report.json and DIR/error_vs_time.png, and prints the fastest mode within --error-budget per scene. "
       "Exit 1 when a mode is outside the bound its scene states (bench.max_rmse) or has NaN/Inf pixels; a reference "
       "that did not converge is flagged in the report and warned about");
-  cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
+  addSceneFilesArgument(*cmd, args->scenes);
   cmd->add_option("-o,--output", args->output_dir, "Folder for the reports")->capture_default_str();
   cmd->add_option("--runs", args->runs, "Timed runs per mode after one warm-up (the median is reported)")
       ->capture_default_str();

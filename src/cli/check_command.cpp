@@ -75,9 +75,8 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   checkGoldenRootNotAFile(golden_root, args.golden_dir);
   SceneOverrides overrides;
   overrides.size = args.size;
-  std::vector<SceneDesc> scenes;
-  for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), overrides));
-  checkSceneNamesForOutput(scenes);  // goldens live in GOLDEN/<scene name>: inside GOLDEN, one per scene
+  // Goldens live in GOLDEN/<scene name>: inside GOLDEN, one per scene.
+  std::vector<SceneDesc> scenes = loadScenesForOutput(args.scenes, overrides);
   if (!args.update) checkGoldenRootHoldsScenes(golden_root, args.golden_dir, scenes);
   // Sizes and tolerances are read (and so validated) before anything is rendered.
   std::vector<GoldenSet> goldens;
@@ -176,7 +175,7 @@ std::function<int()> addCheckCommand(CLI::App& app, const GlobalOptions& global)
       "the "
       "tolerance boxed), the expected and actual images are written beside it, and OUTPUT/index.html lists every "
       "failure in the folder; exit 1");
-  cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
+  addSceneFilesArgument(*cmd, args->scenes);
   cmd->add_option("--golden", args->golden_dir, "Folder of the golden images, one subfolder per scene")->required();
   cmd->add_flag("--update", args->update,
                 "Approve: write the current images as the goldens (and a default tolerance.json where none is), "

@@ -51,9 +51,8 @@ std::string row(const Columns& w, const std::string& scene, const PairResult& r)
 }
 
 int run(const CompareArgs& args, const GlobalOptions& global) {
-  std::vector<SceneDesc> scenes;
-  for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
-  checkSceneNamesForOutput(scenes);  // images are DIR/<scene name>-<mode>: one set per scene
+  // Images are DIR/<scene name>-<mode>: one set per scene.
+  std::vector<SceneDesc> scenes = loadScenesForOutput(args.scenes, args.overrides);
   ensureWritableDirectory(args.output_dir);
   CommandContext context(global);
   const RunInfo run_info = collectRunInfo(&context.device());
@@ -132,7 +131,7 @@ std::function<int()> addCompareCommand(CLI::App& app, const GlobalOptions& globa
       "Render each custom mode next to its hardware twin and check it: nearest, bilinear, the mip-nearest pair and "
       "trilinear against the conformance-style bound (zero pixels outside), aniso-N against hw-aniso-N with a fuzzy "
       "PSNR >= 25 dB bound. Exit 1 when a pair fails");
-  cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
+  addSceneFilesArgument(*cmd, args->scenes);
   cmd->add_option("-o,--output", args->output_dir, "Folder for the images and difference images")
       ->capture_default_str();
   cmd->add_option("--json", args->json, "Also write every number as JSON to this file");

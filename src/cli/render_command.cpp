@@ -69,9 +69,8 @@ uint64_t nonFinitePixels(const std::vector<float>& rgba) {
 }
 
 int run(const RenderArgs& args, const GlobalOptions& global) {
-  std::vector<SceneDesc> scenes;
-  for (const auto& file : args.scenes) scenes.push_back(applyOverrides(loadSceneFile(file), args.overrides));
-  checkSceneNamesForOutput(scenes);  // images are DIR/<scene name>-<mode>: one set per scene
+  // Images are DIR/<scene name>-<mode>: one set per scene.
+  std::vector<SceneDesc> scenes = loadScenesForOutput(args.scenes, args.overrides);
   ensureWritableDirectory(args.output_dir);
   const std::filesystem::path sheet_path = contactSheetPath(args);
   if (!sheet_path.empty() && sheet_path.has_parent_path()) ensureWritableDirectory(sheet_path.parent_path());
@@ -118,7 +117,7 @@ std::function<int()> addRenderCommand(CLI::App& app, const GlobalOptions& global
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd =
       app.add_subcommand("render", "Render scenes with each of their filter modes into DIR/<scene>-<filter>.png");
-  cmd->add_option("scenes", args->scenes, "Scene files (JSON, see scenes/README.md)")->required();
+  addSceneFilesArgument(*cmd, args->scenes);
   cmd->add_option("-o,--output", args->output_dir, "Output folder (created if missing)")->capture_default_str();
   addOverrideOptions(*cmd, args->overrides);
   cmd->add_flag("--exr", args->exr, "Also write a linear float EXR of each image");

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "core/errors.h"
+#include "scene/scene_parser.h"
 
 namespace tf {
 
@@ -19,6 +20,13 @@ void checkSceneNamesForOutput(const std::vector<SceneDesc>& scenes) {
                        "' (the file name without .json) as " + it->second->file.string() +
                        "; its images would overwrite that scene's (rename one of the files)");
   }
+}
+
+std::vector<SceneDesc> loadScenesForOutput(const std::vector<std::string>& files, const SceneOverrides& overrides) {
+  std::vector<SceneDesc> scenes;
+  for (const auto& file : files) scenes.push_back(applyOverrides(loadSceneFile(file), overrides));
+  checkSceneNamesForOutput(scenes);
+  return scenes;
 }
 
 }  // namespace tf

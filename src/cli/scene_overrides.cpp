@@ -37,6 +37,10 @@ void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides) {
       ->check(CLI::IsMember({"screen", "analytic"}));
 }
 
+void addSceneFilesArgument(CLI::App& cmd, std::vector<std::string>& files) {
+  cmd.add_option("scenes", files, "Scene files (JSON, see scenes/README.md)")->required();
+}
+
 SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides) {
   if (!overrides.filters.empty()) {
     scene.filters.clear();

@@ -20,6 +20,8 @@ struct SceneOverrides {
 };
 
 void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides);
+// The required positional `scenes` argument (scene files) of the commands that take several.
+void addSceneFilesArgument(CLI::App& cmd, std::vector<std::string>& files);
 
 // Applies the overrides; throws InputError naming the option on a bad value.
 SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides);
