@@ -4,14 +4,34 @@ find_package(GTest REQUIRED)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(TEXFILTER_SANITIZE)
   # The AddressSanitizer/UndefinedBehaviorSanitizer build (tools/test_sanitize.sh) compiles only
-  # the suites it runs, to fit CI's time: everything that reads untrusted input (scene parser,
-  # image files and the bad-input cases, the fuzzers' findings, golden PNGs), the command line,
-  # and render paths that move host memory into and out of buffers (procedural and
-  # reaction-diffusion textures, basic renders).
+  # the files of the suites labelled `sanitize` (TEXFILTER_SANITIZE_SUITES in tests/test_labels.cmake),
+  # to fit CI's time. A file holds labelled suites only or none, so that the build runs exactly the
+  # labelled ones. The include reads the suite lists (its loop over discovered tests has none yet).
+  include(${CMAKE_CURRENT_SOURCE_DIR}/test_labels.cmake)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_labels.cmake
+                                                                 ${TEST_SOURCES})
+  set(all_test_sources ${TEST_SOURCES})
   set(TEST_SOURCES)
-  foreach(name scene_parser_test hardening_test fuzz_regression_test check_test cli_test gallery_test image_decoder_test
-               reaction_diffusion_test procedural_texture_test render_test mesh_test)
-    list(APPEND TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  foreach(source ${all_test_sources})
+    file(STRINGS ${source} test_lines REGEX "^TEST(_F|_P)?\\([A-Za-z0-9_]+,")
+    set(labelled)
+    set(unlabelled)
+    foreach(line ${test_lines})
+      string(REGEX REPLACE "^TEST(_F|_P)?\\(([A-Za-z0-9_]+),.*$" "\\2" suite "${line}")
+      if(suite IN_LIST TEXFILTER_SANITIZE_SUITES)
+        list(APPEND labelled ${suite})
+      else()
+        list(APPEND unlabelled ${suite})
+      endif()
+    endforeach()
+    if(labelled AND unlabelled)
+      list(REMOVE_DUPLICATES unlabelled)
+      message(FATAL_ERROR "${source}: holds suites labelled sanitize and suites that are not (${unlabelled}); label "
+                          "them in tests/test_labels.cmake (TEXFILTER_SANITIZE_SUITES) or move them to a file of their own")
+    endif()
+    if(labelled)
+      list(APPEND TEST_SOURCES ${source})
+    endif()
   endforeach()
 endif()
 add_executable(texfilter_tests ${TEST_SOURCES})

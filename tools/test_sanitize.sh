@@ -2,9 +2,9 @@
 # The test suite's AddressSanitizer + UndefinedBehaviorSanitizer pass (tools/test.sh runs it after
 # the normal one). It builds a second folder with TEXFILTER_SANITIZE=ON (SANITIZE_BUILD_DIR,
 # default build-asan) at -O0 with line tables only, the quickest to compile, and compiles just
-# the test suites tests/CMakeLists.txt lists for it: input handling, the command line, golden
-# images, and the paths that move host memory into and out of buffers. The two passes select by
-# CTest label (tests/test_labels.cmake):
+# the files of the test suites labelled `sanitize` in tests/test_labels.cmake (a new suite needs
+# only the label): input handling, the command line, golden images, and the paths that move host
+# memory into and out of buffers. The two passes select by CTest label (tests/test_labels.cmake):
 # leaks: the tests without the `vulkan` label run first with LeakSanitizer on, one at a time, so
 # our own code is leak-checked (fuzz/lsan.supp names the one OpenImageIO leak they reach). The
 # `vulkan` ones (with the golden images) then run with leak detection off: lavapipe and LLVM keep
