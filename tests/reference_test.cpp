@@ -3,11 +3,17 @@
 // integral of the bilinear reconstruction); a tilted quad matches a CPU integral through the
 // camera's exact inverse projection; K and 4K samples agree far better than a filter does; and an
 // offset of whole wrap periods changes nothing; and at magnification, minification and a grazing
-// angle the error against an exact fp64 integral is within the sampling noise (unbiased).
+// angle the error against an exact fp64 integral is within the sampling noise (unbiased), for the
+// row integrals and for the area samples alike; under perspective with the rows' weight varying
+// along them (a yawed quad) against an fp64 quadrature through the forward projection; the
+// row-prefix table matches an fp64 CPU prefix of the texels; and the rows converge far better
+// than the area samples on a minified noise, and no slower on a grazing grid.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -15,10 +21,12 @@
 #include "eval/gbuffer_pass.h"
 #include "eval/reference.h"
 #include "filters/cpu_texture.h"
+#include "reference_types.h"
 #include "render/camera.h"
 #include "render/mesh.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
+#include "texture/row_prefix_builder.h"
 #include "vulkan_fixture.h"
 
 namespace tf::test {
@@ -28,11 +36,24 @@ SceneDesc sceneFrom(const std::string& text) { return parseSceneText(text, "test
 
 class ReferenceTest : public VulkanTest {
  protected:
-  static ReferenceImage reference(SceneRenderer& renderer, uint32_t min_samples = 64) {
+  ReferenceImage reference(SceneRenderer& renderer, uint32_t min_samples = 64, bool area_only = false,
+                           bool rows_always = false) {
     GBuffer g = renderGBuffer(renderer);
     ReferenceOptions options;
     options.min_samples = min_samples;
+    options.area_only = area_only;
+    options.rows_always = rows_always;
     return renderReference(renderer, g, options);
+  }
+  // Covered pixels whose K-sample estimate differs from the area samples' (the same seeds give the
+  // same area samples): the pixels the rows took.
+  size_t rowPixels(SceneRenderer& renderer, const ReferenceImage& rows) {
+    ReferenceImage area = reference(renderer, rows.min_axis * rows.min_axis, true);
+    std::vector<bool> mask = coverageMask(renderGBuffer(renderer));
+    size_t n = 0;
+    for (size_t p = 0; p < mask.size(); ++p)
+      if (mask[p] && std::memcmp(&rows.first_pass[p * 4], &area.first_pass[p * 4], 3 * sizeof(float)) != 0) ++n;
+    return n;
   }
   static glm::dvec3 rgb(const std::vector<float>& image, uint32_t width, uint32_t x, uint32_t y) {
     const float* p = &image[(size_t(y) * width + x) * 4];
@@ -234,41 +255,45 @@ TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazi
        R"({"shape": "quad", "texture": "n", "transform": {"rotate": [-82, 0, 0], "scale": [2, 3, 1]},
            "uv_scale": [3, 12], "uv_offset": [0.3, 0.1]})"},
   };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.name);
-    SceneDesc scene = sceneFrom(std::string(R"({"image": {"width": 40, "height": 30}, "camera": )") + c.camera +
-                                R"(, "textures": {"n": )" + c.texture + R"(}, "objects": [)" + c.object +
-                                R"(], "filters": ["hw-trilinear"]})");
-    SceneRenderer renderer(device(), shaders(), scene, scene.filters);
-    GBuffer g = renderGBuffer(renderer);
-    ReferenceImage ref = reference(renderer);
-    CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
-    ExactPixelIntegral exact(scene, texture);
-    double error_sq = 0, noise_sq = 0, signed_sum = 0, max_texels = 0;
-    int checked = 0;
-    for (uint32_t y = 1; y + 1 < scene.height; y += 2)
-      for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
-        bool interior = true;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) interior = interior && g.object(x + dx, y + dy) == 0;
-        if (!interior) continue;
-        glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
-        glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
-        error_sq += glm::dot(e, e);
-        noise_sq += glm::dot(n, n);
-        signed_sum += e.x + e.y + e.z;
-        max_texels = std::max(max_texels, double(glm::length(glm::dvec3(g.at(g.dy, x, y)))));
-        ++checked;
-      }
-    ASSERT_GT(checked, 40);
-    double rms = std::sqrt(error_sq / (3.0 * checked)), noise = std::sqrt(noise_sq / (3.0 * checked));
-    EXPECT_LT(rms, noise + 1e-5) << "error " << rms << " against K vs 4K " << noise;
-    EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
-    if (std::string(c.name) == "magnification")
-      EXPECT_LT(max_texels, 0.5);
-    else
-      EXPECT_GT(max_texels, 20.0) << "the pixels' pre-images span many texels";
-  }
+  for (bool area_only : {false, true})
+    for (const Case& c : cases) {
+      SCOPED_TRACE(std::string(c.name) + (area_only ? ", area samples" : ", rows"));
+      SceneDesc scene = sceneFrom(std::string(R"({"image": {"width": 40, "height": 30}, "camera": )") + c.camera +
+                                  R"(, "textures": {"n": )" + c.texture + R"(}, "objects": [)" + c.object +
+                                  R"(], "filters": ["hw-trilinear"]})");
+      SceneRenderer renderer(device(), shaders(), scene, scene.filters);
+      GBuffer g = renderGBuffer(renderer);
+      ReferenceImage ref = reference(renderer, 64, area_only, !area_only);  // rows: wherever they apply
+      EXPECT_EQ(ref.row_tables, area_only ? 0u : 1u);
+      if (!area_only && std::string(c.name) != "magnification")
+        EXPECT_GT(rowPixels(renderer, ref), 100u) << "the rows must take part of the pixels";
+      CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
+      ExactPixelIntegral exact(scene, texture);
+      double error_sq = 0, noise_sq = 0, signed_sum = 0, max_texels = 0;
+      int checked = 0;
+      for (uint32_t y = 1; y + 1 < scene.height; y += 2)
+        for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
+          bool interior = true;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) interior = interior && g.object(x + dx, y + dy) == 0;
+          if (!interior) continue;
+          glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
+          glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
+          error_sq += glm::dot(e, e);
+          noise_sq += glm::dot(n, n);
+          signed_sum += e.x + e.y + e.z;
+          max_texels = std::max(max_texels, double(glm::length(glm::dvec3(g.at(g.dy, x, y)))));
+          ++checked;
+        }
+      ASSERT_GT(checked, 40);
+      double rms = std::sqrt(error_sq / (3.0 * checked)), noise = std::sqrt(noise_sq / (3.0 * checked));
+      EXPECT_LT(rms, noise + 1e-5) << "error " << rms << " against K vs 4K " << noise;
+      EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
+      if (std::string(c.name) == "magnification")
+        EXPECT_LT(max_texels, 0.5);
+      else
+        EXPECT_GT(max_texels, 20.0) << "the pixels' pre-images span many texels";
+    }
 }
 
 TEST_F(ReferenceTest, KAndFourKAgreeFarBetterThanTrilinear) {
@@ -306,6 +331,228 @@ TEST_F(ReferenceTest, OffsetByWholePeriodsChangesNothing) {
   SceneRenderer b(device(), shaders(), far, far.filters);
   EXPECT_EQ(reference(a).rgba, reference(b).rgba);
   for (const auto& mode : far.filters) EXPECT_EQ(a.render(mode).rgba, b.render(mode).rgba) << mode.name;
+}
+
+// The texel point (texels of level 0) -> window position map of a quad object, by the forward
+// projection (independent of the shader's inverse homography).
+glm::dvec2 windowOfTexel(const SceneDesc& scene, const ObjectDesc& object, glm::dvec2 size, glm::dvec2 t) {
+  glm::dvec2 uv = (t / size - glm::dvec2(object.uv_offset)) / glm::dvec2(object.uv_scale);
+  glm::dvec4 o(2.0 * uv.x - 1.0, 1.0 - 2.0 * uv.y, 0.0, 1.0);
+  glm::dvec4 clip = glm::dmat4(viewProjection(scene.camera, scene.width, scene.height)) *
+                    glm::dmat4(objectToWorld(object.transform)) * o;
+  return {(clip.x / clip.w + 1.0) / 2.0 * scene.width, (1.0 - clip.y / clip.w) / 2.0 * scene.height};
+}
+
+// The pixel's box integral in fp64 for any view of a quad: the integral over its pre-image (the
+// window corners through the exact inverse projection) of f(u, v) rho(u, v), rho the window area
+// per texel area (central differences of the forward projection). Gauss-Legendre in v on pieces
+// cut at the corners and the texel centres, in u on pieces between texel centres.
+class QuadratureThroughTheProjection {
+ public:
+  QuadratureThroughTheProjection(const SceneDesc& scene, const CpuTexture& texture)
+      : scene_(scene), texture_(texture), size_(texture.sizes[0].x, texture.sizes[0].y) {}
+
+  double rho(glm::dvec2 t) const {
+    const double h = 1e-3;
+    glm::dvec2 du = (window(t + glm::dvec2(h, 0)) - window(t - glm::dvec2(h, 0))) / (2 * h);
+    glm::dvec2 dv = (window(t + glm::dvec2(0, h)) - window(t - glm::dvec2(0, h))) / (2 * h);
+    return std::abs(du.x * dv.y - du.y * dv.x);
+  }
+
+  // The corners of the pixel's pre-image, in order around it (texels).
+  std::array<glm::dvec2, 4> corners(uint32_t px, uint32_t py) const {
+    const double wx[4] = {0, 1, 1, 0}, wy[4] = {0, 0, 1, 1};
+    std::array<glm::dvec2, 4> c;
+    for (int k = 0; k < 4; ++k)
+      c[k] = glm::dvec2(quadCoordAt(scene_, scene_.objects[0], px + wx[k], py + wy[k])) * size_;
+    return c;
+  }
+
+  // The segment of the pre-image along row v.
+  static bool segment(const std::array<glm::dvec2, 4>& c, double v, double& x0, double& x1) {
+    x0 = 1e300;
+    x1 = -1e300;
+    for (int e = 0; e < 4; ++e) {
+      glm::dvec2 a = c[e], b = c[(e + 1) % 4];
+      if (a.y == b.y || (v - a.y) * (v - b.y) > 0) continue;
+      double x = a.x + (v - a.y) / (b.y - a.y) * (b.x - a.x);
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+    }
+    return x1 > x0;
+  }
+
+  glm::dvec3 at(uint32_t px, uint32_t py) const {
+    std::array<glm::dvec2, 4> c = corners(px, py);
+    std::vector<double> cuts;
+    double lo = 1e300, hi = -1e300;
+    for (auto& p : c) {
+      cuts.push_back(p.y);
+      lo = std::min(lo, p.y);
+      hi = std::max(hi, p.y);
+    }
+    for (double k = std::floor(lo - 0.5) + 1; k + 0.5 < hi; ++k) cuts.push_back(k + 0.5);
+    std::sort(cuts.begin(), cuts.end());
+    glm::dvec3 sum(0.0);
+    for (size_t i = 0; i + 1 < cuts.size(); ++i)
+      for (int part = 0; part < 8; ++part) {
+        double a = cuts[i] + (cuts[i + 1] - cuts[i]) * part / 8, b = cuts[i] + (cuts[i + 1] - cuts[i]) * (part + 1) / 8;
+        for (int n = 0; n < 4; ++n) {
+          double v = 0.5 * (a + b) + 0.5 * (b - a) * kNodes[n], x0, x1;
+          if (segment(c, v, x0, x1)) sum += 0.5 * (b - a) * kWeights[n] * rowIntegral(v, x0, x1);
+        }
+      }
+    return sum;
+  }
+
+ private:
+  glm::dvec2 window(glm::dvec2 t) const { return windowOfTexel(scene_, scene_.objects[0], size_, t); }
+
+  glm::dvec3 rowIntegral(double v, double x0, double x1) const {
+    std::vector<double> cuts = {x0};
+    for (double k = std::floor(x0 - 0.5) + 1; k + 0.5 < x1; ++k) cuts.push_back(k + 0.5);
+    cuts.push_back(x1);
+    glm::dvec3 sum(0.0);
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+      double a = cuts[i], b = cuts[i + 1];
+      for (int n = 0; n < 4; ++n) {
+        double u = 0.5 * (a + b) + 0.5 * (b - a) * kNodes[n];
+        glm::dvec3 f(texture_.linear({u / size_.x, v / size_.y, 0.0}, 0));
+        sum += 0.5 * (b - a) * kWeights[n] * rho({u, v}) * f;
+      }
+    }
+    return sum;
+  }
+
+  static constexpr double kNodes[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                       0.8611363115940526};
+  static constexpr double kWeights[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                         0.3478548451374538};
+  const SceneDesc& scene_;
+  const CpuTexture& texture_;
+  glm::dvec2 size_;
+};
+
+// The rows under perspective with their weight varying along them (a quad turned about both
+// axes, seen obliquely): the residual term keeps the estimate unbiased. Checked against the
+// quadrature above; the scene must make the weight vary along the rows, and the pre-images span
+// rows long enough for the row-prefix table.
+TEST_F(ReferenceTest, YawedQuadMatchesAnFp64QuadratureThroughTheForwardProjection) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 40, "height": 30},
+    "camera": {"position": [0, 0, 1.1], "target": [0, 0, 0], "fov_y": 70, "near": 0.05},
+    "textures": {"n": {"pattern": "noise", "size": [64, 64], "cells": 8, "format": "rgba32f", "color_space": "linear"}},
+    "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-68, 40, 0], "scale": [2, 2, 1]},
+                 "uv_scale": [5, 4], "uv_offset": [0.3, 0.1]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
+  GBuffer g = renderGBuffer(renderer);
+  ReferenceImage ref = reference(renderer, 64, false, true);  // rows wherever they apply
+  CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
+  QuadratureThroughTheProjection exact(scene, texture);
+  double error_sq = 0, noise_sq = 0, signed_sum = 0, max_variation = 0, max_length = 0;
+  int checked = 0;
+  for (uint32_t y = 1; y + 1 < scene.height; y += 2)
+    for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
+      bool interior = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) interior = interior && g.object(x + dx, y + dy) == 0;
+      if (!interior) continue;
+      auto c = exact.corners(x, y);
+      double mid = 0.25 * (c[0].y + c[1].y + c[2].y + c[3].y), x0, x1;
+      ASSERT_TRUE(QuadratureThroughTheProjection::segment(c, mid, x0, x1));
+      double r0 = exact.rho({x0, mid}), r1 = exact.rho({x1, mid});
+      max_variation = std::max(max_variation, std::abs(r1 - r0) / std::max(r0, r1));
+      max_length = std::max(max_length, x1 - x0);
+      glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
+      glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
+      error_sq += glm::dot(e, e);
+      noise_sq += glm::dot(n, n);
+      signed_sum += e.x + e.y + e.z;
+      ++checked;
+    }
+  ASSERT_GT(checked, 40);
+  EXPECT_GT(rowPixels(renderer, ref), 300u) << "the rows must take most pixels";
+  EXPECT_GT(max_variation, 0.01) << "the weight must vary along the rows";
+  EXPECT_GT(max_length, double(REFERENCE_LOCAL_TEXELS + 1)) << "some rows must be long enough for the table";
+  double rms = std::sqrt(error_sq / (3.0 * checked)), noise = std::sqrt(noise_sq / (3.0 * checked));
+  EXPECT_LT(rms, noise + 1e-5) << "error " << rms << " against K vs 4K " << noise;
+  EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
+}
+
+// The table holds the fp64 running integral of each row's linear interpolation, wrapping to
+// texel 0 after the last (an odd width, a float texture so that the CPU sees the same values).
+TEST_F(ReferenceTest, RowPrefixTableMatchesAnFp64PrefixOfTheTexels) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 16, "height": 16},
+    "camera": {"position": [0, 0, 1], "target": [0, 0, 0], "fov_y": 90, "near": 0.05},
+    "textures": {"n": {"pattern": "noise", "size": [37, 19], "cells": 4, "format": "rgba32f", "color_space": "linear"}},
+    "objects": [{"shape": "quad", "texture": "n"}],
+    "filters": ["hw-nearest"]})");
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
+  RowPrefixTable table = buildRowPrefixTable(device(), shaders(), renderer.objectTexture(0));
+  ASSERT_EQ(table.width, 37u);
+  ASSERT_EQ(table.height, 19u);
+  std::vector<double> entries = readRowPrefixEntries(device(), table);
+  ASSERT_EQ(entries.size(), size_t(38) * 19 * 4);
+  CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
+  double worst = 0, largest = 0;
+  for (int j = 0; j < 19; ++j) {
+    glm::dvec4 sum(0.0);
+    for (int n = 0; n <= 37; ++n) {
+      const double* e = &entries[(size_t(j) * 38 + n) * 4];
+      for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(e[c] - sum[c]));
+      largest = std::max(largest, sum.r);
+      if (n < 37)
+        sum += 0.5 * (glm::dvec4(texture.fetch({n, j, 0}, 0)) + glm::dvec4(texture.fetch({(n + 1) % 37, j, 0}, 0)));
+    }
+  }
+  EXPECT_GT(largest, 5.0);
+  EXPECT_LT(worst, 1e-9);
+}
+
+// Minified noise (pre-images of about 50x50 texels, tilted): the rows' K and 4K estimates agree
+// far better than the area samples' at the same K (the rows cost at most what the area samples
+// would; measured 0.21x).
+TEST_F(ReferenceTest, RowsConvergeFarBetterThanAreaSamplesOnMinifiedNoise) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 40, "height": 30},
+    "camera": {"position": [0, 0, 3.5], "target": [0, 0, 0], "fov_y": 20, "near": 0.05},
+    "textures": {"n": {"pattern": "noise", "size": [256, 256], "cells": 8, "format": "rgba32f", "color_space": "linear"}},
+    "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 0, 0]}, "uv_scale": [9, 7]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
+  ReferenceImage rows = reference(renderer, 64, false), area = reference(renderer, 64, true);
+  EXPECT_EQ(rows.non_finite, 0u);
+  EXPECT_GT(area.k_vs_4k.rmse, 0.0);
+  EXPECT_LT(rows.k_vs_4k.rmse, 0.3 * area.k_vs_4k.rmse)
+      << "rows " << rows.k_vs_4k.rmse << ", area " << area.k_vs_4k.rmse;
+  // Both estimate the same integral: they differ by no more than their noise.
+  std::vector<bool> mask = coverageMask(renderGBuffer(renderer));
+  EXPECT_LT(compareImages(rows.rgba, area.rgba, &mask).rmse, 1.5 * area.k_vs_4k.rmse + 1e-6);
+}
+
+// A grid seen at a grazing angle with a yaw (near_plane_grazing, small): close to the horizon the
+// pre-images are long thin slivers along v, crossed by the grid's lines. There the area samples'
+// many strata across the sliver share each line along the rows, and the rows (cost-matched, N
+// strata along v) converge slower; the pixels take the estimator that converges faster, so the
+// rows never make the reference converge slower than the area samples alone (before the choice:
+// measured 2.3x at 512x384).
+TEST_F(ReferenceTest, RowsConvergeNoSlowerThanAreaSamplesOnAGrazingGrid) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 96, "height": 72},
+    "camera": {"position": [0.3, 0.02, 0], "target": [0, -0.05, -1], "fov_y": 70, "near": 0.1, "far": 500},
+    "textures": {"g": {"pattern": "grid", "size": [256, 256], "cells": 8, "line_width": 0.1,
+                       "color_a": [1, 1, 1], "color_b": [0.05, 0.2, 0.05]}},
+    "objects": [{"shape": "quad", "texture": "g", "transform": {"rotate": [-90, 0, 0], "scale": [50, 50, 1]},
+                 "uv_scale": [100, 100]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
+  ReferenceImage rows = reference(renderer, 256, false), area = reference(renderer, 256, true);
+  EXPECT_EQ(rows.non_finite, 0u);
+  EXPECT_GT(area.k_vs_4k.rmse, 0.0);
+  EXPECT_LE(rows.k_vs_4k.rmse, 1.05 * area.k_vs_4k.rmse)
+      << "rows " << rows.k_vs_4k.rmse << ", area " << area.k_vs_4k.rmse;
 }
 
 }  // namespace

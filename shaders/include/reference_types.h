@@ -1,6 +1,8 @@
 // The per-draw parameters of the ground-truth pass (shaders/eval/reference.frag), shared by C++
 // (src/eval/reference.cpp) and GLSL: its push block ReferencePush, so one pipeline serves every
-// pass and band. strataAlong is the shader's, and the host's when it plans the draws.
+// pass and band. strataAlong is the shader's, and the host's when it plans the draws. The push
+// block holds the address of a ReferenceDirectory: per object its texture's row-prefix table
+// (shaders/include/row_prefix_types.h), indexed by object_index.
 #ifndef TEXFILTER_REFERENCE_TYPES_H
 #define TEXFILTER_REFERENCE_TYPES_H
 
@@ -15,9 +17,9 @@ using std::isnan;
 using std::max;
 #endif
 
-// Each stratum of a pixel's K-sample grid is split into 2x2 sub-strata; pass p takes one of them
-// (a random one per stratum), so pass 0 alone is a stratified estimate with K samples and the
-// four passes together one with 4K.
+// Each stratum of a pixel's K-sample design is split into sub-strata (2x2 for the area samples,
+// four along v for the rows); pass p takes one of them (a random one per stratum), so pass 0
+// alone is a stratified estimate with K samples and the four passes together one with 4K.
 #define REFERENCE_PASSES 4
 
 // Strata per axis at most: the shader's per-stratum seed (row * 4096 + column) is unique below it.
@@ -32,6 +34,43 @@ struct ReferencePush {
   uint min_axis;  // strata per axis at least (1 .. REFERENCE_MAX_AXIS)
   uint max_axis;  // strata per axis at most (min_axis .. REFERENCE_MAX_AXIS)
   float density;  // strata per texel along an edge of the pre-image
+  uint rows_per_stratum;  // rows estimator: v samples per stratum of the strata rule above
+  uint flags;             // REFERENCE_FLAG_*
+  uint directory_lo;      // the ReferenceDirectory's address (low, high words)
+  uint directory_hi;
+};
+
+// ReferencePush::flags
+#define REFERENCE_FLAG_AREA_ONLY 1u    // every pixel by area samples (the estimator before the rows)
+#define REFERENCE_FLAG_ROWS_ALWAYS 2u  // rows wherever they apply, without the choice by the variance model (tests)
+
+// The row estimator (reference.frag): row segments spanning at most this many texel intervals
+// are integrated from the texels themselves (any wrap mode, no table); longer ones from the table.
+#define REFERENCE_LOCAL_TEXELS 3
+// A pixel takes the rows only while its depth (1/w) varies by at most this factor over it; closer
+// to the horizon its pre-image is huge and it takes area samples.
+#define REFERENCE_ROWS_MAX_DEPTH_RATIO 8.0
+// Perspective: the weight (screen area per texel area) varies along a row; the row is cut into
+// pieces, ceil(relative variation x this) of them, at most REFERENCE_ROWS_MAX_PIECES.
+#define REFERENCE_ROWS_PIECES_PER_VARIATION 8.0
+#define REFERENCE_ROWS_MAX_PIECES 16
+// Rows along which rho varies less than this (relative) skip the residual sample: it is below
+// 1e-7 of the row's value.
+#define REFERENCE_ROWS_MIN_VARIATION 1e-7
+
+// A row (two texel rows' exact integrals, the weight, the residual) costs about this many area
+// samples on lavapipe; a pixel takes the rows only where they cost no more than its area samples.
+#define REFERENCE_ROW_COST 8
+// Pixels whose pre-image spans fewer texels along the rows take the area samples (at
+// magnification the area samples converge as fast, for less).
+#define REFERENCE_ROWS_MIN_TEXELS 4.0
+// The variance model that picks between the rows and the area samples per pixel (reference.frag,
+// rowsConvergeFaster) takes the rows where their modelled variance is below this many times the
+// area samples'.
+#define REFERENCE_ROWS_FAVOUR 1.0
+
+struct ReferenceObject {
+  uvec4 table;  // xy: row-prefix table address (0: none), z: width, w: height (texels)
 };
 
 // Strata along an edge of `texels` texels of the pre-image: texels * density, within [lo, hi].
@@ -45,5 +84,4 @@ SHARED_FUNCTION int strataAlong(float texels, int lo, int hi, float density) {
 #ifdef __cplusplus
 }  // namespace tf::gpu
 #endif
-
 #endif

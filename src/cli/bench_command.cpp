@@ -39,6 +39,7 @@ struct BenchArgs {
   uint32_t reference_samples = 0;   // 0: the scene's
   float reference_density = 0;      // 0: the scene's
   uint32_t reference_max_axis = 0;  // 0: the scene's
+  bool reference_area_only = false;
   bool images = false;
   double error_budget = kDefaultErrorBudget;
   SceneOverrides overrides;
@@ -116,6 +117,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   if (args.reference_samples) options.reference_samples = args.reference_samples;
   if (args.reference_density > 0) options.reference_density = args.reference_density;
   if (args.reference_max_axis) options.reference_max_axis = args.reference_max_axis;
+  options.reference_area_only = args.reference_area_only;
   options.work_dir = dir;
   options.progress = progressStreamOrNull();
   if (global.verbose) options.log = &std::cerr;
@@ -215,6 +217,9 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
                   "Ground-truth strata per axis of a pixel at most (default: the scene's bench.reference_max_axis, "
                   "else 256; caps extreme minification)")
       ->check(CLI::Range(1u, 4095u));
+  cmd->add_flag("--reference-area-only", args->reference_area_only,
+                "Ground truth by stratified samples of each pixel's area only, as before the exact row integrals "
+                "(for comparison; slower to converge)");
   cmd->add_flag("--images", args->images,
                 "Also write every image to DIR/images: each mode's and the reference's as PNG (sRGB) and EXR (linear), "
                 "and the coverage mask");

@@ -35,6 +35,7 @@ struct BenchOptions {
   std::optional<uint32_t> reference_samples;   // overrides the scene's bench.reference_samples
   std::optional<float> reference_density;      // overrides bench.reference_density
   std::optional<uint32_t> reference_max_axis;  // overrides bench.reference_max_axis
+  bool reference_area_only = false;            // the ground truth by area samples only (no row integrals)
   std::filesystem::path work_dir = std::filesystem::temp_directory_path();  // the peer's texture files
   std::ostream* progress = nullptr;                                         // progress bar (a terminal)
   std::ostream* log = nullptr;                                              // one line per step

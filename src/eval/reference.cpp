@@ -1,15 +1,20 @@
-// Ground-truth rendering: plans the draws from the G-buffer footprints, runs the four nested
-// passes band by band, and sums them in double on the host.
+// Ground-truth rendering: builds the row-prefix tables and the draws' directory, plans the draws
+// from the G-buffer footprints, runs the four nested passes band by band, and sums them in double
+// on the host.
 #include "eval/reference.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <map>
 
 #include "core/errors.h"
 #include "core/progress_bar.h"
 #include "core/stop_request.h"
 #include "reference_types.h"
+#include "texture/row_prefix_builder.h"
+#include "vk/device.h"
 
 namespace tf {
 
@@ -17,9 +22,30 @@ namespace {
 
 constexpr const char* kReferenceShader = "eval/reference.frag";
 
-// The shader's strata per axis (reference_types.h) for the G-buffer's footprint edge.
+// The shader's strata per axis (reference_types.h) for `texels` texels of the pre-image, and for
+// the G-buffer's footprint edge.
+double strataAlong(double texels, uint32_t lo, uint32_t hi, double density) {
+  return gpu::strataAlong(float(texels), int(lo), int(hi), float(density));
+}
+
 double strataAlong(glm::vec3 edge, uint32_t lo, uint32_t hi, double density) {
-  return gpu::strataAlong(float(glm::length(glm::dvec3(edge))), int(lo), int(hi), float(density));
+  return strataAlong(glm::length(glm::dvec3(edge)), lo, hi, density);
+}
+
+// The shader's stratumCrossings and rowsConvergeFaster (without the depth ratio, which the plan
+// does not have): whether the rows converge faster than the area samples.
+double stratumCrossings(glm::dvec2 g, double nx, double ny) {
+  double len = glm::length(g);
+  if (!(len > 0.0)) return std::max(nx, ny);
+  glm::dvec2 t = glm::abs(glm::dvec2(-g.y, g.x)) / len;
+  return (nx * t.x + ny * t.y) / std::max(t.x, t.y);
+}
+
+bool rowsConvergeFaster(glm::dvec3 dx, glm::dvec3 dy, double nx, double ny, double rows) {
+  double u_extent = std::abs(dx.x) + std::abs(dy.x), v_extent = std::abs(dx.y) + std::abs(dy.y), area = nx * ny;
+  return v_extent * area * area <
+         rows * rows *
+             (v_extent * stratumCrossings({dx.y, dy.y}, nx, ny) + u_extent * stratumCrossings({dx.x, dy.x}, nx, ny));
 }
 
 }  // namespace
@@ -32,7 +58,9 @@ std::vector<bool> coverageMask(const GBuffer& gbuffer) {
 }
 
 ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const ReferenceOptions& options) {
+  const Device& device = renderer.device();
   ReferenceImage ref;
+  auto start = std::chrono::steady_clock::now();
   ref.width = g.width;
   ref.height = g.height;
   const size_t pixels = size_t(g.width) * g.height;
@@ -44,7 +72,29 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   // Strata per texel, at least 1/16 (a pre-image of 16 texels gets one stratum per axis).
   const float density = std::max(options.density, 1.0f / 16.0f);
 
-  // Plan: the pass-0 samples of every covered pixel, from the G-buffer's footprints.
+  const uint32_t rows_per_stratum = std::clamp(options.rows_per_stratum, 1u, 64u);
+
+  // Row-prefix tables: one per 2D texture, where the rows can use them (repeat along x).
+  const SceneDesc& scene = renderer.scene();
+  const size_t objects = scene.objects.size();
+  std::map<std::string, RowPrefixTable> tables;
+  std::vector<gpu::ReferenceObject> entries(objects, gpu::ReferenceObject{});
+  if (!options.area_only && scene.sampler.wrap[0] == WrapMode::Repeat)
+    for (size_t i = 0; i < objects; ++i) {
+      const GpuTexture& texture = renderer.objectTexture(i);
+      if (texture.dimension != 2) continue;
+      auto it = tables.find(texture.name);
+      if (it == tables.end()) {
+        it = tables.emplace(texture.name, buildRowPrefixTable(device, renderer.shaders(), texture)).first;
+        ref.table_seconds += it->second.build_seconds;
+      }
+      const VkDeviceAddress address = it->second.buffer.deviceAddress();
+      entries[i].table = {uint32_t(address), uint32_t(address >> 32), it->second.width, it->second.height};
+    }
+  ref.row_tables = uint32_t(tables.size());
+
+  // Plan: the pass-0 samples of every covered pixel, from the G-buffer's footprints (area samples,
+  // or rows; a pixel takes one or the other, the shader decides, and the plan only splits the work).
   double per_pass = 0;
   for (uint32_t y = 0; y < g.height; ++y)
     for (uint32_t x = 0; x < g.width; ++x) {
@@ -52,22 +102,40 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
       ++ref.covered_pixels;
       double nx = strataAlong(g.at(g.dx, x, y), ref.min_axis, max_axis, density);
       double ny = strataAlong(g.at(g.dy, x, y), ref.min_axis, max_axis, density);
-      per_pass += nx * ny;
+      // The shader's row count, from the v extent of the pre-image's parallelogram.
+      glm::dvec3 dx(g.at(g.dx, x, y)), dy(g.at(g.dy, x, y));
+      double rows = std::min(
+          double(rows_per_stratum) * strataAlong(std::abs(dx.y) + std::abs(dy.y), ref.min_axis, max_axis, density),
+          std::floor(nx * ny / REFERENCE_ROW_COST));
+      const bool by_rows = !options.area_only && std::abs(dx.x) + std::abs(dy.x) >= REFERENCE_ROWS_MIN_TEXELS &&
+                           rows >= ref.min_axis && (options.rows_always || rowsConvergeFaster(dx, dy, nx, ny, rows));
+      per_pass += by_rows ? 2.0 * rows : nx * ny;  // a row's work is a few area samples'
     }
-  const uint32_t bands =
-      std::clamp(uint32_t(std::ceil(per_pass / std::max(options.samples_per_draw, 1.0))), 1u, max_axis);
+  const uint32_t bands = std::clamp(uint32_t(std::ceil(per_pass / std::max(options.samples_per_draw, 1.0))), 1u,
+                                    max_axis * (options.area_only ? 1u : rows_per_stratum));
+
+  // The directory the shader reads the tables from.
+  Buffer directory(device, std::max<size_t>(objects, 1) * sizeof(gpu::ReferenceObject),
+                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, true);
+  std::memcpy(directory.mapped(), entries.data(), entries.size() * sizeof(gpu::ReferenceObject));
+  const VkDeviceAddress directory_address = directory.deviceAddress();
+
   gpu::ReferencePush push{};
   push.bands = bands;
   push.min_axis = ref.min_axis;
   push.max_axis = max_axis;
   push.density = density;
+  push.rows_per_stratum = rows_per_stratum;
+  push.flags =
+      (options.area_only ? REFERENCE_FLAG_AREA_ONLY : 0u) | (options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u);
+  push.directory_lo = uint32_t(directory_address);
+  push.directory_hi = uint32_t(directory_address >> 32);
 
   std::vector<double> sum(pixels * 3, 0.0), first(pixels * 3, 0.0);
   std::vector<double> count(pixels, 0.0), first_count(pixels, 0.0);
   std::vector<float> background;
   ProgressBar bar(options.progress, options.label.empty() ? "reference" : options.label,
                   uint64_t(REFERENCE_PASSES) * bands);
-  auto start = std::chrono::steady_clock::now();
   for (uint32_t pass = 0; pass < REFERENCE_PASSES; ++pass)
     for (uint32_t band = 0; band < bands; ++band) {
       throwIfStopRequested();  // a draw per band: SIGINT/SIGTERM under watch/view ends it here

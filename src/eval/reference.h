@@ -1,8 +1,10 @@
 // The benchmark's ground truth: each pixel the box-filtered integral of the texture (level 0,
-// bilinear) over the pixel's pre-image, by stratified jittered supersampling on the device
-// (shaders/eval/reference.frag). Four nested passes: pass 0 alone is the K-sample estimate, all
-// four the 4K one; their difference is the convergence check. The sample count follows each
-// pixel's footprint, so extreme minification gets thousands of samples and magnification few.
+// bilinear) over the pixel's pre-image, on the device (shaders/eval/reference.frag). Pixels
+// minified along the texture's rows (2D textures) are integrated exactly along texture rows
+// (row-prefix tables, texture/row_prefix_builder) and sampled only across them, stratified; the
+// others (magnified, 1D/3D, near the horizon) by stratified jittered supersampling of the area. Four nested passes:
+// pass 0 alone is the K-sample estimate, all four the 4K one; their difference is the convergence check. The sample
+// count follows each pixel's footprint, so extreme minification gets thousands of samples and magnification few.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +22,9 @@ struct ReferenceOptions {
   float density = 1.0f;              // K strata per texel along each edge of the pre-image
   uint32_t max_axis = 256;           // K strata per axis at most (4095 at most)
   double samples_per_draw = 8e6;     // splits the work into draws (progress, no long stalls)
+  uint32_t rows_per_stratum = 8;     // rows estimator: v samples per stratum of the strata rule above
+  bool area_only = false;            // every pixel by area samples (the estimator before the rows)
+  bool rows_always = false;          // rows wherever they apply, not only where they converge faster (tests)
   std::ostream* progress = nullptr;  // a progress bar goes here (when it is a terminal)
   std::string label;                 // shown before the bar
 };
@@ -35,13 +40,16 @@ struct ReferenceImage {
   double max_samples = 0;         // K of the pixel with the most
   uint64_t total_samples = 0;     // all passes, all pixels
   uint32_t draws = 0;
-  double seconds = 0;       // wall clock of all draws
-  uint64_t non_finite = 0;  // covered pixels of the 4K image with a NaN/Inf channel
-  ImageMetrics k_vs_4k;     // first_pass against rgba over the covered pixels
+  double seconds = 0;        // wall clock of all draws and the row-prefix tables' builds
+  double table_seconds = 0;  // the row-prefix tables' builds alone
+  uint32_t row_tables = 0;   // row-prefix tables built (one per 2D texture, repeat along x)
+  uint64_t non_finite = 0;   // covered pixels of the 4K image with a NaN/Inf channel
+  ImageMetrics k_vs_4k;      // first_pass against rgba over the covered pixels
 };
 
 // `gbuffer` (of the same renderer) gives the coverage mask and the footprints the work is planned
-// from; the shader computes its own exact footprint.
+// from; the shader computes its own exact footprint. The row-prefix tables are built with the
+// renderer's device and shader library.
 ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& gbuffer, const ReferenceOptions& options);
 
 // Covered pixels of the G-buffer (object >= 0).

@@ -97,6 +97,8 @@ class SceneRenderer {
   // The summed-area table of `texture` (a scene texture name); nullptr unless a mode needs SATs.
   const SatTable* satFor(const std::string& texture) const { return resources_.satFor(texture); }
   const SceneDesc& scene() const { return scene_; }
+  const Device& device() const { return device_; }
+  ShaderLibrary& shaders() const { return shaders_; }
 
   // Forgets this renderer's pipelines; they are looked up in the device's cache again on next use
   // (where those whose shaders hot reload changed are rebuilt).

@@ -1,0 +1,77 @@
+// Row-prefix table build on the device (shaders/texture/row_prefix.comp).
+#include "texture/row_prefix_builder.h"
+
+#include "core/errors.h"
+#include "row_prefix_types.h"
+#include "vk/device.h"
+#include "vk/pipelines.h"
+#include "vk/shader_library.h"
+
+namespace tf {
+
+namespace {
+
+constexpr const char* kRowPrefixShader = "texture/row_prefix.comp";
+
+uint64_t maxAllocationSize(const Device& device) {
+  VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
+  vkGetPhysicalDeviceProperties2(device.physical(), &props);
+  return m3.maxMemoryAllocationSize;
+}
+
+}  // namespace
+
+uint64_t rowPrefixTableBytes(uint32_t width, uint32_t height) {
+  return (uint64_t(width) + 1) * uint64_t(height) * ROW_PREFIX_ENTRY_BYTES;
+}
+
+RowPrefixTable buildRowPrefixTable(const Device& device, ShaderLibrary& shaders, const GpuTexture& texture) {
+  if (texture.dimension != 2)
+    throw InputError("textures." + texture.name + ": a row-prefix table needs a 2D texture; '" + texture.name +
+                     "' is " + std::to_string(texture.dimension) + "D");
+  RowPrefixTable table;
+  table.width = texture.extent.width;
+  table.height = texture.extent.height;
+  const uint64_t bytes = rowPrefixTableBytes(table.width, table.height);
+  const uint64_t limit = maxAllocationSize(device);
+  if (bytes > limit)
+    throw InputError("textures." + texture.name + ": its row-prefix table needs " + std::to_string(bytes) +
+                     " bytes, more than " + device.name() + " can allocate at once (" + std::to_string(limit) + ")");
+  table.buffer = Buffer(
+      device, bytes,
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+      false);
+  Pipeline pipeline = createComputePipeline(device, shaders.get(kRowPrefixShader).spirv, kRowPrefixShader);
+  gpu::RowPrefixPush push{};
+  const VkDeviceAddress address = table.buffer.deviceAddress();
+  push.size = {table.width, table.height, uint32_t(address), uint32_t(address >> 32)};
+  VkDescriptorImageInfo image_info{VK_NULL_HANDLE, texture.image.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  table.build_seconds = device.submitAndWait([&](VkCommandBuffer cmd) {
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    pipeline.bind(cmd);
+    pipeline.pushDescriptors(cmd, {writeImage(0, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, &image_info)});
+    pipeline.pushConstants(cmd, &push, sizeof(push));
+    vkCmdDispatch(cmd, groupCount(table.height, ROW_PREFIX_GROUP_SIZE), 1, 1);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+  });
+  return table;
+}
+
+std::vector<double> readRowPrefixEntries(const Device& device, const RowPrefixTable& table) {
+  const uint64_t bytes = table.buffer.size();
+  Buffer host(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  device.submitAndWait([&](VkCommandBuffer cmd) {
+    VkBufferCopy region{0, 0, bytes};
+    vkCmdCopyBuffer(cmd, table.buffer.handle(), host.handle(), 1, &region);
+    bufferBarrier(cmd, host.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  });
+  const double* data = host.as<double>();
+  return std::vector<double>(data, data + bytes / sizeof(double));
+}
+
+}  // namespace tf
