@@ -29,7 +29,9 @@
 // where they are at least REFERENCE_ROWS_MIN_TEXELS long (minified along them); magnified pixels,
 // and pixels with a 1D/3D texture, close to the horizon (1/w varying more than
 // REFERENCE_ROWS_MAX_DEPTH_RATIO over the pixel), with long rows but no table (no table, or a
-// wrap other than repeat along x) take the area samples instead.
+// wrap other than repeat along x) take the area samples instead, and so do the pixels where a
+// variance model says the area samples converge faster (rowsConvergeFaster: long thin pre-images
+// along v near the horizon); the choice follows the geometry alone, so the mix stays unbiased.
 //
 // Area samples: the pixel is split into nx x ny strata, nx following the length of the
 // pre-image's x edge in texels times the density (ny likewise), within [min, max] per axis; each
