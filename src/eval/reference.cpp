@@ -116,7 +116,8 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
 
   // The directory the shader reads the tables from.
   Buffer directory(device, std::max<size_t>(objects, 1) * sizeof(gpu::ReferenceObject),
-                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, true);
+                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, true,
+                   "reference row-table directory");
   std::memcpy(directory.mapped(), entries.data(), entries.size() * sizeof(gpu::ReferenceObject));
   const VkDeviceAddress directory_address = directory.deviceAddress();
 

@@ -4,6 +4,7 @@
 #include "core/errors.h"
 #include "row_prefix_types.h"
 #include "vk/device.h"
+#include "vk/pipeline_cache.h"
 #include "vk/pipelines.h"
 #include "vk/shader_library.h"
 
@@ -41,8 +42,8 @@ RowPrefixTable buildRowPrefixTable(const Device& device, ShaderLibrary& shaders,
   table.buffer = Buffer(
       device, bytes,
       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-      false);
-  Pipeline pipeline = createComputePipeline(device, shaders.get(kRowPrefixShader).spirv, kRowPrefixShader);
+      false, "row-prefix table of textures." + texture.name);
+  const Pipeline& pipeline = device.pipelines().compute(shaders, kRowPrefixShader);
   gpu::RowPrefixPush push{};
   const VkDeviceAddress address = table.buffer.deviceAddress();
   push.size = {table.width, table.height, uint32_t(address), uint32_t(address >> 32)};
@@ -63,7 +64,7 @@ RowPrefixTable buildRowPrefixTable(const Device& device, ShaderLibrary& shaders,
 
 std::vector<double> readRowPrefixEntries(const Device& device, const RowPrefixTable& table) {
   const uint64_t bytes = table.buffer.size();
-  Buffer host(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  Buffer host(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "row-prefix table readback");
   device.submitAndWait([&](VkCommandBuffer cmd) {
     VkBufferCopy region{0, 0, bytes};
     vkCmdCopyBuffer(cmd, table.buffer.handle(), host.handle(), 1, &region);
