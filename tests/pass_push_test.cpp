@@ -19,7 +19,7 @@ TEST(PassPushTest, SetsTheObjectIndexAndKeepsTheRest) {
   block.min_axis = 16;
   block.max_axis = 4095;
   block.density = 0.3f;
-  const std::vector<std::byte> bytes = PassPush(block).forObject(5);
+  const PassPush bytes = PassPush(block).forObject(5);
   ASSERT_EQ(bytes.size(), sizeof(gpu::ReferencePush));
   gpu::ReferencePush drawn;
   std::memcpy(&drawn, bytes.data(), sizeof(drawn));
@@ -33,7 +33,7 @@ TEST(PassPushTest, SetsTheObjectIndexAndKeepsTheRest) {
 }
 
 TEST(PassPushTest, DefaultIsTheFilterModesDrawPush) {
-  const std::vector<std::byte> bytes = PassPush{}.forObject(2);
+  const PassPush bytes = PassPush{}.forObject(2);
   ASSERT_EQ(bytes.size(), sizeof(gpu::DrawPush));
   gpu::DrawPush drawn;
   std::memcpy(&drawn, bytes.data(), sizeof(drawn));

@@ -32,6 +32,15 @@
 namespace tf::test {
 namespace {
 
+// A pixel whose 3x3 neighbourhood is all object 0: the reference extends the pixel's own triangle
+// plane past edges, so the tests compare interior pixels only.
+bool interiorPixel(const GBuffer& g, uint32_t x, uint32_t y) {
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (g.object(x + dx, y + dy) != 0) return false;
+  return true;
+}
+
 SceneDesc sceneFrom(const std::string& text) { return parseSceneText(text, "test.json"); }
 
 class ReferenceTest : public VulkanTest {
@@ -146,11 +155,7 @@ TEST_F(ReferenceTest, TiltedQuadMatchesTheCpuIntegralThroughTheInverseProjection
   double worst = 0;
   for (uint32_t y = 1; y + 1 < scene.height; y += 3)
     for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
-      // Interior pixels only: the reference extends the pixel's own triangle plane past edges.
-      bool interior = true;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) interior = interior && g.object(x + dx, y + dy) == 0;
-      if (!interior) continue;
+      if (!interiorPixel(g, x, y)) continue;
       constexpr int kGrid = 48;
       glm::dvec4 sum(0.0);
       for (int j = 0; j < kGrid; ++j)
@@ -273,10 +278,7 @@ TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazi
       int checked = 0;
       for (uint32_t y = 1; y + 1 < scene.height; y += 2)
         for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
-          bool interior = true;
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) interior = interior && g.object(x + dx, y + dy) == 0;
-          if (!interior) continue;
+          if (!interiorPixel(g, x, y)) continue;
           glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
           glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
           error_sq += glm::dot(e, e);
@@ -454,10 +456,7 @@ TEST_F(ReferenceTest, YawedQuadMatchesAnFp64QuadratureThroughTheForwardProjectio
   int checked = 0;
   for (uint32_t y = 1; y + 1 < scene.height; y += 2)
     for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
-      bool interior = true;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) interior = interior && g.object(x + dx, y + dy) == 0;
-      if (!interior) continue;
+      if (!interiorPixel(g, x, y)) continue;
       auto c = exact.corners(x, y);
       double mid = 0.25 * (c[0].y + c[1].y + c[2].y + c[3].y), x0, x1;
       ASSERT_TRUE(QuadratureThroughTheProjection::segment(c, mid, x0, x1));

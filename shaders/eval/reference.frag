@@ -207,34 +207,6 @@ bool rowSegment(Edges q, double v, out double x0, out double x1) {
   return x1 > x0;
 }
 
-// Strata of an nx x ny grid over the pixel that a line of constant texel coordinate crosses, for a
-// coordinate with screen gradient g (texels per pixel along x, y): the line through the centre.
-double stratumCrossings(dvec2 g, int nx, int ny) {
-  double len = length(g);
-  if (!(len > 0.0)) return double(max(nx, ny));
-  dvec2 t = abs(dvec2(-g.y, g.x)) / len;
-  return (double(nx) * t.x + double(ny) * t.y) / max(t.x, t.y);
-}
-
-// Whether the rows' estimate converges faster than the area samples' for this pixel (both are
-// unbiased: the choice follows the geometry alone). The model: the texture's edges, as many per
-// texel across v as across u. An edge along a texel row (v = const) falls into the strata it
-// crosses, each adding its share squared to the variance: the area samples' nx x ny strata give
-// (V cells_v + U cells_u) / (nx ny)^2 (cells_v: the strata a texel row crosses, from the centre's
-// Jacobian; V, U: the pre-image's extents); the rows integrate along u exactly and an edge along a
-// row falls into one of their N strata along v: E V / N^2, where E >= 1 is what the strata, uniform
-// in v rather than in the screen, cost under perspective ((d^2 + d + 1) / 3d for a depth ratio d
-// along v). Long thin pre-images along v (near the horizon) favour the area samples: their many
-// strata across the sliver share each edge.
-bool rowsConvergeFaster(vec4 jacobian, int nx, int ny, int rows, double u_extent, double v_extent, double depth_ratio) {
-  double cells_v = stratumCrossings(dvec2(jacobian.y, jacobian.w), nx, ny);
-  double cells_u = stratumCrossings(dvec2(jacobian.x, jacobian.z), nx, ny);
-  double area = double(nx) * double(ny), d = max(depth_ratio, 1.0);
-  double penalty = (d * d + d + 1.0) / (3.0 * d);
-  return penalty * v_extent * area * area <
-         REFERENCE_ROWS_FAVOUR * double(rows) * double(rows) * (v_extent * cells_v + u_extent * cells_u);
-}
-
 // The rows estimate of this draw's share of the pixel; false when the pixel takes area samples.
 bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int lo, int hi, float density,
                 int per_stratum, vec4 jacobian, int nx, int ny, uint pass_index, int band, int bands, uint pixel_seed,

@@ -1,6 +1,7 @@
 // The per-draw parameters of the ground-truth pass (shaders/eval/reference.frag), shared by C++
 // (src/eval/reference.cpp) and GLSL: its push block ReferencePush, so one pipeline serves every
-// pass and band. strataAlong is the shader's, and the host's when it plans the draws. The push
+// pass and band. strataAlong and rowsConvergeFaster are the shader's, and the host's when it plans
+// the draws. The push
 // block holds the address of a ReferenceDirectory: per object its texture's row-prefix table
 // (shaders/include/row_prefix_types.h), indexed by object_index.
 #ifndef TEXFILTER_REFERENCE_TYPES_H
@@ -15,6 +16,9 @@ namespace tf::gpu {
 using std::ceil;
 using std::isnan;
 using std::max;
+using dvec2 = glm::dvec2;
+using glm::abs;
+using glm::length;
 #endif
 
 // Each stratum of a pixel's K-sample design is split into sub-strata (2x2 for the area samples,
@@ -79,6 +83,35 @@ SHARED_FUNCTION int strataAlong(float texels, int lo, int hi, float density) {
   if (isnan(want)) return lo;
   if (!(want < float(hi))) return hi;
   return max(lo, int(ceil(want)));
+}
+
+// Strata of an nx x ny grid over the pixel that a line of constant texel coordinate crosses, for a
+// coordinate with screen gradient g (texels per pixel along x, y): the line through the centre.
+SHARED_FUNCTION double stratumCrossings(dvec2 g, int nx, int ny) {
+  double len = length(g);
+  if (!(len > 0.0)) return double(max(nx, ny));
+  dvec2 t = abs(dvec2(-g.y, g.x)) / len;
+  return (double(nx) * t.x + double(ny) * t.y) / max(t.x, t.y);
+}
+
+// Whether the rows' estimate converges faster than the area samples' for this pixel (both are
+// unbiased: the choice follows the geometry alone). The model: the texture's edges, as many per
+// texel across v as across u. An edge along a texel row (v = const) falls into the strata it
+// crosses, each adding its share squared to the variance: the area samples' nx x ny strata give
+// (V cells_v + U cells_u) / (nx ny)^2 (cells_v: the strata a texel row crosses, from the centre's
+// Jacobian; V, U: the pre-image's extents); the rows integrate along u exactly and an edge along a
+// row falls into one of their N strata along v: E V / N^2, where E >= 1 is what the strata, uniform
+// in v rather than in the screen, cost under perspective ((d^2 + d + 1) / 3d for a depth ratio d
+// along v). The shader decides per pixel; the host, planning the draws, asks with a depth ratio of 1
+// (penalty 1). Long thin pre-images along v (near the horizon) favour the area samples: their many
+// strata across the sliver share each edge.
+SHARED_FUNCTION bool rowsConvergeFaster(vec4 jacobian, int nx, int ny, int rows, double u_extent, double v_extent, double depth_ratio) {
+  double cells_v = stratumCrossings(dvec2(jacobian.y, jacobian.w), nx, ny);
+  double cells_u = stratumCrossings(dvec2(jacobian.x, jacobian.z), nx, ny);
+  double area = double(nx) * double(ny), d = max(depth_ratio, 1.0);
+  double penalty = (d * d + d + 1.0) / (3.0 * d);
+  return penalty * v_extent * area * area <
+         REFERENCE_ROWS_FAVOUR * double(rows) * double(rows) * (v_extent * cells_v + u_extent * cells_u);
 }
 
 #ifdef __cplusplus

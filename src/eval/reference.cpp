@@ -32,22 +32,6 @@ double strataAlong(glm::vec3 edge, uint32_t lo, uint32_t hi, double density) {
   return strataAlong(glm::length(glm::dvec3(edge)), lo, hi, density);
 }
 
-// The shader's stratumCrossings and rowsConvergeFaster (without the depth ratio, which the plan
-// does not have): whether the rows converge faster than the area samples.
-double stratumCrossings(glm::dvec2 g, double nx, double ny) {
-  double len = glm::length(g);
-  if (!(len > 0.0)) return std::max(nx, ny);
-  glm::dvec2 t = glm::abs(glm::dvec2(-g.y, g.x)) / len;
-  return (nx * t.x + ny * t.y) / std::max(t.x, t.y);
-}
-
-bool rowsConvergeFaster(glm::dvec3 dx, glm::dvec3 dy, double nx, double ny, double rows) {
-  double u_extent = std::abs(dx.x) + std::abs(dy.x), v_extent = std::abs(dx.y) + std::abs(dy.y), area = nx * ny;
-  return v_extent * area * area <
-         rows * rows *
-             (v_extent * stratumCrossings({dx.y, dy.y}, nx, ny) + u_extent * stratumCrossings({dx.x, dy.x}, nx, ny));
-}
-
 }  // namespace
 
 std::vector<bool> coverageMask(const GBuffer& gbuffer) {
@@ -107,8 +91,11 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
       double rows = std::min(
           double(rows_per_stratum) * strataAlong(std::abs(dx.y) + std::abs(dy.y), ref.min_axis, max_axis, density),
           std::floor(nx * ny / REFERENCE_ROW_COST));
-      const bool by_rows = !options.area_only && std::abs(dx.x) + std::abs(dy.x) >= REFERENCE_ROWS_MIN_TEXELS &&
-                           rows >= ref.min_axis && (options.rows_always || rowsConvergeFaster(dx, dy, nx, ny, rows));
+      const bool by_rows =
+          !options.area_only && std::abs(dx.x) + std::abs(dy.x) >= REFERENCE_ROWS_MIN_TEXELS && rows >= ref.min_axis &&
+          (options.rows_always ||
+           gpu::rowsConvergeFaster(glm::vec4(dx.x, dx.y, dy.x, dy.y), int(nx), int(ny), int(rows),
+                                   std::abs(dx.x) + std::abs(dy.x), std::abs(dx.y) + std::abs(dy.y), 1.0));
       per_pass += by_rows ? 2.0 * rows : nx * ny;  // a row's work is a few area samples'
     }
   const uint32_t bands = std::clamp(uint32_t(std::ceil(per_pass / std::max(options.samples_per_draw, 1.0))), 1u,

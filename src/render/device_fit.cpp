@@ -179,10 +179,7 @@ DeviceCapacity deviceCapacity(const Device& device) {
   capacity.max_image_2d = limits.maxImageDimension2D;
   capacity.max_image_3d = limits.maxImageDimension3D;
   capacity.max_storage_buffer_range = limits.maxStorageBufferRange;
-  VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
-  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
-  vkGetPhysicalDeviceProperties2(device.physical(), &props);
-  capacity.max_allocation = m3.maxMemoryAllocationSize;
+  capacity.max_allocation = device.maxAllocationSize();
   VkPhysicalDeviceMemoryProperties memory{};
   vkGetPhysicalDeviceMemoryProperties(device.physical(), &memory);
   for (uint32_t i = 0; i < memory.memoryHeapCount; ++i)

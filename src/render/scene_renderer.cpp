@@ -179,12 +179,12 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
                               writeImage(BINDING_TEXTURE_1D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[0]),
                               writeImage(BINDING_TEXTURE_2D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[1]),
                               writeImage(BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[2])});
-    std::vector<std::byte> block = push.forObject(i);
+    PassPush block = push.forObject(i);
     if (sat_fragments_.count(fragment)) {
       // The `sat` mode reads this object's table by device address (DrawPush param0, param1).
       const VkDeviceAddress address = satOf(object).address();
       gpu::DrawPush draw{i, uint32_t(address), uint32_t(address >> 32), 0};
-      block = PassPush(draw).forObject(i);
+      block = PassPush(draw);
     }
     pipeline.pushConstants(cmd, block.data(), uint32_t(block.size()));
     VkDeviceSize offset = 0;

@@ -4,6 +4,7 @@
 // (render/render_target.h).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstring>
 #include <map>
@@ -42,22 +43,29 @@ struct PassConstants {
 // uint object_index, which scene.vert reads and the renderer sets per object), or DrawPush.
 class PassPush {
  public:
+  // Vulkan's guaranteed maxPushConstantsSize: every block fits, held without an allocation.
+  static constexpr size_t kMaxBytes = 128;
+
   PassPush() : PassPush(gpu::DrawPush{}) {}
   template <class Block>
-  explicit PassPush(const Block& block) : bytes_(sizeof(Block)) {
+  explicit PassPush(const Block& block) : size_(sizeof(Block)) {
     static_assert(std::is_trivially_copyable_v<Block> && std::is_standard_layout_v<Block>);
     static_assert(offsetof(Block, object_index) == 0 && sizeof(Block::object_index) == sizeof(uint32_t));
+    static_assert(sizeof(Block) <= kMaxBytes);
     std::memcpy(bytes_.data(), &block, sizeof(Block));
   }
   // The block as drawn for object `index`.
-  std::vector<std::byte> forObject(uint32_t index) const {
-    std::vector<std::byte> bytes = bytes_;
-    std::memcpy(bytes.data(), &index, sizeof(index));
-    return bytes;
+  PassPush forObject(uint32_t index) const {
+    PassPush drawn = *this;
+    std::memcpy(drawn.bytes_.data(), &index, sizeof(index));
+    return drawn;
   }
+  const std::byte* data() const { return bytes_.data(); }
+  size_t size() const { return size_; }
 
  private:
-  std::vector<std::byte> bytes_;
+  std::array<std::byte, kMaxBytes> bytes_{};
+  size_t size_ = 0;
 };
 
 class SceneRenderer {

@@ -14,13 +14,6 @@ namespace {
 
 constexpr const char* kRowPrefixShader = "texture/row_prefix.comp";
 
-uint64_t maxAllocationSize(const Device& device) {
-  VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
-  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
-  vkGetPhysicalDeviceProperties2(device.physical(), &props);
-  return m3.maxMemoryAllocationSize;
-}
-
 }  // namespace
 
 uint64_t rowPrefixTableBytes(uint32_t width, uint32_t height) {
@@ -35,7 +28,7 @@ RowPrefixTable buildRowPrefixTable(const Device& device, ShaderLibrary& shaders,
   table.width = texture.extent.width;
   table.height = texture.extent.height;
   const uint64_t bytes = rowPrefixTableBytes(table.width, table.height);
-  const uint64_t limit = maxAllocationSize(device);
+  const uint64_t limit = device.maxAllocationSize();
   if (bytes > limit)
     throw InputError("textures." + texture.name + ": its row-prefix table needs " + std::to_string(bytes) +
                      " bytes, more than " + device.name() + " can allocate at once (" + std::to_string(limit) + ")");

@@ -45,13 +45,6 @@ void splitAddress(VkDeviceAddress address, uint32_t& low, uint32_t& high) {
   high = static_cast<uint32_t>(address >> 32);
 }
 
-uint64_t maxAllocationSize(const Device& device) {
-  VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
-  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
-  vkGetPhysicalDeviceProperties2(device.physical(), &props);
-  return m3.maxMemoryAllocationSize;
-}
-
 }  // namespace
 
 std::string satEncodingName(SatEncoding encoding) {
@@ -145,7 +138,7 @@ SatTable createSatTable(const Device& device, uint32_t width, uint32_t height, S
                      std::to_string(height) + " texture of " + sourceName(source) + " (the image sum may pass 2^32); " +
                      "use u64");
   const uint64_t bytes = satTableBytes(width, height, encoding);
-  const uint64_t limit = maxAllocationSize(device);
+  const uint64_t limit = device.maxAllocationSize();
   if (bytes > limit)
     throw InputError("summed-area table: a " + std::to_string(width) + "x" + std::to_string(height) + " " +
                      satEncodingName(encoding) + " table needs " + std::to_string(bytes) + " bytes, more than " +

@@ -208,6 +208,10 @@ void Device::choosePhysicalDevice(const std::string& selector) {
       throw InputError("--device: no device name contains '" + selector + "' (texfilter devices lists them)");
   }
   vkGetPhysicalDeviceProperties(physical_, &properties_);
+  VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
+  vkGetPhysicalDeviceProperties2(physical_, &properties2);
+  max_allocation_size_ = m3.maxMemoryAllocationSize;
   vkGetPhysicalDeviceFeatures(physical_, &features_);
   is_lavapipe_ = driverId(physical_) == VK_DRIVER_ID_MESA_LLVMPIPE;
   if (properties_.apiVersion < VK_API_VERSION_1_3)

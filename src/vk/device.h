@@ -44,6 +44,9 @@ class Device {
   uint32_t queueFamily() const { return queue_family_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   const VkPhysicalDeviceFeatures& features() const { return features_; }
+  // maxMemoryAllocationSize (VkPhysicalDeviceMaintenance3Properties, Vulkan 1.1): the largest
+  // single allocation the device promises.
+  uint64_t maxAllocationSize() const { return max_allocation_size_; }
   bool isLavapipe() const { return is_lavapipe_; }
   std::string name() const { return properties_.deviceName; }
 
@@ -104,6 +107,7 @@ class Device {
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
+  uint64_t max_allocation_size_ = 0;
   VkPhysicalDeviceFeatures features_{};
   bool is_lavapipe_ = false;
   bool robust_access_ = false;
