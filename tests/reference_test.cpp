@@ -46,10 +46,11 @@ SceneDesc sceneFrom(const std::string& text) { return parseSceneText(text, "test
 class ReferenceTest : public VulkanTest {
  protected:
   ReferenceImage reference(SceneRenderer& renderer, uint32_t min_samples = 64, bool area_only = false,
-                           bool rows_always = false) {
+                           bool rows_always = false, uint32_t max_axis = ReferenceOptions{}.max_axis) {
     GBuffer g = renderGBuffer(renderer);
     ReferenceOptions options;
     options.min_samples = min_samples;
+    options.max_axis = max_axis;
     options.area_only = area_only;
     options.rows_always = rows_always;
     return renderReference(renderer, g, options);
@@ -269,7 +270,8 @@ TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazi
       SceneRenderer renderer(device(), shaders(), scene, scene.filters);
       GBuffer g = renderGBuffer(renderer);
       ReferenceImage ref = reference(renderer, 64, area_only, !area_only);  // rows: wherever they apply
-      EXPECT_EQ(ref.row_tables, area_only ? 0u : 1u);
+      // A table only where the plan gives pixels the rows (none magnified).
+      EXPECT_EQ(ref.row_tables, area_only || std::string(c.name) == "magnification" ? 0u : 1u);
       if (!area_only && std::string(c.name) != "magnification")
         EXPECT_GT(rowPixels(renderer, ref), 100u) << "the rows must take part of the pixels";
       CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
@@ -510,18 +512,19 @@ TEST_F(ReferenceTest, RowPrefixTableMatchesAnFp64PrefixOfTheTexels) {
   EXPECT_LT(worst, 1e-9);
 }
 
-// Minified noise (pre-images of about 50x50 texels, tilted): the rows' K and 4K estimates agree
-// far better than the area samples' at the same K (the rows cost at most what the area samples
-// would; measured 0.21x).
+// Minified noise (pre-images of about 200x160 texels, tilted, 64x64 area strata at most): the
+// rows' K and 4K estimates agree far better than the area samples' at the same K (the rows cost at
+// most what the area samples would, by rowBudget; measured 0.10x).
 TEST_F(ReferenceTest, RowsConvergeFarBetterThanAreaSamplesOnMinifiedNoise) {
   SceneDesc scene = sceneFrom(R"({
     "image": {"width": 40, "height": 30},
     "camera": {"position": [0, 0, 3.5], "target": [0, 0, 0], "fov_y": 20, "near": 0.05},
     "textures": {"n": {"pattern": "noise", "size": [256, 256], "cells": 8, "format": "rgba32f", "color_space": "linear"}},
-    "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 0, 0]}, "uv_scale": [9, 7]}],
+    "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 0, 0]}, "uv_scale": [36, 28]}],
     "filters": ["hw-trilinear"]})");
   SceneRenderer renderer(device(), shaders(), scene, scene.filters);
-  ReferenceImage rows = reference(renderer, 64, false), area = reference(renderer, 64, true);
+  ReferenceImage rows = reference(renderer, 64, false, false, 64), area = reference(renderer, 64, true, false, 64);
+  EXPECT_EQ(rows.row_tables, 1u);
   EXPECT_EQ(rows.non_finite, 0u);
   EXPECT_GT(area.k_vs_4k.rmse, 0.0);
   EXPECT_LT(rows.k_vs_4k.rmse, 0.3 * area.k_vs_4k.rmse)

@@ -64,6 +64,18 @@ TEST(SharedHelpers, CppSideFollowsTheSharedDefinitions) {
   EXPECT_EQ(gpu::strataAlong(1000.0f, 16, 100, 1.0f), 100);
   EXPECT_EQ(gpu::strataAlong(std::numeric_limits<float>::quiet_NaN(), 16, 100, 1.0f), 16);
   EXPECT_EQ(gpu::strataAlong(std::numeric_limits<float>::infinity(), 16, 100, 1.0f), 100);
+  // rowCost: a row's cost in area samples, the cached cost up to REFERENCE_ROW_COST_CACHED_TEXELS
+  // (and for NaN), the uncached one from REFERENCE_ROW_COST_UNCACHED_TEXELS, log-linear between.
+  EXPECT_EQ(gpu::rowCost(1.0f), float(REFERENCE_ROW_COST_CACHED));
+  EXPECT_EQ(gpu::rowCost(float(REFERENCE_ROW_COST_CACHED_TEXELS)), float(REFERENCE_ROW_COST_CACHED));
+  EXPECT_EQ(gpu::rowCost(std::numeric_limits<float>::quiet_NaN()), float(REFERENCE_ROW_COST_CACHED));
+  EXPECT_EQ(gpu::rowCost(float(REFERENCE_ROW_COST_UNCACHED_TEXELS)), float(REFERENCE_ROW_COST_UNCACHED));
+  EXPECT_EQ(gpu::rowCost(std::numeric_limits<float>::infinity()), float(REFERENCE_ROW_COST_UNCACHED));
+  const float middle = std::sqrt(float(REFERENCE_ROW_COST_CACHED_TEXELS * REFERENCE_ROW_COST_UNCACHED_TEXELS));
+  EXPECT_NEAR(gpu::rowCost(middle), 0.5 * (REFERENCE_ROW_COST_CACHED + REFERENCE_ROW_COST_UNCACHED), 1e-4);
+  // rowBudget: the rows that cost what the nx x ny area samples would.
+  EXPECT_EQ(gpu::rowBudget(64, 64, 1e6f), int(4096 / REFERENCE_ROW_COST_UNCACHED));
+  EXPECT_EQ(gpu::rowBudget(32, 32, 100.0f), int(1024 / REFERENCE_ROW_COST_CACHED));
   // The CPU twins' safeLog2 stays within the shared bounds.
   EXPECT_EQ(safeLog2(0.0), std::log2(SAFE_LOG2_MIN));
   EXPECT_EQ(safeLog2(std::nan("")), std::log2(SAFE_LOG2_MIN));

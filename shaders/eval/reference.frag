@@ -24,8 +24,9 @@
 // noise: the estimator runs on f - c, c the mean of f along the middle row (fixed per pixel), and
 // adds c times the exact integral of rho over the pre-image (1, the pixel's area), so a constant
 // texture comes out exact and the residual samples see only f - c. N = rows per stratum (8) x
-// the strata the area rule gives the v extent, at most the pixel's area samples / REFERENCE_ROW_COST
-// (what a row costs against an area sample), so the rows never cost more. A pixel takes the rows
+// the strata the area rule gives the v extent, at most as many as cost what the pixel's area samples
+// would (rowBudget: what a row costs against an area sample, measured, by the pre-image's texel
+// area), so the rows never cost more. A pixel takes the rows
 // where they are at least REFERENCE_ROWS_MIN_TEXELS long (minified along them); magnified pixels,
 // and pixels with a 1D/3D texture, close to the horizon (1/w varying more than
 // REFERENCE_ROWS_MAX_DEPTH_RATIO over the pixel), with long rows but no table (no table, or a
@@ -209,7 +210,7 @@ bool rowSegment(Edges q, double v, out double x0, out double x1) {
 
 // The rows estimate of this draw's share of the pixel; false when the pixel takes area samples.
 bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int lo, int hi, float density,
-                int per_stratum, vec4 jacobian, int nx, int ny, uint pass_index, int band, int bands, uint pixel_seed,
+                int per_stratum, vec4 jacobian, float texel_area, int nx, int ny, uint pass_index, int band, int bands, uint pixel_seed,
                 out vec4 mean, out float count) {
   mean = vec4(0.0);
   count = 0.0;
@@ -220,6 +221,9 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   ivec2 size = levelSize(0).xy;
   bool has_table = (object.x | object.y) != 0u && WRAP_X == WRAP_REPEAT && int(object.z) == size.x &&
                    int(object.w) == size.y;
+  // Rows of REFERENCE_ROWS_MIN_TEXELS or more need the table (the host builds it only for the objects
+  // whose pixels its plan gives the rows): without one every pixel takes the area samples.
+  if (!has_table) return false;
   RowPrefix table = RowPrefix(object.xy);
 
   PixelMap m;
@@ -248,7 +252,6 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   dvec2 c_lo = min(min(p[0], p[1]), min(p[2], p[3])), c_hi = max(max(p[0], p[1]), max(p[2], p[3]));
   double v_extent = c_hi.y - c_lo.y;
   if (!(v_extent > 0.0) || isinf(v_extent) || isinf(c_hi.x - c_lo.x) || isnan(m.rho) || isinf(m.rho)) return false;
-  if (!has_table && c_hi.x - c_lo.x > double(REFERENCE_LOCAL_TEXELS - 1)) return false;
 
   // Whole periods off (the same for every corner: the mapping moves with them).
   dvec2 shift = dvec2(periodShift(c_lo.x, c_hi.x, size.x, WRAP_X), periodShift(c_lo.y, c_hi.y, size.y, WRAP_Y));
@@ -272,10 +275,11 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
 
   // Rows: per_stratum per stratum of the v extent (the area samples' rule), but no more than cost
   // what the area samples would; only where the rows are long (magnified pixels take area samples).
-  int rows = min(per_stratum * strataAlong(float(v_extent), lo, hi, density), nx * ny / REFERENCE_ROW_COST);
+  bool always = (draw.flags & REFERENCE_FLAG_ROWS_ALWAYS) != 0u;
+  int rows = per_stratum * strataAlong(float(v_extent), lo, hi, density);
+  if (!always) rows = min(rows, rowBudget(nx, ny, texel_area));
   if (c_hi.x - c_lo.x < REFERENCE_ROWS_MIN_TEXELS || rows < lo) return false;
-  if ((draw.flags & REFERENCE_FLAG_ROWS_ALWAYS) == 0u &&
-      !rowsConvergeFaster(jacobian, nx, ny, rows, c_hi.x - c_lo.x, v_extent, r_hi / r_lo))
+  if (!always && !rowsConvergeFaster(jacobian, nx, ny, rows, c_hi.x - c_lo.x, v_extent, r_hi / r_lo))
     return false;
   dvec3 sum = dvec3(0.0);
   for (int k = band; k < rows; k += bands) {
@@ -351,7 +355,8 @@ void main() {
   // A cheap first look (the parallelogram at the pixel centre): pixels short along the rows take
   // the area samples before any of the rows' fp64 set-up, which every draw would repeat.
   bool long_rows = abs(jx.x) + abs(jy.x) >= 0.5 * REFERENCE_ROWS_MIN_TEXELS;
-  if (!long_rows || !rowSamples(q, r, dqx, dqy, drx, dry, lo, hi, density, per_stratum, vec4(jx.xy, jy.xy), nx, ny,
+  if (!long_rows || !rowSamples(q, r, dqx, dqy, drx, dry, lo, hi, density, per_stratum, vec4(jx.xy, jy.xy),
+                                abs(jx.x * jy.y - jx.y * jy.x), nx, ny,
                                 pass_index, band, bands, pixel_seed, mean, count))
     areaSamples(q, r, dqx, dqy, drx, dry, nx, ny, pass_index, band, bands, pixel_seed, mean, count);
   out_color = vec4(shade(mean).rgb, count);

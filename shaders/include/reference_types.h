@@ -14,6 +14,9 @@
 #include <cmath>
 namespace tf::gpu {
 using std::ceil;
+using std::floor;
+using std::log2;
+using std::min;
 using std::isnan;
 using std::max;
 using dvec2 = glm::dvec2;
@@ -46,7 +49,9 @@ struct ReferencePush {
 
 // ReferencePush::flags
 #define REFERENCE_FLAG_AREA_ONLY 1u    // every pixel by area samples (the estimator before the rows)
-#define REFERENCE_FLAG_ROWS_ALWAYS 2u  // rows wherever they apply, without the choice by the variance model (tests)
+// Rows wherever they apply, at their own count (rows_per_stratum per stratum), without the cost budget
+// and the variance model's choice (the unbiasedness tests; tools/reference_row_cost.py).
+#define REFERENCE_FLAG_ROWS_ALWAYS 2u
 
 // The row estimator (reference.frag): row segments spanning at most this many texel intervals
 // are integrated from the texels themselves (any wrap mode, no table); longer ones from the table.
@@ -62,9 +67,16 @@ struct ReferencePush {
 // 1e-7 of the row's value.
 #define REFERENCE_ROWS_MIN_VARIATION 1e-7
 
-// A row (two texel rows' exact integrals, the weight, the residual) costs about this many area
-// samples on lavapipe; a pixel takes the rows only where they cost no more than its area samples.
-#define REFERENCE_ROW_COST 8
+// What a row (two texel rows' exact integrals, the weight, the residual) costs in area samples,
+// measured on lavapipe by tools/reference_row_cost.py (docs/measurements.md, "What a row costs"):
+// about 16 while the area samples' texels stay in the cache (pre-images of up to
+// REFERENCE_ROW_COST_CACHED_TEXELS texels), about 9 once they miss it
+// (REFERENCE_ROW_COST_UNCACHED_TEXELS and more), log-linear between. A pixel takes at most as many
+// rows as cost what its area samples would (rowBudget).
+#define REFERENCE_ROW_COST_CACHED 16.0
+#define REFERENCE_ROW_COST_UNCACHED 9.0
+#define REFERENCE_ROW_COST_CACHED_TEXELS 1024.0
+#define REFERENCE_ROW_COST_UNCACHED_TEXELS 16384.0
 // Pixels whose pre-image spans fewer texels along the rows take the area samples (at
 // magnification the area samples converge as fast, for less).
 #define REFERENCE_ROWS_MIN_TEXELS 4.0
@@ -76,6 +88,20 @@ struct ReferencePush {
 struct ReferenceObject {
   uvec4 table;  // xy: row-prefix table address (0: none), z: width, w: height (texels)
 };
+
+// A row's cost in area samples for a pixel whose pre-image covers `texel_area` texels of level 0.
+SHARED_FUNCTION float rowCost(float texel_area) {
+  float lo = log2(REFERENCE_ROW_COST_CACHED_TEXELS), hi = log2(REFERENCE_ROW_COST_UNCACHED_TEXELS);
+  float t = (log2(max(texel_area, 1.0f)) - lo) / (hi - lo);
+  if (!(t > 0.0f)) t = 0.0f;  // NaN too: the cached cost
+  t = min(t, 1.0f);
+  return float(REFERENCE_ROW_COST_CACHED) + (float(REFERENCE_ROW_COST_UNCACHED) - float(REFERENCE_ROW_COST_CACHED)) * t;
+}
+
+// Rows an nx x ny pixel may take for the time of its area samples.
+SHARED_FUNCTION int rowBudget(int nx, int ny, float texel_area) {
+  return int(floor(float(nx) * float(ny) / rowCost(texel_area)));
+}
 
 // Strata along an edge of `texels` texels of the pre-image: texels * density, within [lo, hi].
 SHARED_FUNCTION int strataAlong(float texels, int lo, int hi, float density) {

@@ -40,6 +40,7 @@ struct BenchArgs {
   float reference_density = 0;      // 0: the scene's
   uint32_t reference_max_axis = 0;  // 0: the scene's
   bool reference_area_only = false;
+  bool reference_rows_always = false;
   bool images = false;
   double error_budget = kDefaultErrorBudget;
   SceneOverrides overrides;
@@ -118,6 +119,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   if (args.reference_density > 0) options.reference_density = args.reference_density;
   if (args.reference_max_axis) options.reference_max_axis = args.reference_max_axis;
   options.reference_area_only = args.reference_area_only;
+  options.reference_rows_always = args.reference_rows_always;
   options.work_dir = dir;
   options.progress = progressStreamOrNull();
   if (global.verbose) options.log = &std::cerr;
@@ -220,6 +222,10 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_flag("--reference-area-only", args->reference_area_only,
                 "Ground truth by stratified samples of each pixel's area only, as before the exact row integrals "
                 "(for comparison; slower to converge)");
+  cmd->add_flag("--reference-rows-always", args->reference_rows_always,
+                "Ground truth by exact row integrals wherever they apply, without the per-pixel choice between rows "
+                "and area samples (to measure what a row costs: tools/reference_row_cost.py)")
+      ->excludes("--reference-area-only");
   cmd->add_flag("--images", args->images,
                 "Also write every image to DIR/images: each mode's and the reference's as PNG (sRGB) and EXR (linear), "
                 "and the coverage mask");

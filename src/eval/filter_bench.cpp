@@ -103,6 +103,7 @@ ReferenceImage referenceStage(SceneRenderer& renderer, const GBuffer& g, const s
   ref_options.density = options.reference_density.value_or(scene.bench.reference_density);
   ref_options.max_axis = options.reference_max_axis.value_or(scene.bench.reference_max_axis);
   ref_options.area_only = options.reference_area_only;
+  ref_options.rows_always = options.reference_rows_always;
   ref_options.progress = options.progress;
   ref_options.label = scene.name + ": reference";
   ReferenceImage ref = renderReference(renderer, g, ref_options);

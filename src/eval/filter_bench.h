@@ -36,6 +36,7 @@ struct BenchOptions {
   std::optional<float> reference_density;      // overrides bench.reference_density
   std::optional<uint32_t> reference_max_axis;  // overrides bench.reference_max_axis
   bool reference_area_only = false;            // the ground truth by area samples only (no row integrals)
+  bool reference_rows_always = false;          // the rows wherever they apply (no per-pixel choice)
   std::filesystem::path work_dir = std::filesystem::temp_directory_path();  // the peer's texture files
   std::ostream* progress = nullptr;                                         // progress bar (a terminal)
   std::ostream* log = nullptr;                                              // one line per step

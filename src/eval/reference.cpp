@@ -22,6 +22,10 @@ namespace {
 
 constexpr const char* kReferenceShader = "eval/reference.frag";
 
+// The rows' segments are at least REFERENCE_ROWS_MIN_TEXELS long, longer than the shader integrates
+// without a table: a pixel takes the rows only where its object has one.
+static_assert(REFERENCE_LOCAL_TEXELS - 1 < REFERENCE_ROWS_MIN_TEXELS);
+
 // The shader's strata per axis (reference_types.h) for `texels` texels of the pre-image, and for
 // the G-buffer's footprint edge.
 double strataAlong(double texels, uint32_t lo, uint32_t hi, double density) {
@@ -58,46 +62,58 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
 
   const uint32_t rows_per_stratum = std::clamp(options.rows_per_stratum, 1u, 64u);
 
-  // Row-prefix tables: one per 2D texture, where the rows can use them (repeat along x).
+  // Which objects' pixels may take the rows: a 2D texture, repeat along x (the rows' segments of at
+  // least REFERENCE_ROWS_MIN_TEXELS texels need the table).
   const SceneDesc& scene = renderer.scene();
   const size_t objects = scene.objects.size();
-  std::map<std::string, RowPrefixTable> tables;
-  std::vector<gpu::ReferenceObject> entries(objects, gpu::ReferenceObject{});
-  if (!options.area_only && scene.sampler.wrap[0] == WrapMode::Repeat)
-    for (size_t i = 0; i < objects; ++i) {
-      const GpuTexture& texture = renderer.objectTexture(i);
-      if (texture.dimension != 2) continue;
-      auto it = tables.find(texture.name);
-      if (it == tables.end()) {
-        it = tables.emplace(texture.name, buildRowPrefixTable(device, renderer.shaders(), texture)).first;
-        ref.table_seconds += it->second.build_seconds;
-      }
-      const VkDeviceAddress address = it->second.buffer.deviceAddress();
-      entries[i].table = {uint32_t(address), uint32_t(address >> 32), it->second.width, it->second.height};
-    }
-  ref.row_tables = uint32_t(tables.size());
+  std::vector<bool> may_take_rows(objects, false), row_objects(objects, false);
+  for (size_t i = 0; i < objects; ++i)
+    may_take_rows[i] =
+        !options.area_only && scene.sampler.wrap[0] == WrapMode::Repeat && renderer.objectTexture(i).dimension == 2;
 
   // Plan: the pass-0 samples of every covered pixel, from the G-buffer's footprints (area samples,
   // or rows; a pixel takes one or the other, the shader decides, and the plan only splits the work).
   double per_pass = 0;
   for (uint32_t y = 0; y < g.height; ++y)
     for (uint32_t x = 0; x < g.width; ++x) {
-      if (g.object(x, y) < 0) continue;
+      const int object = g.object(x, y);
+      if (object < 0) continue;
       ++ref.covered_pixels;
       double nx = strataAlong(g.at(g.dx, x, y), ref.min_axis, max_axis, density);
       double ny = strataAlong(g.at(g.dy, x, y), ref.min_axis, max_axis, density);
       // The shader's row count, from the v extent of the pre-image's parallelogram.
       glm::dvec3 dx(g.at(g.dx, x, y)), dy(g.at(g.dy, x, y));
-      double rows = std::min(
-          double(rows_per_stratum) * strataAlong(std::abs(dx.y) + std::abs(dy.y), ref.min_axis, max_axis, density),
-          std::floor(nx * ny / REFERENCE_ROW_COST));
+      double rows =
+          double(rows_per_stratum) * strataAlong(std::abs(dx.y) + std::abs(dy.y), ref.min_axis, max_axis, density);
+      if (!options.rows_always)
+        rows = std::min(rows, double(gpu::rowBudget(int(nx), int(ny), float(std::abs(dx.x * dy.y - dx.y * dy.x)))));
       const bool by_rows =
-          !options.area_only && std::abs(dx.x) + std::abs(dy.x) >= REFERENCE_ROWS_MIN_TEXELS && rows >= ref.min_axis &&
+          may_take_rows[size_t(object)] && std::abs(dx.x) + std::abs(dy.x) >= REFERENCE_ROWS_MIN_TEXELS &&
+          rows >= ref.min_axis &&
           (options.rows_always ||
            gpu::rowsConvergeFaster(glm::vec4(dx.x, dx.y, dy.x, dy.y), int(nx), int(ny), int(rows),
                                    std::abs(dx.x) + std::abs(dy.x), std::abs(dx.y) + std::abs(dy.y), 1.0));
+      row_objects[size_t(object)] = row_objects[size_t(object)] || by_rows;
+      ref.row_pixels_planned += by_rows ? 1 : 0;
       per_pass += by_rows ? 2.0 * rows : nx * ny;  // a row's work is a few area samples'
     }
+  // Row-prefix tables: one per 2D texture whose objects have pixels the plan gives the rows (none
+  // where no pixel would take them: no build, and the shader's pixels all take the area samples).
+  std::map<std::string, RowPrefixTable> tables;
+  std::vector<gpu::ReferenceObject> entries(objects, gpu::ReferenceObject{});
+  for (size_t i = 0; i < objects; ++i) {
+    if (!row_objects[i]) continue;
+    const GpuTexture& texture = renderer.objectTexture(i);
+    auto it = tables.find(texture.name);
+    if (it == tables.end()) {
+      it = tables.emplace(texture.name, buildRowPrefixTable(device, renderer.shaders(), texture)).first;
+      ref.table_seconds += it->second.build_seconds;
+    }
+    const VkDeviceAddress address = it->second.buffer.deviceAddress();
+    entries[i].table = {uint32_t(address), uint32_t(address >> 32), it->second.width, it->second.height};
+  }
+  ref.row_tables = uint32_t(tables.size());
+
   const uint32_t bands = std::clamp(uint32_t(std::ceil(per_pass / std::max(options.samples_per_draw, 1.0))), 1u,
                                     max_axis * (options.area_only ? 1u : rows_per_stratum));
 
@@ -114,8 +130,9 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   push.max_axis = max_axis;
   push.density = density;
   push.rows_per_stratum = rows_per_stratum;
-  push.flags =
-      (options.area_only ? REFERENCE_FLAG_AREA_ONLY : 0u) | (options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u);
+  // No table: no pixel can take the rows; the shader skips them as for --reference-area-only.
+  push.flags = (options.area_only || tables.empty() ? REFERENCE_FLAG_AREA_ONLY : 0u) |
+               (options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u);
   push.directory_lo = uint32_t(directory_address);
   push.directory_hi = uint32_t(directory_address >> 32);
 

@@ -24,7 +24,7 @@ struct ReferenceOptions {
   double samples_per_draw = 8e6;     // splits the work into draws (progress, no long stalls)
   uint32_t rows_per_stratum = 8;     // rows estimator: v samples per stratum of the strata rule above
   bool area_only = false;            // every pixel by area samples (the estimator before the rows)
-  bool rows_always = false;          // rows wherever they apply, not only where they converge faster (tests)
+  bool rows_always = false;          // rows wherever they apply, at their own count (no cost budget, no choice)
   std::ostream* progress = nullptr;  // a progress bar goes here (when it is a terminal)
   std::string label;                 // shown before the bar
 };
@@ -40,11 +40,12 @@ struct ReferenceImage {
   double max_samples = 0;         // K of the pixel with the most
   uint64_t total_samples = 0;     // all passes, all pixels
   uint32_t draws = 0;
-  double seconds = 0;        // wall clock of all draws and the row-prefix tables' builds
-  double table_seconds = 0;  // the row-prefix tables' builds alone
-  uint32_t row_tables = 0;   // row-prefix tables built (one per 2D texture, repeat along x)
-  uint64_t non_finite = 0;   // covered pixels of the 4K image with a NaN/Inf channel
-  ImageMetrics k_vs_4k;      // first_pass against rgba over the covered pixels
+  double seconds = 0;               // wall clock of all draws and the row-prefix tables' builds
+  double table_seconds = 0;         // the row-prefix tables' builds alone
+  uint32_t row_tables = 0;          // row-prefix tables built (per 2D texture whose pixels the plan gives rows)
+  uint64_t row_pixels_planned = 0;  // covered pixels the host's plan expects to take the rows
+  uint64_t non_finite = 0;          // covered pixels of the 4K image with a NaN/Inf channel
+  ImageMetrics k_vs_4k;             // first_pass against rgba over the covered pixels
 };
 
 // `gbuffer` (of the same renderer) gives the coverage mask and the footprints the work is planned
