@@ -263,6 +263,15 @@ TEST_F(CliTest, TextureLargerThanTheDeviceLimitIsABadInput) {
       << r.output;
 }
 
+TEST_F(CliTest, BenchReferenceAreaOnlyAndRowsAlwaysExcludeEachOther) {
+  auto scene = dir_.write("s.json", kScene);
+  auto r =
+      runCli("bench " + quoted(scene) + " --reference-area-only --reference-rows-always -o " + quoted(dir_ / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--reference-rows-always"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
+}
+
 TEST_F(CliTest, SceneThatIsADirectoryIsABadInput) {
   std::filesystem::create_directories(dir_ / "adir.json");
   auto r = runCli("render " + quoted(dir_ / "adir.json") + " -o " + quoted(dir_ / "out"));

@@ -5,8 +5,11 @@ shaders/include/reference_types.h come from its table on lavapipe). For each min
 per pixel along x) it writes a scene, a noise texture of 4096x4096 on a slightly tilted quad that
 fills a 128x96 image, and runs the reference twice: by area samples only (--reference-area-only) and
 by the rows wherever they apply (--reference-rows-always). A run's time per unit is its reference
-seconds over its samples (a row counts as one); their ratio is a row's cost in area samples.
-Prints a Markdown table (median over --repeats, the runs alternating).
+seconds, less the fixed part, over its samples (a row counts as one); their ratio is a row's cost
+in area samples. The fixed part (the shader's compile, the draws' readback) is a third run's time
+with one area sample per pixel, and the rows' run also drops its row-prefix table's build
+(report.json: table_seconds). Prints a Markdown table (median over --repeats, the runs
+alternating).
 
   tools/reference_row_cost.py [--texfilter build/texfilter] [--sizes 8,32,...] [--repeats 2]
 """
@@ -35,12 +38,17 @@ def scene(s):
     }
 
 
-def run(texfilter, path, out, flag):
-    cmd = [texfilter, "bench", path, "--runs", "1", "--no-peer", "-o", out, flag]
+def run(texfilter, path, out, flags):
+    cmd = [texfilter, "bench", path, "--runs", "1", "--no-peer", "-o", out] + flags
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(out, "report.json")) as f:
         ref = json.load(f)["scenes"][0]["reference"]
-    return ref["seconds"] / ref["total_samples_4k"], ref["k_vs_4k_rmse"]
+    return ref["seconds"] - ref.get("table_seconds", 0.0), ref["total_samples_4k"], ref["k_vs_4k_rmse"]
+
+
+# One area sample per pixel and pass: the reference's fixed time.
+FIXED = ["--reference-area-only", "--reference-samples", "1", "--reference-density", "0.0625",
+         "--reference-max-axis", "1"]
 
 
 def main():
@@ -60,12 +68,15 @@ def main():
                 json.dump(scene(s), f)
             area, rows = [], []
             for _ in range(args.repeats):
-                area.append(run(args.texfilter, path, os.path.join(tmp, "a"), "--reference-area-only"))
-                rows.append(run(args.texfilter, path, os.path.join(tmp, "r"), "--reference-rows-always"))
-            a = statistics.median(t for t, _ in area)
-            r = statistics.median(t for t, _ in rows)
+                fixed, _, _ = run(args.texfilter, path, os.path.join(tmp, "f"), FIXED)
+                t, n, k_area = run(args.texfilter, path, os.path.join(tmp, "a"), ["--reference-area-only"])
+                area.append((t - fixed) / n)
+                t, n, k_rows = run(args.texfilter, path, os.path.join(tmp, "r"), ["--reference-rows-always"])
+                rows.append((t - fixed) / n)
+            a = statistics.median(area)
+            r = statistics.median(rows)
             print("| %g | %.0f | %.1f | %.1f | %.1f | %.3g / %.3g |" %
-                  (s, s * s, a * 1e9, r * 1e9, r / a, area[0][1], rows[0][1]), flush=True)
+                  (s, s * s, a * 1e9, r * 1e9, r / a, k_area, k_rows), flush=True)
     return 0
 
 
