@@ -253,6 +253,18 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   double v_extent = c_hi.y - c_lo.y;
   if (!(v_extent > 0.0) || isinf(v_extent) || isinf(c_hi.x - c_lo.x) || isnan(m.rho) || isinf(m.rho)) return false;
 
+  // Rows: per_stratum per stratum of the v extent (the area samples' rule), but no more than cost
+  // what the area samples would; only where the rows are long (magnified pixels take area samples).
+  bool always = (draw.flags & REFERENCE_FLAG_ROWS_ALWAYS) != 0u;
+  int rows = per_stratum * strataAlong(float(v_extent), lo, hi, density);
+  if (!always) rows = min(rows, rowBudget(nx, ny, texel_area));
+  if (c_hi.x - c_lo.x < REFERENCE_ROWS_MIN_TEXELS || rows < lo) return false;
+  if (!always && !rowsConvergeFaster(jacobian, nx, ny, rows, c_hi.x - c_lo.x, v_extent, r_hi / r_lo))
+    return false;
+  // The choice is made (from the corners alone, before the set-up below); a draw whose band holds
+  // none of this pixel's rows adds nothing.
+  if (band >= rows) return true;
+
   // Whole periods off (the same for every corner: the mapping moves with them).
   dvec2 shift = dvec2(periodShift(c_lo.x, c_hi.x, size.x, WRAP_X), periodShift(c_lo.y, c_hi.y, size.y, WRAP_Y));
   Edges edges;
@@ -273,14 +285,6 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   dvec3 c = dvec3(0.0);
   if (rowSegment(edges, v_mid, m0, m1)) c = bilinearRowIntegral(table, has_table, size.x, v_mid, m0, m1) / (m1 - m0);
 
-  // Rows: per_stratum per stratum of the v extent (the area samples' rule), but no more than cost
-  // what the area samples would; only where the rows are long (magnified pixels take area samples).
-  bool always = (draw.flags & REFERENCE_FLAG_ROWS_ALWAYS) != 0u;
-  int rows = per_stratum * strataAlong(float(v_extent), lo, hi, density);
-  if (!always) rows = min(rows, rowBudget(nx, ny, texel_area));
-  if (c_hi.x - c_lo.x < REFERENCE_ROWS_MIN_TEXELS || rows < lo) return false;
-  if (!always && !rowsConvergeFaster(jacobian, nx, ny, rows, c_hi.x - c_lo.x, v_extent, r_hi / r_lo))
-    return false;
   dvec3 sum = dvec3(0.0);
   for (int k = band; k < rows; k += bands) {
     uint stratum = lowbias32(pixel_seed ^ lowbias32(uint(k) ^ 0x632be5abu));
