@@ -53,6 +53,7 @@ layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Re
   ReferenceObject objects[];
 };
 layout(buffer_reference, std430, buffer_reference_align = 32) readonly buffer RowPrefix { dvec4 g[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer ReferenceRowMask { uint words[]; };
 
 float unitFloat(uint h) { return float(h >> 8) * (1.0 / 16777216.0); }
 
@@ -356,9 +357,13 @@ void main() {
   int ny = strataAlong(length(jy), lo, hi, density);
   vec4 mean;
   float count;
-  // A cheap first look (the parallelogram at the pixel centre): pixels short along the rows take
-  // the area samples before any of the rows' fp64 set-up, which every draw would repeat.
-  bool long_rows = abs(jx.x) + abs(jy.x) >= 0.5 * REFERENCE_ROWS_MIN_TEXELS;
+  // The host's plan first (ReferenceRowMask): the pixels it gives the area samples skip the rows'
+  // fp64 set-up and choice, which every draw would repeat.
+  bool long_rows = false;
+  if ((draw.flags & REFERENCE_FLAG_AREA_ONLY) == 0u && (draw.row_mask_lo | draw.row_mask_hi) != 0u) {
+    uint index = pixel.y * draw.row_mask_width + pixel.x;
+    long_rows = rowMaskBit(ReferenceRowMask(uvec2(draw.row_mask_lo, draw.row_mask_hi)).words[index >> 5], index);
+  }
   if (!long_rows || !rowSamples(q, r, dqx, dqy, drx, dry, lo, hi, density, per_stratum, vec4(jx.xy, jy.xy),
                                 abs(jx.x * jy.y - jx.y * jy.x), nx, ny,
                                 pass_index, band, bands, pixel_seed, mean, count))

@@ -45,7 +45,14 @@ struct ReferencePush {
   uint flags;             // REFERENCE_FLAG_*
   uint directory_lo;      // the ReferenceDirectory's address (low, high words)
   uint directory_hi;
+  uint row_mask_lo;  // the ReferenceRowMask's address (low, high words; 0: no pixel takes the rows)
+  uint row_mask_hi;
+  uint row_mask_width;  // pixels per image row of the mask
 };
+
+// The host's plan, one bit per pixel (bit p & 31 of word p >> 5, p = y * row_mask_width + x): the
+// pixels that may take the rows. The shader looks at its bit before any of the rows' fp64 set-up.
+SHARED_FUNCTION bool rowMaskBit(uint word, uint pixel) { return ((word >> (pixel & 31u)) & 1u) != 0u; }
 
 // ReferencePush::flags
 #define REFERENCE_FLAG_AREA_ONLY 1u    // every pixel by area samples (the estimator before the rows)

@@ -74,6 +74,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   // Plan: the pass-0 samples of every covered pixel, from the G-buffer's footprints (area samples,
   // or rows; a pixel takes one or the other, the shader decides, and the plan only splits the work).
   double per_pass = 0;
+  std::vector<uint32_t> row_mask((pixels + 31) / 32, 0u);  // the plan's row pixels (ReferenceRowMask)
   for (uint32_t y = 0; y < g.height; ++y)
     for (uint32_t x = 0; x < g.width; ++x) {
       const int object = g.object(x, y);
@@ -94,7 +95,11 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
            gpu::rowsConvergeFaster(glm::vec4(dx.x, dx.y, dy.x, dy.y), int(nx), int(ny), int(rows),
                                    std::abs(dx.x) + std::abs(dy.x), std::abs(dx.y) + std::abs(dy.y), 1.0));
       row_objects[size_t(object)] = row_objects[size_t(object)] || by_rows;
-      ref.row_pixels_planned += by_rows ? 1 : 0;
+      if (by_rows) {
+        const size_t p = size_t(y) * g.width + x;
+        row_mask[p >> 5] |= 1u << (p & 31);
+        ++ref.row_pixels_planned;
+      }
       per_pass += by_rows ? 2.0 * rows : nx * ny;  // a row's work is a few area samples'
     }
   // Row-prefix tables: one per 2D texture whose objects have pixels the plan gives the rows (none
@@ -123,6 +128,11 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
                    "reference row-table directory");
   std::memcpy(directory.mapped(), entries.data(), entries.size() * sizeof(gpu::ReferenceObject));
   const VkDeviceAddress directory_address = directory.deviceAddress();
+  Buffer mask_buffer(device, row_mask.size() * sizeof(uint32_t),
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, true,
+                     "reference row mask");
+  std::memcpy(mask_buffer.mapped(), row_mask.data(), row_mask.size() * sizeof(uint32_t));
+  const VkDeviceAddress mask_address = tables.empty() ? 0 : mask_buffer.deviceAddress();
 
   gpu::ReferencePush push{};
   push.bands = bands;
@@ -135,6 +145,9 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
                (options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u);
   push.directory_lo = uint32_t(directory_address);
   push.directory_hi = uint32_t(directory_address >> 32);
+  push.row_mask_lo = uint32_t(mask_address);
+  push.row_mask_hi = uint32_t(mask_address >> 32);
+  push.row_mask_width = g.width;
 
   std::vector<double> sum(pixels * 3, 0.0), first(pixels * 3, 0.0);
   std::vector<double> count(pixels, 0.0), first_count(pixels, 0.0);
