@@ -57,13 +57,16 @@ class ReferenceTest : public VulkanTest {
   }
   // Covered pixels whose K-sample estimate differs from the area samples' (the same seeds give the
   // same area samples): the pixels the rows took.
-  size_t rowPixels(SceneRenderer& renderer, const ReferenceImage& rows) {
+  std::vector<bool> rowPixelMask(SceneRenderer& renderer, const ReferenceImage& rows) {
     ReferenceImage area = reference(renderer, rows.min_axis * rows.min_axis, true);
     std::vector<bool> mask = coverageMask(renderGBuffer(renderer));
-    size_t n = 0;
     for (size_t p = 0; p < mask.size(); ++p)
-      if (mask[p] && std::memcmp(&rows.first_pass[p * 4], &area.first_pass[p * 4], 3 * sizeof(float)) != 0) ++n;
-    return n;
+      mask[p] = mask[p] && std::memcmp(&rows.first_pass[p * 4], &area.first_pass[p * 4], 3 * sizeof(float)) != 0;
+    return mask;
+  }
+  size_t rowPixels(SceneRenderer& renderer, const ReferenceImage& rows) {
+    std::vector<bool> mask = rowPixelMask(renderer, rows);
+    return size_t(std::count(mask.begin(), mask.end(), true));
   }
   static glm::dvec3 rgb(const std::vector<float>& image, uint32_t width, uint32_t x, uint32_t y) {
     const float* p = &image[(size_t(y) * width + x) * 4];
@@ -272,8 +275,16 @@ TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazi
       ReferenceImage ref = reference(renderer, 64, area_only, !area_only);  // rows: wherever they apply
       // A table only where the plan gives pixels the rows (none magnified).
       EXPECT_EQ(ref.row_tables, area_only || std::string(c.name) == "magnification" ? 0u : 1u);
-      if (!area_only && std::string(c.name) != "magnification")
-        EXPECT_GT(rowPixels(renderer, ref), 100u) << "the rows must take part of the pixels";
+      if (!area_only && std::string(c.name) != "magnification") {
+        // The rows take part of the pixels, and only pixels the host's plan gave them (its bit mask).
+        std::vector<bool> taken = rowPixelMask(renderer, ref);
+        EXPECT_GT(std::count(taken.begin(), taken.end(), true), 100) << "the rows must take part of the pixels";
+        size_t unplanned = 0;
+        for (size_t p = 0; p < taken.size(); ++p) unplanned += taken[p] && !ref.row_plan[p];
+        EXPECT_EQ(unplanned, 0u);
+        if (std::string(c.name) == "grazing")  // the magnified near part is not planned: the check has teeth
+          EXPECT_LT(ref.row_pixels_planned, ref.covered_pixels);
+      }
       CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
       ExactPixelIntegral exact(scene, texture);
       double error_sq = 0, noise_sq = 0, signed_sum = 0, max_texels = 0;

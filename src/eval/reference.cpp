@@ -75,6 +75,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   // or rows; a pixel takes one or the other, the shader decides, and the plan only splits the work).
   double per_pass = 0;
   std::vector<uint32_t> row_mask((pixels + 31) / 32, 0u);  // the plan's row pixels (ReferenceRowMask)
+  ref.row_plan.assign(pixels, false);
   for (uint32_t y = 0; y < g.height; ++y)
     for (uint32_t x = 0; x < g.width; ++x) {
       const int object = g.object(x, y);
@@ -98,6 +99,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
       if (by_rows) {
         const size_t p = size_t(y) * g.width + x;
         row_mask[p >> 5] |= 1u << (p & 31);
+        ref.row_plan[p] = true;
         ++ref.row_pixels_planned;
       }
       per_pass += by_rows ? 2.0 * rows : nx * ny;  // a row's work is a few area samples'
