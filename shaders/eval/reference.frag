@@ -156,18 +156,18 @@ dvec3 rowPrefix(RowPrefix table, int width, int j, double x) {
   return periods * table.g[row + uint(width)].xyz + table.g[row + uint(n)].xyz + tn * a + (tn1 - tn) * (0.5 * a * a);
 }
 
-dvec3 rowIntegral(RowPrefix table, bool has_table, int width, int j, double x0, double x1) {
+dvec3 rowIntegral(RowPrefix table, int width, int j, double x0, double x1) {
   if (!wrapRow(j)) return dvec3(scene.border_color.rgb) * (x1 - x0);
-  if (!has_table || floor(x1 - 0.5) - floor(x0 - 0.5) <= double(REFERENCE_LOCAL_TEXELS))
+  if (floor(x1 - 0.5) - floor(x0 - 0.5) <= double(REFERENCE_LOCAL_TEXELS))
     return localRowIntegral(j, x0, x1);
   return rowPrefix(table, width, j, x1) - rowPrefix(table, width, j, x0);
 }
 
 // The exact integral over [x0, x1] of the bilinear reconstruction along texture row v (texels).
-dvec3 bilinearRowIntegral(RowPrefix table, bool has_table, int width, double v, double x0, double x1) {
+dvec3 bilinearRowIntegral(RowPrefix table, int width, double v, double x0, double x1) {
   double y = v - 0.5, j = floor(y), b = y - j;
-  return (1.0 - b) * rowIntegral(table, has_table, width, int(j), x0, x1) +
-         b * rowIntegral(table, has_table, width, int(j) + 1, x0, x1);
+  return (1.0 - b) * rowIntegral(table, width, int(j), x0, x1) +
+         b * rowIntegral(table, width, int(j) + 1, x0, x1);
 }
 
 // The bilinear reconstruction at texel point (x, v).
@@ -284,7 +284,7 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   // no part of the randomness), times the same estimator run on f = 1, whose integral is exactly 1.
   double v_mid = v_lo + 0.5 * v_extent, m0, m1;
   dvec3 c = dvec3(0.0);
-  if (rowSegment(edges, v_mid, m0, m1)) c = bilinearRowIntegral(table, has_table, size.x, v_mid, m0, m1) / (m1 - m0);
+  if (rowSegment(edges, v_mid, m0, m1)) c = bilinearRowIntegral(table, size.x, v_mid, m0, m1) / (m1 - m0);
 
   dvec3 sum = dvec3(0.0);
   for (int k = band; k < rows; k += bands) {
@@ -309,7 +309,7 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
     for (int i = 0; i < pieces; ++i) {
       double a = mix(x0, x1, double(i) / double(pieces)), b = mix(x0, x1, double(i + 1) / double(pieces));
       double rho_mid = rhoAt(m, dvec2(0.5 * (a + b), v));
-      row += rho_mid * (bilinearRowIntegral(table, has_table, size.x, v, a, b) - c * (b - a));
+      row += rho_mid * (bilinearRowIntegral(table, size.x, v, a, b) - c * (b - a));
       if (residual) {
         piece_seed = lowbias32(piece_seed + uint(i));
         double x = mix(a, b, double(unitFloat(piece_seed)));
@@ -359,12 +359,13 @@ void main() {
   float count;
   // The host's plan first (ReferenceRowMask): the pixels it gives the area samples skip the rows'
   // fp64 set-up and choice, which every draw would repeat.
-  bool long_rows = false;
+  bool planned_rows = false;
   if ((draw.flags & REFERENCE_FLAG_AREA_ONLY) == 0u && (draw.row_mask_lo | draw.row_mask_hi) != 0u) {
     uint index = pixel.y * draw.row_mask_width + pixel.x;
-    long_rows = rowMaskBit(ReferenceRowMask(uvec2(draw.row_mask_lo, draw.row_mask_hi)).words[index >> 5], index);
+    uint word = ReferenceRowMask(uvec2(draw.row_mask_lo, draw.row_mask_hi)).words[rowMaskWord(index)];
+    planned_rows = (word & rowMaskBit(index)) != 0u;
   }
-  if (!long_rows || !rowSamples(q, r, dqx, dqy, drx, dry, lo, hi, density, per_stratum, vec4(jx.xy, jy.xy),
+  if (!planned_rows || !rowSamples(q, r, dqx, dqy, drx, dry, lo, hi, density, per_stratum, vec4(jx.xy, jy.xy),
                                 abs(jx.x * jy.y - jx.y * jy.x), nx, ny,
                                 pass_index, band, bands, pixel_seed, mean, count))
     areaSamples(q, r, dqx, dqy, drx, dry, nx, ny, pass_index, band, bands, pixel_seed, mean, count);

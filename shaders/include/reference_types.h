@@ -50,9 +50,11 @@ struct ReferencePush {
   uint row_mask_width;  // pixels per image row of the mask
 };
 
-// The host's plan, one bit per pixel (bit p & 31 of word p >> 5, p = y * row_mask_width + x): the
-// pixels that may take the rows. The shader looks at its bit before any of the rows' fp64 set-up.
-SHARED_FUNCTION bool rowMaskBit(uint word, uint pixel) { return ((word >> (pixel & 31u)) & 1u) != 0u; }
+// The host's plan, one bit per pixel (p = y * row_mask_width + x): the pixels that may take the
+// rows, bit rowMaskBit(p) of word rowMaskWord(p). The host sets them, the shader looks at its bit
+// before any of the rows' fp64 set-up.
+SHARED_FUNCTION uint rowMaskWord(uint pixel) { return pixel >> 5; }
+SHARED_FUNCTION uint rowMaskBit(uint pixel) { return 1u << (pixel & 31u); }
 
 // ReferencePush::flags
 #define REFERENCE_FLAG_AREA_ONLY 1u    // every pixel by area samples (the estimator before the rows)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 
 #include "core/errors.h"
 #include "core/progress_bar.h"
@@ -71,10 +72,10 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
     may_take_rows[i] =
         !options.area_only && scene.sampler.wrap[0] == WrapMode::Repeat && renderer.objectTexture(i).dimension == 2;
 
-  // Plan: the pass-0 samples of every covered pixel, from the G-buffer's footprints (area samples,
-  // or rows; a pixel takes one or the other, the shader decides, and the plan only splits the work).
+  // Plan: the pass-0 samples of every covered pixel, from the G-buffer's footprints, and which
+  // pixels may take the rows (ref.row_plan, the shader's ReferenceRowMask; the shader, from the
+  // pixel's exact corners, may still give a planned pixel the area samples).
   double per_pass = 0;
-  std::vector<uint32_t> row_mask((pixels + 31) / 32, 0u);  // the plan's row pixels (ReferenceRowMask)
   ref.row_plan.assign(pixels, false);
   for (uint32_t y = 0; y < g.height; ++y)
     for (uint32_t x = 0; x < g.width; ++x) {
@@ -97,12 +98,12 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
                                    std::abs(dx.x) + std::abs(dy.x), std::abs(dx.y) + std::abs(dy.y), 1.0));
       row_objects[size_t(object)] = row_objects[size_t(object)] || by_rows;
       if (by_rows) {
-        const size_t p = size_t(y) * g.width + x;
-        row_mask[p >> 5] |= 1u << (p & 31);
-        ref.row_plan[p] = true;
+        ref.row_plan[size_t(y) * g.width + x] = true;
         ++ref.row_pixels_planned;
       }
-      per_pass += by_rows ? 2.0 * rows : nx * ny;  // a row's work is a few area samples'
+      // A row counts as two area samples here: the split only paces the draws (progress), and
+      // the rows' pixels then take fewer, longer draws, repeating their set-up less often.
+      per_pass += by_rows ? 2.0 * rows : nx * ny;
     }
   // Row-prefix tables: one per 2D texture whose objects have pixels the plan gives the rows (none
   // where no pixel would take them: no build, and the shader's pixels all take the area samples).
@@ -130,11 +131,19 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
                    "reference row-table directory");
   std::memcpy(directory.mapped(), entries.data(), entries.size() * sizeof(gpu::ReferenceObject));
   const VkDeviceAddress directory_address = directory.deviceAddress();
-  Buffer mask_buffer(device, row_mask.size() * sizeof(uint32_t),
-                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, true,
-                     "reference row mask");
-  std::memcpy(mask_buffer.mapped(), row_mask.data(), row_mask.size() * sizeof(uint32_t));
-  const VkDeviceAddress mask_address = tables.empty() ? 0 : mask_buffer.deviceAddress();
+  // The plan's bits for the shader (none without a table: no pixel can take the rows then).
+  std::optional<Buffer> mask_buffer;
+  VkDeviceAddress mask_address = 0;
+  if (!tables.empty()) {
+    std::vector<uint32_t> words((pixels + 31) / 32, 0u);
+    for (uint32_t p = 0; p < pixels; ++p)
+      if (ref.row_plan[p]) words[gpu::rowMaskWord(p)] |= gpu::rowMaskBit(p);
+    mask_buffer.emplace(device, words.size() * sizeof(uint32_t),
+                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, true,
+                        "reference row mask");
+    std::memcpy(mask_buffer->mapped(), words.data(), words.size() * sizeof(uint32_t));
+    mask_address = mask_buffer->deviceAddress();
+  }
 
   gpu::ReferencePush push{};
   push.bands = bands;
