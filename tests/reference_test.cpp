@@ -568,5 +568,28 @@ TEST_F(ReferenceTest, RowsConvergeNoSlowerThanAreaSamplesOnAGrazingGrid) {
       << "rows " << rows.k_vs_4k.rmse << ", area " << area.k_vs_4k.rmse;
 }
 
+// Small slivers along u (6 x 0.8 texels, a checker with 32-texel cells, slightly tilted): the area
+// samples' 1024 strata are narrower than a texel along u and resolve the bilinear ramps of the
+// checker's edges, while the rows' 64 strata along v see those edges as the rows' endpoints slide
+// across them. rowsConvergeFaster gives these pixels the area samples; without its rule on the
+// strata's width it gave them the rows, and the K vs 4K difference was 1.7x the area samples'
+// (0.00024 against 0.00014).
+TEST_F(ReferenceTest, RowsConvergeNoSlowerThanAreaSamplesOnSmallSlivers) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 64, "height": 48},
+    "camera": {"position": [0, 0, 1.5], "target": [0, 0, 0], "fov_y": 60, "near": 0.05, "far": 10},
+    "textures": {"c": {"pattern": "checkerboard", "size": [512, 512], "cells": 16,
+                       "color_a": [0.95, 0.95, 0.95], "color_b": [0.6, 0.05, 0.05]}},
+    "objects": [{"shape": "quad", "texture": "c", "transform": {"rotate": [-10, 8, 0], "scale": [1.8, 1.4, 1]},
+                 "uv_scale": [0.75, 0.078]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
+  ReferenceImage rows = reference(renderer, 1024, false), area = reference(renderer, 1024, true);
+  EXPECT_EQ(rows.non_finite, 0u);
+  EXPECT_GT(area.k_vs_4k.rmse, 0.0);
+  EXPECT_LE(rows.k_vs_4k.rmse, 1.05 * area.k_vs_4k.rmse)
+      << "rows " << rows.k_vs_4k.rmse << ", area " << area.k_vs_4k.rmse;
+}
+
 }  // namespace
 }  // namespace tf::test

@@ -76,6 +76,14 @@ TEST(SharedHelpers, CppSideFollowsTheSharedDefinitions) {
   // rowBudget: the rows that cost what the nx x ny area samples would.
   EXPECT_EQ(gpu::rowBudget(64, 64, 1e6f), int(4096 / REFERENCE_ROW_COST_UNCACHED));
   EXPECT_EQ(gpu::rowBudget(32, 32, 100.0f), int(1024 / REFERENCE_ROW_COST_CACHED));
+  // rowsConvergeFaster: an axis-aligned sliver of U x 1 texels, 32 x 32 area strata against 64 rows:
+  // at U = 20 the area strata are 0.6 texels wide along u and the pixel keeps them (the model without
+  // that rule gave it the rows); at U = 40 (1.2 texels) it takes the rows. A 5 x 0.55-texel sliver,
+  // slightly tilted, keeps the area samples; a large, slightly tilted square takes the rows.
+  EXPECT_FALSE(gpu::rowsConvergeFaster(glm::vec4(20.0f, 0.0f, 0.0f, 1.0f), 32, 32, 64, 20.0, 1.0, 1.0));
+  EXPECT_TRUE(gpu::rowsConvergeFaster(glm::vec4(40.0f, 0.0f, 0.0f, 1.0f), 32, 32, 64, 40.0, 1.0, 1.0));
+  EXPECT_FALSE(gpu::rowsConvergeFaster(glm::vec4(5.0f, 0.05f, 0.14f, 0.5f), 32, 32, 64, 5.14, 0.55, 1.0));
+  EXPECT_TRUE(gpu::rowsConvergeFaster(glm::vec4(1700.0f, 85.0f, -85.0f, 1700.0f), 64, 64, 455, 1785.0, 1785.0, 1.0));
   // The CPU twins' safeLog2 stays within the shared bounds.
   EXPECT_EQ(safeLog2(0.0), std::log2(SAFE_LOG2_MIN));
   EXPECT_EQ(safeLog2(std::nan("")), std::log2(SAFE_LOG2_MIN));

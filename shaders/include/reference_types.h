@@ -139,11 +139,17 @@ SHARED_FUNCTION double stratumCrossings(dvec2 g, int nx, int ny) {
 // in v rather than in the screen, cost under perspective ((d^2 + d + 1) / 3d for a depth ratio d
 // along v). The shader decides per pixel; the host, planning the draws, asks with a depth ratio of 1
 // (penalty 1). Long thin pre-images along v (near the horizon) favour the area samples: their many
-// strata across the sliver share each edge.
+// strata across the sliver share each edge. So do pre-images whose area strata are narrower than a
+// texel along u (below).
 SHARED_FUNCTION bool rowsConvergeFaster(vec4 jacobian, int nx, int ny, int rows, double u_extent, double v_extent, double depth_ratio) {
   double cells_v = stratumCrossings(dvec2(jacobian.y, jacobian.w), nx, ny);
   double cells_u = stratumCrossings(dvec2(jacobian.x, jacobian.z), nx, ny);
   double area = double(nx) * double(ny), d = max(depth_ratio, 1.0);
+  // Only where the area strata are a texel wide or more along u (U cells_u / (nx ny), their width
+  // across an edge of constant u): narrower ones see the bilinear reconstruction's ramps as nearly
+  // linear and resolve them, so the rows' exact integral along u buys little; on random scenes
+  // (tools/reference_choice_check.py) the rows lost there more often than they won.
+  if (u_extent * cells_u < area) return false;
   double penalty = (d * d + d + 1.0) / (3.0 * d);
   return penalty * v_extent * area * area <
          REFERENCE_ROWS_FAVOUR * double(rows) * double(rows) * (v_extent * cells_v + u_extent * cells_u);
