@@ -492,6 +492,50 @@ TEST_F(ReferenceTest, YawedQuadMatchesAnFp64QuadratureThroughTheForwardProjectio
   EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
 }
 
+// Slivers turned by a few degrees in their plane and seen obliquely: each pre-image's corners lie at
+// four v levels, two of the zones between them thin, where the rows' endpoints slide fast along
+// nearly level edges and a row's length changes fast (docs/measurements.md, "The rows' corners").
+// Checked against the quadrature above.
+TEST_F(ReferenceTest, TurnedSliversMatchAnFp64Quadrature) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 40, "height": 30},
+    "camera": {"position": [0, 0, 1.2], "target": [0, 0, 0], "fov_y": 60, "near": 0.05},
+    "textures": {"n": {"pattern": "noise", "size": [256, 256], "cells": 32, "format": "rgba32f", "color_space": "linear"}},
+    "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-20, 6, 3], "scale": [2, 2, 1]},
+                 "uv_scale": [4, 0.75], "uv_offset": [0.3, 0.1]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
+  GBuffer g = renderGBuffer(renderer);
+  ReferenceImage ref = reference(renderer, 64, false, true);  // rows wherever they apply
+  CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
+  QuadratureThroughTheProjection exact(scene, texture);
+  double error_sq = 0, noise_sq = 0, signed_sum = 0, thinnest = 1.0;
+  int checked = 0;
+  for (uint32_t y = 1; y + 1 < scene.height; y += 2)
+    for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
+      if (!interiorPixel(g, x, y)) continue;
+      auto c = exact.corners(x, y);
+      double v[4] = {c[0].y, c[1].y, c[2].y, c[3].y};
+      std::sort(v, v + 4);
+      // The thinner corner zone (between the two lowest or the two highest corners), as a share of
+      // the v extent: present, and thin.
+      thinnest = std::min(thinnest, std::min(v[1] - v[0], v[3] - v[2]) / (v[3] - v[0]));
+      EXPECT_GT(std::min(v[1] - v[0], v[3] - v[2]), 1e-4 * (v[3] - v[0])) << "three zones at " << x << ", " << y;
+      glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
+      glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
+      error_sq += glm::dot(e, e);
+      noise_sq += glm::dot(n, n);
+      signed_sum += e.x + e.y + e.z;
+      ++checked;
+    }
+  ASSERT_GT(checked, 40);
+  EXPECT_GT(rowPixels(renderer, ref), 300u) << "the rows must take most pixels";
+  EXPECT_LT(thinnest, 0.2) << "some corner zones must be thin";
+  double rms = std::sqrt(error_sq / (3.0 * checked)), noise = std::sqrt(noise_sq / (3.0 * checked));
+  EXPECT_LT(rms, noise + 1e-5) << "error " << rms << " against K vs 4K " << noise;
+  EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
+}
+
 // The table holds the fp64 running integral of each row's linear interpolation, wrapping to
 // texel 0 after the last (an odd width, a float texture so that the CPU sees the same values).
 TEST_F(ReferenceTest, RowPrefixTableMatchesAnFp64PrefixOfTheTexels) {
