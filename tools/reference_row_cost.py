@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Measures what one row of the ground truth's row estimator costs against one area sample on this
-Vulkan device (shaders/eval/reference.frag; the constants REFERENCE_ROW_COST_* in
-shaders/include/reference_types.h come from its table on lavapipe). For each minification s (texels
-per pixel along x) it writes a scene, a noise texture of 4096x4096 on a slightly tilted quad that
+Vulkan device (shaders/eval/reference.frag). The constants REFERENCE_ROW_COST_* in
+shaders/include/reference_types.h come from this tool's first version on lavapipe (the whole
+reference time, the rows at the budget, no fixed part subtracted); docs/measurements.md ("What a
+row costs") has that table and this version's, which agree on the shape. For each minification s
+(texels per pixel along x) it writes a scene, a noise texture of 4096x4096 on a slightly tilted quad that
 fills a 128x96 image, and runs the reference twice: by area samples only (--reference-area-only) and
 by the rows wherever they apply (--reference-rows-always). A run's time per unit is its reference
 seconds, less the fixed part, over its samples (a row counts as one); their ratio is a row's cost
