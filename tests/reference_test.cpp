@@ -494,8 +494,8 @@ TEST_F(ReferenceTest, YawedQuadMatchesAnFp64QuadratureThroughTheForwardProjectio
 
 // Slivers turned by a few degrees in their plane and seen obliquely: each pre-image's corners lie at
 // four v levels, two of the zones between them thin, where the rows' endpoints slide fast along
-// nearly level edges and a row's length changes fast (docs/measurements.md, "The rows' corners").
-// Checked against the quadrature above.
+// nearly level edges; the rows stratify each zone on its own, with its own weight (rowZones in
+// reference.frag). Checked against the quadrature above.
 TEST_F(ReferenceTest, TurnedSliversMatchAnFp64Quadrature) {
   SceneDesc scene = sceneFrom(R"({
     "image": {"width": 40, "height": 30},

@@ -209,6 +209,82 @@ bool rowSegment(Edges q, double v, out double x0, out double x1) {
   return x1 > x0;
 }
 
+// The integral of (f - c) rho along row v, rho taken at the segment's middle (for rowZones only).
+double rowDeviation(RowPrefix table, int width, PixelMap m, Edges q, dvec3 c, double v) {
+  double x0, x1;
+  if (!rowSegment(q, v, x0, x1)) return 0.0;
+  dvec3 d = (bilinearRowIntegral(table, width, v, x0, x1) - c * (x1 - x0)) * rhoAt(m, dvec2(0.5 * (x0 + x1), v));
+  return d.x + d.y + d.z;
+}
+
+// The quadrilateral's v extent split at its corners' v levels into (up to) three zones, each
+// stratified on its own (its rows keep the weight height / rows, so the estimate stays unbiased).
+// Between the two lowest corners (and the two highest) a row's end slides along an edge; when that
+// edge is nearly level the row's value changes fast there, over few of the rows' strata. How many
+// rows each zone gets comes from the texture, deterministically: the rows' value at the zones'
+// boundaries (v1, v2; zero at the tips) gives each zone's trend D_z, and the middle row (zero by
+// the control variate) against the line through them gives the noise A beyond a trend. The
+// modelled variance sum_z h_z^2 D_z^2 / (12 n_z^3) + A h_z^3 / (6 n_z^2) picks, among row shares in
+// proportion to h_z^p (p from 1, uniform, down to 0.5), the one it rates lowest.
+void rowZones(RowPrefix table, int width, PixelMap m, Edges q, dvec3 c, double v_lo, double v_extent, int rows,
+              out double lo[3], out double height[3], out int zone_rows[3]) {
+  for (int z = 0; z < 3; ++z) {
+    lo[z] = v_lo;
+    height[z] = z == 0 ? v_extent : 0.0;
+    zone_rows[z] = z == 0 ? rows : 0;
+  }
+  if (rows < 12) return;  // too few to share: one zone
+  double v[4] = {q.p[0].y, q.p[1].y, q.p[2].y, q.p[3].y};
+  for (int a = 1; a < 4; ++a)  // sort the corners' v levels
+    for (int b = a; b > 0 && v[b - 1] > v[b]; --b) {
+      double t = v[b];
+      v[b] = v[b - 1];
+      v[b - 1] = t;
+    }
+  double h[3];
+  for (int z = 0; z < 3; ++z) {
+    h[z] = max(v[z + 1] - v[z], 0.0);
+    if (!(h[z] > 1e-6 * v_extent)) h[z] = 0.0;
+  }
+  double v_mid = v_lo + 0.5 * v_extent;
+  if (!(h[1] > 0.0) || v_mid <= v[1] || v_mid >= v[2]) return;  // the middle row outside the middle zone
+  double r1 = rowDeviation(table, width, m, q, c, v[1]), r2 = rowDeviation(table, width, m, q, c, v[2]);
+  double trend[3] = {abs(r1), abs(r2 - r1), abs(r2)};
+  double noise = r1 + (r2 - r1) * (v_mid - v[1]) / h[1];  // the middle row's deviation is 0
+  double A = 4.0 * noise * noise / h[1];  // a random walk's bridge: variance A h / 4 at the middle
+  const float powers[5] = float[5](1.0, 0.85, 0.75, 0.625, 0.5);
+  double best = 1e300;
+  int best_rows[3];
+  for (int i = 0; i < 5; ++i) {
+    float share[3], shares = 0.0;
+    for (int z = 0; z < 3; ++z) {
+      share[z] = h[z] > 0.0 ? pow(float(h[z] / v_extent), powers[i]) : 0.0;
+      shares += share[z];
+    }
+    int n[3], given = 0;
+    for (int z = 0; z < 3; ++z) {
+      n[z] = h[z] > 0.0 ? max(1, int(floor(float(rows) * share[z] / shares))) : 0;
+      given += n[z];
+    }
+    n[1] += rows - given;  // what the rounding left (or took) goes to the middle zone
+    double modelled = 0.0;
+    for (int z = 0; z < 3; ++z)
+      if (n[z] > 0) {
+        double nz = double(n[z]);
+        modelled += h[z] * h[z] * trend[z] * trend[z] / (12.0 * nz * nz * nz) + A * h[z] * h[z] * h[z] / (6.0 * nz * nz);
+      }
+    if (modelled < best) {
+      best = modelled;
+      for (int z = 0; z < 3; ++z) best_rows[z] = n[z];
+    }
+  }
+  for (int z = 0; z < 3; ++z) {
+    lo[z] = v[z];
+    height[z] = h[z];
+    zone_rows[z] = best_rows[z];
+  }
+}
+
 // The rows estimate of this draw's share of the pixel; false when the pixel takes area samples.
 bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int lo, int hi, float density,
                 int per_stratum, vec4 jacobian, float texel_area, int nx, int ny, uint pass_index, int band, int bands, uint pixel_seed,
@@ -286,12 +362,22 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   dvec3 c = dvec3(0.0);
   if (rowSegment(edges, v_mid, m0, m1)) c = bilinearRowIntegral(table, size.x, v_mid, m0, m1) / (m1 - m0);
 
+  // The zones between the corners' v levels, each with its share of the rows (rowZones).
+  double zone_lo[3], zone_height[3];
+  int zone_rows[3];
+  rowZones(table, size.x, m, edges, c, v_lo, v_extent, rows, zone_lo, zone_height, zone_rows);
+
   dvec3 sum = dvec3(0.0);
   for (int k = band; k < rows; k += bands) {
     uint stratum = lowbias32(pixel_seed ^ lowbias32(uint(k) ^ 0x632be5abu));
     uint sub = (pass_index + stratum) & 3u;
     uint jitter = lowbias32(stratum ^ lowbias32(pass_index + 1u));
-    double v = v_lo + (double(k) + 0.25 * (double(sub) + double(unitFloat(jitter)))) / double(rows) * v_extent;
+    int z = 0, j = k;
+    while (z < 2 && j >= zone_rows[z]) j -= zone_rows[z++];
+    // The row's weight: its zone's height over the zone's rows, times all rows (count divides).
+    double weight = zone_height[z] * double(rows) / double(zone_rows[z]);
+    double v = zone_lo[z] + (double(j) + 0.25 * (double(sub) + double(unitFloat(jitter)))) /
+                                double(zone_rows[z]) * zone_height[z];
     double x0, x1;
     count += 1.0;
     if (!rowSegment(edges, v, x0, x1)) continue;
@@ -316,7 +402,7 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
         row += (b - a) * (rhoAt(m, dvec2(x, v)) - rho_mid) * (bilinearAt(x, v) - c);
       }
     }
-    sum += v_extent * row;
+    sum += weight * row;
   }
   sum += count * c;  // the estimate of f - c, plus c times the exact integral of rho (1)
   mean = count > 0.0 ? vec4(vec3(sum / count), 1.0) : vec4(0.0);
