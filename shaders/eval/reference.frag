@@ -261,12 +261,15 @@ void rowZones(RowPrefix table, int width, PixelMap m, Edges q, dvec3 c, double v
       share[z] = h[z] > 0.0 ? pow(float(h[z] / v_extent), powers[i]) : 0.0;
       shares += share[z];
     }
-    int n[3], given = 0;
+    int n[3], given = 0, largest = 0;
     for (int z = 0; z < 3; ++z) {
       n[z] = h[z] > 0.0 ? max(1, int(floor(float(rows) * share[z] / shares))) : 0;
       given += n[z];
+      if (n[z] > n[largest]) largest = z;
     }
-    n[1] += rows - given;  // what the rounding left (or took) goes to the middle zone
+    // What the rounding left (or the one-row minimums took, 2 at most) goes to the zone with the
+    // most rows, which had floor(rows / 3) >= 4 or more: it keeps 2 or more.
+    n[largest] += rows - given;
     double modelled = 0.0;
     for (int z = 0; z < 3; ++z)
       if (n[z] > 0) {
