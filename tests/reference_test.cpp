@@ -615,9 +615,9 @@ TEST_F(ReferenceTest, RowsConvergeNoSlowerThanAreaSamplesOnAGrazingGrid) {
 // Small slivers along u (6 x 0.8 texels, a checker with 32-texel cells, slightly tilted): the area
 // samples' 1024 strata are narrower than a texel along u and resolve the bilinear ramps of the
 // checker's edges, while the rows' 64 strata along v see those edges as the rows' endpoints slide
-// across them. rowsConvergeFaster gives these pixels the area samples; without its rule on the
-// strata's width it gave them the rows, and the K vs 4K difference was 1.7x the area samples'
-// (0.00024 against 0.00014).
+// across them. rowsConvergeFaster gives these pixels the area samples (its rule on the strata's
+// width), and the rows' zones (rowZones) keep the rows' own estimate there within this bound too;
+// without both (9bbd3a3) the K vs 4K difference was 1.7x the area samples' (0.00024 against 0.00014).
 TEST_F(ReferenceTest, RowsConvergeNoSlowerThanAreaSamplesOnSmallSlivers) {
   SceneDesc scene = sceneFrom(R"({
     "image": {"width": 64, "height": 48},
