@@ -72,6 +72,41 @@ class ReferenceTest : public VulkanTest {
     const float* p = &image[(size_t(y) * width + x) * 4];
     return {p[0], p[1], p[2]};
   }
+  // The reference against an exact integral over the interior pixels, every second row and every
+  // third column (`visit` sees each of them first): its RMS error, its own K vs 4K noise there and
+  // its mean signed error.
+  struct AgainstExact {
+    double rms = 0, noise = 0, mean_signed = 0;
+    int checked = 0;
+  };
+  template <class Exact, class Visit>
+  static AgainstExact againstExact(const GBuffer& g, const ReferenceImage& ref, const Exact& exact, Visit visit) {
+    double error_sq = 0, noise_sq = 0, signed_sum = 0;
+    AgainstExact a;
+    for (uint32_t y = 1; y + 1 < g.height; y += 2)
+      for (uint32_t x = 1; x + 1 < g.width; x += 3) {
+        if (!interiorPixel(g, x, y)) continue;
+        visit(x, y);
+        glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
+        glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
+        error_sq += glm::dot(e, e);
+        noise_sq += glm::dot(n, n);
+        signed_sum += e.x + e.y + e.z;
+        ++a.checked;
+      }
+    if (a.checked == 0) return a;
+    a.rms = std::sqrt(error_sq / (3.0 * a.checked));
+    a.noise = std::sqrt(noise_sq / (3.0 * a.checked));
+    a.mean_signed = signed_sum / (3.0 * a.checked);
+    return a;
+  }
+  // Unbiased: the error no larger than the reference's own sampling noise (the 4K estimate's error
+  // is about 0.58x the K vs 4K difference; a bias adds to it), the mean signed error within the
+  // noise of a mean.
+  static void expectUnbiased(const AgainstExact& a) {
+    EXPECT_LT(a.rms, a.noise + 1e-5) << "error " << a.rms << " against K vs 4K " << a.noise;
+    EXPECT_LT(std::abs(a.mean_signed), 3.0 * a.rms / std::sqrt(a.checked) + 1e-6);
+  }
 };
 
 TEST_F(ReferenceTest, ConstantTextureGivesTheConstant) {
@@ -241,10 +276,8 @@ class ExactPixelIntegral {
   const CpuTexture& texture_;
 };
 
-// Unbiased at magnification, minification and a grazing angle: over the interior pixels the
-// reference's error against the exact integral is no larger than its own sampling noise (the
-// 4K estimate's error is about 0.58x the K vs 4K difference; a bias adds to it), and its mean
-// signed error is within the noise of a mean.
+// Unbiased (expectUnbiased) at magnification, minification and a grazing angle, against the exact
+// integral over the interior pixels.
 TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazing) {
   struct Case {
     const char* name;
@@ -287,23 +320,12 @@ TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazi
       }
       CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
       ExactPixelIntegral exact(scene, texture);
-      double error_sq = 0, noise_sq = 0, signed_sum = 0, max_texels = 0;
-      int checked = 0;
-      for (uint32_t y = 1; y + 1 < scene.height; y += 2)
-        for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
-          if (!interiorPixel(g, x, y)) continue;
-          glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
-          glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
-          error_sq += glm::dot(e, e);
-          noise_sq += glm::dot(n, n);
-          signed_sum += e.x + e.y + e.z;
-          max_texels = std::max(max_texels, double(glm::length(glm::dvec3(g.at(g.dy, x, y)))));
-          ++checked;
-        }
-      ASSERT_GT(checked, 40);
-      double rms = std::sqrt(error_sq / (3.0 * checked)), noise = std::sqrt(noise_sq / (3.0 * checked));
-      EXPECT_LT(rms, noise + 1e-5) << "error " << rms << " against K vs 4K " << noise;
-      EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
+      double max_texels = 0;
+      AgainstExact a = againstExact(g, ref, exact, [&](uint32_t x, uint32_t y) {
+        max_texels = std::max(max_texels, double(glm::length(glm::dvec3(g.at(g.dy, x, y)))));
+      });
+      ASSERT_GT(a.checked, 40);
+      expectUnbiased(a);
       if (std::string(c.name) == "magnification")
         EXPECT_LT(max_texels, 0.5);
       else
@@ -465,31 +487,20 @@ TEST_F(ReferenceTest, YawedQuadMatchesAnFp64QuadratureThroughTheForwardProjectio
   ReferenceImage ref = reference(renderer, 64, false, true);  // rows wherever they apply
   CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
   QuadratureThroughTheProjection exact(scene, texture);
-  double error_sq = 0, noise_sq = 0, signed_sum = 0, max_variation = 0, max_length = 0;
-  int checked = 0;
-  for (uint32_t y = 1; y + 1 < scene.height; y += 2)
-    for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
-      if (!interiorPixel(g, x, y)) continue;
-      auto c = exact.corners(x, y);
-      double mid = 0.25 * (c[0].y + c[1].y + c[2].y + c[3].y), x0, x1;
-      ASSERT_TRUE(QuadratureThroughTheProjection::segment(c, mid, x0, x1));
-      double r0 = exact.rho({x0, mid}), r1 = exact.rho({x1, mid});
-      max_variation = std::max(max_variation, std::abs(r1 - r0) / std::max(r0, r1));
-      max_length = std::max(max_length, x1 - x0);
-      glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
-      glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
-      error_sq += glm::dot(e, e);
-      noise_sq += glm::dot(n, n);
-      signed_sum += e.x + e.y + e.z;
-      ++checked;
-    }
-  ASSERT_GT(checked, 40);
+  double max_variation = 0, max_length = 0;
+  AgainstExact a = againstExact(g, ref, exact, [&](uint32_t x, uint32_t y) {
+    auto c = exact.corners(x, y);
+    double mid = 0.25 * (c[0].y + c[1].y + c[2].y + c[3].y), x0, x1;
+    ASSERT_TRUE(QuadratureThroughTheProjection::segment(c, mid, x0, x1));
+    double r0 = exact.rho({x0, mid}), r1 = exact.rho({x1, mid});
+    max_variation = std::max(max_variation, std::abs(r1 - r0) / std::max(r0, r1));
+    max_length = std::max(max_length, x1 - x0);
+  });
+  ASSERT_GT(a.checked, 40);
   EXPECT_GT(rowPixels(renderer, ref), 300u) << "the rows must take most pixels";
   EXPECT_GT(max_variation, 0.01) << "the weight must vary along the rows";
   EXPECT_GT(max_length, double(REFERENCE_LOCAL_TEXELS + 1)) << "some rows must be long enough for the table";
-  double rms = std::sqrt(error_sq / (3.0 * checked)), noise = std::sqrt(noise_sq / (3.0 * checked));
-  EXPECT_LT(rms, noise + 1e-5) << "error " << rms << " against K vs 4K " << noise;
-  EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
+  expectUnbiased(a);
 }
 
 // Slivers turned by a few degrees in their plane and seen obliquely: each pre-image's corners lie at
@@ -509,31 +520,20 @@ TEST_F(ReferenceTest, TurnedSliversMatchAnFp64Quadrature) {
   ReferenceImage ref = reference(renderer, 64, false, true);  // rows wherever they apply
   CpuTexture texture = readBackTexture(device(), renderer.objectTexture(0), scene.sampler);
   QuadratureThroughTheProjection exact(scene, texture);
-  double error_sq = 0, noise_sq = 0, signed_sum = 0, thinnest = 1.0;
-  int checked = 0;
-  for (uint32_t y = 1; y + 1 < scene.height; y += 2)
-    for (uint32_t x = 1; x + 1 < scene.width; x += 3) {
-      if (!interiorPixel(g, x, y)) continue;
-      auto c = exact.corners(x, y);
-      double v[4] = {c[0].y, c[1].y, c[2].y, c[3].y};
-      std::sort(v, v + 4);
-      // The thinner corner zone (between the two lowest or the two highest corners), as a share of
-      // the v extent: present, and thin.
-      thinnest = std::min(thinnest, std::min(v[1] - v[0], v[3] - v[2]) / (v[3] - v[0]));
-      EXPECT_GT(std::min(v[1] - v[0], v[3] - v[2]), 1e-4 * (v[3] - v[0])) << "three zones at " << x << ", " << y;
-      glm::dvec3 e = rgb(ref.rgba, ref.width, x, y) - exact.at(x, y);
-      glm::dvec3 n = rgb(ref.first_pass, ref.width, x, y) - rgb(ref.rgba, ref.width, x, y);
-      error_sq += glm::dot(e, e);
-      noise_sq += glm::dot(n, n);
-      signed_sum += e.x + e.y + e.z;
-      ++checked;
-    }
-  ASSERT_GT(checked, 40);
+  double thinnest = 1.0;
+  AgainstExact a = againstExact(g, ref, exact, [&](uint32_t x, uint32_t y) {
+    auto c = exact.corners(x, y);
+    double v[4] = {c[0].y, c[1].y, c[2].y, c[3].y};
+    std::sort(v, v + 4);
+    // The thinner corner zone (between the two lowest or the two highest corners), as a share of
+    // the v extent: present, and thin.
+    thinnest = std::min(thinnest, std::min(v[1] - v[0], v[3] - v[2]) / (v[3] - v[0]));
+    EXPECT_GT(std::min(v[1] - v[0], v[3] - v[2]), 1e-4 * (v[3] - v[0])) << "three zones at " << x << ", " << y;
+  });
+  ASSERT_GT(a.checked, 40);
   EXPECT_GT(rowPixels(renderer, ref), 300u) << "the rows must take most pixels";
   EXPECT_LT(thinnest, 0.2) << "some corner zones must be thin";
-  double rms = std::sqrt(error_sq / (3.0 * checked)), noise = std::sqrt(noise_sq / (3.0 * checked));
-  EXPECT_LT(rms, noise + 1e-5) << "error " << rms << " against K vs 4K " << noise;
-  EXPECT_LT(std::abs(signed_sum / (3.0 * checked)), 3.0 * rms / std::sqrt(checked) + 1e-6);
+  expectUnbiased(a);
 }
 
 // The table holds the fp64 running integral of each row's linear interpolation, wrapping to
