@@ -49,6 +49,10 @@
 #include "texel_access.glsl"
 #include "integer_hash.h"
 
+// Whether this pipeline has the rows' code (SPEC_REFERENCE_ROWS): without it every pixel takes the
+// area samples, and the compiler drops the rows' fp64 functions.
+layout(constant_id = SPEC_REFERENCE_ROWS) const bool ROWS = false;
+
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer ReferenceDirectory {
   ReferenceObject objects[];
 };
@@ -295,7 +299,7 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   mean = vec4(0.0);
   count = 0.0;
   if (TEXTURE_DIM != 2) return false;
-  if ((draw.flags & REFERENCE_FLAG_AREA_ONLY) != 0u) return false;
+  if (!ROWS) return false;
   ReferenceDirectory directory = ReferenceDirectory(uvec2(draw.directory_lo, draw.directory_hi));
   uvec4 object = directory.objects[draw.object_index].table;
   ivec2 size = levelSize(0).xy;
@@ -449,7 +453,7 @@ void main() {
   // The host's plan first (ReferenceRowMask): the pixels it gives the area samples skip the rows'
   // fp64 set-up and choice, which every draw would repeat.
   bool planned_rows = false;
-  if ((draw.flags & REFERENCE_FLAG_AREA_ONLY) == 0u && (draw.row_mask_lo | draw.row_mask_hi) != 0u) {
+  if (ROWS && (draw.row_mask_lo | draw.row_mask_hi) != 0u) {
     uint index = pixel.y * draw.row_mask_width + pixel.x;
     uint word = ReferenceRowMask(uvec2(draw.row_mask_lo, draw.row_mask_hi)).words[rowMaskWord(index)];
     planned_rows = (word & rowMaskBit(index)) != 0u;

@@ -56,11 +56,11 @@ struct ReferencePush {
 SHARED_FUNCTION uint rowMaskWord(uint pixel) { return pixel >> 5; }
 SHARED_FUNCTION uint rowMaskBit(uint pixel) { return 1u << (pixel & 31u); }
 
-// ReferencePush::flags
-#define REFERENCE_FLAG_AREA_ONLY 1u    // every pixel by area samples (the estimator before the rows)
+// ReferencePush::flags (every pixel by the area samples, the estimator before the rows, is the
+// pipeline's SPEC_REFERENCE_ROWS = 0 instead: shared_types.h)
 // Rows wherever they apply, at their own count (rows_per_stratum per stratum), without the cost budget
 // and the variance model's choice (the unbiasedness tests; tools/reference_row_cost.py).
-#define REFERENCE_FLAG_ROWS_ALWAYS 2u
+#define REFERENCE_FLAG_ROWS_ALWAYS 1u
 
 // The row estimator (reference.frag): row segments spanning at most this many texel intervals
 // are integrated from the texels themselves (any wrap mode, no table); longer ones from the table.

@@ -151,9 +151,11 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   push.max_axis = max_axis;
   push.density = density;
   push.rows_per_stratum = rows_per_stratum;
-  // No table: no pixel can take the rows; the shader skips them as for --reference-area-only.
-  push.flags = (options.area_only || tables.empty() ? REFERENCE_FLAG_AREA_ONLY : 0u) |
-               (options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u);
+  push.flags = options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u;
+  // No table: no pixel can take the rows, and the pipeline is built without their code (as for
+  // --reference-area-only; SPEC_REFERENCE_ROWS).
+  PassConstants constants;
+  constants.reference_rows = options.area_only || tables.empty() ? 0u : 1u;
   push.directory_lo = uint32_t(directory_address);
   push.directory_hi = uint32_t(directory_address >> 32);
   push.row_mask_lo = uint32_t(mask_address);
@@ -170,7 +172,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
       throwIfStopRequested();  // a draw per band: SIGINT/SIGTERM under watch/view ends it here
       push.pass_index = pass;
       push.band = band;
-      RenderedImage img = renderer.renderShader(kReferenceShader, PassConstants{}, PassPush(push));
+      RenderedImage img = renderer.renderShader(kReferenceShader, constants, PassPush(push));
       for (size_t p = 0; p < pixels; ++p) {
         if (!mask[p]) continue;
         const float* c = &img.rgba[p * 4];

@@ -107,7 +107,8 @@ const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, i
                          {SPEC_WRAP_X, wrapId(scene_.sampler.wrap[0])},
                          {SPEC_WRAP_Y, wrapId(scene_.sampler.wrap[1])},
                          {SPEC_WRAP_Z, wrapId(scene_.sampler.wrap[2])},
-                         {SPEC_SAT_TABLE_ENCODING, constants.sat_encoding}};
+                         {SPEC_SAT_TABLE_ENCODING, constants.sat_encoding},
+                         {SPEC_REFERENCE_ROWS, constants.reference_rows}};
   desc.vertex_input.stride = sizeof(Vertex);
   desc.vertex_input.attributes = {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
                                   {VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},

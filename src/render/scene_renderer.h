@@ -36,6 +36,7 @@ struct PassConstants {
   uint32_t max_anisotropy = 0;  // SPEC_MAX_ANISO: aniso-N's N, ewa's eccentricity clamp
   uint32_t gbuffer_part = 0;    // SPEC_GBUFFER_PART: the part eval/gbuffer.frag writes (0, 1, 2)
   uint32_t sat_encoding = 0;    // SPEC_SAT_TABLE_ENCODING: set per object from its table (sat.frag)
+  uint32_t reference_rows = 0;  // SPEC_REFERENCE_ROWS: whether eval/reference.frag has the rows' code
   auto operator<=>(const PassConstants&) const = default;
 };
 
