@@ -450,17 +450,21 @@ void main() {
   int ny = strataAlong(length(jy), lo, hi, density);
   vec4 mean;
   float count;
-  // The host's plan first (ReferenceRowMask): the pixels it gives the area samples skip the rows'
-  // fp64 set-up and choice, which every draw would repeat.
+  // The host's plan first (ReferenceRowMask). With a plan a draw has two pipelines
+  // (src/eval/reference.cpp): the one without the rows (ROWS false) takes the pixels the plan gives
+  // the area samples, the one with them the planned pixels, within their bounding box; each
+  // discards the other's, so the area samples' pixels never run the rows' fp64 set-up and choice
+  // (which lavapipe would run, masked, for every pixel of a shader that holds them).
   bool planned_rows = false;
-  if (ROWS && (draw.row_mask_lo | draw.row_mask_hi) != 0u) {
+  if ((draw.row_mask_lo | draw.row_mask_hi) != 0u) {
     uint index = pixel.y * draw.row_mask_width + pixel.x;
     uint word = ReferenceRowMask(uvec2(draw.row_mask_lo, draw.row_mask_hi)).words[rowMaskWord(index)];
     planned_rows = (word & rowMaskBit(index)) != 0u;
   }
-  if (!planned_rows || !rowSamples(q, r, dqx, dqy, drx, dry, lo, hi, density, per_stratum, vec4(jx.xy, jy.xy),
-                                abs(jx.x * jy.y - jx.y * jy.x), nx, ny,
-                                pass_index, band, bands, pixel_seed, mean, count))
+  if (planned_rows != ROWS) discard;
+  if (!ROWS || !rowSamples(q, r, dqx, dqy, drx, dry, lo, hi, density, per_stratum, vec4(jx.xy, jy.xy),
+                        abs(jx.x * jy.y - jx.y * jy.x), nx, ny,
+                        pass_index, band, bands, pixel_seed, mean, count))
     areaSamples(q, r, dqx, dqy, drx, dry, nx, ny, pass_index, band, bands, pixel_seed, mean, count);
   out_color = vec4(shade(mean).rgb, count);
 }

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -152,10 +153,26 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   push.density = density;
   push.rows_per_stratum = rows_per_stratum;
   push.flags = options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u;
-  // No table: no pixel can take the rows, and the pipeline is built without their code (as for
-  // --reference-area-only; SPEC_REFERENCE_ROWS).
-  PassConstants constants;
-  constants.reference_rows = options.area_only || tables.empty() ? 0u : 1u;
+  // The draw's pipelines (SceneRenderer::ShaderPass): the one without the rows for the pixels the
+  // plan gives the area samples (none where it gives every covered pixel the rows), and the one with
+  // them for the planned pixels, within their bounding box; each discards the other's pixels.
+  std::vector<SceneRenderer::ShaderPass> passes;
+  if (ref.row_pixels_planned < ref.covered_pixels || tables.empty()) passes.push_back({PassConstants{}, std::nullopt});
+  if (!tables.empty()) {
+    uint32_t x0 = g.width, y0 = g.height, x1 = 0, y1 = 0;
+    for (uint32_t y = 0; y < g.height; ++y)
+      for (uint32_t x = 0; x < g.width; ++x)
+        if (ref.row_plan[size_t(y) * g.width + x]) {
+          x0 = std::min(x0, x);
+          y0 = std::min(y0, y);
+          x1 = std::max(x1, x + 1);
+          y1 = std::max(y1, y + 1);
+        }
+    PassConstants rows;
+    rows.reference_rows = 1;
+    passes.push_back({rows, VkRect2D{{int32_t(x0), int32_t(y0)}, {x1 - x0, y1 - y0}}});
+    ref.row_box_pixels = uint64_t(x1 - x0) * (y1 - y0);
+  }
   push.directory_lo = uint32_t(directory_address);
   push.directory_hi = uint32_t(directory_address >> 32);
   push.row_mask_lo = uint32_t(mask_address);
@@ -172,7 +189,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
       throwIfStopRequested();  // a draw per band: SIGINT/SIGTERM under watch/view ends it here
       push.pass_index = pass;
       push.band = band;
-      RenderedImage img = renderer.renderShader(kReferenceShader, constants, PassPush(push));
+      RenderedImage img = renderer.renderShader(kReferenceShader, passes, PassPush(push));
       for (size_t p = 0; p < pixels; ++p) {
         if (!mask[p]) continue;
         const float* c = &img.rgba[p * 4];
@@ -192,6 +209,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
 
   ref.rgba = background;  // uncovered pixels keep the clear colour
   ref.first_pass = background;
+  ref.min_samples = ref.covered_pixels ? std::numeric_limits<double>::infinity() : 0.0;
   for (size_t p = 0; p < pixels; ++p) {
     if (!mask[p]) continue;
     for (int k = 0; k < 3; ++k) {
@@ -203,6 +221,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
     ref.total_samples += uint64_t(count[p]);
     ref.mean_samples += first_count[p];
     ref.max_samples = std::max(ref.max_samples, first_count[p]);
+    ref.min_samples = std::min(ref.min_samples, first_count[p]);
   }
   if (ref.covered_pixels) ref.mean_samples /= double(ref.covered_pixels);
   ref.non_finite = compareImages(ref.rgba, ref.rgba, &mask).non_finite;

@@ -38,12 +38,14 @@ struct ReferenceImage {
   uint64_t covered_pixels = 0;    // pixels an object covers (G-buffer)
   double mean_samples = 0;        // K per covered pixel, mean over them (valid samples)
   double max_samples = 0;         // K of the pixel with the most
+  double min_samples = 0;         // K of the pixel with the fewest (a row counts as one sample)
   uint64_t total_samples = 0;     // all passes, all pixels
   uint32_t draws = 0;
   double seconds = 0;               // wall clock of all draws and the row-prefix tables' builds
   double table_seconds = 0;         // the row-prefix tables' builds alone
   uint32_t row_tables = 0;          // row-prefix tables built (per 2D texture whose pixels the plan gives rows)
   uint64_t row_pixels_planned = 0;  // covered pixels the host's plan expects to take the rows
+  uint64_t row_box_pixels = 0;      // pixels of their bounding box, where the rows' pipeline draws
   std::vector<bool> row_plan;       // per pixel (row-major): the plan lets it take the rows (ReferenceRowMask)
   uint64_t non_finite = 0;          // covered pixels of the 4K image with a NaN/Inf channel
   ImageMetrics k_vs_4k;             // first_pass against rgba over the covered pixels

@@ -161,6 +161,12 @@ void SceneRenderer::recordDraw(VkCommandBuffer cmd, const FilterMode& mode) {
 void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
                                const Sampler& sampler, const PassPush& push, const glm::vec4& clear_color) {
   target_.beginRendering(cmd, clear_color);
+  recordObjects(cmd, fragment, constants, sampler, push);
+  target_.endRendering(cmd);
+}
+
+void SceneRenderer::recordObjects(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
+                                  const Sampler& sampler, const PassPush& push) {
   VkDescriptorBufferInfo scene_info{resources_.sceneUniforms().handle(), 0, VK_WHOLE_SIZE};
   VkDescriptorBufferInfo object_info{resources_.objectData().handle(), 0, VK_WHOLE_SIZE};
   const std::vector<SceneObject>& objects = resources_.objects();
@@ -194,7 +200,6 @@ void SceneRenderer::recordPass(VkCommandBuffer cmd, const std::string& fragment,
     vkCmdBindIndexBuffer(cmd, resources_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, object.index_count, 1, object.first_index, object.vertex_offset, 0);
   }
-  target_.endRendering(cmd);
 }
 
 RenderedImage SceneRenderer::render(const FilterMode& mode) {
@@ -206,12 +211,26 @@ RenderedImage SceneRenderer::render(const FilterMode& mode) {
 
 RenderedImage SceneRenderer::renderShader(const std::string& fragment, const PassConstants& constants,
                                           const PassPush& push, const std::optional<glm::vec4>& background) {
+  return renderShader(fragment, std::vector<ShaderPass>{{constants, std::nullopt}}, push, background);
+}
+
+RenderedImage SceneRenderer::renderShader(const std::string& fragment, const std::vector<ShaderPass>& passes,
+                                          const PassPush& push, const std::optional<glm::vec4>& background) {
   const Sampler& sampler = samplerFor(*parseFilterMode("nearest"));  // the shader fetches texels itself
-  for (const auto& object : resources_.objects())
-    pipelineFor(fragment, object.texture->dimension, objectConstants(fragment, object, constants));
+  for (const ShaderPass& pass : passes)
+    for (const auto& object : resources_.objects())
+      pipelineFor(fragment, object.texture->dimension, objectConstants(fragment, object, pass.constants));
   const glm::vec4 clear_color = background.value_or(scene_.background);
-  return target_.renderTimed(
-      [&](VkCommandBuffer cmd) { recordPass(cmd, fragment, constants, sampler, push, clear_color); });
+  const VkRect2D whole{{0, 0}, {target_.width(), target_.height()}};
+  return target_.renderTimed([&](VkCommandBuffer cmd) {
+    target_.beginRendering(cmd, clear_color);
+    for (const ShaderPass& pass : passes) {
+      const VkRect2D scissor = pass.scissor.value_or(whole);
+      vkCmdSetScissor(cmd, 0, 1, &scissor);
+      recordObjects(cmd, fragment, pass.constants, sampler, push);
+    }
+    target_.endRendering(cmd);
+  });
 }
 
 size_t SceneRenderer::dropPipelinesUsing(const std::set<std::string>& shaders) {

@@ -93,6 +93,15 @@ class SceneRenderer {
   // (eval/gbuffer_pass.h, eval/reference.h) are built on this.
   RenderedImage renderShader(const std::string& fragment, const PassConstants& constants, const PassPush& push = {},
                              const std::optional<glm::vec4>& background = std::nullopt);
+  // One draw of a shader's pipelines into the same image: each sub-pass draws every object with
+  // its constants within its scissor (the whole target when none), in order, the depth buffer
+  // shared (the reference's two pipelines, each discarding the other's pixels).
+  struct ShaderPass {
+    PassConstants constants;
+    std::optional<VkRect2D> scissor;
+  };
+  RenderedImage renderShader(const std::string& fragment, const std::vector<ShaderPass>& passes,
+                             const PassPush& push = {}, const std::optional<glm::vec4>& background = std::nullopt);
 
   // Interactive changes (viewer): camera, interpolation, LOD bias. Not while a draw is in flight.
   void setCamera(const CameraDesc& camera);
@@ -130,6 +139,9 @@ class SceneRenderer {
   const Sampler& samplerFor(const FilterMode& mode);
   void recordPass(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
                   const Sampler& sampler, const PassPush& push, const glm::vec4& clear_color);
+  // The objects' draws of recordPass, inside a pass begun by the caller.
+  void recordObjects(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
+                     const Sampler& sampler, const PassPush& push);
   void updateSceneUniforms() { resources_.updateSceneUniforms(scene_); }
   float clampedLodBias(float bias) const;
 
