@@ -55,12 +55,15 @@ TEST_F(SpirvReflectTest, SceneVertexAndFilterFragmentMergeTheirStages) {
 // The reference pass declares its own push block (SCENE_PUSH_TYPE): the layout covers it, in both
 // stages, as scene.vert reads its first member.
 TEST_F(SpirvReflectTest, ReferencePassPushesItsOwnBlock) {
-  const PipelineLayoutDesc merged =
-      mergeLayouts(reflect("scene.vert"), reflect("eval/reference.frag"), "scene.vert + eval/reference.frag");
-  EXPECT_EQ(reflect("eval/reference.frag").push_constant_size, sizeof(gpu::ReferencePush));
-  EXPECT_EQ(merged.push_constant_size, sizeof(gpu::ReferencePush));
-  EXPECT_GT(sizeof(gpu::ReferencePush), sizeof(gpu::DrawPush));
-  EXPECT_EQ(merged.push_constant_stages, kVertex | kFragment);
+  for (const char* fragment : {"eval/reference.frag", "eval/reference_rows.frag"}) {
+    SCOPED_TRACE(fragment);
+    const PipelineLayoutDesc merged =
+        mergeLayouts(reflect("scene.vert"), reflect(fragment), std::string("scene.vert + ") + fragment);
+    EXPECT_EQ(reflect(fragment).push_constant_size, sizeof(gpu::ReferencePush));
+    EXPECT_EQ(merged.push_constant_size, sizeof(gpu::ReferencePush));
+    EXPECT_GT(sizeof(gpu::ReferencePush), sizeof(gpu::DrawPush));
+    EXPECT_EQ(merged.push_constant_stages, kVertex | kFragment);
+  }
 }
 
 TEST_F(SpirvReflectTest, MipDownsampleReadsATexelBufferAndWritesAStorageBuffer) {

@@ -1,7 +1,7 @@
 // Chris Wellons' "lowbias32" integer hash, written once for C++ and GLSL: the procedural patterns
 // (procedural_patterns.glsl) and their CPU twins (src/texture/procedural_reference.cpp), the
 // reaction-diffusion seed (src/texture/reaction_diffusion.cpp) and the ground truth's strata
-// (shaders/eval/reference.frag). Good avalanche, cheap, exact on every device.
+// (shaders/include/reference_pixel.glsl). Good avalanche, cheap, exact on every device.
 #ifndef TEXFILTER_INTEGER_HASH_H
 #define TEXFILTER_INTEGER_HASH_H
 

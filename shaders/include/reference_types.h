@@ -1,8 +1,8 @@
-// The per-draw parameters of the ground-truth pass (shaders/eval/reference.frag), shared by C++
-// (src/eval/reference.cpp) and GLSL: its push block ReferencePush, so one pipeline serves every
-// pass and band. strataAlong and rowsConvergeFaster are the shader's, and the host's when it plans
-// the draws. The push
-// block holds the address of a ReferenceDirectory: per object its texture's row-prefix table
+// The per-draw parameters of the ground-truth pass (shaders/eval/reference.frag and
+// reference_rows.frag), shared by C++ (src/eval/reference.cpp) and GLSL: its push block
+// ReferencePush, so each of its two pipelines serves every pass and band. strataAlong and
+// rowsConvergeFaster are the shader's, and the host's when it plans the draws. The push block
+// holds the address of a ReferenceDirectory: per object its texture's row-prefix table
 // (shaders/include/row_prefix_types.h), indexed by object_index.
 #ifndef TEXFILTER_REFERENCE_TYPES_H
 #define TEXFILTER_REFERENCE_TYPES_H
@@ -56,13 +56,13 @@ struct ReferencePush {
 SHARED_FUNCTION uint rowMaskWord(uint pixel) { return pixel >> 5; }
 SHARED_FUNCTION uint rowMaskBit(uint pixel) { return 1u << (pixel & 31u); }
 
-// ReferencePush::flags (every pixel by the area samples, the estimator before the rows, is the
-// pipeline's SPEC_REFERENCE_ROWS = 0 instead: shared_types.h)
+// ReferencePush::flags (every pixel by the area samples, the estimator before the rows, is
+// eval/reference.frag alone instead, without a row mask)
 // Rows wherever they apply, at their own count (rows_per_stratum per stratum), without the cost budget
 // and the variance model's choice (the unbiasedness tests; tools/reference_row_cost.py).
 #define REFERENCE_FLAG_ROWS_ALWAYS 1u
 
-// The row estimator (reference.frag): row segments spanning at most this many texel intervals
+// The row estimator (reference_pixel.glsl): row segments spanning at most this many texel intervals
 // are integrated from the texels themselves (any wrap mode, no table); longer ones from the table.
 #define REFERENCE_LOCAL_TEXELS 3
 // A pixel takes the rows only while its depth (1/w) varies by at most this factor over it; closer
@@ -89,7 +89,7 @@ SHARED_FUNCTION uint rowMaskBit(uint pixel) { return 1u << (pixel & 31u); }
 // Pixels whose pre-image spans fewer texels along the rows take the area samples (at
 // magnification the area samples converge as fast, for less).
 #define REFERENCE_ROWS_MIN_TEXELS 4.0
-// The variance model that picks between the rows and the area samples per pixel (reference.frag,
+// The variance model that picks between the rows and the area samples per pixel (reference_pixel.glsl,
 // rowsConvergeFaster) takes the rows where their modelled variance is below this many times the
 // area samples'.
 #define REFERENCE_ROWS_FAVOUR 1.0

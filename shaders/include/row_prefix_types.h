@@ -3,7 +3,7 @@
 // j * (W + 1) + n holds in fp64 RGBA the integral over x in [0.5, n + 0.5] (texels) of the row's
 // linear interpolation through the texel centres, repeat-wrapped: G[0] = 0, G[n + 1] = G[n] +
 // (t[n] + t[(n + 1) mod W]) / 2, so G[W] is one period. With it the exact integral of the row over
-// any interval is two lookups (shaders/eval/reference.frag).
+// any interval is two lookups (shaders/include/reference_pixel.glsl).
 #ifndef TEXFILTER_ROW_PREFIX_TYPES_H
 #define TEXFILTER_ROW_PREFIX_TYPES_H
 

@@ -35,9 +35,6 @@ using uint = uint32_t;
 #define SPEC_WRAP_Z 8        // trilinear 2.4x -> 1.7-1.9x hw-trilinear's time on lavapipe)
 #define SPEC_SAT_TABLE_ENCODING 9  // sat.frag: the object's table encoding (SAT_ENCODING_*): lavapipe
                                    // runs every branch of a run-time switch, loads included (3x)
-#define SPEC_REFERENCE_ROWS 10  // eval/reference.frag: 0 = every pixel by the area samples (the rows'
-                                // fp64 code folded away: a smaller shader to compile and run),
-                                // 1 = the rows for the pixels of the host's plan
 
 // Where custom modes take the texture-coordinate derivatives from.
 #define DERIVATIVES_SCREEN 0    // dFdx/dFdy of the interpolated coordinate, like the hardware

@@ -195,6 +195,7 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
                           {"draws", ref.draws},
                           {"row_pixels_planned", ref.row_pixels_planned},
                           {"row_box_pixels", ref.row_box_pixels},
+                          {"row_boxes", ref.row_boxes},
                           {"row_tables", ref.row_tables},
                           {"table_seconds", ref.table_seconds},
                           {"seconds", ref.seconds},

@@ -22,7 +22,9 @@ namespace tf {
 
 namespace {
 
+// The pipelines without and with the rows (shaders/include/reference_pixel.glsl).
 constexpr const char* kReferenceShader = "eval/reference.frag";
+constexpr const char* kReferenceRowsShader = "eval/reference_rows.frag";
 
 // The rows' segments are at least REFERENCE_ROWS_MIN_TEXELS long, longer than the shader integrates
 // without a table: a pixel takes the rows only where its object has one.
@@ -36,6 +38,43 @@ double strataAlong(double texels, uint32_t lo, uint32_t hi, double density) {
 
 double strataAlong(glm::vec3 edge, uint32_t lo, uint32_t hi, double density) {
   return strataAlong(glm::length(glm::dvec3(edge)), lo, hi, density);
+}
+
+// Where the rows' pipeline draws: the bounding boxes of the planned pixels in each tile of an 8 x 8
+// grid over the image (at least 32 pixels a side), or their one bounding box where the tiles' boxes
+// do not halve its area (each box is one more draw of every object). Inside a box the rows'
+// pipeline discards the unplanned pixels.
+std::vector<VkRect2D> rowBoxes(const std::vector<bool>& plan, uint32_t width, uint32_t height) {
+  const uint32_t tile = std::max(32u, (std::max(width, height) + 7) / 8);
+  const uint32_t tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
+  struct Box {
+    uint32_t x0 = UINT32_MAX, y0 = UINT32_MAX, x1 = 0, y1 = 0;
+    void add(uint32_t x, uint32_t y) {
+      x0 = std::min(x0, x);
+      y0 = std::min(y0, y);
+      x1 = std::max(x1, x + 1);
+      y1 = std::max(y1, y + 1);
+    }
+    bool empty() const { return x1 == 0; }
+    uint64_t area() const { return empty() ? 0 : uint64_t(x1 - x0) * (y1 - y0); }
+    VkRect2D rect() const { return {{int32_t(x0), int32_t(y0)}, {x1 - x0, y1 - y0}}; }
+  };
+  Box all;
+  std::vector<Box> boxes(size_t(tiles_x) * tiles_y);
+  for (uint32_t y = 0; y < height; ++y)
+    for (uint32_t x = 0; x < width; ++x)
+      if (plan[size_t(y) * width + x]) {
+        all.add(x, y);
+        boxes[size_t(y / tile) * tiles_x + x / tile].add(x, y);
+      }
+  if (all.empty()) return {};
+  uint64_t tiled = 0;
+  for (const Box& b : boxes) tiled += b.area();
+  if (2 * tiled > all.area()) return {all.rect()};
+  std::vector<VkRect2D> rects;
+  for (const Box& b : boxes)
+    if (!b.empty()) rects.push_back(b.rect());
+  return rects;
 }
 
 }  // namespace
@@ -155,24 +194,16 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   push.flags = options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u;
   // The draw's pipelines (SceneRenderer::ShaderPass): the one without the rows for the pixels the
   // plan gives the area samples (none where it gives every covered pixel the rows), and the one with
-  // them for the planned pixels, within their bounding box; each discards the other's pixels.
+  // them for the planned pixels, within their boxes (rowBoxes); each discards the other's pixels.
   std::vector<SceneRenderer::ShaderPass> passes;
-  if (ref.row_pixels_planned < ref.covered_pixels || tables.empty()) passes.push_back({PassConstants{}, std::nullopt});
-  if (!tables.empty()) {
-    uint32_t x0 = g.width, y0 = g.height, x1 = 0, y1 = 0;
-    for (uint32_t y = 0; y < g.height; ++y)
-      for (uint32_t x = 0; x < g.width; ++x)
-        if (ref.row_plan[size_t(y) * g.width + x]) {
-          x0 = std::min(x0, x);
-          y0 = std::min(y0, y);
-          x1 = std::max(x1, x + 1);
-          y1 = std::max(y1, y + 1);
-        }
-    PassConstants rows;
-    rows.reference_rows = 1;
-    passes.push_back({rows, VkRect2D{{int32_t(x0), int32_t(y0)}, {x1 - x0, y1 - y0}}});
-    ref.row_box_pixels = uint64_t(x1 - x0) * (y1 - y0);
-  }
+  if (ref.row_pixels_planned < ref.covered_pixels || tables.empty())
+    passes.push_back({kReferenceShader, PassConstants{}, std::nullopt});
+  if (!tables.empty())
+    for (const VkRect2D& box : rowBoxes(ref.row_plan, g.width, g.height)) {
+      passes.push_back({kReferenceRowsShader, PassConstants{}, box});
+      ref.row_box_pixels += uint64_t(box.extent.width) * box.extent.height;
+      ++ref.row_boxes;
+    }
   push.directory_lo = uint32_t(directory_address);
   push.directory_hi = uint32_t(directory_address >> 32);
   push.row_mask_lo = uint32_t(mask_address);
@@ -189,7 +220,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
       throwIfStopRequested();  // a draw per band: SIGINT/SIGTERM under watch/view ends it here
       push.pass_index = pass;
       push.band = band;
-      RenderedImage img = renderer.renderShader(kReferenceShader, passes, PassPush(push));
+      RenderedImage img = renderer.renderShader(passes, PassPush(push));
       for (size_t p = 0; p < pixels; ++p) {
         if (!mask[p]) continue;
         const float* c = &img.rgba[p * 4];

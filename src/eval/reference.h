@@ -45,7 +45,8 @@ struct ReferenceImage {
   double table_seconds = 0;         // the row-prefix tables' builds alone
   uint32_t row_tables = 0;          // row-prefix tables built (per 2D texture whose pixels the plan gives rows)
   uint64_t row_pixels_planned = 0;  // covered pixels the host's plan expects to take the rows
-  uint64_t row_box_pixels = 0;      // pixels of their bounding box, where the rows' pipeline draws
+  uint64_t row_box_pixels = 0;      // pixels of their boxes, where the rows' pipeline draws
+  uint32_t row_boxes = 0;           // how many boxes (one draw of every object each)
   std::vector<bool> row_plan;       // per pixel (row-major): the plan lets it take the rows (ReferenceRowMask)
   uint64_t non_finite = 0;          // covered pixels of the 4K image with a NaN/Inf channel
   ImageMetrics k_vs_4k;             // first_pass against rgba over the covered pixels

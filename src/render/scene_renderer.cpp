@@ -107,8 +107,7 @@ const Pipeline& SceneRenderer::pipelineFor(const std::string& fragment_shader, i
                          {SPEC_WRAP_X, wrapId(scene_.sampler.wrap[0])},
                          {SPEC_WRAP_Y, wrapId(scene_.sampler.wrap[1])},
                          {SPEC_WRAP_Z, wrapId(scene_.sampler.wrap[2])},
-                         {SPEC_SAT_TABLE_ENCODING, constants.sat_encoding},
-                         {SPEC_REFERENCE_ROWS, constants.reference_rows}};
+                         {SPEC_SAT_TABLE_ENCODING, constants.sat_encoding}};
   desc.vertex_input.stride = sizeof(Vertex);
   desc.vertex_input.attributes = {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
                                   {VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
@@ -211,15 +210,15 @@ RenderedImage SceneRenderer::render(const FilterMode& mode) {
 
 RenderedImage SceneRenderer::renderShader(const std::string& fragment, const PassConstants& constants,
                                           const PassPush& push, const std::optional<glm::vec4>& background) {
-  return renderShader(fragment, std::vector<ShaderPass>{{constants, std::nullopt}}, push, background);
+  return renderShader(std::vector<ShaderPass>{{fragment, constants, std::nullopt}}, push, background);
 }
 
-RenderedImage SceneRenderer::renderShader(const std::string& fragment, const std::vector<ShaderPass>& passes,
-                                          const PassPush& push, const std::optional<glm::vec4>& background) {
+RenderedImage SceneRenderer::renderShader(const std::vector<ShaderPass>& passes, const PassPush& push,
+                                          const std::optional<glm::vec4>& background) {
   const Sampler& sampler = samplerFor(*parseFilterMode("nearest"));  // the shader fetches texels itself
   for (const ShaderPass& pass : passes)
     for (const auto& object : resources_.objects())
-      pipelineFor(fragment, object.texture->dimension, objectConstants(fragment, object, pass.constants));
+      pipelineFor(pass.fragment, object.texture->dimension, objectConstants(pass.fragment, object, pass.constants));
   const glm::vec4 clear_color = background.value_or(scene_.background);
   const VkRect2D whole{{0, 0}, {target_.width(), target_.height()}};
   return target_.renderTimed([&](VkCommandBuffer cmd) {
@@ -227,7 +226,7 @@ RenderedImage SceneRenderer::renderShader(const std::string& fragment, const std
     for (const ShaderPass& pass : passes) {
       const VkRect2D scissor = pass.scissor.value_or(whole);
       vkCmdSetScissor(cmd, 0, 1, &scissor);
-      recordObjects(cmd, fragment, pass.constants, sampler, push);
+      recordObjects(cmd, pass.fragment, pass.constants, sampler, push);
     }
     target_.endRendering(cmd);
   });

@@ -36,7 +36,6 @@ struct PassConstants {
   uint32_t max_anisotropy = 0;  // SPEC_MAX_ANISO: aniso-N's N, ewa's eccentricity clamp
   uint32_t gbuffer_part = 0;    // SPEC_GBUFFER_PART: the part eval/gbuffer.frag writes (0, 1, 2)
   uint32_t sat_encoding = 0;    // SPEC_SAT_TABLE_ENCODING: set per object from its table (sat.frag)
-  uint32_t reference_rows = 0;  // SPEC_REFERENCE_ROWS: whether eval/reference.frag has the rows' code
   auto operator<=>(const PassConstants&) const = default;
 };
 
@@ -93,15 +92,16 @@ class SceneRenderer {
   // (eval/gbuffer_pass.h, eval/reference.h) are built on this.
   RenderedImage renderShader(const std::string& fragment, const PassConstants& constants, const PassPush& push = {},
                              const std::optional<glm::vec4>& background = std::nullopt);
-  // One draw of a shader's pipelines into the same image: each sub-pass draws every object with
-  // its constants within its scissor (the whole target when none), in order, the depth buffer
-  // shared (the reference's two pipelines, each discarding the other's pixels).
+  // One draw of several shaders into the same image: each sub-pass draws every object with its
+  // fragment shader and constants within its scissor (the whole target when none), in order, the
+  // depth buffer shared (the reference's two pipelines, each discarding the other's pixels).
   struct ShaderPass {
+    std::string fragment;
     PassConstants constants;
     std::optional<VkRect2D> scissor;
   };
-  RenderedImage renderShader(const std::string& fragment, const std::vector<ShaderPass>& passes,
-                             const PassPush& push = {}, const std::optional<glm::vec4>& background = std::nullopt);
+  RenderedImage renderShader(const std::vector<ShaderPass>& passes, const PassPush& push = {},
+                             const std::optional<glm::vec4>& background = std::nullopt);
 
   // Interactive changes (viewer): camera, interpolation, LOD bias. Not while a draw is in flight.
   void setCamera(const CameraDesc& camera);
