@@ -1,4 +1,4 @@
-// The ground truth (shaders/eval/reference.frag, eval/reference): a constant texture gives the
+// The ground truth (shaders/include/reference_pixel.glsl, eval/reference): a constant texture gives the
 // constant; a magnified checker gives the texel colours at their centres (exactly the box
 // integral of the bilinear reconstruction); a tilted quad matches a CPU integral through the
 // camera's exact inverse projection; K and 4K samples agree far better than a filter does; and an
@@ -511,7 +511,7 @@ TEST_F(ReferenceTest, YawedQuadMatchesAnFp64QuadratureThroughTheForwardProjectio
 // Slivers turned by a few degrees in their plane and seen obliquely: each pre-image's corners lie at
 // four v levels, two of the zones between them thin, where the rows' endpoints slide fast along
 // nearly level edges; the rows stratify each zone on its own, with its own weight (rowZones in
-// reference.frag). Checked against the quadrature above.
+// reference_pixel.glsl). Checked against the quadrature above.
 TEST_F(ReferenceTest, TurnedSliversMatchAnFp64Quadrature) {
   SceneDesc scene = sceneFrom(R"({
     "image": {"width": 40, "height": 30},

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Measures what one row of the ground truth's row estimator costs against one area sample on this
-Vulkan device (shaders/eval/reference.frag). The constants REFERENCE_ROW_COST_* in
+Vulkan device (shaders/include/reference_pixel.glsl). The constants REFERENCE_ROW_COST_* in
 shaders/include/reference_types.h come from this tool's first version on lavapipe (the whole
 reference time, the rows at the budget, no fixed part subtracted); docs/measurements.md ("What a
 row costs") has that table and this version's, which agree on the shape. For each minification s

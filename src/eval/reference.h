@@ -1,5 +1,5 @@
 // The benchmark's ground truth: each pixel the box-filtered integral of the texture (level 0,
-// bilinear) over the pixel's pre-image, on the device (shaders/eval/reference.frag). Pixels
+// bilinear) over the pixel's pre-image, on the device (shaders/include/reference_pixel.glsl). Pixels
 // minified along the texture's rows (2D textures) are integrated exactly along texture rows
 // (row-prefix tables, texture/row_prefix_builder) and sampled only across them, stratified; the
 // others (magnified, 1D/3D, near the horizon) by stratified jittered supersampling of the area. Four nested passes:
