@@ -317,8 +317,8 @@ TEST_F(ReferenceTest, MatchesTheExactIntegralAtMagnificationMinificationAndGrazi
         EXPECT_EQ(unplanned, 0u);
         if (std::string(c.name) == "grazing")  // the magnified near part is not planned: the check has teeth
           EXPECT_LT(ref.row_pixels_planned, ref.covered_pixels);
-        // Each pixel is drawn by one of the draw's two pipelines (the rows' within the planned
-        // pixels' box): a pixel that neither drew would keep the clear colour, one sample.
+        // Each pixel is drawn by one of the draw's two pipelines (the rows' within boxes around the
+        // planned pixels): a pixel that neither drew would keep the clear colour, one sample.
         EXPECT_LE(ref.row_box_pixels, uint64_t(g.width) * g.height);
         EXPECT_GE(ref.row_box_pixels, ref.row_pixels_planned);
       }

@@ -452,7 +452,7 @@ void main() {
   float count;
   // The host's plan first (ReferenceRowMask). With a plan a draw has two pipelines
   // (src/eval/reference.cpp): eval/reference.frag, without the rows, takes the pixels the plan gives
-  // the area samples, eval/reference_rows.frag the planned pixels, within their bounding box; each
+  // the area samples, eval/reference_rows.frag the planned pixels, within boxes around them; each
   // discards the other's, so the area samples' pixels never run the rows' fp64 set-up and choice
   // (which lavapipe would run, masked, for every pixel of a shader that holds them).
   bool planned_rows = false;
