@@ -33,6 +33,18 @@ find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+# Compile time: most of a CI run is a cold build on 2 cores. The targets whose files spend it on the
+# same third-party headers and their inline code (the cli layer: CLI11, nlohmann/json; eval:
+# nlohmann/json, OpenImageIO; src/CMakeLists.txt; the test suite: GoogleTest, tests/CMakeLists.txt)
+# precompile those headers (TEXFILTER_PCH) and are unity builds (CMake's UNITY_BUILD, 8 files to a
+# batch), which compile that inline code once per batch instead of once per file. So a helper in an
+# anonymous namespace needs a name of its own within its target, and every file still includes
+# what it uses (-DTEXFILTER_PCH=OFF -DTEXFILTER_UNITY=OFF builds the same program, one file at a time).
+option(TEXFILTER_PCH "Precompile the heavy third-party headers of the cli and eval layers and the tests" ON)
+option(TEXFILTER_UNITY "Compile the cli and eval layers and the tests as unity builds" ON)
+set(TEXFILTER_PCH_STANDARD <algorithm> <cmath> <cstdint> <cstring> <filesystem> <functional> <iostream> <map>
+    <memory> <optional> <sstream> <string> <vector>)
+
 # --- The layers, one static library per folder of src/ (src/CMakeLists.txt), and the shader
 # compiler the build runs (texfilter_spirv).
 add_subdirectory(src)

@@ -36,7 +36,18 @@ if(TEXFILTER_SANITIZE)
 endif()
 add_executable(texfilter_tests ${TEST_SOURCES})
 target_link_libraries(texfilter_tests PRIVATE texfilter_cli GTest::gtest GTest::gtest_main)
-add_dependencies(texfilter_tests texfilter texfilter-decode)  # the CLI tests run both; image loading runs the decoder
+# The suite's files are most of a cold build (CI builds cold): GoogleTest and the other heavy
+# headers are precompiled, the files compile 8 to a unity batch (TEXFILTER_PCH, TEXFILTER_UNITY;
+# ../CMakeLists.txt), and line tables (-g1) are all the debug information a failing test's stack
+# needs (full -g took 40% of a file's compile time at -O2).
+if(TEXFILTER_PCH)
+  target_precompile_headers(texfilter_tests PRIVATE ${TEXFILTER_PCH_STANDARD} <gtest/gtest.h> <nlohmann/json.hpp>
+                            <OpenImageIO/imageio.h> <vulkan/vulkan.h> <glm/glm.hpp> <chrono> <fstream> <thread>)
+endif()
+if(TEXFILTER_UNITY)
+  set_target_properties(texfilter_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
+target_compile_options(texfilter_tests PRIVATE -g1)
 target_compile_definitions(texfilter_tests PRIVATE
   TEXFILTER_CLI="$<TARGET_FILE:texfilter>"
   TEXFILTER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -22,7 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kScene = R"({
+const char* kCheckScene = R"({
   "description": "A receding checkerboard.",
   "camera": {"position": [0, 0.6, 2.5], "target": [0, 0, -2]},
   "textures": {"checker": {"pattern": "checkerboard", "size": [64, 64], "color_a": [0.8, 0.5, 0.2]}},
@@ -33,7 +33,7 @@ const char* kScene = R"({
 class CheckTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    scene_ = dir_.write("board.json", kScene);
+    scene_ = dir_.write("board.json", kCheckScene);
     auto r = check("--update --size 64x48");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }

@@ -12,7 +12,7 @@
 namespace tf::test {
 namespace {
 
-const char* kScene = R"({
+const char* kCliScene = R"({
   "image": {"width": 64, "height": 48},
   "camera": {"position": [0, 1, 3], "target": [0, 0, 0]},
   "textures": {"checker": {"type": "procedural", "pattern": "checkerboard", "size": [64, 64]}},
@@ -63,7 +63,7 @@ TEST_F(CliTest, VersionPrintsTheProjectVersion) {
 }
 
 TEST_F(CliTest, RenderWritesOneImagePerFilterAndPrintsThePaths) {
-  auto r = renderScene(kScene, "--exr --size 32x24");
+  auto r = renderScene(kCliScene, "--exr --size 32x24");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* name : {"scene-hw-nearest.png", "scene-hw-trilinear.png", "scene-hw-nearest.exr"}) {
     auto path = dir_ / "out" / name;
@@ -77,7 +77,7 @@ TEST_F(CliTest, RenderWritesOneImagePerFilterAndPrintsThePaths) {
 }
 
 TEST_F(CliTest, FilterOptionReplacesTheScenesList) {
-  auto r = renderScene(kScene, "--filter hw-bilinear,hw-aniso-4");
+  auto r = renderScene(kCliScene, "--filter hw-bilinear,hw-aniso-4");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto files = outputFiles();
   std::sort(files.begin(), files.end());
@@ -85,12 +85,12 @@ TEST_F(CliTest, FilterOptionReplacesTheScenesList) {
 }
 
 TEST_F(CliTest, VerboseNamesTheDeviceAndWhatWasBuilt) {
-  auto r = renderScene(kScene, "--verbose --filter hw-bilinear");
+  auto r = renderScene(kCliScene, "--verbose --filter hw-bilinear");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("llvmpipe"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("texture (procedural"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("mip chain"), std::string::npos) << "hw-bilinear needs no mip chain:\n" << r.output;
-  auto t = renderScene(kScene, "--verbose --filter hw-trilinear");
+  auto t = renderScene(kCliScene, "--verbose --filter hw-trilinear");
   EXPECT_NE(t.output.find("mip chain"), std::string::npos) << t.output;
 }
 
@@ -139,7 +139,7 @@ TEST_F(CliTest, UsageErrorsAreOneLineNamingTheCommand) {
 }
 
 TEST_F(CliTest, FilterBeforeTheSceneTakesOneValue) {
-  auto scene = dir_.write("scene.json", kScene);
+  auto scene = dir_.write("scene.json", kCliScene);
   auto r =
       runCli("render --filter hw-bilinear " + quoted(scene) + " -o " + quoted(dir_ / "out") + " --exr --size 32x24");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -169,7 +169,7 @@ TEST_F(CliTest, SatWithoutAnOutputSaysItWroteNothing) {
 
 TEST_F(CliTest, TableColumnsAreAsWideAsTheirNames) {
   const std::string name = "a_scene_whose_name_is_longer_than_thirty_two_letters";
-  auto scene = dir_.write(name + ".json", kScene);
+  auto scene = dir_.write(name + ".json", kCliScene);
   const std::string golden = " --golden " + quoted(dir_ / "golden") + " -o " + quoted(dir_ / "out");
   ASSERT_EQ(runCli("check " + quoted(scene) + golden + " --update").exit_code, 0);
   auto r = runCli("check " + quoted(scene) + golden);
@@ -203,8 +203,8 @@ class CliBadInputTest : public CliTest, public ::testing::WithParamInterface<Bad
 
 TEST_P(CliBadInputTest, ExitsTwoWithOneLineNamingTheField) {
   const BadInput& c = GetParam();
-  CommandResult r =
-      c.args_or_json.rfind("!", 0) == 0 ? renderScene(kScene, c.args_or_json.substr(1)) : renderScene(c.args_or_json);
+  CommandResult r = c.args_or_json.rfind("!", 0) == 0 ? renderScene(kCliScene, c.args_or_json.substr(1))
+                                                      : renderScene(c.args_or_json);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(c.expected), std::string::npos) << "message: " << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
@@ -216,19 +216,20 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadInput{"MalformedJson", R"({"image": {"width": 64,})", "scene.json"},
         BadInput{"UnknownKey", R"({"imagee": {}, "textures": {}, "objects": [], "filters": []})", "imagee"},
-        BadInput{"WrongType", std::string(kScene).replace(std::string(kScene).find("64, \"height\""), 2, "\"64\""),
+        BadInput{"WrongType",
+                 std::string(kCliScene).replace(std::string(kCliScene).find("64, \"height\""), 2, "\"64\""),
                  "image.width"},
-        BadInput{"ZeroSize", std::string(kScene).replace(std::string(kScene).find("[64, 64]"), 8, "[0, 64]"),
+        BadInput{"ZeroSize", std::string(kCliScene).replace(std::string(kCliScene).find("[64, 64]"), 8, "[0, 64]"),
                  "textures.checker.size"},
-        BadInput{"NegativeHeight", std::string(kScene).replace(std::string(kScene).find("48"), 2, "-48"),
+        BadInput{"NegativeHeight", std::string(kCliScene).replace(std::string(kCliScene).find("48"), 2, "-48"),
                  "image.height"},
         BadInput{"InfiniteNumber",
-                 std::string(kScene).replace(std::string(kScene).find("[0, 1, 3]"), 9, "[0, 1e999, 3]"),
+                 std::string(kCliScene).replace(std::string(kCliScene).find("[0, 1, 3]"), 9, "[0, 1e999, 3]"),
                  "camera.position"},
-        BadInput{"CameraAlongUp", std::string(kScene).replace(std::string(kScene).find("[0, 1, 3]"), 9, "[0, 5, 0]"),
-                 "up vector"},
-        BadInput{"UnknownFilter", std::string(kScene).replace(std::string(kScene).find("hw-nearest"), 10, "hw-bogus"),
-                 "filters"},
+        BadInput{"CameraAlongUp",
+                 std::string(kCliScene).replace(std::string(kCliScene).find("[0, 1, 3]"), 9, "[0, 5, 0]"), "up vector"},
+        BadInput{"UnknownFilter",
+                 std::string(kCliScene).replace(std::string(kCliScene).find("hw-nearest"), 10, "hw-bogus"), "filters"},
         BadInput{"UnknownFilterOption", "!--filter hw-nope", "--filter"},
         BadInput{"BadSizeOption", "!--size 0x10", "--size"},
         BadInput{"MissingTextureFile", R"({"textures": {"photo": {"type": "file", "path": "missing.png"}},
@@ -264,7 +265,7 @@ TEST_F(CliTest, TextureLargerThanTheDeviceLimitIsABadInput) {
 }
 
 TEST_F(CliTest, BenchReferenceAreaOnlyAndRowsAlwaysExcludeEachOther) {
-  auto scene = dir_.write("s.json", kScene);
+  auto scene = dir_.write("s.json", kCliScene);
   auto r =
       runCli("bench " + quoted(scene) + " --reference-area-only --reference-rows-always -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -281,16 +282,16 @@ TEST_F(CliTest, SceneThatIsADirectoryIsABadInput) {
 
 TEST_F(CliTest, UnknownDeviceIsABadInput) {
   // Global options work before and after the command.
-  auto r = renderScene(kScene, "--device no-such-gpu");
+  auto r = renderScene(kCliScene, "--device no-such-gpu");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  auto scene = dir_.write("s.json", kScene);
+  auto scene = dir_.write("s.json", kCliScene);
   auto g = runCli("--device no-such-gpu render " + quoted(scene) + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(g.exit_code, 2) << g.output;
   EXPECT_NE(g.output.find("no-such-gpu"), std::string::npos) << g.output;
 }
 
 TEST_F(CliTest, NoVulkanDriverExitsThreeWithAnInstallHint) {
-  auto scene = dir_.write("s.json", kScene);
+  auto scene = dir_.write("s.json", kCliScene);
   std::string command =
       "env VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json TEXFILTER_VALIDATE=0 " +
       std::string(TEXFILTER_CLI) + " render " + quoted(scene) + " -o " + quoted(dir_ / "out2") + " 2>&1";

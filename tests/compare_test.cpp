@@ -20,8 +20,8 @@
 namespace tf::test {
 namespace {
 
-std::string scene(const std::string& texture, const std::string& objects, const std::string& camera,
-                  const std::string& extra = "") {
+std::string pairScene(const std::string& texture, const std::string& objects, const std::string& camera,
+                      const std::string& extra = "") {
   return R"({"image": {"width": 96, "height": 72}, "camera": )" + camera + R"(, "textures": {"t": )" + texture +
          R"(}, "objects": )" + objects + R"(, )" + extra + R"("filters": ["nearest", "bilinear", "nearest-mip-nearest",
          "linear-mip-nearest", "trilinear", "aniso-8", "hwtap-trilinear", "hwtap-aniso-8"]})";
@@ -62,37 +62,38 @@ TEST_P(CompareTest, EveryPairPasses) {
 INSTANTIATE_TEST_SUITE_P(
     Scenes, CompareTest,
     ::testing::Values(
-        CompareCase{"Horizon", scene(R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8})", kPlane, kHorizon)},
-        CompareCase{"Magnification", scene(R"({"pattern": "noise", "size": [8, 8], "cells": 2})",
-                                           R"([{"shape": "quad", "texture": "t"}])", kFront)},
-        CompareCase{"Minification", scene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3],
+        CompareCase{"Horizon",
+                    pairScene(R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8})", kPlane, kHorizon)},
+        CompareCase{"Magnification", pairScene(R"({"pattern": "noise", "size": [8, 8], "cells": 2})",
+                                               R"([{"shape": "quad", "texture": "t"}])", kFront)},
+        CompareCase{"Minification", pairScene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3],
                                                       "transform": {"rotate": [-50, 20, 0]}}])",
-                                          kFront)},
-        CompareCase{"RepeatSeam", scene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [1.5, 1.5],
+                                              kFront)},
+        CompareCase{"RepeatSeam", pairScene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [1.5, 1.5],
                                                     "uv_offset": [-0.75, -0.75]}])",
-                                        kFront)},
-        CompareCase{"MirroredRepeat", scene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3],
+                                            kFront)},
+        CompareCase{"MirroredRepeat", pairScene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3],
                                                         "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
-                                            kFront, R"("sampler": {"wrap": "mirrored_repeat"},)")},
+                                                kFront, R"("sampler": {"wrap": "mirrored_repeat"},)")},
         CompareCase{
             "ClampToEdgeAndBorder",
-            scene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5],
+            pairScene(kNoise, R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5],
                                       "transform": {"rotate": [-40, 0, 0]}}])",
-                  kFront,
-                  R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)")},
+                      kFront,
+                      R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)")},
         CompareCase{"OddSizedTexture",
-                    scene(R"({"pattern": "noise", "size": [37, 23], "cells": 3})", kPlane, kHorizon)},
-        CompareCase{"OneTexel", scene(R"({"pattern": "checkerboard", "size": [1, 1], "color_a": [0.3, 0.5, 0.7]})",
-                                      kPlane, kHorizon)},
+                    pairScene(R"({"pattern": "noise", "size": [37, 23], "cells": 3})", kPlane, kHorizon)},
+        CompareCase{"OneTexel", pairScene(R"({"pattern": "checkerboard", "size": [1, 1], "color_a": [0.3, 0.5, 0.7]})",
+                                          kPlane, kHorizon)},
         CompareCase{"OneDimensional",
-                    scene(R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]},
+                    pairScene(R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]},
                              {"position": 1, "color": [1, 0.5, 0.2]}]})",
-                          kPlane, kHorizon)},
-        CompareCase{"SolidTexture", scene(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
-                                          R"([{"shape": "sphere", "texture": "t", "uv_scale": [0.7, 0.7, 0.7]}])",
-                                          R"({"position": [0, 0.5, 2.4], "target": [0, 0, 0], "fov_y": 60})")},
-        CompareCase{"Affine", scene(R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8})", kPlane, kHorizon,
-                                    R"("interpolation": "affine",)")}),
+                              kPlane, kHorizon)},
+        CompareCase{"SolidTexture", pairScene(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
+                                              R"([{"shape": "sphere", "texture": "t", "uv_scale": [0.7, 0.7, 0.7]}])",
+                                              R"({"position": [0, 0.5, 2.4], "target": [0, 0, 0], "fov_y": 60})")},
+        CompareCase{"Affine", pairScene(R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8})", kPlane,
+                                        kHorizon, R"("interpolation": "affine",)")}),
     [](const testing::TestParamInfo<CompareCase>& info) { return std::string(info.param.name); });
 
 TEST(SamplerToleranceTest, TrilinearBoundRejectsTheWrongLevel) {
@@ -157,7 +158,7 @@ TEST(DifferencePictureTest, TheScaleIsChosenFromTheDataSoNothingClips) {
 
 TEST(CompareCommandTest, DifferenceImagesCarryTheirScaleAndFuzzyPairsAreMarked) {
   TempDir dir;
-  auto scene_file = dir.write("plane.json", scene(kNoise, kPlane, kHorizon));
+  auto scene_file = dir.write("plane.json", pairScene(kNoise, kPlane, kHorizon));
   auto json_file = dir / "r.json";
   auto r = runCli("compare '" + scene_file.string() + "' --filter nearest,trilinear,aniso-4 --size 80x60 -o '" +
                   (dir / "out").string() + "' --json '" + json_file.string() + "'");
@@ -212,8 +213,8 @@ TEST(CompareCommandTest, ExitsOneWhenAShaderLeavesTheBound) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 17, "lodFromShorterEdge");
   dir.write("shaders/filters/trilinear.frag", text);
-  auto scene_file =
-      dir.write("plane.json", scene(R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8})", kPlane, kHorizon));
+  auto scene_file = dir.write(
+      "plane.json", pairScene(R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8})", kPlane, kHorizon));
   auto good = runCli("compare '" + scene_file.string() + "' --filter trilinear -o '" + (dir / "good").string() + "'");
   EXPECT_EQ(good.exit_code, 0) << good.output;
   auto bad =
@@ -244,7 +245,7 @@ TEST(CompareCommandTest, LavapipeLevelOfDetailIsHalfAPiecewiseLinearLog2OfRhoSqu
                "  return 0.5 * (float(e - 1) + (2.0 * m - 1.0));");
   dir.write("shaders/include/footprint.glsl", text);
   auto scene_file = dir.write(
-      "plane.json", scene(R"({"pattern": "checkerboard", "size": [256, 256], "cells": 16})", kPlane, kHorizon));
+      "plane.json", pairScene(R"({"pattern": "checkerboard", "size": [256, 256], "cells": 16})", kPlane, kHorizon));
   auto psnr = [&](const std::string& shader_dir, const std::string& name) {
     auto json_path = dir / (name + ".json");
     auto r =

@@ -57,7 +57,7 @@ CliRun runTexfilter(const std::vector<std::string>& args, const fs::path& log) {
   return run;
 }
 
-const char* kScene = R"({
+const char* kLimitsScene = R"({
   "image": {"width": WIDTH, "height": HEIGHT},
   "camera": {"position": [0, 0, 2.42], "fov_y": 45},
   "textures": {"t": TEXTURE},
@@ -65,9 +65,9 @@ const char* kScene = R"({
   "filters": ["FILTER"]
 })";
 
-std::string scene(const std::string& texture, int width = 32, int height = 32,
-                  const std::string& filter = "hw-bilinear") {
-  std::string text = kScene;
+std::string limitsScene(const std::string& texture, int width = 32, int height = 32,
+                        const std::string& filter = "hw-bilinear") {
+  std::string text = kLimitsScene;
   auto put = [&](const std::string& key, const std::string& value) { text.replace(text.find(key), key.size(), value); };
   put("WIDTH", std::to_string(width));
   put("HEIGHT", std::to_string(height));
@@ -146,7 +146,7 @@ class DeviceLimitsTest : public ::testing::Test {
 // lavapipe can allocate at most 2 GiB at once (maxMemoryAllocationSize): a 16384^2 RGBA32F
 // colour target is 4 GiB and ended in a raw allocation failure (exit 3).
 TEST_F(DeviceLimitsTest, AnImageWhoseColourTargetExceedsOneAllocationIsRefused) {
-  fs::path file = dir_.write("huge.json", scene(kSmallTexture, 16384, 16384));
+  fs::path file = dir_.write("huge.json", limitsScene(kSmallTexture, 16384, 16384));
   expectRefused(render(file), file.string() +
                                   ": image: a 16384x16384 RGBA32F colour target needs 4294967296 bytes, "
                                   "more than this device's maxMemoryAllocationSize");
@@ -155,14 +155,14 @@ TEST_F(DeviceLimitsTest, AnImageWhoseColourTargetExceedsOneAllocationIsRefused) 
 TEST_F(DeviceLimitsTest, ARgba32fTextureOfOneAllocationTooManyIsRefused) {
   fs::path file = dir_.write(
       "tex.json",
-      scene(R"({"type": "procedural", "pattern": "checkerboard", "size": [16384, 16384], "format": "rgba32f"})"));
+      limitsScene(R"({"type": "procedural", "pattern": "checkerboard", "size": [16384, 16384], "format": "rgba32f"})"));
   expectRefused(render(file), file.string() + ": textures.t.size: a 16384x16384 rgba32f texture");
 }
 
 // Checked from the header: without it the 16384^2 file was decoded to 4 GiB of rgba32f first.
 TEST_F(DeviceLimitsTest, AnImageFileTooLargeForTheDeviceIsRefusedFromItsHeader) {
   writeBlackPng(dir_ / "big.png", 16384, 16384);
-  fs::path file = dir_.write("file.json", scene(R"({"type": "file", "path": "big.png", "format": "rgba32f"})"));
+  fs::path file = dir_.write("file.json", limitsScene(R"({"type": "file", "path": "big.png", "format": "rgba32f"})"));
   expectRefused(render(file), file.string() + ": textures.t.path: a 16384x16384 rgba32f texture");
 }
 
@@ -180,7 +180,7 @@ TEST_F(DeviceLimitsTest, GifHeadersStatingImpossibleSizesAreOneLineErrors) {
     for (uint16_t v : {size[0], size[1]}) gif += std::string{char(v & 0xFF), char(v >> 8)};
     gif += std::string("\x00\x02\x00\x3b", 4);  // LZW size 2, no data, trailer
     dir_.write(name, gif);
-    fs::path file = dir_.write("gif.json", scene(R"({"type": "file", "path": ")" + name + "\"}"));
+    fs::path file = dir_.write("gif.json", limitsScene(R"({"type": "file", "path": ")" + name + "\"}"));
     expectRefused(render(file), file.string() + ": " + (dir_ / name).string() + ": textures.t.path: " + message);
   }
 }
@@ -190,7 +190,7 @@ TEST_F(DeviceLimitsTest, GifHeadersStatingImpossibleSizesAreOneLineErrors) {
 TEST_F(DeviceLimitsTest, ATextureUnderTheLimitsStillRenders) {
   fs::path file = dir_.write(
       "edge.json",
-      scene(R"({"type": "procedural", "pattern": "checkerboard", "size": [2048, 2048], "format": "rgba32f"})"));
+      limitsScene(R"({"type": "procedural", "pattern": "checkerboard", "size": [2048, 2048], "format": "rgba32f"})"));
   CliRun r = render(file);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "out/edge-hw-bilinear.png")) << r.output;
@@ -240,11 +240,11 @@ TEST_F(DeviceLimitsTest, ReactionDiffusionStepsHaveOneBudgetPerScene) {
 
 // A 300 KB description took 96 s and 3.4 GB in the contact sheet.
 TEST_F(DeviceLimitsTest, ADescriptionLongerThanItsBoundIsRefused) {
-  std::string text = scene(kSmallTexture);
+  std::string text = limitsScene(kSmallTexture);
   text.insert(1, "\"description\": \"" + std::string(5000, 'x') + "\", ");
   fs::path file = dir_.write("long.json", text);
   expectRefused(render(file), file.string() + ": description: is 5000 bytes; at most 4096");
-  text = scene(kSmallTexture);
+  text = limitsScene(kSmallTexture);
   text.insert(1, "\"description\": \"" + std::string(4096, 'x') + "\", ");
   fs::path at_bound = dir_.write("bound.json", text);
   EXPECT_EQ(render(at_bound).exit_code, 0);

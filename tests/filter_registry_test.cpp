@@ -16,7 +16,7 @@
 namespace tf::test {
 namespace {
 
-const char* kScene = R"({"image": {"width": 48, "height": 32},
+const char* kRegistryScene = R"({"image": {"width": 48, "height": 32},
   "camera": {"position": [0, 0.4, 3], "target": [0, 0, -10], "fov_y": 60, "near": 0.05},
   "textures": {"t": {"pattern": "checkerboard", "size": [32, 32], "cells": 4}},
   "objects": [{"shape": "plane", "texture": "t", "transform": {"scale": [10, 1, 10]}, "uv_scale": [8, 8]}],
@@ -117,7 +117,7 @@ TEST(FilterRegistry, SamplerStateFollowsTheRow) {
 // renderer builds what the row says it needs and nothing more, and its CPU twin runs on the
 // texture the device built.
 TEST_F(FilterRegistryTest, EveryRowRendersWithWhatItNeedsAndItsTwinRuns) {
-  SceneDesc scene = parseSceneText(kScene, "registry.json");
+  SceneDesc scene = parseSceneText(kRegistryScene, "registry.json");
   for (const auto& mode : everyBuiltInMode()) {
     SCOPED_TRACE(mode.name);
     const FilterModeRow& row = mode.traits();

@@ -9,15 +9,12 @@
 #include <regex>
 #include <string>
 
+#include "test_util.h"
+
 namespace tf::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
 
 TEST(FragmentContract, FilterModesWriteTheShadedValueFromMain) {
   const fs::path filters = fs::path(TEXFILTER_SOURCE_DIR) / "shaders/filters";
@@ -26,7 +23,7 @@ TEST(FragmentContract, FilterModesWriteTheShadedValueFromMain) {
   for (const auto& entry : fs::directory_iterator(filters)) {
     if (entry.path().extension() != ".frag") continue;
     ++shaders;
-    const std::string text = readText(entry.path());
+    const std::string text = readFile(entry.path());
     const std::string name = entry.path().filename().string();
     EXPECT_NE(text.find("void main()"), std::string::npos) << name;
     int writes = 0;
@@ -39,7 +36,7 @@ TEST(FragmentContract, FilterModesWriteTheShadedValueFromMain) {
     EXPECT_EQ(count, size_t(writes)) << name;
   }
   EXPECT_GT(shaders, 10);
-  const std::string v1 = readText(fs::path(TEXFILTER_SOURCE_DIR) / "shaders/include/texfilter/filter_v1.glsl");
+  const std::string v1 = readFile(fs::path(TEXFILTER_SOURCE_DIR) / "shaders/include/texfilter/filter_v1.glsl");
   EXPECT_NE(v1.find("void main() { out_color = shade(filterTexture(pixelFootprint())); }"), std::string::npos);
 }
 

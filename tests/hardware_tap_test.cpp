@@ -17,42 +17,42 @@
 namespace tf::test {
 namespace {
 
-const std::vector<std::string> k2dModes = {"hwtap-trilinear", "hwtap-aniso-4", "hwtap-aniso-16", "hwtap-line",
-                                           "hwtap-ewa"};
+const std::vector<std::string> kHwtap2dModes = {"hwtap-trilinear", "hwtap-aniso-4", "hwtap-aniso-16", "hwtap-line",
+                                                "hwtap-ewa"};
 
-std::vector<TwinCase> cases() {
+std::vector<TwinCase> hwtapCases() {
   return {
-      {"HorizonPlane", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera), k2dModes},
+      {"HorizonPlane", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera), kHwtap2dModes},
       {"Magnification",
        twinSceneJson(R"({"pattern": "noise", "size": [8, 8], "cells": 2})", R"([{"shape": "quad", "texture": "t"}])",
                      kTwinQuadCamera),
-       k2dModes},
+       kHwtap2dModes},
       {"MinifiedTiltedQuad",
        twinSceneJson(
            kTwinNoise,
            R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3], "transform": {"rotate": [-50, 20, 0]}}])",
            kTwinQuadCamera),
-       k2dModes},
+       kHwtap2dModes},
       {"MirroredWrap",
        twinSceneJson(
            kTwinNoise,
            R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3], "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
            kTwinQuadCamera, R"("sampler": {"wrap": "mirrored_repeat"},)"),
-       k2dModes},
+       kHwtap2dModes},
       {"ClampToEdgeAndBorder",
        twinSceneJson(
            kTwinNoise,
            R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
            kTwinQuadCamera,
            R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
-       k2dModes},
+       kHwtap2dModes},
       {"AnalyticDerivatives",
-       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("derivatives": "analytic",)"), k2dModes},
+       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("derivatives": "analytic",)"), kHwtap2dModes},
       {"AffineInterpolation",
-       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("interpolation": "affine",)"), k2dModes},
+       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("interpolation": "affine",)"), kHwtap2dModes},
       {"LodBiasAndClamp",
        twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
-       k2dModes},
+       kHwtap2dModes},
       {"OneDimensionalRamp",
        twinSceneJson(
            R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",
@@ -89,7 +89,7 @@ TEST_P(HardwareTapTwinTest, ShaderMatchesCpuTwinWithinTheSamplersPrecision) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, HardwareTapTwinTest, ::testing::ValuesIn(cases()),
+INSTANTIATE_TEST_SUITE_P(Scenes, HardwareTapTwinTest, ::testing::ValuesIn(hwtapCases()),
                          [](const testing::TestParamInfo<TwinCase>& info) { return std::string(info.param.name); });
 
 TEST(HardwareTapModes, NamesParseToCustomModesWithHardwareTaps) {
@@ -126,7 +126,7 @@ TEST_F(HardwareTapTest, AnisoIsCloseToTheTexelFetchAniso16) {
 }
 
 // A 64x64 texture of random values with a 2x2 box mip chain, repeat wrap.
-CpuTexture randomTexture() {
+CpuTexture randomHwtapTexture() {
   CpuTexture t;
   t.dimension = 2;
   std::mt19937 rng(7);
@@ -163,7 +163,7 @@ TEST(HardwareTapProbes, IsotropicPixelTakesOneProbeAndTheCountFollowsTheAnisotro
   EXPECT_EQ(hardwareTapAnisoProbeCount(1000, 4, 16), 17) << "the minor is widened to major / 16";
   EXPECT_EQ(hardwareTapAnisoProbeCount(1000, 4, 4), 5);
   // The one probe of a circle is the trilinear probe at the minor axis' level.
-  CpuTexture t = randomTexture();
+  CpuTexture t = randomHwtapTexture();
   LodParams lod;
   glm::dvec4 one = cpuHardwareTapAniso(t, footprint(3, 3), lod, 16);
   glm::dvec4 trilinear = mipLinear(t, footprint(3, 3).coord, std::log2(3.0));
@@ -190,7 +190,7 @@ TEST(HardwareTapProbes, CountChangesWithoutASeam) {
   // A continuous filter's largest step shrinks with the step size; a seam (a jump where the probe
   // count changes) does not. The texel-fetch aniso-16 spreads ceil(major/minor) probes over the
   // major axis and jumps where the count changes: the test sees that.
-  CpuTexture t = randomTexture();
+  CpuTexture t = randomHwtapTexture();
   LodParams lod;
   auto taps = [&](const CpuFootprint& f) { return cpuHardwareTapAniso(t, f, lod, 16); };
   auto ewa = [&](const CpuFootprint& f) { return cpuHardwareTapEwa(t, f, lod, 16); };

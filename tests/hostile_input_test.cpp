@@ -35,7 +35,7 @@ const char* kSceneTemplate = R"({
 
 const char* kProceduralTexture = R"({"type": "procedural", "pattern": "checkerboard", "size": [16, 16]})";
 
-std::string sceneWith(const std::string& texture) {
+std::string hostileSceneWith(const std::string& texture) {
   std::string text = kSceneTemplate;
   text.replace(text.find("TEXTURE"), 7, texture);
   return text;
@@ -66,7 +66,7 @@ class HostileInputTest : public ::testing::Test {
 
 TEST_F(HostileInputTest, AFifoAsTextureIsRejectedWithoutOpeningIt) {
   fs::path pipe = fifo("pipe.png");
-  fs::path scene = dir_.write("scene.json", sceneWith(R"({"type": "file", "path": "pipe.png"})"));
+  fs::path scene = dir_.write("scene.json", hostileSceneWith(R"({"type": "file", "path": "pipe.png"})"));
   auto r = bounded("render " + quoted(scene) + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(lineCount(r.output), 1u) << r.output;
@@ -91,7 +91,7 @@ TEST_F(HostileInputTest, AFifoAsSceneIsRejectedByRenderAndWatch) {
 
 TEST_F(HostileInputTest, AFifoAsShaderOrIncludeIsRejected) {
   fs::path shaders = copyShaders();
-  fs::path scene = dir_.write("scene.json", sceneWith(kProceduralTexture));
+  fs::path scene = dir_.write("scene.json", hostileSceneWith(kProceduralTexture));
   for (const std::string name : {"filters/hardware.frag", "include/fragment_common.glsl"}) {
     fs::path file = shaders / name;
     fs::path saved = file.string() + ".saved";
@@ -110,14 +110,14 @@ TEST_F(HostileInputTest, AFifoAsShaderOrIncludeIsRejected) {
 // A scene that becomes a FIFO (or names a FIFO texture) while `watch` runs: the reload fails
 // with a message, the watcher keeps running and reloads again once the scene is a file.
 TEST_F(HostileInputTest, WatchReportsAFifoSceneOrTextureAndKeepsGoing) {
-  fs::path scene = dir_.write("scene.json", sceneWith(kProceduralTexture));
+  fs::path scene = dir_.write("scene.json", hostileSceneWith(kProceduralTexture));
   ChildProcess child({TEXFILTER_CLI, "watch", scene.string(), "-o", (dir_ / "out").string(), "--timeout", "120"},
                      {"TEXFILTER_VALIDATE=1"});
   ASSERT_TRUE(child.waitForPrefix("watch: wrote", 60s)) << child.output();
 
   fs::path pipe = fifo("pipe.png");
   fs::path temp = dir_ / ".scene.json.tmp";
-  std::ofstream(temp) << sceneWith(R"({"type": "file", "path": "pipe.png"})");
+  std::ofstream(temp) << hostileSceneWith(R"({"type": "file", "path": "pipe.png"})");
   fs::rename(temp, scene);
   auto line = child.waitForPrefix("reload 1:", 60s);
   ASSERT_TRUE(line) << child.output();
@@ -132,7 +132,7 @@ TEST_F(HostileInputTest, WatchReportsAFifoSceneOrTextureAndKeepsGoing) {
   EXPECT_NE(line->find("not a regular file"), std::string::npos) << *line;
 
   fs::remove(scene);
-  std::ofstream(temp) << sceneWith(kProceduralTexture);
+  std::ofstream(temp) << hostileSceneWith(kProceduralTexture);
   fs::rename(temp, scene);
   line = child.waitForPrefix("reload 3:", 60s);
   ASSERT_TRUE(line) << child.output();
@@ -239,7 +239,7 @@ TEST_F(HostileInputTest, IncludesNestedDeeperThan32AreAnErrorAndRepeatsAreNot) {
 // the watcher keeps the last good shaders, and removing the include recovers.
 TEST_F(HostileInputTest, WatchReportsAnIncludeCycleAndRecovers) {
   fs::path shaders = copyShaders();
-  fs::path scene = dir_.write("scene.json", sceneWith(kProceduralTexture));
+  fs::path scene = dir_.write("scene.json", hostileSceneWith(kProceduralTexture));
   ChildProcess child({TEXFILTER_CLI, "watch", scene.string(), "-o", (dir_ / "out").string(), "--shader-dir",
                       shaders.string(), "--timeout", "120"},
                      {"TEXFILTER_VALIDATE=1"});
@@ -381,10 +381,10 @@ TEST_F(HostileInputTest, AJpegWithThousandsOfScansIsRejectedAndAProgressiveOneIs
   std::string crafted = progressiveJpegWithRepeatedScans(dir_ / "scans.jpg", 3000);
   ASSERT_GT(scanCount(crafted), 3000u);
   dir_.write("scans.jpg", crafted);
-  fs::path good = dir_.write("good.json", sceneWith(R"({"type": "file", "path": "normal.jpg"})"));
+  fs::path good = dir_.write("good.json", hostileSceneWith(R"({"type": "file", "path": "normal.jpg"})"));
   auto r = bounded("render " + quoted(good) + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  fs::path bad = dir_.write("bad.json", sceneWith(R"({"type": "file", "path": "scans.jpg"})"));
+  fs::path bad = dir_.write("bad.json", hostileSceneWith(R"({"type": "file", "path": "scans.jpg"})"));
   r = bounded("render " + quoted(bad) + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(lineCount(r.output), 1u) << r.output;

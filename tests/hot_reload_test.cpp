@@ -24,13 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void writeInPlace(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
 }
@@ -221,7 +214,7 @@ TEST(ShaderLibraryReload, RecompileKeepsTheLastGoodSpirvAndTracksIncludes) {
 // ---------------------------------------------------------------------------------------------
 // texfilter watch, end to end
 
-const char* kScene = R"({
+const char* kReloadScene = R"({
   "image": {"width": 64, "height": 48},
   "camera": {"position": [0, 1, 3], "target": [0, 0, 0]},
   "background": [0.2, 0.3, 0.4],
@@ -237,9 +230,9 @@ class WatchTest : public ::testing::Test {
  protected:
   void SetUp() override {
     fs::copy(TEXFILTER_SOURCE_DIR "/shaders", dir_ / "shaders", fs::copy_options::recursive);
-    scene_ = dir_.write("scene.json", kScene);
+    scene_ = dir_.write("scene.json", kReloadScene);
     frag_ = dir_ / "shaders/filters/hardware.frag";
-    original_frag_ = readText(frag_);
+    original_frag_ = readFile(frag_);
     ASSERT_NE(original_frag_.find(kMainLine), std::string::npos)
         << "the test edits this line of shaders/filters/hardware.frag; update the test with it";
     image_ = dir_ / "out/scene-hw-bilinear.png";
@@ -336,7 +329,7 @@ TEST_F(WatchTest, EditErrorFixAndHeaderEdit) {
 
   // 4. An included header: its dependants are rebuilt, and only they.
   fs::path common = dir_ / "shaders/include/fragment_common.glsl";
-  std::string common_text = readText(common);
+  std::string common_text = readFile(common);
   writeByRename(common, replaced(common_text, "if (!LAMBERT) return albedo;", "if (!LAMBERT) return albedo * 0.5;"));
   line = waitReload(*child, 4);
   EXPECT_NE(line.find(": ok in"), std::string::npos) << line;
@@ -347,7 +340,7 @@ TEST_F(WatchTest, EditErrorFixAndHeaderEdit) {
 
   // A header both stages include rebuilds both; a broken header is reported in the header.
   fs::path interface = dir_ / "shaders/include/scene_interface.glsl";
-  std::string interface_text = readText(interface);
+  std::string interface_text = readFile(interface);
   writeByRename(interface, interface_text + "int broken_in_header = ;\n");
   line = waitReload(*child, 5);
   EXPECT_NE(line.find("scene_interface.glsl:" + std::to_string(lineCount(interface_text) + 1) + ":"), std::string::npos)
@@ -367,7 +360,7 @@ TEST_F(WatchTest, EditErrorFixAndHeaderEdit) {
 
   // A shader that built the textures, not a pipeline: the renderer (and its textures) is rebuilt.
   fs::path procedural = dir_ / "shaders/texture/procedural.comp";
-  writeByRename(procedural, readText(procedural) + "// touched\n");
+  writeByRename(procedural, readFile(procedural) + "// touched\n");
   line = waitReload(*child, 8);
   EXPECT_NE(line.find("rebuilt texture/procedural.comp; renderer rebuilt"), std::string::npos) << line;
   EXPECT_EQ(readPixels(image_), original);
@@ -378,7 +371,7 @@ TEST_F(WatchTest, ABadSceneKeepsTheOldOneAndNamesTheField) {
   auto child = startWatch();
   const auto original = readPixels(image_);
   ASSERT_FALSE(original.empty());
-  std::string scene_text = readText(scene_);
+  std::string scene_text = readFile(scene_);
   writeByRename(scene_, replaced(scene_text, "\"width\": 64", "\"width\": -3"));
   std::string line = waitReload(*child, 1);
   EXPECT_NE(line.find("error"), std::string::npos) << line;
@@ -402,7 +395,7 @@ TEST_F(WatchTest, KeepsReloadingAfterTheShaderFolderIsRemovedAndMadeAgain) {
   fs::remove_all(dir_ / "shaders");
   // A scene edit after the removal: once its reload line is out, the watcher has read the
   // removal too (one queue, in order), so the folder below is new to it, not a race.
-  writeInPlace(scene_, readText(scene_));
+  writeInPlace(scene_, readFile(scene_));
   ASSERT_FALSE(waitReload(*child, 1).empty());
   std::ofstream(saved / "filters/hardware.frag", std::ios::trunc) << tinted("1.0, 0.25, 0.5, 1.0");
   fs::copy(saved, dir_ / "shaders", fs::copy_options::recursive);
@@ -425,7 +418,7 @@ TEST_F(WatchTest, KeepsReloadingAfterTheShaderFolderIsRemovedAndMadeAgain) {
 TEST_F(WatchTest, TimeoutHoldsWhileAReloadIsStillRunning) {
   auto child = startWatch("", 3);
   if (HasFailure()) return;  // no first image
-  writeByRename(scene_, replaced(readText(scene_), R"("pattern": "checkerboard", "size": [64, 64],)",
+  writeByRename(scene_, replaced(readFile(scene_), R"("pattern": "checkerboard", "size": [64, 64],)",
                                  R"("pattern": "reaction_diffusion", "size": [2048, 2048],
                                     "reaction_diffusion": {"steps": 1000},)"));
   EXPECT_EQ(child->wait(60s), 0) << child->output();
@@ -441,7 +434,7 @@ TEST_F(WatchTest, TimeoutHoldsWhileAReloadIsStillRunning) {
 TEST_F(WatchTest, SigtermStopsALongSimulationWithinSeconds) {
   const std::string long_texture = R"("pattern": "reaction_diffusion", "size": [2048, 2048],
                                       "reaction_diffusion": {"steps": 1000},)";
-  const std::string quick_scene = readText(scene_);
+  const std::string quick_scene = readFile(scene_);
   writeByRename(scene_, replaced(quick_scene, R"("pattern": "checkerboard", "size": [64, 64],)", long_texture));
   {
     std::vector<std::string> argv = {TEXFILTER_CLI,

@@ -11,7 +11,7 @@
 namespace tf::test {
 namespace {
 
-CpuTexture randomTexture(int w, int h, WrapMode wrap_u, WrapMode wrap_v) {
+CpuTexture randomSatTexture(int w, int h, WrapMode wrap_u, WrapMode wrap_v) {
   CpuTexture t;
   t.dimension = 2;
   t.sizes = {{w, h, 1}};
@@ -45,7 +45,7 @@ void expectBoxMean(const CpuTexture& t, glm::dvec2 centre, glm::dvec2 half) {
 }
 
 TEST(SatFilterTest, BoxAcrossTheRepeatSeamEqualsItsWrappedPieces) {
-  CpuTexture t = randomTexture(7, 5, WrapMode::Repeat, WrapMode::Repeat);
+  CpuTexture t = randomSatTexture(7, 5, WrapMode::Repeat, WrapMode::Repeat);
   expectBoxMean(t, {0.3, 0.1}, {1.6, 2.35});    // crosses both seams
   expectBoxMean(t, {-40.7, 13.2}, {9.3, 6.1});  // several periods, far from the origin
   expectBoxMean(t, {3.5, 2.5}, {0.5, 0.5});     // one texel: exactly that texel
@@ -54,15 +54,15 @@ TEST(SatFilterTest, BoxAcrossTheRepeatSeamEqualsItsWrappedPieces) {
 }
 
 TEST(SatFilterTest, MirroredClampAndBorderBoxes) {
-  expectBoxMean(randomTexture(7, 5, WrapMode::MirroredRepeat, WrapMode::MirroredRepeat), {-3.2, 11.4}, {5.1, 3.3});
-  expectBoxMean(randomTexture(7, 5, WrapMode::ClampToEdge, WrapMode::MirroredRepeat), {-2.2, 4.4}, {3.1, 1.7});
-  expectBoxMean(randomTexture(7, 5, WrapMode::ClampToEdge, WrapMode::ClampToEdge), {8.9, -1.3}, {2.5, 2.5});
-  expectBoxMean(randomTexture(7, 5, WrapMode::ClampToBorder, WrapMode::Repeat), {6.4, 2.0}, {2.2, 4.0});
-  expectBoxMean(randomTexture(7, 5, WrapMode::ClampToBorder, WrapMode::ClampToBorder), {-1.0, -1.0}, {2.5, 1.5});
+  expectBoxMean(randomSatTexture(7, 5, WrapMode::MirroredRepeat, WrapMode::MirroredRepeat), {-3.2, 11.4}, {5.1, 3.3});
+  expectBoxMean(randomSatTexture(7, 5, WrapMode::ClampToEdge, WrapMode::MirroredRepeat), {-2.2, 4.4}, {3.1, 1.7});
+  expectBoxMean(randomSatTexture(7, 5, WrapMode::ClampToEdge, WrapMode::ClampToEdge), {8.9, -1.3}, {2.5, 2.5});
+  expectBoxMean(randomSatTexture(7, 5, WrapMode::ClampToBorder, WrapMode::Repeat), {6.4, 2.0}, {2.2, 4.0});
+  expectBoxMean(randomSatTexture(7, 5, WrapMode::ClampToBorder, WrapMode::ClampToBorder), {-1.0, -1.0}, {2.5, 1.5});
 }
 
 TEST(SatFilterTest, KnownRectangleMeanIsExact) {
-  CpuTexture t = randomTexture(16, 16, WrapMode::Repeat, WrapMode::Repeat);
+  CpuTexture t = randomSatTexture(16, 16, WrapMode::Repeat, WrapMode::Repeat);
   glm::dvec4 sum(0);
   for (int y = 4; y < 12; ++y)
     for (int x = 2; x < 6; ++x) sum += t.fetch({x, y, 0}, 0);

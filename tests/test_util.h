@@ -130,6 +130,11 @@ inline CommandResult runShell(const std::string& command) {
 }
 
 // Runs `texfilter <args>` (args are passed to the shell as written).
-inline CommandResult runCli(const std::string& args) { return runShell(std::string(TEXFILTER_CLI) + " " + args); }
+inline CommandResult runCli(const std::string& args) {
+  std::string command = TEXFILTER_CLI;  // appended in place: GCC 12 warns (wrongly) on literal + " " + args
+  command += ' ';
+  command += args;
+  return runShell(command);
+}
 
 }  // namespace tf::test

@@ -27,7 +27,7 @@ using namespace std::chrono_literals;
 const fs::path kExamples = fs::path(TEXFILTER_SOURCE_DIR) / "scenes/examples";
 
 // A small scene around a declared mode `decl` (JSON of its declaration).
-std::string sceneWith(const std::string& decl, const std::string& filters = R"(["mine", "hw-trilinear"])") {
+std::string userFilterScene(const std::string& decl, const std::string& filters = R"(["mine", "hw-trilinear"])") {
   return R"({"image": {"width": 64, "height": 48},
   "camera": {"position": [0, 1, 0], "target": [0, 0, -6], "fov_y": 60, "near": 0.05, "far": 200},
   "textures": {"t": {"pattern": "checkerboard", "size": [64, 64], "cells": 8, "color_space": "srgb"}},
@@ -58,7 +58,7 @@ TEST(UserFilterScene, ADeclaredModeParsesWithItsTraits) {
   TempDir dir;
   dir.write("mine.frag", kTrilinearFilter);
   fs::path scene_file = dir.write(
-      "scene.json", sceneWith(R"({"shader": "mine.frag", "needs": ["mip_chain"], "compare_with": "hw-trilinear",
+      "scene.json", userFilterScene(R"({"shader": "mine.frag", "needs": ["mip_chain"], "compare_with": "hw-trilinear",
                                   "max_rmse": 0.1, "description": "trilinear, as a user writes it"})"));
   SceneDesc scene = loadSceneFile(scene_file);
   ASSERT_EQ(scene.filters.size(), 2u);
@@ -107,7 +107,7 @@ TEST(UserFilterScene, BadDeclarationsNameTheField) {
       {R"({"shader": "mine.frag"})", R"(["yours"])", "filters[0]", "unknown filter mode"},
   };
   for (const auto& c : cases) {
-    std::string error = parseError(dir, sceneWith(c.decl, c.filters));
+    std::string error = parseError(dir, userFilterScene(c.decl, c.filters));
     EXPECT_NE(error.find(c.field), std::string::npos) << c.decl << ": " << error;
     EXPECT_NE(error.find(c.words), std::string::npos) << c.decl << ": " << error;
     EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
@@ -115,7 +115,7 @@ TEST(UserFilterScene, BadDeclarationsNameTheField) {
   // Names: not a built-in, not a reserved family prefix, a file-name-safe word.
   for (const char* name :
        {"trilinear", "aniso-4", "hw-mine", "hwtap-mine", "oiio-mine", "Mine", "my_filter", "default", "9x"}) {
-    std::string text = sceneWith(R"({"shader": "mine.frag"})", R"(["hw-trilinear"])");
+    std::string text = userFilterScene(R"({"shader": "mine.frag"})", R"(["hw-trilinear"])");
     text.replace(text.find("\"mine\":"), 6, std::string("\"") + name + "\"");
     std::string error = parseError(dir, text);
     EXPECT_NE(error.find("filter_modes"), std::string::npos) << name << ": " << error;
@@ -132,7 +132,7 @@ TEST(UserFilterScene, TheSchemaKnowsFilterModes) {
 // missing or misdeclared filterTexture; exit 2, one line each, nothing written.
 TEST(UserFilterCli, ShaderErrorsAreExitTwoWithFileAndLine) {
   TempDir dir;
-  fs::path scene = dir.write("scene.json", sceneWith(R"({"shader": "mine.frag", "needs": ["mip_chain"]})"));
+  fs::path scene = dir.write("scene.json", userFilterScene(R"({"shader": "mine.frag", "needs": ["mip_chain"]})"));
   dir.write("mine.frag", std::string(kTrilinearFilter) + "float broken = ;\n");
   CommandResult r = runCli("render " + scene.string() + " -o " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -211,7 +211,7 @@ TEST(UserFilterCli, WatchReloadsTheUsersShaderAndItsInclude) {
 #include "common.glsl"
 vec4 filterTexture(Footprint f) { return tint() * mipLinear(f.coord, clampLod(lodFromLongerEdge(f))); }
 )");
-  fs::path scene = dir.write("scene.json", sceneWith(R"({"shader": "mine.frag", "needs": ["mip_chain"]})"));
+  fs::path scene = dir.write("scene.json", userFilterScene(R"({"shader": "mine.frag", "needs": ["mip_chain"]})"));
   ChildProcess child({TEXFILTER_CLI, "watch", scene.string(), "-o", (dir / "out").string(), "--timeout", "300"},
                      {"TEXFILTER_VALIDATE=1"});
   ASSERT_TRUE(child.waitForPrefix("watch: wrote", 60s)) << child.output();
@@ -254,7 +254,7 @@ vec4 filterTexture(Footprint f) {
   return sum;
 }
 )");
-  fs::path scene = dir.write("scene.json", sceneWith(R"({"shader": "forever.frag"})"));
+  fs::path scene = dir.write("scene.json", userFilterScene(R"({"shader": "forever.frag"})"));
   auto start = std::chrono::steady_clock::now();
   CommandResult r =
       runCli("render " + scene.string() + " --size 256x192 --draw-timeout 2 -o " + (dir / "out").string());
@@ -272,7 +272,7 @@ vec4 filterTexture(Footprint f) {
   return texelFetch(texture_2d, far, 0) + objects[1 << 20].uv_scale;
 }
 )");
-  scene = dir.write("scene.json", sceneWith(R"({"shader": "outside.frag"})"));
+  scene = dir.write("scene.json", userFilterScene(R"({"shader": "outside.frag"})"));
   r = runCli("render " + scene.string() + " --validate -o " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   auto outside = readPixels(dir / "out/scene-mine.png");

@@ -115,7 +115,7 @@ TEST_F(CompositorTest, SplitTakesEachHalfAndDifferenceIsTheAmplifiedAbsoluteDiff
 // ---------------------------------------------------------------------------------------------
 // texfilter view under Xvfb
 
-const char* kScene = R"({
+const char* kViewerScene = R"({
   "image": {"width": 96, "height": 64},
   "camera": {"position": [0, 0.6, 2.5], "target": [0, 0, -2]},
   "background": [0.1, 0.1, 0.2],
@@ -222,7 +222,7 @@ class ViewerTest : public ::testing::Test {
     auto number = xvfb_->readExtraLine(20s);
     ASSERT_TRUE(number && !number->empty()) << "Xvfb did not start: " << xvfb_->output();
     display_ = ":" + *number;
-    scene_ = dir_.write("scene.json", kScene);
+    scene_ = dir_.write("scene.json", kViewerScene);
     fs::copy(TEXFILTER_SOURCE_DIR "/shaders", dir_ / "shaders", fs::copy_options::recursive);
   }
   void TearDown() override {
@@ -376,7 +376,7 @@ TEST_F(ViewerTest, HotReloadShowsTheErrorInTheWindowAndRecovers) {
 
 TEST(ViewerWithoutDisplay, ExitsThreeWithAClearMessageAndTwoForABadScene) {
   TempDir dir;
-  auto scene = dir.write("scene.json", kScene);
+  auto scene = dir.write("scene.json", kViewerScene);
   CommandResult no_display = runShell(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + TEXFILTER_CLI + " view '" +
                                       scene.string() + "' --frames 1");
   EXPECT_EQ(no_display.exit_code, 3) << no_display.output;

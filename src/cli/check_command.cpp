@@ -39,20 +39,20 @@ struct CheckArgs {
 };
 
 // The table's name columns, as wide as the longest scene and mode name.
-struct Columns {
+struct CheckColumns {
   int scene = 5;  // "scene"
   int mode = 4;   // "mode"
 };
 
-std::string header(const Columns& w) {
+std::string checkHeader(const CheckColumns& w) {
   char line[1024];
   std::snprintf(line, sizeof(line), "%-*s %-*s %5s %9s %10s  %s", w.scene, "scene", w.mode, "mode", "max", "beyond",
                 "beyond%", "result");
   return line;
 }
 
-std::string row(const Columns& w, const std::string& scene, const std::string& mode, const GoldenComparison& c,
-                const std::string& result) {
+std::string checkRow(const CheckColumns& w, const std::string& scene, const std::string& mode,
+                     const GoldenComparison& c, const std::string& result) {
   char line[1024];
   std::snprintf(line, sizeof(line), "%-*s %-*s %5d %9llu %9.4f%%  %s", w.scene, scene.c_str(), w.mode, mode.c_str(),
                 c.max_difference, static_cast<unsigned long long>(c.beyond), 100.0 * c.fraction, result.c_str());
@@ -93,13 +93,13 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   bool all_pass = true;
   size_t approved = 0, removed = 0;
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
-  Columns columns;
+  CheckColumns columns;
   for (size_t s = 0; s < scenes.size(); ++s) {
     columns.scene = std::max(columns.scene, int(scenes[s].name.size()));
     for (const auto& mode : scenes[s].filters) columns.mode = std::max(columns.mode, int(mode.name.size()));
     for (const auto& golden : goldens[s].files) columns.mode = std::max(columns.mode, int(golden.first.size()));
   }
-  std::cout << header(columns) << "\n";
+  std::cout << checkHeader(columns) << "\n";
   for (size_t s = 0; s < scenes.size(); ++s) {
     const SceneDesc& scene = scenes[s];
     const GoldenSet& set = goldens[s];
@@ -122,7 +122,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
       const GoldenJudgement judgement = judgeAgainstGolden(set, mode.name, actual);
       if (judgement.verdict != GoldenVerdict::NoGolden)
         results.push_back(goldenResultJson(scene.name, mode.name, judgement, set.tolerance));
-      std::cout << row(columns, scene.name, mode.name, judgement.comparison, goldenVerdictLabel(judgement.verdict))
+      std::cout << checkRow(columns, scene.name, mode.name, judgement.comparison, goldenVerdictLabel(judgement.verdict))
                 << "\n";
       if (judgement.verdict == GoldenVerdict::Pass) continue;
       all_pass = false;
@@ -138,7 +138,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
         continue;
       }
       all_pass = false;
-      std::cout << row(columns, scene.name, mode, {}, goldenVerdictLabel(GoldenVerdict::Stale)) << "\n";
+      std::cout << checkRow(columns, scene.name, mode, {}, goldenVerdictLabel(GoldenVerdict::Stale)) << "\n";
       const std::string message =
           writeStaleGoldenRecord(scene, mode, file, fs::path(args.output_dir) / (scene.name + "-" + mode), run_info);
       std::cerr << "texfilter: check: " << scene.name << ": " << message << "\n";

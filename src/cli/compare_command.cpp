@@ -30,18 +30,18 @@ struct CompareArgs {
 };
 
 // The table's name columns, as wide as the longest name in them.
-struct Columns {
+struct CompareColumns {
   int scene = 5, custom = 6, hardware = 8;  // "scene", "custom", "hardware"
 };
 
-std::string header(const Columns& w) {
+std::string compareHeader(const CompareColumns& w) {
   char line[1024];
   std::snprintf(line, sizeof(line), "%-*s %-*s %-*s %8s %8s %7s %10s  %s", w.scene, "scene", w.custom, "custom",
                 w.hardware, "hardware", "max", "rmse", "psnr", "outside", "result");
   return line;
 }
 
-std::string row(const Columns& w, const std::string& scene, const PairResult& r) {
+std::string compareRow(const CompareColumns& w, const std::string& scene, const PairResult& r) {
   char line[1024];
   std::snprintf(line, sizeof(line), "%-*s %-*s %-*s %8.5f %8.5f %7.2f %9.4f%%  %s", w.scene, scene.c_str(), w.custom,
                 r.custom.c_str(), w.hardware, r.hardware.c_str(), r.metrics.max_abs, r.metrics.rmse, r.metrics.psnr,
@@ -58,7 +58,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
   const RunInfo run_info = collectRunInfo(&context.device());
   nlohmann::ordered_json report_results = nlohmann::ordered_json::array();
   bool all_pass = true;
-  Columns columns;
+  CompareColumns columns;
   for (const auto& scene : scenes) {
     columns.scene = std::max(columns.scene, int(scene.name.size()));
     for (const auto& mode : comparedModes(scene)) {
@@ -67,7 +67,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
         columns.hardware = std::max(columns.hardware, int(twin->name.size()));
     }
   }
-  std::cout << header(columns) << "\n";
+  std::cout << compareHeader(columns) << "\n";
   for (const auto& scene : scenes) {
     auto modes = comparedModes(scene);
     if (modes.empty()) {
@@ -89,7 +89,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
                     {scene.name, images.result.custom + " - " + images.result.hardware, run_info.device});
     });
     for (const auto& r : results) {
-      std::cout << row(columns, scene.name, r) << "\n";
+      std::cout << compareRow(columns, scene.name, r) << "\n";
       if (!r.pass) {
         all_pass = false;
         std::cerr << "texfilter: " << scene.name << ": " << r.custom << " vs " << r.hardware

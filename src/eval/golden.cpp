@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // OpenImageIO's message (often several lines) as one bounded line.
-std::string oneLine(std::string text) {
+std::string boundedOneLine(std::string text) {
   for (char& c : text)
     if (c == '\n' || c == '\r') c = ' ';
   while (!text.empty() && text.back() == ' ') text.pop_back();
@@ -86,7 +86,7 @@ Png8 readPng8(const fs::path& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": golden image not found");
   auto in = OIIO::ImageInput::open(file.string());
-  if (!in) throw InputError(file.string() + ": cannot read the golden image: " + oneLine(OIIO::geterror()));
+  if (!in) throw InputError(file.string() + ": cannot read the golden image: " + boundedOneLine(OIIO::geterror()));
   const OIIO::ImageSpec spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > 16384 || spec.nchannels < 1)
     throw InputError(file.string() + ": the golden image is " + std::to_string(spec.width) + "x" +
@@ -97,7 +97,7 @@ Png8 readPng8(const fs::path& file) {
   const int channels = std::min(spec.nchannels, 4);
   std::vector<uint8_t> raw(size_t(png.width) * png.height * channels);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
-    throw InputError(file.string() + ": cannot decode the golden image: " + oneLine(in->geterror()));
+    throw InputError(file.string() + ": cannot decode the golden image: " + boundedOneLine(in->geterror()));
   png.rgba.resize(size_t(png.width) * png.height * 4);
   for (size_t p = 0; p < size_t(png.width) * png.height; ++p) {
     const uint8_t* s = &raw[p * channels];

@@ -55,8 +55,10 @@ GoldenFailureDetail analyseGoldenFailure(const std::vector<uint8_t>& actual, con
   OIIO::ImageBuf actual_image = bufferOf(actual, golden.width, golden.height);
   // The same threshold golden_idiff.py gives idiff: half a step above the integer bound.
   const float threshold = float((tolerance.max_channel_difference + 0.5) / 255.0);
+  // Absolute thresholds only (relative ones 0), the whole image, one thread; every argument
+  // named, since a braced {} ROI is ambiguous between compare's two overloads.
   OIIO::ImageBufAlgo::CompareResults r =
-      OIIO::ImageBufAlgo::compare(expected_image, actual_image, threshold, threshold, {}, 1);
+      OIIO::ImageBufAlgo::compare(expected_image, actual_image, threshold, threshold, 0.0f, 0.0f, OIIO::ROI::All(), 1);
   static const char* kChannels[4] = {"R", "G", "B", "A"};
   detail.worst.x = r.maxx;
   detail.worst.y = r.maxy;

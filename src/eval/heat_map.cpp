@@ -21,14 +21,14 @@ constexpr float kViridis[17][3] = {
     {0.3692f, 0.7889f, 0.3829f}, {0.5160f, 0.8312f, 0.2943f}, {0.6785f, 0.8637f, 0.1895f}, {0.8456f, 0.8873f, 0.0997f},
     {0.9932f, 0.9062f, 0.1439f}};
 
-constexpr const char* kFont = "DejaVuSans";
-constexpr int kTextSize = 13;
-constexpr float kBackground[4] = {0.08f, 0.08f, 0.09f, 1.0f};
-constexpr float kTextColour[4] = {0.9f, 0.9f, 0.9f, 1.0f};
+constexpr const char* kHeatMapFont = "DejaVuSans";
+constexpr int kHeatMapTextSize = 13;
+constexpr float kHeatMapBackground[4] = {0.08f, 0.08f, 0.09f, 1.0f};
+constexpr float kHeatMapTextColour[4] = {0.9f, 0.9f, 0.9f, 1.0f};
 
 OIIO::ImageBuf blank(int width, int height) {
   OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::UINT8));
-  OIIO::ImageBufAlgo::fill(image, kBackground);
+  OIIO::ImageBufAlgo::fill(image, kHeatMapBackground);
   return image;
 }
 
@@ -66,8 +66,8 @@ OIIO::ImageBuf heatMapImage(const std::vector<double>& values, int width, int he
 }
 
 bool drawLabel(OIIO::ImageBuf& image, int x, int y, const std::string& text) {
-  if (!OIIO::ImageBufAlgo::text_size("Ag", kTextSize, kFont).defined()) return false;
-  return OIIO::ImageBufAlgo::render_text(image, x, y, text, kTextSize, kFont, kTextColour);
+  if (!OIIO::ImageBufAlgo::text_size("Ag", kHeatMapTextSize, kHeatMapFont).defined()) return false;
+  return OIIO::ImageBufAlgo::render_text(image, x, y, text, kHeatMapTextSize, kHeatMapFont, kHeatMapTextColour);
 }
 
 OIIO::ImageBuf colourBarStrip(int width, const std::string& caption, const std::string& low, const std::string& high,
@@ -82,7 +82,7 @@ OIIO::ImageBuf colourBarStrip(int width, const std::string& caption, const std::
     for (int y = bar_top; y < bar_bottom; ++y) strip.setpixel(margin + x, y, pixel, 4);
   }
   drawLabel(strip, margin, 47, low);
-  OIIO::ROI high_box = OIIO::ImageBufAlgo::text_size(high, kTextSize, kFont);
+  OIIO::ROI high_box = OIIO::ImageBufAlgo::text_size(high, kHeatMapTextSize, kHeatMapFont);
   drawLabel(strip, width - margin - (high_box.defined() ? high_box.width() : 0), 47, high);
   if (tick) {
     int x = margin + int(std::lround(std::clamp(*tick, 0.0, 1.0) * (bar_w - 1)));

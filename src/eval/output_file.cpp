@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // OpenImageIO joins several errors with newlines (libtiff adds one per call): one line.
-std::string oneLine(std::string text) {
+std::string joinedLines(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   for (size_t i = 0; (i = text.find('\n', i)) != std::string::npos;) text.replace(i, 1, "; ");
   return text.empty() ? "unknown error" : text;
@@ -168,7 +168,7 @@ void writeFileSafely(const fs::path& requested, const void* data, size_t size) {
 
 ImageEncoder::ImageEncoder(const fs::path& path) : path_(path) {
   out_ = OIIO::ImageOutput::create(path.string());
-  if (!out_) throw InputError(path.string() + ": cannot write this image type: " + oneLine(OIIO::geterror()));
+  if (!out_) throw InputError(path.string() + ": cannot write this image type: " + joinedLines(OIIO::geterror()));
   // TIFF: a memfd file opened by its name, since OpenImageIO 2.4.7's TIFF writer keeps only the
   // last subimage of a mip chain written through a proxy (and libtiff reports failed writes, so
   // a memory limit on the memfd is an error, not a hang). Every other format: a proxy, which no
@@ -199,7 +199,7 @@ void ImageEncoder::check(bool ok) {
 }
 
 void ImageEncoder::fail(const std::string& message) {
-  throw OutputError(path_.string() + ": cannot encode the image: " + oneLine(message));
+  throw OutputError(path_.string() + ": cannot encode the image: " + joinedLines(message));
 }
 
 std::vector<unsigned char> ImageEncoder::finish() {

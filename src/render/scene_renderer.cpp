@@ -140,13 +140,13 @@ void SceneRenderer::prepare(const FilterMode& mode) {
                 objectConstants(fragment, object, constantsOf(mode, scene_.sampler)));
 }
 
-const SatTable& SceneRenderer::satOf(const SceneObject& object) const {
+const SatTable& SceneRenderer::satOf(const ObjectDraw& object) const {
   const SatTable* sat = satFor(object.texture->name);
   if (!sat) throw InputError("texture '" + object.texture->name + "' has no summed-area table");
   return *sat;
 }
 
-PassConstants SceneRenderer::objectConstants(const std::string& fragment, const SceneObject& object,
+PassConstants SceneRenderer::objectConstants(const std::string& fragment, const ObjectDraw& object,
                                              PassConstants constants) const {
   if (sat_fragments_.count(fragment)) constants.sat_encoding = uint32_t(satOf(object).encoding);
   return constants;
@@ -168,9 +168,9 @@ void SceneRenderer::recordObjects(VkCommandBuffer cmd, const std::string& fragme
                                   const Sampler& sampler, const PassPush& push) {
   VkDescriptorBufferInfo scene_info{resources_.sceneUniforms().handle(), 0, VK_WHOLE_SIZE};
   VkDescriptorBufferInfo object_info{resources_.objectData().handle(), 0, VK_WHOLE_SIZE};
-  const std::vector<SceneObject>& objects = resources_.objects();
+  const std::vector<ObjectDraw>& objects = resources_.objects();
   for (uint32_t i = 0; i < objects.size(); ++i) {
-    const SceneObject& object = objects[i];
+    const ObjectDraw& object = objects[i];
     const Pipeline& pipeline =
         pipelineFor(fragment, object.texture->dimension, objectConstants(fragment, object, constants));
     pipeline.bind(cmd);

@@ -133,9 +133,9 @@ class SceneRenderer {
 
   const Pipeline& pipelineFor(const std::string& fragment_shader, int dimension, const PassConstants& constants);
   // The constants an object is drawn with: the pass's, with its table's encoding for the sat shader.
-  PassConstants objectConstants(const std::string& fragment, const SceneObject& object, PassConstants constants) const;
+  PassConstants objectConstants(const std::string& fragment, const ObjectDraw& object, PassConstants constants) const;
   // The object's summed-area table; InputError when the renderer built none for its texture.
-  const SatTable& satOf(const SceneObject& object) const;
+  const SatTable& satOf(const ObjectDraw& object) const;
   const Sampler& samplerFor(const FilterMode& mode);
   void recordPass(VkCommandBuffer cmd, const std::string& fragment, const PassConstants& constants,
                   const Sampler& sampler, const PassPush& push, const glm::vec4& clear_color);

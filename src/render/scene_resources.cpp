@@ -142,7 +142,7 @@ void SceneResources::uploadGeometry(const SceneDesc& scene) {
   std::vector<uint32_t> indices;
   for (const auto& desc : scene.objects) {
     Mesh mesh = buildShapeMesh(desc);
-    SceneObject object;
+    ObjectDraw object;
     object.vertex_offset = static_cast<int32_t>(vertices.size());
     object.first_index = static_cast<uint32_t>(indices.size());
     object.index_count = static_cast<uint32_t>(mesh.indices.size());

@@ -28,7 +28,7 @@ struct ResourcePlan {
 ResourcePlan planResources(const std::vector<FilterMode>& modes);
 
 // One object's draw: its range of the shared geometry buffers and its texture.
-struct SceneObject {
+struct ObjectDraw {
   int32_t vertex_offset = 0;  // into vertices() (vertexOffset of the draw)
   uint32_t first_index = 0;   // into indices()
   uint32_t index_count = 0;
@@ -45,7 +45,7 @@ class SceneResources {
   SceneResources& operator=(const SceneResources&) = delete;
 
   const ResourcePlan& plan() const { return plan_; }
-  const std::vector<SceneObject>& objects() const { return objects_; }
+  const std::vector<ObjectDraw>& objects() const { return objects_; }
   // The summed-area table of `texture` (a scene texture name); nullptr unless the plan has SATs.
   const SatTable* satFor(const std::string& texture) const;
   // The 1x1 texture bound to the slot of `dimension` (1, 2, 3) when an object's texture is not.
@@ -71,7 +71,7 @@ class SceneResources {
   std::unique_ptr<SatPipelines> sat_pipelines_;
   std::map<std::string, SatTable> sats_;  // plan_.sat: one per texture in textures_
   GpuTexture stand_ins_[3];
-  std::vector<SceneObject> objects_;
+  std::vector<ObjectDraw> objects_;
   // Every object's vertices and indices in one buffer each: two allocations whatever the number
   // of objects (maxMemoryAllocationCount may be as low as 4096, the scene's object limit).
   Buffer vertices_;
