@@ -44,6 +44,16 @@ option(TEXFILTER_PCH "Precompile the heavy third-party headers of the cli and ev
 option(TEXFILTER_UNITY "Compile the cli and eval layers and the tests as unity builds" ON)
 set(TEXFILTER_PCH_STANDARD <algorithm> <cmath> <cstdint> <cstring> <filesystem> <functional> <iostream> <map>
     <memory> <optional> <sstream> <string> <vector>)
+# A target whose files share the heavy headers given after its name: those (and the standard ones
+# above) precompiled, its files compiled 8 to a unity batch.
+function(texfilter_heavy_headers target)
+  if(TEXFILTER_PCH)
+    target_precompile_headers(${target} PRIVATE ${TEXFILTER_PCH_STANDARD} ${ARGN})
+  endif()
+  if(TEXFILTER_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
 
 # --- The layers, one static library per folder of src/ (src/CMakeLists.txt), and the shader
 # compiler the build runs (texfilter_spirv).

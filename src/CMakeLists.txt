@@ -6,19 +6,16 @@
 # TEXFILTER_FILE_LAYERS_ONLY and gets just the layers that read files without a device: core, scene
 # and texture's decoders.
 
-# A layer: texfilter_<name> from SOURCES, linking DEPENDS publicly, with the headers PCH precompiled
-# (TEXFILTER_PCH, ../CMakeLists.txt; TEXFILTER_PCH_STANDARD's come with them), a unity build if
-# UNITY (TEXFILTER_UNITY).
+# A layer: texfilter_<name> from SOURCES, linking DEPENDS publicly; HEAVY_HEADERS, the third-party
+# headers its files share, are precompiled and its files compiled in unity batches
+# (texfilter_heavy_headers, ../CMakeLists.txt).
 function(texfilter_layer name)
-  cmake_parse_arguments(LAYER "UNITY" "" "SOURCES;DEPENDS;PCH" ${ARGN})
+  cmake_parse_arguments(LAYER "" "" "SOURCES;DEPENDS;HEAVY_HEADERS" ${ARGN})
   add_library(texfilter_${name} STATIC ${LAYER_SOURCES})
   target_compile_options(texfilter_${name} PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
   target_link_libraries(texfilter_${name} PUBLIC ${LAYER_DEPENDS})
-  if(TEXFILTER_PCH AND LAYER_PCH)
-    target_precompile_headers(texfilter_${name} PRIVATE ${TEXFILTER_PCH_STANDARD} ${LAYER_PCH})
-  endif()
-  if(TEXFILTER_UNITY AND LAYER_UNITY)
-    set_target_properties(texfilter_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  if(LAYER_HEAVY_HEADERS)
+    texfilter_heavy_headers(texfilter_${name} ${LAYER_HEAVY_HEADERS})
   endif()
 endfunction()
 
@@ -99,8 +96,8 @@ texfilter_layer(filters SOURCES ${FILTERS_SOURCES} DEPENDS texfilter_texture)
 # and image metadata name is written at every build into a header only run_info.cpp includes
 # (rewritten only when it changed).
 texfilter_folder_sources(EVAL_SOURCES eval)
-texfilter_layer(eval UNITY SOURCES ${EVAL_SOURCES} DEPENDS texfilter_filters texfilter_render
-  PCH <nlohmann/json.hpp> <OpenImageIO/imageio.h> <vulkan/vulkan.h> <glm/glm.hpp>)
+texfilter_layer(eval SOURCES ${EVAL_SOURCES} DEPENDS texfilter_filters texfilter_render
+  HEAVY_HEADERS <nlohmann/json.hpp> <OpenImageIO/imageio.h> <vulkan/vulkan.h> <glm/glm.hpp>)
 set(TEXFILTER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 add_custom_target(git_commit
   COMMAND ${CMAKE_COMMAND} -E make_directory ${TEXFILTER_GENERATED_DIR}
@@ -123,8 +120,8 @@ texfilter_layer(view SOURCES ${VIEW_SOURCES} DEPENDS texfilter_eval texfilter_re
 # --- cli: the commands; main.cpp alone is the program (../CMakeLists.txt).
 texfilter_folder_sources(CLI_SOURCES cli)
 list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
-texfilter_layer(cli UNITY SOURCES ${CLI_SOURCES} DEPENDS texfilter_view CLI11::CLI11
-  PCH <CLI/CLI.hpp> <nlohmann/json.hpp> <vulkan/vulkan.h> <glm/glm.hpp>)
+texfilter_layer(cli SOURCES ${CLI_SOURCES} DEPENDS texfilter_view CLI11::CLI11
+  HEAVY_HEADERS <CLI/CLI.hpp> <nlohmann/json.hpp> <vulkan/vulkan.h> <glm/glm.hpp>)
 
 # Every layer linked whole into an empty program with nothing but the layers it names: a call into
 # a layer it does not link (an upward include's function) is an undefined symbol here.

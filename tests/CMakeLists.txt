@@ -40,13 +40,8 @@ target_link_libraries(texfilter_tests PRIVATE texfilter_cli GTest::gtest GTest::
 # headers are precompiled, the files compile 8 to a unity batch (TEXFILTER_PCH, TEXFILTER_UNITY;
 # ../CMakeLists.txt), and line tables (-g1) are all the debug information a failing test's stack
 # needs (full -g took 40% of a file's compile time at -O2).
-if(TEXFILTER_PCH)
-  target_precompile_headers(texfilter_tests PRIVATE ${TEXFILTER_PCH_STANDARD} <gtest/gtest.h> <nlohmann/json.hpp>
-                            <OpenImageIO/imageio.h> <vulkan/vulkan.h> <glm/glm.hpp> <chrono> <fstream> <thread>)
-endif()
-if(TEXFILTER_UNITY)
-  set_target_properties(texfilter_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-endif()
+texfilter_heavy_headers(texfilter_tests <gtest/gtest.h> <nlohmann/json.hpp> <OpenImageIO/imageio.h> <vulkan/vulkan.h>
+                        <glm/glm.hpp> <chrono> <fstream> <thread>)
 target_compile_options(texfilter_tests PRIVATE -g1)
 target_compile_definitions(texfilter_tests PRIVATE
   TEXFILTER_CLI="$<TARGET_FILE:texfilter>"
