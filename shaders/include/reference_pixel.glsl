@@ -149,22 +149,29 @@ dvec3 localRowIntegral(int j, double x0, double x1) {
   return sum;
 }
 
-// F(x) = the integral over [0.5, x] of texel row j (wrapped, inside), repeat along x, from the table.
-dvec3 rowPrefix(RowPrefix table, int width, int j, double x) {
-  double xp = x - 0.5, fl = floor(xp), periods = xp >= 0.0 && xp < double(width) ? 0.0 : floor(fl / double(width));
+// F(x) = the integral over [0.5, x] of texel row j (wrapped, inside), repeat along x, from the table:
+// periods G[W] + G[n] + the part of texel interval n up to x. This returns the part within the
+// period, G[n] + ..., and the whole periods before it.
+dvec3 rowPrefixInPeriod(RowPrefix table, int width, int j, double x, out double periods) {
+  double xp = x - 0.5, fl = floor(xp);
+  periods = xp >= 0.0 && xp < double(width) ? 0.0 : floor(fl / double(width));
   int n = clamp(int(fl - periods * double(width)), 0, width - 1);
   double a = xp - fl;
-  uint row = uint(j) * uint(width + 1);
   dvec3 tn = dvec3(texelFetch(texture_2d, ivec2(n, j), 0).rgb);
   dvec3 tn1 = dvec3(texelFetch(texture_2d, ivec2(n + 1 == width ? 0 : n + 1, j), 0).rgb);
-  return periods * table.g[row + uint(width)].xyz + table.g[row + uint(n)].xyz + tn * a + (tn1 - tn) * (0.5 * a * a);
+  return table.g[uint(j) * uint(width + 1) + uint(n)].xyz + tn * a + (tn1 - tn) * (0.5 * a * a);
 }
 
 dvec3 rowIntegral(RowPrefix table, int width, int j, double x0, double x1) {
   if (!wrapRow(j)) return dvec3(scene.border_color.rgb) * (x1 - x0);
   if (floor(x1 - 0.5) - floor(x0 - 0.5) <= double(REFERENCE_LOCAL_TEXELS))
     return localRowIntegral(j, x0, x1);
-  return rowPrefix(table, width, j, x1) - rowPrefix(table, width, j, x0);
+  double p0, p1;
+  dvec3 d = rowPrefixInPeriod(table, width, j, x1, p1) - rowPrefixInPeriod(table, width, j, x0, p0);
+  // The whole periods between the ends, G[W] each: read only where the ends lie in different ones
+  // (the period shift puts most rows within one), and added to the difference, not to each end.
+  if (p1 != p0) d += (p1 - p0) * table.g[uint(j) * uint(width + 1) + uint(width)].xyz;
+  return d;
 }
 
 // The exact integral over [x0, x1] of the bilinear reconstruction along texture row v (texels).
