@@ -25,6 +25,7 @@
 #include "render/camera.h"
 #include "render/mesh.h"
 #include "render/scene_renderer.h"
+#include "row_prefix_types.h"
 #include "scene/scene_parser.h"
 #include "texture/row_prefix_builder.h"
 #include "vulkan_fixture.h"
@@ -561,7 +562,7 @@ TEST_F(ReferenceTest, RowPrefixTableMatchesAnFp64PrefixOfTheTexels) {
   for (int j = 0; j < 19; ++j) {
     glm::dvec4 sum(0.0);
     for (int n = 0; n <= 37; ++n) {
-      const double* e = &entries[(size_t(j) * 38 + n) * 4];
+      const double* e = &entries[size_t(gpu::rowPrefixEntry(37, j, n)) * 4];
       for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(e[c] - sum[c]));
       largest = std::max(largest, sum.r);
       if (n < 37)

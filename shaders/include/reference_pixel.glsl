@@ -48,6 +48,7 @@
 #define TEXFILTER_REFERENCE_PIXEL_GLSL
 
 #include "reference_types.h"
+#include "row_prefix_types.h"
 #define SCENE_PUSH_TYPE ReferencePush
 #include "texel_access.glsl"
 #include "integer_hash.h"
@@ -159,7 +160,7 @@ dvec3 rowPrefixInPeriod(RowPrefix table, int width, int j, double x, out double 
   double a = xp - fl;
   dvec3 tn = dvec3(texelFetch(texture_2d, ivec2(n, j), 0).rgb);
   dvec3 tn1 = dvec3(texelFetch(texture_2d, ivec2(n + 1 == width ? 0 : n + 1, j), 0).rgb);
-  return table.g[uint(j) * uint(width + 1) + uint(n)].xyz + tn * a + (tn1 - tn) * (0.5 * a * a);
+  return table.g[rowPrefixEntry(uint(width), uint(j), uint(n))].xyz + tn * a + (tn1 - tn) * (0.5 * a * a);
 }
 
 dvec3 rowIntegral(RowPrefix table, int width, int j, double x0, double x1) {
@@ -170,7 +171,7 @@ dvec3 rowIntegral(RowPrefix table, int width, int j, double x0, double x1) {
   dvec3 d = rowPrefixInPeriod(table, width, j, x1, p1) - rowPrefixInPeriod(table, width, j, x0, p0);
   // The whole periods between the ends, G[W] each: read only where the ends lie in different ones
   // (the period shift puts most rows within one), and added to the difference, not to each end.
-  if (p1 != p0) d += (p1 - p0) * table.g[uint(j) * uint(width + 1) + uint(width)].xyz;
+  if (p1 != p0) d += (p1 - p0) * table.g[rowPrefixEntry(uint(width), uint(j), uint(width))].xyz;
   return d;
 }
 

@@ -7,13 +7,17 @@
 #ifndef TEXFILTER_ROW_PREFIX_TYPES_H
 #define TEXFILTER_ROW_PREFIX_TYPES_H
 
-#ifdef __cplusplus
 #include "shared_types.h"
+
+#ifdef __cplusplus
 namespace tf::gpu {
 #endif
 
 #define ROW_PREFIX_GROUP_SIZE 8
 #define ROW_PREFIX_ENTRY_BYTES 32  // one dvec4
+
+// The index of row j's entry n (0..width) in the table.
+SHARED_FUNCTION uint rowPrefixEntry(uint width, uint j, uint n) { return j * (width + 1u) + n; }
 
 struct RowPrefixPush {
   uvec4 size;  // x: width, y: height, zw: table address (low, high)

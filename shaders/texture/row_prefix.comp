@@ -18,7 +18,7 @@ void main() {
   uint width = pc.size.x;
   if (y >= pc.size.y) return;
   RowPrefixOut table = RowPrefixOut(pc.size.zw);
-  uint first = y * (width + 1u);
+  uint first = rowPrefixEntry(width, y, 0u);
   dvec4 first_texel = dvec4(texelFetch(source_texture, ivec2(0, y), 0));
   dvec4 sum = dvec4(0.0), prev = first_texel;
   table.g[first] = sum;
