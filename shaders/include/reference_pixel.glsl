@@ -150,6 +150,11 @@ dvec3 localRowIntegral(int j, double x0, double x1) {
   return sum;
 }
 
+// Row j's entry n (0..W) of the table: G[n].
+dvec3 tableEntry(RowPrefix table, int j, int n) {
+  return table.g[rowPrefixEntry(uint(levelSize(0).y), uint(j), uint(n))].xyz;
+}
+
 // F(x) = the integral over [0.5, x] of texel row j (wrapped, inside), repeat along x, from the table:
 // periods G[W] + G[n] + the part of texel interval n up to x. This returns the part within the
 // period, G[n] + ..., and the whole periods before it.
@@ -160,7 +165,7 @@ dvec3 rowPrefixInPeriod(RowPrefix table, int width, int j, double x, out double 
   double a = xp - fl;
   dvec3 tn = dvec3(texelFetch(texture_2d, ivec2(n, j), 0).rgb);
   dvec3 tn1 = dvec3(texelFetch(texture_2d, ivec2(n + 1 == width ? 0 : n + 1, j), 0).rgb);
-  return table.g[rowPrefixEntry(uint(width), uint(j), uint(n))].xyz + tn * a + (tn1 - tn) * (0.5 * a * a);
+  return tableEntry(table, j, n) + tn * a + (tn1 - tn) * (0.5 * a * a);
 }
 
 dvec3 rowIntegral(RowPrefix table, int width, int j, double x0, double x1) {
@@ -171,7 +176,7 @@ dvec3 rowIntegral(RowPrefix table, int width, int j, double x0, double x1) {
   dvec3 d = rowPrefixInPeriod(table, width, j, x1, p1) - rowPrefixInPeriod(table, width, j, x0, p0);
   // The whole periods between the ends, G[W] each: read only where the ends lie in different ones
   // (the period shift puts most rows within one), and added to the difference, not to each end.
-  if (p1 != p0) d += (p1 - p0) * table.g[rowPrefixEntry(uint(width), uint(j), uint(width))].xyz;
+  if (p1 != p0) d += (p1 - p0) * tableEntry(table, j, width);
   return d;
 }
 

@@ -18,14 +18,14 @@ void main() {
   uint width = pc.size.x;
   if (y >= pc.size.y) return;
   RowPrefixOut table = RowPrefixOut(pc.size.zw);
-  uint first = rowPrefixEntry(width, y, 0u);
+  uint height = pc.size.y;
   dvec4 first_texel = dvec4(texelFetch(source_texture, ivec2(0, y), 0));
   dvec4 sum = dvec4(0.0), prev = first_texel;
-  table.g[first] = sum;
+  table.g[rowPrefixEntry(height, y, 0u)] = sum;
   for (uint x = 0u; x < width; ++x) {
     dvec4 next = x + 1u < width ? dvec4(texelFetch(source_texture, ivec2(x + 1u, y), 0)) : first_texel;
     sum += 0.5 * (prev + next);
-    table.g[first + x + 1u] = sum;
+    table.g[rowPrefixEntry(height, y, x + 1u)] = sum;
     prev = next;
   }
 }
