@@ -562,7 +562,7 @@ TEST_F(ReferenceTest, RowPrefixTableMatchesAnFp64PrefixOfTheTexels) {
   for (int j = 0; j < 19; ++j) {
     glm::dvec4 sum(0.0);
     for (int n = 0; n <= 37; ++n) {
-      const double* e = &entries[size_t(gpu::rowPrefixEntry(19, j, n)) * 4];
+      const double* e = &entries[size_t(gpu::rowPrefixEntry(table.height, j, n)) * 4];
       for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(e[c] - sum[c]));
       largest = std::max(largest, sum.r);
       if (n < 37)

@@ -57,6 +57,12 @@ layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Re
   ReferenceObject objects[];
 };
 layout(buffer_reference, std430, buffer_reference_align = 32) readonly buffer RowPrefix { dvec4 g[]; };
+// An object's row-prefix table and the size of the texture it was built from (its layout needs both).
+struct RowTable {
+  RowPrefix entries;
+  int width;
+  int height;
+};
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer ReferenceRowMask { uint words[]; };
 
 float unitFloat(uint h) { return float(h >> 8) * (1.0 / 16777216.0); }
@@ -151,14 +157,15 @@ dvec3 localRowIntegral(int j, double x0, double x1) {
 }
 
 // Row j's entry n (0..W) of the table: G[n].
-dvec3 tableEntry(RowPrefix table, int j, int n) {
-  return table.g[rowPrefixEntry(uint(levelSize(0).y), uint(j), uint(n))].xyz;
+dvec3 tableEntry(RowTable table, int j, int n) {
+  return table.entries.g[rowPrefixEntry(uint(table.height), uint(j), uint(n))].xyz;
 }
 
 // F(x) = the integral over [0.5, x] of texel row j (wrapped, inside), repeat along x, from the table:
 // periods G[W] + G[n] + the part of texel interval n up to x. This returns the part within the
 // period, G[n] + ..., and the whole periods before it.
-dvec3 rowPrefixInPeriod(RowPrefix table, int width, int j, double x, out double periods) {
+dvec3 rowPrefixInPeriod(RowTable table, int j, double x, out double periods) {
+  int width = table.width;
   double xp = x - 0.5, fl = floor(xp);
   periods = xp >= 0.0 && xp < double(width) ? 0.0 : floor(fl / double(width));
   int n = clamp(int(fl - periods * double(width)), 0, width - 1);
@@ -168,23 +175,23 @@ dvec3 rowPrefixInPeriod(RowPrefix table, int width, int j, double x, out double 
   return tableEntry(table, j, n) + tn * a + (tn1 - tn) * (0.5 * a * a);
 }
 
-dvec3 rowIntegral(RowPrefix table, int width, int j, double x0, double x1) {
+dvec3 rowIntegral(RowTable table, int j, double x0, double x1) {
   if (!wrapRow(j)) return dvec3(scene.border_color.rgb) * (x1 - x0);
   if (floor(x1 - 0.5) - floor(x0 - 0.5) <= double(REFERENCE_LOCAL_TEXELS))
     return localRowIntegral(j, x0, x1);
   double p0, p1;
-  dvec3 d = rowPrefixInPeriod(table, width, j, x1, p1) - rowPrefixInPeriod(table, width, j, x0, p0);
+  dvec3 d = rowPrefixInPeriod(table, j, x1, p1) - rowPrefixInPeriod(table, j, x0, p0);
   // The whole periods between the ends, G[W] each: read only where the ends lie in different ones
   // (the period shift puts most rows within one), and added to the difference, not to each end.
-  if (p1 != p0) d += (p1 - p0) * tableEntry(table, j, width);
+  if (p1 != p0) d += (p1 - p0) * tableEntry(table, j, table.width);
   return d;
 }
 
 // The exact integral over [x0, x1] of the bilinear reconstruction along texture row v (texels).
-dvec3 bilinearRowIntegral(RowPrefix table, int width, double v, double x0, double x1) {
+dvec3 bilinearRowIntegral(RowTable table, double v, double x0, double x1) {
   double y = v - 0.5, j = floor(y), b = y - j;
-  return (1.0 - b) * rowIntegral(table, width, int(j), x0, x1) +
-         b * rowIntegral(table, width, int(j) + 1, x0, x1);
+  return (1.0 - b) * rowIntegral(table, int(j), x0, x1) +
+         b * rowIntegral(table, int(j) + 1, x0, x1);
 }
 
 // The bilinear reconstruction at texel point (x, v).
@@ -227,10 +234,10 @@ bool rowSegment(Edges q, double v, out double x0, out double x1) {
 }
 
 // The integral of (f - c) rho along row v, rho taken at the segment's middle (for rowZones only).
-double rowDeviation(RowPrefix table, int width, PixelMap m, Edges q, dvec3 c, double v) {
+double rowDeviation(RowTable table, PixelMap m, Edges q, dvec3 c, double v) {
   double x0, x1;
   if (!rowSegment(q, v, x0, x1)) return 0.0;
-  dvec3 d = (bilinearRowIntegral(table, width, v, x0, x1) - c * (x1 - x0)) * rhoAt(m, dvec2(0.5 * (x0 + x1), v));
+  dvec3 d = (bilinearRowIntegral(table, v, x0, x1) - c * (x1 - x0)) * rhoAt(m, dvec2(0.5 * (x0 + x1), v));
   return d.x + d.y + d.z;
 }
 
@@ -243,7 +250,7 @@ double rowDeviation(RowPrefix table, int width, PixelMap m, Edges q, dvec3 c, do
 // the control variate) against the line through them gives the noise A beyond a trend. The
 // modelled variance sum_z h_z^2 D_z^2 / (12 n_z^3) + A h_z^3 / (6 n_z^2) picks, among row shares in
 // proportion to h_z^p (p from 1, uniform, down to 0.5), the one it rates lowest.
-void rowZones(RowPrefix table, int width, PixelMap m, Edges q, dvec3 c, double v_lo, double v_extent, int rows,
+void rowZones(RowTable table, PixelMap m, Edges q, dvec3 c, double v_lo, double v_extent, int rows,
               out double lo[3], out double height[3], out int zone_rows[3]) {
   for (int z = 0; z < 3; ++z) {
     lo[z] = v_lo;
@@ -265,7 +272,7 @@ void rowZones(RowPrefix table, int width, PixelMap m, Edges q, dvec3 c, double v
   }
   double v_mid = v_lo + 0.5 * v_extent;
   if (!(h[1] > 0.0) || v_mid <= v[1] || v_mid >= v[2]) return;  // the middle row outside the middle zone
-  double r1 = rowDeviation(table, width, m, q, c, v[1]), r2 = rowDeviation(table, width, m, q, c, v[2]);
+  double r1 = rowDeviation(table, m, q, c, v[1]), r2 = rowDeviation(table, m, q, c, v[2]);
   double trend[3] = {abs(r1), abs(r2 - r1), abs(r2)};
   double noise = r1 + (r2 - r1) * (v_mid - v[1]) / h[1];  // the middle row's deviation is 0
   double A = 4.0 * noise * noise / h[1];  // a random walk's bridge: variance A h / 4 at the middle
@@ -320,7 +327,7 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   // Rows of REFERENCE_ROWS_MIN_TEXELS or more need the table (the host builds it only for the objects
   // whose pixels its plan gives the rows): without one every pixel takes the area samples.
   if (!has_table) return false;
-  RowPrefix table = RowPrefix(object.xy);
+  RowTable table = RowTable(RowPrefix(object.xy), size.x, size.y);
 
   PixelMap m;
   dvec2 s = dvec2(size);
@@ -379,12 +386,12 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   // no part of the randomness), times the same estimator run on f = 1, whose integral is exactly 1.
   double v_mid = v_lo + 0.5 * v_extent, m0, m1;
   dvec3 c = dvec3(0.0);
-  if (rowSegment(edges, v_mid, m0, m1)) c = bilinearRowIntegral(table, size.x, v_mid, m0, m1) / (m1 - m0);
+  if (rowSegment(edges, v_mid, m0, m1)) c = bilinearRowIntegral(table, v_mid, m0, m1) / (m1 - m0);
 
   // The zones between the corners' v levels, each with its share of the rows (rowZones).
   double zone_lo[3], zone_height[3];
   int zone_rows[3];
-  rowZones(table, size.x, m, edges, c, v_lo, v_extent, rows, zone_lo, zone_height, zone_rows);
+  rowZones(table, m, edges, c, v_lo, v_extent, rows, zone_lo, zone_height, zone_rows);
 
   dvec3 sum = dvec3(0.0);
   for (int k = band; k < rows; k += bands) {
@@ -414,7 +421,7 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
     for (int i = 0; i < pieces; ++i) {
       double a = mix(x0, x1, double(i) / double(pieces)), b = mix(x0, x1, double(i + 1) / double(pieces));
       double rho_mid = rhoAt(m, dvec2(0.5 * (a + b), v));
-      row += rho_mid * (bilinearRowIntegral(table, size.x, v, a, b) - c * (b - a));
+      row += rho_mid * (bilinearRowIntegral(table, v, a, b) - c * (b - a));
       if (residual) {
         piece_seed = lowbias32(piece_seed + uint(i));
         double x = mix(a, b, double(unitFloat(piece_seed)));
