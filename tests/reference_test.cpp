@@ -571,6 +571,22 @@ TEST_F(ReferenceTest, RowPrefixTableMatchesAnFp64PrefixOfTheTexels) {
   }
   EXPECT_GT(largest, 5.0);
   EXPECT_LT(worst, 1e-9);
+  // The column sums: S_k[n] = G_0[n] + ... + G_(k-1)[n], summed here in fp64 from the row entries.
+  std::vector<double> columns = readColumnPrefixEntries(device(), table);
+  ASSERT_EQ(columns.size(), size_t(38) * 20 * 4);
+  double worst_column = 0, largest_column = 0;
+  for (int n = 0; n <= 37; ++n) {
+    glm::dvec4 sum(0.0);
+    for (int k = 0; k <= 19; ++k) {
+      const double* s = &columns[size_t(gpu::columnPrefixEntry(table.height, k, n)) * 4];
+      for (int c = 0; c < 4; ++c) worst_column = std::max(worst_column, std::abs(s[c] - sum[c]));
+      largest_column = std::max(largest_column, sum.r);
+      if (k < 19)
+        for (int c = 0; c < 4; ++c) sum[c] += entries[size_t(gpu::rowPrefixEntry(table.height, k, n)) * 4 + c];
+    }
+  }
+  EXPECT_GT(largest_column, 100.0);
+  EXPECT_LT(worst_column, 1e-9);
 }
 
 // Minified noise (pre-images of about 200x160 texels, tilted, 64x64 area strata at most): the
@@ -593,6 +609,42 @@ TEST_F(ReferenceTest, RowsConvergeFarBetterThanAreaSamplesOnMinifiedNoise) {
   // Both estimate the same integral: they differ by no more than their noise.
   std::vector<bool> mask = coverageMask(renderGBuffer(renderer));
   EXPECT_LT(compareImages(rows.rgba, area.rgba, &mask).rmse, 1.5 * area.k_vs_4k.rmse + 1e-6);
+}
+
+// Minified noise whose pre-images (about 210x210 texels) are nearly axis-aligned rectangles, turned
+// like extreme_minification: the inner rectangle's exact integral (innerRect) leaves the rows only
+// its slivers and corner zones. At the same number of rows (the rectangle's pixels take half as
+// many, so the comparison without it takes 4 per stratum, not 8) the K and 4K estimates agree far
+// better with it (measured 0.44x); the two estimate the same integral.
+TEST_F(ReferenceTest, InnerRectangleTakesOutMostOfTheRowsVariance) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 48, "height": 36},
+    "camera": {"position": [0, 0, 1.5], "target": [0, 0, 0], "fov_y": 60, "near": 0.05, "far": 10},
+    "textures": {"n": {"pattern": "noise", "size": [512, 512], "cells": 32, "octaves": 6, "format": "rgba32f",
+                       "color_space": "linear"}},
+    "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 8, 0], "scale": [1.8, 1.4, 1]},
+                 "uv_scale": [20, 15.6]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
+  GBuffer g = renderGBuffer(renderer);
+  ReferenceOptions options;
+  options.min_samples = 64;
+  options.max_axis = 64;
+  options.rows_always = true;  // the rows at their own count in both (no budget, no choice)
+  ReferenceImage with = renderReference(renderer, g, options);
+  options.no_rectangle = true;
+  options.rows_per_stratum = 4;
+  ReferenceImage without = renderReference(renderer, g, options);
+  EXPECT_EQ(with.row_pixels_planned, with.covered_pixels);
+  EXPECT_EQ(with.non_finite, 0u);
+  // The same rows per pixel, but for the few whose rectangle holds less than 80% of the pre-image.
+  EXPECT_GE(with.mean_samples, without.mean_samples);
+  EXPECT_LT(with.mean_samples, 1.1 * without.mean_samples);
+  EXPECT_GT(without.k_vs_4k.rmse, 0.0);
+  EXPECT_LT(with.k_vs_4k.rmse, 0.6 * without.k_vs_4k.rmse)
+      << "with " << with.k_vs_4k.rmse << ", without " << without.k_vs_4k.rmse;
+  std::vector<bool> mask = coverageMask(g);
+  EXPECT_LT(compareImages(with.rgba, without.rgba, &mask).rmse, 1.5 * without.k_vs_4k.rmse + 1e-7);
 }
 
 // A grid seen at a grazing angle with a yaw (near_plane_grazing, small): close to the horizon the

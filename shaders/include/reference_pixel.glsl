@@ -29,7 +29,10 @@
 // texture comes out exact and the residual samples see only f - c. N = rows per stratum (8) x
 // the strata the area rule gives the v extent, at most as many as cost what the pixel's area samples
 // would (rowBudget: what a row costs against an area sample, measured, by the pre-image's texel
-// area), so the rows never cost more. A pixel takes the rows
+// area), so the rows never cost more. A second control variate, where the pre-image holds an
+// axis-aligned rectangle between texel centres (innerRect): its integral is exact from the table's
+// column sums and the rows estimate only the rest; a pixel whose rectangle holds most of its
+// pre-image takes fewer rows (REFERENCE_RECT_MIN_SHARE, REFERENCE_RECT_ROWS_DIVISOR). A pixel takes the rows
 // where they are at least REFERENCE_ROWS_MIN_TEXELS long (minified along them); magnified pixels,
 // and pixels with a 1D/3D texture, close to the horizon (1/w varying more than
 // REFERENCE_ROWS_MAX_DEPTH_RATIO over the pixel), with long rows but no table (no table, or a
@@ -57,9 +60,12 @@ layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Re
   ReferenceObject objects[];
 };
 layout(buffer_reference, std430, buffer_reference_align = 32) readonly buffer RowPrefix { dvec4 g[]; };
-// An object's row-prefix table and the size of the texture it was built from (its layout needs both).
+layout(buffer_reference, std430, buffer_reference_align = 32) readonly buffer ColumnPrefix { dvec4 s[]; };
+// An object's row-prefix table, its column sums and the size of the texture they were built from
+// (their layout needs it).
 struct RowTable {
   RowPrefix entries;
+  ColumnPrefix columns;
   int width;
   int height;
 };
@@ -233,6 +239,90 @@ bool rowSegment(Edges q, double v, out double x0, out double x1) {
   return x1 > x0;
 }
 
+// ---- The inner rectangle: a control variate whose integral is exact ----
+//
+// Between the corners' middle v levels the pre-image holds an axis-aligned rectangle between texel
+// centres, texel rows j0..j1 (v from j0 + 0.5 to j1 + 0.5) by x from n0 + 0.5 to n1 + 0.5. The
+// integral of f over it is exact from the column sums (S, row_prefix_types.h): per texel row the
+// table gives G_j[n1] - G_j[n0], and along v the reconstruction is linear between texel rows, so the
+// rectangle weighs rows j0 and j1 by one half and those between by one (the trapezoid rule, exact
+// here). The rows then estimate only what differs from rho_r (f - c) on the rectangle (rho_r: rho at
+// its centre): the slivers of each row beyond it, the zones above and below it, and (under
+// perspective) f (rho - rho_r) inside it. Any rectangle keeps the estimate unbiased; one inside the
+// pre-image takes out most of its variance when the pre-image is nearly axis-aligned.
+struct InnerRect {
+  int j0, j1, n0, n1;
+  double rho;      // rho_r
+  dvec3 integral;  // the exact integral of f over it (texels^2)
+};
+
+// G_j[n] for any n >= 0: whole periods G_j[W] each (row j wrapped, inside).
+dvec3 tableAt(RowTable table, int j, int n) {
+  int periods = n / table.width, r = n - periods * table.width;
+  dvec3 g = tableEntry(table, j, r);
+  if (periods > 0) g += double(periods) * tableEntry(table, j, table.width);
+  return g;
+}
+
+// S_k[n] for k in [0, H], any n >= 0.
+dvec3 columnInPeriod(RowTable table, int k, int n) {
+  int periods = n / table.width, r = n - periods * table.width;
+  dvec3 s = table.columns.s[columnPrefixEntry(uint(table.height), uint(k), uint(r))].xyz;
+  if (periods > 0) s += double(periods) * table.columns.s[columnPrefixEntry(uint(table.height), uint(k), uint(table.width))].xyz;
+  return s;
+}
+
+// The sum of G_j[n] over rows j < k (k >= 0; rows repeat along y, S_H[n] a period).
+dvec3 columnAt(RowTable table, int k, int n) {
+  int periods = k / table.height, r = k - periods * table.height;
+  dvec3 s = columnInPeriod(table, r, n);
+  if (periods > 0) s += double(periods) * columnInPeriod(table, table.height, n);
+  return s;
+}
+
+// The exact integral over the rectangle's x range of texel row j.
+dvec3 rectRow(RowTable table, InnerRect rect, int j) {
+  if (!wrapRow(j)) return dvec3(scene.border_color.rgb) * double(rect.n1 - rect.n0);
+  return tableAt(table, j, rect.n1) - tableAt(table, j, rect.n0);
+}
+
+// The control variate along row v: rho_r times the integral of f - c over the rectangle's x range
+// (zero outside its v range).
+dvec3 rectAlongRow(RowTable table, InnerRect rect, dvec3 c, double v) {
+  if (v < double(rect.j0) + 0.5 || v > double(rect.j1) + 0.5) return dvec3(0.0);
+  double y = v - 0.5, j = floor(y), b = y - j;
+  dvec3 f = (1.0 - b) * rectRow(table, rect, int(j));
+  if (b > 0.0) f += b * rectRow(table, rect, int(j) + 1);
+  return rect.rho * (f - c * double(rect.n1 - rect.n0));
+}
+
+// The quadrilateral's area (texels^2; the shoelace formula).
+double quadArea(Edges q) {
+  double twice = 0.0;
+  for (int e = 0; e < 4; ++e) twice += q.p[e].x * q.p[(e + 1) & 3].y - q.p[(e + 1) & 3].x * q.p[e].y;
+  return 0.5 * abs(twice);
+}
+
+// The rectangle between the corners' middle v levels v1 <= v2 (rows wrapped by WRAP_Y: within the
+// texture unless it repeats), its x range within the row segments at its top and bottom (the
+// pre-image is convex: so within every row's between).
+bool innerRect(RowTable table, PixelMap m, Edges q, double v1, double v2, out InnerRect rect) {
+  rect.j0 = int(ceil(v1 - 0.5));
+  rect.j1 = int(floor(v2 - 0.5));
+  if (rect.j1 <= rect.j0 || rect.j0 < 0 || (WRAP_Y != WRAP_REPEAT && rect.j1 >= table.height)) return false;
+  double a0, a1, b0, b1;
+  if (!rowSegment(q, double(rect.j0) + 0.5, a0, a1) || !rowSegment(q, double(rect.j1) + 0.5, b0, b1)) return false;
+  rect.n0 = int(ceil(max(a0, b0) - 0.5));
+  rect.n1 = int(floor(min(a1, b1) - 0.5));
+  if (rect.n1 <= rect.n0 || rect.n0 < 0) return false;
+  rect.rho = rhoAt(m, dvec2(0.5 * double(rect.n0 + rect.n1) + 0.5, 0.5 * double(rect.j0 + rect.j1) + 0.5));
+  // Rows j0..j1 in full, less half of rows j0 and j1: the column sums' differences at n1 and n0.
+  dvec3 rows = (columnAt(table, rect.j1 + 1, rect.n1) - columnAt(table, rect.j0, rect.n1)) -
+               (columnAt(table, rect.j1 + 1, rect.n0) - columnAt(table, rect.j0, rect.n0));
+  rect.integral = rows - 0.5 * (rectRow(table, rect, rect.j0) + rectRow(table, rect, rect.j1));
+  return true;
+}
+
 // The integral of (f - c) rho along row v, rho taken at the segment's middle (for rowZones only).
 double rowDeviation(RowTable table, PixelMap m, Edges q, dvec3 c, double v) {
   double x0, x1;
@@ -244,20 +334,23 @@ double rowDeviation(RowTable table, PixelMap m, Edges q, dvec3 c, double v) {
 // The quadrilateral's v extent split at its corners' v levels into (up to) three zones, each
 // stratified on its own (its rows keep the weight height / rows, so the estimate stays unbiased).
 // Between the two lowest corners (and the two highest) a row's end slides along an edge; when that
-// edge is nearly level the row's value changes fast there, over few of the rows' strata. How many
-// rows each zone gets comes from the texture, deterministically: the rows' value at the zones'
-// boundaries (v1, v2; zero at the tips) gives each zone's trend D_z, and the middle row (zero by
-// the control variate) against the line through them gives the noise A beyond a trend. The
-// modelled variance sum_z h_z^2 D_z^2 / (12 n_z^3) + A h_z^3 / (6 n_z^2) picks, among row shares in
-// proportion to h_z^p (p from 1, uniform, down to 0.5), the one it rates lowest.
-void rowZones(RowTable table, PixelMap m, Edges q, dvec3 c, double v_lo, double v_extent, int rows,
-              out double lo[3], out double height[3], out int zone_rows[3]) {
+// edge is nearly level the row's value changes fast there, over few of the rows' strata. With an
+// inner rectangle (innerRect; found here, returned in `rect`) the middle zone is its v range and its
+// rows see only the residual. How many rows each zone gets comes from the texture,
+// deterministically: the rows' value at the zones' boundaries (v1, v2; zero at the tips; in the
+// middle zone, with a rectangle, the residual's) gives each zone's trend D_z, and the middle row
+// (zero by the control variate without a rectangle) against the line through them gives the noise
+// A beyond a trend. The modelled variance sum_z h_z^2 D_z^2 / (12 n_z^3) + A h_z^3 / (6 n_z^2)
+// picks, among row shares in proportion to h_z^p (p from 1, uniform, down to 0.5), the one it
+// rates lowest.
+bool rowZones(RowTable table, PixelMap m, Edges q, dvec3 c, double v_lo, double v_extent, inout int rows,
+              out double lo[3], out double height[3], out int zone_rows[3], out InnerRect rect) {
   for (int z = 0; z < 3; ++z) {
     lo[z] = v_lo;
     height[z] = z == 0 ? v_extent : 0.0;
     zone_rows[z] = z == 0 ? rows : 0;
   }
-  if (rows < 12) return;  // too few to share: one zone
+  if (rows < 12) return false;  // too few to share: one zone
   double v[4] = {q.p[0].y, q.p[1].y, q.p[2].y, q.p[3].y};
   for (int a = 1; a < 4; ++a)  // sort the corners' v levels
     for (int b = a; b > 0 && v[b - 1] > v[b]; --b) {
@@ -265,16 +358,33 @@ void rowZones(RowTable table, PixelMap m, Edges q, dvec3 c, double v_lo, double 
       v[b] = v[b - 1];
       v[b - 1] = t;
     }
+  bool has_rect = (draw.flags & REFERENCE_FLAG_NO_RECTANGLE) == 0u && innerRect(table, m, q, v[1], v[2], rect);
+  if (has_rect) {
+    // A rectangle that holds most of the pre-image takes out most of the variance: fewer rows
+    // (still 12 or more) for the rest.
+    if (double(rect.n1 - rect.n0) * double(rect.j1 - rect.j0) >= REFERENCE_RECT_MIN_SHARE * quadArea(q))
+      rows = max(12, rows / REFERENCE_RECT_ROWS_DIVISOR);
+    v[1] = double(rect.j0) + 0.5;
+    v[2] = double(rect.j1) + 0.5;
+  }
   double h[3];
   for (int z = 0; z < 3; ++z) {
     h[z] = max(v[z + 1] - v[z], 0.0);
     if (!(h[z] > 1e-6 * v_extent)) h[z] = 0.0;
   }
-  double v_mid = v_lo + 0.5 * v_extent;
-  if (!(h[1] > 0.0) || v_mid <= v[1] || v_mid >= v[2]) return;  // the middle row outside the middle zone
+  double v_mid = has_rect ? 0.5 * (v[1] + v[2]) : v_lo + 0.5 * v_extent;
+  if (!has_rect && (!(h[1] > 0.0) || v_mid <= v[1] || v_mid >= v[2])) return false;  // the middle row outside the middle zone
   double r1 = rowDeviation(table, m, q, c, v[1]), r2 = rowDeviation(table, m, q, c, v[2]);
   double trend[3] = {abs(r1), abs(r2 - r1), abs(r2)};
   double noise = r1 + (r2 - r1) * (v_mid - v[1]) / h[1];  // the middle row's deviation is 0
+  if (has_rect) {
+    dvec3 a = rectAlongRow(table, rect, c, v[1]), b = rectAlongRow(table, rect, c, v[2]);
+    double s1 = r1 - (a.x + a.y + a.z), s2 = r2 - (b.x + b.y + b.z);
+    dvec3 mid = rectAlongRow(table, rect, c, v_mid);
+    double s_mid = rowDeviation(table, m, q, c, v_mid) - (mid.x + mid.y + mid.z);
+    trend[1] = abs(s2 - s1);
+    noise = s_mid - 0.5 * (s1 + s2);
+  }
   double A = 4.0 * noise * noise / h[1];  // a random walk's bridge: variance A h / 4 at the middle
   const float powers[5] = float[5](1.0, 0.85, 0.75, 0.625, 0.5);
   double best = 1e300;
@@ -310,6 +420,7 @@ void rowZones(RowTable table, PixelMap m, Edges q, dvec3 c, double v_lo, double 
     height[z] = h[z];
     zone_rows[z] = best_rows[z];
   }
+  return has_rect;
 }
 
 // The rows estimate of this draw's share of the pixel; false when the pixel takes area samples.
@@ -327,7 +438,8 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   // Rows of REFERENCE_ROWS_MIN_TEXELS or more need the table (the host builds it only for the objects
   // whose pixels its plan gives the rows): without one every pixel takes the area samples.
   if (!has_table) return false;
-  RowTable table = RowTable(RowPrefix(object.xy), size.x, size.y);
+  RowTable table = RowTable(RowPrefix(object.xy), ColumnPrefix(directory.objects[draw.object_index].columns.xy),
+                            size.x, size.y);
 
   PixelMap m;
   dvec2 s = dvec2(size);
@@ -365,7 +477,7 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   if (!always && !rowsConvergeFaster(jacobian, nx, ny, rows, c_hi.x - c_lo.x, v_extent, r_hi / r_lo))
     return false;
   // The choice is made (from the corners alone, before the set-up below); a draw whose band holds
-  // none of this pixel's rows adds nothing.
+  // none of this pixel's rows adds nothing (rowZones may take fewer still, below).
   if (band >= rows) return true;
 
   // Whole periods off (the same for every corner: the mapping moves with them).
@@ -391,7 +503,9 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
   // The zones between the corners' v levels, each with its share of the rows (rowZones).
   double zone_lo[3], zone_height[3];
   int zone_rows[3];
-  rowZones(table, m, edges, c, v_lo, v_extent, rows, zone_lo, zone_height, zone_rows);
+  InnerRect rect;
+  bool has_rect = rowZones(table, m, edges, c, v_lo, v_extent, rows, zone_lo, zone_height, zone_rows, rect);
+  if (band >= rows) return true;
 
   dvec3 sum = dvec3(0.0);
   for (int k = band; k < rows; k += bands) {
@@ -406,8 +520,12 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
                                 double(zone_rows[z]) * zone_height[z];
     double x0, x1;
     count += 1.0;
-    if (!rowSegment(edges, v, x0, x1)) continue;
-    dvec3 row = dvec3(0.0);  // the integral of (f - c) rho along the row
+    // The integral of (f - c) rho along the row, less the rectangle's control variate.
+    dvec3 row = has_rect ? -rectAlongRow(table, rect, c, v) : dvec3(0.0);
+    if (!rowSegment(edges, v, x0, x1)) {
+      sum += weight * row;
+      continue;
+    }
     int pieces = 1;
     bool residual = false;
     if (m.perspective) {
@@ -431,6 +549,9 @@ bool rowSamples(vec3 q, float r, vec3 dqx, vec3 dqy, float drx, float dry, int l
     sum += weight * row;
   }
   sum += count * c;  // the estimate of f - c, plus c times the exact integral of rho (1)
+  // The rectangle's exact integral of rho_r (f - c), taken out of the rows above.
+  if (has_rect)
+    sum += count * rect.rho * (rect.integral - c * (double(rect.n1 - rect.n0) * double(rect.j1 - rect.j0)));
   mean = count > 0.0 ? vec4(vec3(sum / count), 1.0) : vec4(0.0);
   return true;
 }

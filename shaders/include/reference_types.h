@@ -61,6 +61,9 @@ SHARED_FUNCTION uint rowMaskBit(uint pixel) { return 1u << (pixel & 31u); }
 // Rows wherever they apply, at their own count (rows_per_stratum per stratum), without the cost budget
 // and the variance model's choice (the unbiasedness tests; tools/reference_row_cost.py).
 #define REFERENCE_FLAG_ROWS_ALWAYS 1u
+// The rows without the inner rectangle's control variate (innerRect), at their full count (tests:
+// what the rectangle buys).
+#define REFERENCE_FLAG_NO_RECTANGLE 2u
 
 // The row estimator (reference_pixel.glsl): row segments spanning at most this many texel intervals
 // are integrated from the texels themselves (any wrap mode, no table); longer ones from the table.
@@ -89,13 +92,21 @@ SHARED_FUNCTION uint rowMaskBit(uint pixel) { return 1u << (pixel & 31u); }
 // Pixels whose pre-image spans fewer texels along the rows take the area samples (at
 // magnification the area samples converge as fast, for less).
 #define REFERENCE_ROWS_MIN_TEXELS 4.0
+// Where an inner rectangle (reference_pixel.glsl, innerRect), integrated exactly, holds at least
+// REFERENCE_RECT_MIN_SHARE of the pre-image's area, its rows estimate only the residual and the pixel
+// takes REFERENCE_RECT_ROWS_DIVISOR times fewer rows (12 at least).
+#define REFERENCE_RECT_MIN_SHARE 0.8
+#ifndef REFERENCE_RECT_ROWS_DIVISOR
+#define REFERENCE_RECT_ROWS_DIVISOR 2
+#endif
 // The variance model that picks between the rows and the area samples per pixel (reference_pixel.glsl,
 // rowsConvergeFaster) takes the rows where their modelled variance is below this many times the
 // area samples'.
 #define REFERENCE_ROWS_FAVOUR 1.0
 
 struct ReferenceObject {
-  uvec4 table;  // xy: row-prefix table address (0: none), z: width, w: height (texels)
+  uvec4 table;    // xy: row-prefix table address (0: none), z: width, w: height (texels)
+  uvec4 columns;  // xy: its column sums' address (row_prefix_types.h), zw: 0
 };
 
 // A row's cost in area samples for a pixel whose pre-image covers `texel_area` texels of level 0.

@@ -158,7 +158,9 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
       ref.table_seconds += it->second.build_seconds;
     }
     const VkDeviceAddress address = it->second.buffer.deviceAddress();
+    const VkDeviceAddress columns = it->second.columns.deviceAddress();
     entries[i].table = {uint32_t(address), uint32_t(address >> 32), it->second.width, it->second.height};
+    entries[i].columns = {uint32_t(columns), uint32_t(columns >> 32), 0u, 0u};
   }
   ref.row_tables = uint32_t(tables.size());
 
@@ -191,7 +193,8 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   push.max_axis = max_axis;
   push.density = density;
   push.rows_per_stratum = rows_per_stratum;
-  push.flags = options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u;
+  push.flags = (options.rows_always ? REFERENCE_FLAG_ROWS_ALWAYS : 0u) |
+               (options.no_rectangle ? REFERENCE_FLAG_NO_RECTANGLE : 0u);
   // The draw's pipelines (SceneRenderer::ShaderPass): the one without the rows for the pixels the
   // plan gives the area samples (none where it gives every covered pixel the rows), and the one with
   // them for the planned pixels, within their boxes (rowBoxes); each discards the other's pixels.

@@ -25,6 +25,7 @@ struct ReferenceOptions {
   uint32_t rows_per_stratum = 8;     // rows estimator: v samples per stratum of the strata rule above
   bool area_only = false;            // every pixel by area samples (the estimator before the rows)
   bool rows_always = false;          // rows wherever they apply, at their own count (no cost budget, no choice)
+  bool no_rectangle = false;         // rows without the inner rectangle's exact integral (tests)
   std::ostream* progress = nullptr;  // a progress bar goes here (when it is a terminal)
   std::string label;                 // shown before the bar
 };
