@@ -256,9 +256,21 @@ struct InnerRect {
   dvec3 integral;  // the exact integral of f over it (texels^2)
 };
 
+// An index i >= 0 of a table repeating every `size` entries: the whole periods before it, and the
+// entry within the period (i = periods * size + within).
+int wholePeriods(int i, int size, out int within) {
+  int periods = i / size;
+  within = i - periods * size;
+  return periods;
+}
+
+dvec3 columnEntry(RowTable table, int k, int n) {
+  return table.columns.s[columnPrefixEntry(uint(table.height), uint(k), uint(n))].xyz;
+}
+
 // G_j[n] for any n >= 0: whole periods G_j[W] each (row j wrapped, inside).
 dvec3 tableAt(RowTable table, int j, int n) {
-  int periods = n / table.width, r = n - periods * table.width;
+  int r, periods = wholePeriods(n, table.width, r);
   dvec3 g = tableEntry(table, j, r);
   if (periods > 0) g += double(periods) * tableEntry(table, j, table.width);
   return g;
@@ -266,15 +278,15 @@ dvec3 tableAt(RowTable table, int j, int n) {
 
 // S_k[n] for k in [0, H], any n >= 0.
 dvec3 columnInPeriod(RowTable table, int k, int n) {
-  int periods = n / table.width, r = n - periods * table.width;
-  dvec3 s = table.columns.s[columnPrefixEntry(uint(table.height), uint(k), uint(r))].xyz;
-  if (periods > 0) s += double(periods) * table.columns.s[columnPrefixEntry(uint(table.height), uint(k), uint(table.width))].xyz;
+  int r, periods = wholePeriods(n, table.width, r);
+  dvec3 s = columnEntry(table, k, r);
+  if (periods > 0) s += double(periods) * columnEntry(table, k, table.width);
   return s;
 }
 
 // The sum of G_j[n] over rows j < k (k >= 0; rows repeat along y, S_H[n] a period).
 dvec3 columnAt(RowTable table, int k, int n) {
-  int periods = k / table.height, r = k - periods * table.height;
+  int r, periods = wholePeriods(k, table.height, r);
   dvec3 s = columnInPeriod(table, r, n);
   if (periods > 0) s += double(periods) * columnInPeriod(table, table.height, n);
   return s;

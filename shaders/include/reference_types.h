@@ -96,9 +96,7 @@ SHARED_FUNCTION uint rowMaskBit(uint pixel) { return 1u << (pixel & 31u); }
 // REFERENCE_RECT_MIN_SHARE of the pre-image's area, its rows estimate only the residual and the pixel
 // takes REFERENCE_RECT_ROWS_DIVISOR times fewer rows (12 at least).
 #define REFERENCE_RECT_MIN_SHARE 0.8
-#ifndef REFERENCE_RECT_ROWS_DIVISOR
 #define REFERENCE_RECT_ROWS_DIVISOR 2
-#endif
 // The variance model that picks between the rows and the area samples per pixel (reference_pixel.glsl,
 // rowsConvergeFaster) takes the rows where their modelled variance is below this many times the
 // area samples'.
