@@ -54,6 +54,7 @@ class ReferenceTest : public VulkanTest {
     options.max_axis = max_axis;
     options.area_only = area_only;
     options.rows_always = rows_always;
+    options.rows_at_any_scale = true;  // these scenes are small: the rows' fixed costs would drop them
     return renderReference(renderer, g, options);
   }
   // Covered pixels whose K-sample estimate differs from the area samples' (the same seeds give the
@@ -609,6 +610,58 @@ TEST_F(ReferenceTest, RowsConvergeFarBetterThanAreaSamplesOnMinifiedNoise) {
   // Both estimate the same integral: they differ by no more than their noise.
   std::vector<bool> mask = coverageMask(renderGBuffer(renderer));
   EXPECT_LT(compareImages(rows.rgba, area.rgba, &mask).rmse, 1.5 * area.k_vs_4k.rmse + 1e-6);
+}
+
+// The same minified noise with the rows' fixed costs weighed (the default outside these tests): its
+// 1200 pixels' area samples (about 2e7 over the four passes) cost less than a table's build and the
+// rows' pipeline (3.3e7), so the plan gives them the area samples: no table, no rows' pipeline, and
+// the area samples' own image to the last bit. At any scale the rows take them again.
+TEST_F(ReferenceTest, RowsThatCannotPayTheirFixedCostsGiveWayToTheAreaSamples) {
+  SceneDesc scene = sceneFrom(R"({
+    "image": {"width": 40, "height": 30},
+    "camera": {"position": [0, 0, 3.5], "target": [0, 0, 0], "fov_y": 20, "near": 0.05},
+    "textures": {"n": {"pattern": "noise", "size": [256, 256], "cells": 8, "format": "rgba32f", "color_space": "linear"}},
+    "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 0, 0]}, "uv_scale": [36, 28]}],
+    "filters": ["hw-trilinear"]})");
+  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
+  GBuffer g = renderGBuffer(renderer);
+  ReferenceOptions options;
+  options.min_samples = 64;
+  options.max_axis = 64;
+  ReferenceImage weighed = renderReference(renderer, g, options);
+  options.rows_at_any_scale = true;
+  ReferenceImage any_scale = renderReference(renderer, g, options);
+  options.area_only = true;
+  options.rows_at_any_scale = false;
+  ReferenceImage area = renderReference(renderer, g, options);
+
+  ASSERT_GT(any_scale.row_pixels_planned, 1000u);
+  EXPECT_EQ(any_scale.row_tables, 1u);
+  EXPECT_EQ(any_scale.row_pixels_below_fixed_costs, 0u);
+  EXPECT_GT(any_scale.row_replaced_area_samples, 1e7);
+  EXPECT_LT(any_scale.row_replaced_area_samples, any_scale.row_fixed_costs);
+  EXPECT_DOUBLE_EQ(any_scale.row_fixed_costs, rowFixedCosts(256.0 * 256.0));
+
+  EXPECT_EQ(weighed.row_tables, 0u);
+  EXPECT_EQ(weighed.row_pixels_planned, 0u);
+  EXPECT_EQ(weighed.row_boxes, 0u);
+  EXPECT_EQ(weighed.row_pixels_below_fixed_costs, any_scale.row_pixels_planned);
+  EXPECT_EQ(weighed.total_samples, area.total_samples);
+  EXPECT_EQ(weighed.rgba, area.rgba);
+  EXPECT_NE(any_scale.rgba, area.rgba);
+}
+
+// The rule in numbers (bench reports): grazing_checker's 540 row pixels by its horizon replace
+// 3.18e7 area samples against a 2048^2 table (6.56e7 of fixed costs) and give way;
+// extreme_minification's pixels, all of them rows, replace 8.05e8 against their 4096^2 table's 1.66e8.
+TEST(RowFixedCosts, GrowWithTheTableAndCountThePipelineOnce) {
+  EXPECT_DOUBLE_EQ(rowFixedCosts(0.0), kRowPipelineCost);
+  EXPECT_DOUBLE_EQ(rowFixedCosts(2048.0 * 2048.0) - rowFixedCosts(1024.0 * 1024.0),
+                   kRowTableCostPerTexel * (2048.0 * 2048.0 - 1024.0 * 1024.0));
+  EXPECT_FALSE(rowsPayTheirFixedCosts(3.18e7, 2048.0 * 2048.0));
+  EXPECT_TRUE(rowsPayTheirFixedCosts(8.05e8, 4096.0 * 4096.0));
+  EXPECT_TRUE(rowsPayTheirFixedCosts(rowFixedCosts(2048.0 * 2048.0), 2048.0 * 2048.0));
+  EXPECT_FALSE(rowsPayTheirFixedCosts(std::nextafter(rowFixedCosts(2048.0 * 2048.0), 0.0), 2048.0 * 2048.0));
 }
 
 // Minified noise whose pre-images (about 210x210 texels) are nearly axis-aligned rectangles, turned

@@ -81,7 +81,10 @@ def main():
             with open(path, "w") as f:
                 json.dump(scene, f)
             area, _ = reference(args.texfilter, path, os.path.join(tmp, "a"), extra + ["--reference-area-only"])
-            chosen, planned = reference(args.texfilter, path, os.path.join(tmp, "c"), extra)
+            # Its 96x72 scenes are too small to pay the rows' fixed costs: the rows at any scale, to
+            # check the per-pixel choice itself.
+            chosen, planned = reference(args.texfilter, path, os.path.join(tmp, "c"),
+                                        extra + ["--reference-rows-at-any-scale"])
             ratio = chosen / area if area > 0 else 1.0
             took += planned > 0
             worse += ratio > 1.05

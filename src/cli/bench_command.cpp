@@ -41,6 +41,7 @@ struct BenchArgs {
   uint32_t reference_max_axis = 0;  // 0: the scene's
   bool reference_area_only = false;
   bool reference_rows_always = false;
+  bool reference_rows_at_any_scale = false;
   bool images = false;
   double error_budget = kDefaultErrorBudget;
   SceneOverrides overrides;
@@ -120,6 +121,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   if (args.reference_max_axis) options.reference_max_axis = args.reference_max_axis;
   options.reference_area_only = args.reference_area_only;
   options.reference_rows_always = args.reference_rows_always;
+  options.reference_rows_at_any_scale = args.reference_rows_at_any_scale;
   options.work_dir = dir;
   options.progress = progressStreamOrNull();
   if (global.verbose) options.log = &std::cerr;
@@ -225,6 +227,10 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_flag("--reference-rows-always", args->reference_rows_always,
                 "Ground truth by exact row integrals wherever they apply, without the per-pixel choice between rows "
                 "and area samples (to measure what a row costs: tools/reference_row_cost.py)")
+      ->excludes("--reference-area-only");
+  cmd->add_flag("--reference-rows-at-any-scale", args->reference_rows_at_any_scale,
+                "Ground truth by exact row integrals for the pixels they suit even where those are too few to pay "
+                "for the rows' table and pipeline (by default such a scene takes the area samples only)")
       ->excludes("--reference-area-only");
   cmd->add_flag("--images", args->images,
                 "Also write every image to DIR/images: each mode's and the reference's as PNG (sRGB) and EXR (linear), "

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "core/statistics.h"
 #include "eval/gbuffer_pass.h"
 #include "eval/oiio_peer.h"
@@ -104,11 +105,18 @@ ReferenceImage referenceStage(SceneRenderer& renderer, const GBuffer& g, const s
   ref_options.max_axis = options.reference_max_axis.value_or(scene.bench.reference_max_axis);
   ref_options.area_only = options.reference_area_only;
   ref_options.rows_always = options.reference_rows_always;
+  ref_options.rows_at_any_scale = options.reference_rows_at_any_scale;
   ref_options.progress = options.progress;
   ref_options.label = scene.name + ": reference";
   ReferenceImage ref = renderReference(renderer, g, ref_options);
   logLine(options, scene.name + ": reference " + std::to_string(ref.draws) + " draws, " +
                        std::to_string(ref.total_samples) + " samples in " + std::to_string(ref.seconds) + " s");
+  if (ref.row_pixels_below_fixed_costs > 0)
+    logLine(options,
+            scene.name + ": reference by area samples only: the " + std::to_string(ref.row_pixels_below_fixed_costs) +
+                " pixels the rows would take replace " + formatNumber("%.3g", ref.row_replaced_area_samples) +
+                " area samples, less than the rows' fixed costs (" + formatNumber("%.3g", ref.row_fixed_costs) +
+                ": table build and pipeline; --reference-rows-at-any-scale takes them anyway)");
   if (options.on_image) {
     options.on_image("reference", ref.width, ref.height, ref.rgba);
     options.on_image("reference-K", ref.width, ref.height, ref.first_pass);

@@ -37,6 +37,7 @@ struct BenchOptions {
   std::optional<uint32_t> reference_max_axis;  // overrides bench.reference_max_axis
   bool reference_area_only = false;            // the ground truth by area samples only (no row integrals)
   bool reference_rows_always = false;          // the rows wherever they apply (no per-pixel choice)
+  bool reference_rows_at_any_scale = false;    // the rows even where they cannot pay their fixed costs
   std::filesystem::path work_dir = std::filesystem::temp_directory_path();  // the peer's texture files
   std::ostream* progress = nullptr;                                         // progress bar (a terminal)
   std::ostream* log = nullptr;                                              // one line per step

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "core/errors.h"
 #include "core/progress_bar.h"
@@ -79,6 +80,12 @@ std::vector<VkRect2D> rowBoxes(const std::vector<bool>& plan, uint32_t width, ui
 
 }  // namespace
 
+double rowFixedCosts(double table_texels) { return kRowTableCostPerTexel * table_texels + kRowPipelineCost; }
+
+bool rowsPayTheirFixedCosts(double replaced_area_samples, double table_texels) {
+  return replaced_area_samples >= rowFixedCosts(table_texels);
+}
+
 std::vector<bool> coverageMask(const GBuffer& gbuffer) {
   std::vector<bool> mask(size_t(gbuffer.width) * gbuffer.height);
   for (uint32_t y = 0; y < gbuffer.height; ++y)
@@ -115,7 +122,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   // Plan: the pass-0 samples of every covered pixel, from the G-buffer's footprints, and which
   // pixels may take the rows (ref.row_plan, the shader's ReferenceRowMask; the shader, from the
   // pixel's exact corners, may still give a planned pixel the area samples).
-  double per_pass = 0;
+  double per_pass = 0, planned_area = 0, planned_rows = 0;
   ref.row_plan.assign(pixels, false);
   for (uint32_t y = 0; y < g.height; ++y)
     for (uint32_t x = 0; x < g.width; ++x) {
@@ -140,11 +147,33 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
       if (by_rows) {
         ref.row_plan[size_t(y) * g.width + x] = true;
         ++ref.row_pixels_planned;
+        planned_area += nx * ny;
+        // A row counts as two area samples here: the split only paces the draws (progress), and
+        // the rows' pixels then take fewer, longer draws, repeating their set-up less often.
+        planned_rows += 2.0 * rows;
+      } else {
+        per_pass += nx * ny;
       }
-      // A row counts as two area samples here: the split only paces the draws (progress), and
-      // the rows' pixels then take fewer, longer draws, repeating their set-up less often.
-      per_pass += by_rows ? 2.0 * rows : nx * ny;
     }
+  // The rows' fixed costs against the area samples they replace (rowsPayTheirFixedCosts): where they
+  // cannot pay them, every planned pixel takes the area samples, with no table and no rows' pipeline.
+  double table_texels = 0;
+  std::set<std::string> row_textures;
+  for (size_t i = 0; i < objects; ++i)
+    if (row_objects[i] && row_textures.insert(renderer.objectTexture(i).name).second)
+      table_texels += double(renderer.objectTexture(i).extent.width) * renderer.objectTexture(i).extent.height;
+  ref.row_replaced_area_samples = double(REFERENCE_PASSES) * planned_area;
+  ref.row_fixed_costs = ref.row_pixels_planned > 0 ? rowFixedCosts(table_texels) : 0.0;
+  if (ref.row_pixels_planned > 0 && !options.rows_always && !options.rows_at_any_scale &&
+      !rowsPayTheirFixedCosts(ref.row_replaced_area_samples, table_texels)) {
+    ref.row_pixels_below_fixed_costs = ref.row_pixels_planned;
+    ref.row_pixels_planned = 0;
+    ref.row_plan.assign(pixels, false);
+    row_objects.assign(objects, false);
+    per_pass += planned_area;
+  } else {
+    per_pass += planned_rows;
+  }
   // Row-prefix tables: one per 2D texture whose objects have pixels the plan gives the rows (none
   // where no pixel would take them: no build, and the shader's pixels all take the area samples).
   std::map<std::string, RowPrefixTable> tables;

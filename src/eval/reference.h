@@ -26,6 +26,7 @@ struct ReferenceOptions {
   bool area_only = false;            // every pixel by area samples (the estimator before the rows)
   bool rows_always = false;          // rows wherever they apply, at their own count (no cost budget, no choice)
   bool no_rectangle = false;         // rows without the inner rectangle's exact integral (tests)
+  bool rows_at_any_scale = false;    // the rows even where they cannot pay their fixed costs (rowsPayTheirFixedCosts)
   std::ostream* progress = nullptr;  // a progress bar goes here (when it is a terminal)
   std::string label;                 // shown before the bar
 };
@@ -46,12 +47,26 @@ struct ReferenceImage {
   double table_seconds = 0;         // the row-prefix tables' builds alone
   uint32_t row_tables = 0;          // row-prefix tables built (per 2D texture whose pixels the plan gives rows)
   uint64_t row_pixels_planned = 0;  // covered pixels the host's plan expects to take the rows
-  uint64_t row_box_pixels = 0;      // pixels of their boxes, where the rows' pipeline draws
-  uint32_t row_boxes = 0;           // how many boxes (one draw of every object each)
-  std::vector<bool> row_plan;       // per pixel (row-major): the plan lets it take the rows (ReferenceRowMask)
-  uint64_t non_finite = 0;          // covered pixels of the 4K image with a NaN/Inf channel
-  ImageMetrics k_vs_4k;             // first_pass against rgba over the covered pixels
+  uint64_t row_pixels_below_fixed_costs =
+      0;  // pixels the plan gave the area samples instead: too few for the rows' fixed costs
+  double row_replaced_area_samples = 0;  // the area samples (all passes) of the pixels the plan first gave the rows
+  double row_fixed_costs = 0;            // the rows' fixed costs for them, in area samples (rowsPayTheirFixedCosts)
+  uint64_t row_box_pixels = 0;           // pixels of their boxes, where the rows' pipeline draws
+  uint32_t row_boxes = 0;                // how many boxes (one draw of every object each)
+  std::vector<bool> row_plan;            // per pixel (row-major): the plan lets it take the rows (ReferenceRowMask)
+  uint64_t non_finite = 0;               // covered pixels of the 4K image with a NaN/Inf channel
+  ImageMetrics k_vs_4k;                  // first_pass against rgba over the covered pixels
 };
+
+// The rows' fixed costs, in area samples (measured on lavapipe, 2 threads, docs/measurements.md): a
+// texture's row-prefix table and column sums take about 5-7 per texel to build, the rows' pipeline
+// about 3.2e7 to compile (0.44 s). The plan takes the rows only where the area samples they replace
+// (the planned pixels' strata, all passes) cost at least as much as that: a few row pixels beside
+// many area samples (a grazing plane's pixels by its horizon) cost more with the rows than without.
+inline constexpr double kRowTableCostPerTexel = 8.0;
+inline constexpr double kRowPipelineCost = 3.2e7;
+double rowFixedCosts(double table_texels);
+bool rowsPayTheirFixedCosts(double replaced_area_samples, double table_texels);
 
 // `gbuffer` (of the same renderer) gives the coverage mask and the footprints the work is planned
 // from; the shader computes its own exact footprint. The row-prefix tables are built with the
