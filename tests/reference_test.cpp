@@ -654,7 +654,7 @@ TEST_F(ReferenceTest, RowsThatCannotPayTheirFixedCostsGiveWayToTheAreaSamples) {
 // The rule in numbers (bench reports): grazing_checker's 540 row pixels by its horizon replace
 // 3.18e7 area samples against a 2048^2 table (6.56e7 of fixed costs) and give way;
 // extreme_minification's pixels, all of them rows, replace 8.05e8 against their 4096^2 table's 1.66e8.
-TEST(RowFixedCosts, GrowWithTheTableAndCountThePipelineOnce) {
+TEST_F(ReferenceTest, RowFixedCostsGrowWithTheTableAndCountThePipelineOnce) {
   EXPECT_DOUBLE_EQ(rowFixedCosts(0.0), kRowPipelineCost);
   EXPECT_DOUBLE_EQ(rowFixedCosts(2048.0 * 2048.0) - rowFixedCosts(1024.0 * 1024.0),
                    kRowTableCostPerTexel * (2048.0 * 2048.0 - 1024.0 * 1024.0));
