@@ -273,6 +273,15 @@ TEST_F(CliTest, BenchReferenceAreaOnlyAndRowsAlwaysExcludeEachOther) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
 }
 
+TEST_F(CliTest, BenchReferenceAreaOnlyAndRowsAtAnyScaleExcludeEachOther) {
+  auto scene = dir_.write("s.json", kCliScene);
+  auto r = runCli("bench " + quoted(scene) + " --reference-area-only --reference-rows-at-any-scale -o " +
+                  quoted(dir_ / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--reference-rows-at-any-scale"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
+}
+
 TEST_F(CliTest, SceneThatIsADirectoryIsABadInput) {
   std::filesystem::create_directories(dir_ / "adir.json");
   auto r = runCli("render " + quoted(dir_ / "adir.json") + " -o " + quoted(dir_ / "out"));

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -612,36 +613,50 @@ TEST_F(ReferenceTest, RowsConvergeFarBetterThanAreaSamplesOnMinifiedNoise) {
   EXPECT_LT(compareImages(rows.rgba, area.rgba, &mask).rmse, 1.5 * area.k_vs_4k.rmse + 1e-6);
 }
 
-// The same minified noise with the rows' fixed costs weighed (the default outside these tests): its
-// 1200 pixels' area samples (about 2e7 over the four passes) cost less than a table's build and the
-// rows' pipeline (3.3e7), so the plan gives them the area samples: no table, no rows' pipeline, and
-// the area samples' own image to the last bit. At any scale the rows take them again.
-TEST_F(ReferenceTest, RowsThatCannotPayTheirFixedCostsGiveWayToTheAreaSamples) {
-  SceneDesc scene = sceneFrom(R"({
+// The rows' fixed costs weighed (the default outside these tests). A few row pixels, a small patch of
+// minified noise (about 190 texels a pixel along u) in front of a magnified checker that fills the
+// 96x72 image: their area samples cost less than a table's build and the rows' pipeline (3.3e7),
+// so the plan gives them the area samples: no table, no rows' pipeline, and the area samples' own
+// image to the last bit. At any scale the rows take them again. The minified noise alone (every
+// pixel a row pixel, as cheap) keeps the rows: without them it would converge far slower.
+TEST_F(ReferenceTest, AFewRowPixelsThatCannotPayTheirFixedCostsGiveWayToTheAreaSamples) {
+  SceneDesc few_scene = sceneFrom(R"({
+    "image": {"width": 96, "height": 72},
+    "camera": {"position": [0, 0, 3.5], "target": [0, 0, 0], "fov_y": 20, "near": 0.05},
+    "textures": {"n": {"pattern": "noise", "size": [256, 256], "cells": 8, "format": "rgba32f", "color_space": "linear"},
+                 "c": {"pattern": "checkerboard", "size": [64, 64], "cells": 4}},
+    "objects": [{"shape": "quad", "texture": "c", "transform": {"translate": [0, 0, -0.5], "scale": [2, 2, 1]}},
+                {"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 0, 0], "scale": [0.05, 0.04, 1]},
+                 "uv_scale": [3.7, 3.0]}],
+    "filters": ["hw-trilinear"]})");
+  SceneDesc all_scene = sceneFrom(R"({
     "image": {"width": 40, "height": 30},
     "camera": {"position": [0, 0, 3.5], "target": [0, 0, 0], "fov_y": 20, "near": 0.05},
     "textures": {"n": {"pattern": "noise", "size": [256, 256], "cells": 8, "format": "rgba32f", "color_space": "linear"}},
     "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 0, 0]}, "uv_scale": [36, 28]}],
     "filters": ["hw-trilinear"]})");
-  SceneRenderer renderer(device(), shaders(), scene, scene.filters);
-  GBuffer g = renderGBuffer(renderer);
   ReferenceOptions options;
   options.min_samples = 64;
   options.max_axis = 64;
-  ReferenceImage weighed = renderReference(renderer, g, options);
-  options.rows_at_any_scale = true;
-  ReferenceImage any_scale = renderReference(renderer, g, options);
-  options.area_only = true;
-  options.rows_at_any_scale = false;
-  ReferenceImage area = renderReference(renderer, g, options);
+  auto render = [&](SceneRenderer& renderer, bool area_only, bool at_any_scale) {
+    ReferenceOptions o = options;
+    o.area_only = area_only;
+    o.rows_at_any_scale = at_any_scale;
+    return renderReference(renderer, renderGBuffer(renderer), o);
+  };
 
-  ASSERT_GT(any_scale.row_pixels_planned, 1000u);
+  SceneRenderer few_renderer(device(), shaders(), few_scene, few_scene.filters);
+  ReferenceImage weighed = render(few_renderer, false, false), any_scale = render(few_renderer, false, true),
+                 area = render(few_renderer, true, false);
+  std::cout << "a few row pixels: " << any_scale.row_pixels_planned << " of " << any_scale.covered_pixels
+            << ", replacing " << any_scale.row_replaced_area_samples << " area samples (fixed costs "
+            << any_scale.row_fixed_costs << ")\n";
+  ASSERT_GT(any_scale.row_pixels_planned, 5u);
+  EXPECT_LE(double(any_scale.row_pixels_planned), kRowsFewPixelsShare * double(any_scale.covered_pixels));
   EXPECT_EQ(any_scale.row_tables, 1u);
   EXPECT_EQ(any_scale.row_pixels_below_fixed_costs, 0u);
-  EXPECT_GT(any_scale.row_replaced_area_samples, 1e7);
   EXPECT_LT(any_scale.row_replaced_area_samples, any_scale.row_fixed_costs);
   EXPECT_DOUBLE_EQ(any_scale.row_fixed_costs, rowFixedCosts(256.0 * 256.0));
-
   EXPECT_EQ(weighed.row_tables, 0u);
   EXPECT_EQ(weighed.row_pixels_planned, 0u);
   EXPECT_EQ(weighed.row_boxes, 0u);
@@ -649,6 +664,13 @@ TEST_F(ReferenceTest, RowsThatCannotPayTheirFixedCostsGiveWayToTheAreaSamples) {
   EXPECT_EQ(weighed.total_samples, area.total_samples);
   EXPECT_EQ(weighed.rgba, area.rgba);
   EXPECT_NE(any_scale.rgba, area.rgba);
+
+  SceneRenderer all_renderer(device(), shaders(), all_scene, all_scene.filters);
+  ReferenceImage all = render(all_renderer, false, false);
+  EXPECT_GT(all.row_pixels_planned, 1000u);
+  EXPECT_LT(all.row_replaced_area_samples, all.row_fixed_costs);  // as cheap, but not a few pixels
+  EXPECT_EQ(all.row_tables, 1u);
+  EXPECT_EQ(all.row_pixels_below_fixed_costs, 0u);
 }
 
 // The rule in numbers (bench reports): grazing_checker's 540 row pixels by its horizon replace

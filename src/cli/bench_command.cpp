@@ -229,8 +229,9 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
                 "and area samples (to measure what a row costs: tools/reference_row_cost.py)")
       ->excludes("--reference-area-only");
   cmd->add_flag("--reference-rows-at-any-scale", args->reference_rows_at_any_scale,
-                "Ground truth by exact row integrals for the pixels they suit even where those are too few to pay "
-                "for the rows' table and pipeline (by default such a scene takes the area samples only)")
+                "Ground truth by exact row integrals for the pixels they suit even where those are a few (at most 1% "
+                "of the covered pixels) whose area samples cost less than the rows' table and pipeline (by default "
+                "those take the area samples)")
       ->excludes("--reference-area-only");
   cmd->add_flag("--images", args->images,
                 "Also write every image to DIR/images: each mode's and the reference's as PNG (sRGB) and EXR (linear), "

@@ -155,8 +155,9 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
         per_pass += nx * ny;
       }
     }
-  // The rows' fixed costs against the area samples they replace (rowsPayTheirFixedCosts): where they
-  // cannot pay them, every planned pixel takes the area samples, with no table and no rows' pipeline.
+  // A few row pixels (kRowsFewPixelsShare) against the rows' fixed costs (rowsPayTheirFixedCosts):
+  // where they cannot pay them, every planned pixel takes the area samples, with no table and no
+  // rows' pipeline.
   double table_texels = 0;
   std::set<std::string> row_textures;
   for (size_t i = 0; i < objects; ++i)
@@ -164,7 +165,8 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
       table_texels += double(renderer.objectTexture(i).extent.width) * renderer.objectTexture(i).extent.height;
   ref.row_replaced_area_samples = double(REFERENCE_PASSES) * planned_area;
   ref.row_fixed_costs = ref.row_pixels_planned > 0 ? rowFixedCosts(table_texels) : 0.0;
-  if (ref.row_pixels_planned > 0 && !options.rows_always && !options.rows_at_any_scale &&
+  const bool few = double(ref.row_pixels_planned) <= kRowsFewPixelsShare * double(ref.covered_pixels);
+  if (ref.row_pixels_planned > 0 && few && !options.rows_always && !options.rows_at_any_scale &&
       !rowsPayTheirFixedCosts(ref.row_replaced_area_samples, table_texels)) {
     ref.row_pixels_below_fixed_costs = ref.row_pixels_planned;
     ref.row_pixels_planned = 0;
@@ -194,7 +196,7 @@ ReferenceImage renderReference(SceneRenderer& renderer, const GBuffer& g, const 
   ref.row_tables = uint32_t(tables.size());
 
   const uint32_t bands = std::clamp(uint32_t(std::ceil(per_pass / std::max(options.samples_per_draw, 1.0))), 1u,
-                                    max_axis * (options.area_only ? 1u : rows_per_stratum));
+                                    max_axis * (tables.empty() ? 1u : rows_per_stratum));
 
   // The directory the shader reads the tables from.
   Buffer directory(device, std::max<size_t>(objects, 1) * sizeof(gpu::ReferenceObject),

@@ -60,11 +60,15 @@ struct ReferenceImage {
 
 // The rows' fixed costs, in area samples (measured on lavapipe, 2 threads, docs/measurements.md): a
 // texture's row-prefix table and column sums take about 5-7 per texel to build, the rows' pipeline
-// about 3.2e7 to compile (0.44 s). The plan takes the rows only where the area samples they replace
-// (the planned pixels' strata, all passes) cost at least as much as that: a few row pixels beside
-// many area samples (a grazing plane's pixels by its horizon) cost more with the rows than without.
+// about 3.2e7 to compile (0.44 s). Where the plan gives the rows only a few pixels (at most
+// kRowsFewPixelsShare of the covered ones), it keeps them only if the area samples they replace (the
+// planned pixels' strata, all passes) cost at least as much as that: a few row pixels beside many
+// area samples (a grazing plane's pixels by its horizon) cost more with the rows than without, and
+// their area samples' noise weighs little in the image's. More pixels keep the rows whatever they
+// cost: a small image of minified pixels only would not converge without them.
 inline constexpr double kRowTableCostPerTexel = 8.0;
 inline constexpr double kRowPipelineCost = 3.2e7;
+inline constexpr double kRowsFewPixelsShare = 0.01;
 double rowFixedCosts(double table_texels);
 bool rowsPayTheirFixedCosts(double replaced_area_samples, double table_texels);
 
