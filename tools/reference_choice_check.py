@@ -81,8 +81,8 @@ def main():
             with open(path, "w") as f:
                 json.dump(scene, f)
             area, _ = reference(args.texfilter, path, os.path.join(tmp, "a"), extra + ["--reference-area-only"])
-            # Its 96x72 scenes are too small to pay the rows' fixed costs: the rows at any scale, to
-            # check the per-pixel choice itself.
+            # A scene whose row pixels are a few (1% or less) and cheap would give them the area
+            # samples (the rows' fixed costs): the rows at any scale, to check the choice itself.
             chosen, planned = reference(args.texfilter, path, os.path.join(tmp, "c"),
                                         extra + ["--reference-rows-at-any-scale"])
             ratio = chosen / area if area > 0 else 1.0

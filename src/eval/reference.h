@@ -47,8 +47,7 @@ struct ReferenceImage {
   double table_seconds = 0;         // the row-prefix tables' builds alone
   uint32_t row_tables = 0;          // row-prefix tables built (per 2D texture whose pixels the plan gives rows)
   uint64_t row_pixels_planned = 0;  // covered pixels the host's plan expects to take the rows
-  uint64_t row_pixels_below_fixed_costs =
-      0;  // pixels the plan gave the area samples instead: too few for the rows' fixed costs
+  uint64_t row_pixels_below_fixed_costs = 0;  // a few row pixels below their fixed costs: area samples
   double row_replaced_area_samples = 0;  // the area samples (all passes) of the pixels the plan first gave the rows
   double row_fixed_costs = 0;            // the rows' fixed costs for them, in area samples (rowsPayTheirFixedCosts)
   uint64_t row_box_pixels = 0;           // pixels of their boxes, where the rows' pipeline draws
@@ -59,7 +58,7 @@ struct ReferenceImage {
 };
 
 // The rows' fixed costs, in area samples (measured on lavapipe, 2 threads, docs/measurements.md): a
-// texture's row-prefix table and column sums take about 5-7 per texel to build, the rows' pipeline
+// texture's row-prefix table and column sums take about 4-8 per texel to build, the rows' pipeline
 // about 3.2e7 to compile (0.44 s). Where the plan gives the rows only a few pixels (at most
 // kRowsFewPixelsShare of the covered ones), it keeps them only if the area samples they replace (the
 // planned pixels' strata, all passes) cost at least as much as that: a few row pixels beside many
