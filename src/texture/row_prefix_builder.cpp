@@ -2,9 +2,12 @@
 // (shaders/texture/row_prefix_columns.comp).
 #include "texture/row_prefix_builder.h"
 
+#include <cstring>
+
 #include "core/errors.h"
 #include "row_prefix_types.h"
 #include "vk/device.h"
+#include "vk/image_readback.h"
 #include "vk/pipeline_cache.h"
 #include "vk/pipelines.h"
 #include "vk/shader_library.h"
@@ -16,17 +19,12 @@ namespace {
 constexpr const char* kRowPrefixShader = "texture/row_prefix.comp";
 constexpr const char* kColumnPrefixShader = "texture/row_prefix_columns.comp";
 
+// The fp64 entries of one of the table's buffers.
 std::vector<double> readBack(const Device& device, const Buffer& buffer) {
-  const uint64_t bytes = buffer.size();
-  Buffer host(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "row-prefix table readback");
-  device.submitAndWait([&](VkCommandBuffer cmd) {
-    VkBufferCopy region{0, 0, bytes};
-    vkCmdCopyBuffer(cmd, buffer.handle(), host.handle(), 1, &region);
-    bufferBarrier(cmd, host.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  });
-  const double* data = host.as<double>();
-  return std::vector<double>(data, data + bytes / sizeof(double));
+  const std::vector<uint8_t> bytes = readBufferBytes(device, buffer);
+  std::vector<double> entries(bytes.size() / sizeof(double));
+  std::memcpy(entries.data(), bytes.data(), entries.size() * sizeof(double));
+  return entries;
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "texture/sat_reference.h"
 #include "texture/texel_format.h"
 #include "vk/device.h"
+#include "vk/image_readback.h"
 #include "vk/pipeline_cache.h"
 #include "vk/shader_library.h"
 #include "vk/vk_check.h"
@@ -262,15 +263,9 @@ SatTable buildSat(SatPipelines& pipelines, const GpuTexture& texture, const SatB
 }
 
 std::vector<double> readSatEntries(const Device& device, const SatTable& table) {
-  Buffer host(device, table.bytes(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "summed-area table readback");
-  device.submitAndWait([&](VkCommandBuffer cmd) {
-    VkBufferCopy region{0, 0, table.bytes()};
-    vkCmdCopyBuffer(cmd, table.buffer.handle(), host.handle(), 1, &region);
-    bufferBarrier(cmd, host.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  });
+  const std::vector<uint8_t> bytes = readBufferBytes(device, table.buffer);
   const size_t entries = (size_t(table.width) + 1) * (size_t(table.height) + 1);
-  const uint8_t* data = host.as<uint8_t>() + SAT_HEADER_WORDS * 16;
+  const uint8_t* data = bytes.data() + SAT_HEADER_WORDS * 16;
   std::vector<double> out(entries * 4);
   for (size_t e = 0; e < entries; ++e) {
     const uint8_t* p = data + e * satEntryBytes(table.encoding);
