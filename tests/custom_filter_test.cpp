@@ -31,60 +31,7 @@ std::vector<std::string> twinModes(bool two_dimensional) {
 const std::vector<std::string> kCustom2dModes = twinModes(true);
 const std::vector<std::string> kAnyDimModes = twinModes(false);
 
-std::vector<TwinCase> customCases() {
-  return {
-      {"HorizonPlane", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera), kCustom2dModes},
-      {"Magnification",
-       twinSceneJson(R"({"pattern": "noise", "size": [8, 8], "cells": 2})", R"([{"shape": "quad", "texture": "t"}])",
-                     kTwinQuadCamera),
-       kCustom2dModes},
-      {"MinifiedTiltedQuad",
-       twinSceneJson(
-           kTwinNoise,
-           R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3], "transform": {"rotate": [-50, 20, 0]}}])",
-           kTwinQuadCamera),
-       kCustom2dModes},
-      {"RepeatSeam",
-       twinSceneJson(kTwinNoise,
-                     R"([{"shape": "quad", "texture": "t", "uv_scale": [1.5, 1.5], "uv_offset": [-0.75, -0.75]}])",
-                     kTwinQuadCamera),
-       kCustom2dModes},
-      {"MirroredWrap",
-       twinSceneJson(
-           kTwinNoise,
-           R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3], "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
-           kTwinQuadCamera, R"("sampler": {"wrap": "mirrored_repeat"},)"),
-       kCustom2dModes},
-      {"ClampToEdgeAndBorder",
-       twinSceneJson(
-           kTwinNoise,
-           R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
-           kTwinQuadCamera,
-           R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
-       kCustom2dModes},
-      {"OneTexelTexture",
-       twinSceneJson(R"({"pattern": "checkerboard", "size": [1, 1], "color_a": [0.2, 0.4, 0.6]})", kTwinPlane,
-                     kTwinHorizonCamera),
-       kCustom2dModes},
-      {"LodBiasAndClamp",
-       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
-       kCustom2dModes},
-      {"AnalyticDerivatives",
-       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("derivatives": "analytic",)"), kCustom2dModes},
-      {"AffineInterpolation",
-       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("interpolation": "affine",)"), kCustom2dModes},
-      {"OneDimensionalRamp",
-       twinSceneJson(
-           R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",
-           kTwinPlane, kTwinHorizonCamera),
-       kAnyDimModes},
-      {"SolidTexture",
-       twinSceneJson(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
-                     R"([{"shape": "sphere", "texture": "t", "uv_scale": [0.7, 0.7, 0.7]}])",
-                     R"({"position": [0, 0.5, 2.4], "target": [0, 0, 0], "fov_y": 60})"),
-       kAnyDimModes},
-  };
-}
+std::vector<TwinCase> customCases() { return twinCases(kCustom2dModes, kAnyDimModes); }
 
 class CustomFilterTwinTest : public VulkanTest, public ::testing::WithParamInterface<TwinCase> {};
 

@@ -20,51 +20,7 @@ namespace {
 const std::vector<std::string> kHwtap2dModes = {"hwtap-trilinear", "hwtap-aniso-4", "hwtap-aniso-16", "hwtap-line",
                                                 "hwtap-ewa"};
 
-std::vector<TwinCase> hwtapCases() {
-  return {
-      {"HorizonPlane", twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera), kHwtap2dModes},
-      {"Magnification",
-       twinSceneJson(R"({"pattern": "noise", "size": [8, 8], "cells": 2})", R"([{"shape": "quad", "texture": "t"}])",
-                     kTwinQuadCamera),
-       kHwtap2dModes},
-      {"MinifiedTiltedQuad",
-       twinSceneJson(
-           kTwinNoise,
-           R"([{"shape": "quad", "texture": "t", "uv_scale": [6, 3], "transform": {"rotate": [-50, 20, 0]}}])",
-           kTwinQuadCamera),
-       kHwtap2dModes},
-      {"MirroredWrap",
-       twinSceneJson(
-           kTwinNoise,
-           R"([{"shape": "quad", "texture": "t", "uv_scale": [3, 3], "uv_offset": [-1, -1], "transform": {"rotate": [-40, 0, 0]}}])",
-           kTwinQuadCamera, R"("sampler": {"wrap": "mirrored_repeat"},)"),
-       kHwtap2dModes},
-      {"ClampToEdgeAndBorder",
-       twinSceneJson(
-           kTwinNoise,
-           R"([{"shape": "quad", "texture": "t", "uv_scale": [2, 2], "uv_offset": [-0.5, -0.5], "transform": {"rotate": [-40, 0, 0]}}])",
-           kTwinQuadCamera,
-           R"("sampler": {"wrap": ["clamp_to_edge", "clamp_to_border"], "border_color": "opaque_white"},)"),
-       kHwtap2dModes},
-      {"AnalyticDerivatives",
-       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("derivatives": "analytic",)"), kHwtap2dModes},
-      {"AffineInterpolation",
-       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("interpolation": "affine",)"), kHwtap2dModes},
-      {"LodBiasAndClamp",
-       twinSceneJson(kTwinChecker, kTwinPlane, kTwinHorizonCamera, R"("sampler": {"lod_bias": 1.5, "max_lod": 4},)"),
-       kHwtap2dModes},
-      {"OneDimensionalRamp",
-       twinSceneJson(
-           R"({"pattern": "ramp", "size": [100], "stops": [{"position": 0, "color": [0, 0, 0]}, {"position": 1, "color": [1, 0.5, 0.2]}]})",
-           kTwinPlane, kTwinHorizonCamera),
-       {"hwtap-trilinear"}},
-      {"SolidTexture",
-       twinSceneJson(R"({"pattern": "noise", "size": [16, 16, 16], "cells": 2})",
-                     R"([{"shape": "sphere", "texture": "t", "uv_scale": [0.7, 0.7, 0.7]}])",
-                     R"({"position": [0, 0.5, 2.4], "target": [0, 0, 0], "fov_y": 60})"),
-       {"hwtap-trilinear"}},
-  };
-}
+std::vector<TwinCase> hwtapCases() { return twinCases(kHwtap2dModes, {"hwtap-trilinear"}); }
 
 class HardwareTapTwinTest : public VulkanTest, public ::testing::WithParamInterface<TwinCase> {};
 
