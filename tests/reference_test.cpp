@@ -591,16 +591,20 @@ TEST_F(ReferenceTest, RowPrefixTableMatchesAnFp64PrefixOfTheTexels) {
   EXPECT_LT(worst_column, 1e-9);
 }
 
-// Minified noise (pre-images of about 200x160 texels, tilted, 64x64 area strata at most): the
-// rows' K and 4K estimates agree far better than the area samples' at the same K (the rows cost at
-// most what the area samples would, by rowBudget; measured 0.10x).
-TEST_F(ReferenceTest, RowsConvergeFarBetterThanAreaSamplesOnMinifiedNoise) {
-  SceneDesc scene = sceneFrom(R"({
+// Minified noise filling a 40x30 image: pre-images of about 200x160 texels, tilted, every pixel a
+// row pixel.
+const char* const kMinifiedNoiseScene = R"({
     "image": {"width": 40, "height": 30},
     "camera": {"position": [0, 0, 3.5], "target": [0, 0, 0], "fov_y": 20, "near": 0.05},
     "textures": {"n": {"pattern": "noise", "size": [256, 256], "cells": 8, "format": "rgba32f", "color_space": "linear"}},
     "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 0, 0]}, "uv_scale": [36, 28]}],
-    "filters": ["hw-trilinear"]})");
+    "filters": ["hw-trilinear"]})";
+
+// Minified noise (pre-images of about 200x160 texels, tilted, 64x64 area strata at most): the
+// rows' K and 4K estimates agree far better than the area samples' at the same K (the rows cost at
+// most what the area samples would, by rowBudget; measured 0.10x).
+TEST_F(ReferenceTest, RowsConvergeFarBetterThanAreaSamplesOnMinifiedNoise) {
+  SceneDesc scene = sceneFrom(kMinifiedNoiseScene);
   SceneRenderer renderer(device(), shaders(), scene, scene.filters);
   ReferenceImage rows = reference(renderer, 64, false, false, 64), area = reference(renderer, 64, true, false, 64);
   EXPECT_EQ(rows.row_tables, 1u);
@@ -629,12 +633,7 @@ TEST_F(ReferenceTest, AFewRowPixelsThatCannotPayTheirFixedCostsGiveWayToTheAreaS
                 {"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 0, 0], "scale": [0.05, 0.04, 1]},
                  "uv_scale": [3.7, 3.0]}],
     "filters": ["hw-trilinear"]})");
-  SceneDesc all_scene = sceneFrom(R"({
-    "image": {"width": 40, "height": 30},
-    "camera": {"position": [0, 0, 3.5], "target": [0, 0, 0], "fov_y": 20, "near": 0.05},
-    "textures": {"n": {"pattern": "noise", "size": [256, 256], "cells": 8, "format": "rgba32f", "color_space": "linear"}},
-    "objects": [{"shape": "quad", "texture": "n", "transform": {"rotate": [-10, 0, 0]}, "uv_scale": [36, 28]}],
-    "filters": ["hw-trilinear"]})");
+  SceneDesc all_scene = sceneFrom(kMinifiedNoiseScene);
   ReferenceOptions options;
   options.min_samples = 64;
   options.max_axis = 64;
