@@ -14,7 +14,7 @@
 # (tests/test_labels_test.sh) fails on a suite in neither. A test's name is
 # Suite.Case or Prefix/Suite.Case/N; its suite picks the labels.
 set(TEXFILTER_VULKAN_SUITES
-  DeviceMemoryCountTest DebugNamesTest PipelineCacheTest BenchCli BenchPictures BenchPicturesCli BenchPlot BenchSceneField BenchTest CheckTest CliBadInputTest CliTest
+  DescriptorSetsTest DeviceMemoryCountTest DebugNamesTest PipelineCacheTest BenchCli BenchPictures BenchPicturesCli BenchPlot BenchSceneField BenchTest CheckTest CliBadInputTest CliTest
   CompareCommandTest CompareTest CompositorTest ContactSheetTest CustomFilterTwinTest DataSafety DeviceLimitsTest
   FilterRegistryTest HardeningTest HardwareTapTest HardwareTapTwinTest HostileInputTest InterpolationTest
   MessagesAndValuesTest MipChainTest MipCommandTest MipFileTest MipLevelSelectionTest ProceduralTextureTest

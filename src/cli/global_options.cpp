@@ -29,6 +29,7 @@ DeviceOptions GlobalOptions::deviceOptions() const {
   options.validation = validate || validationRequestedByEnvironment();
   options.untrusted_draw_limit_s = draw_timeout;
   options.hide_sampler_anisotropy = featureHiddenByEnvironment("samplerAnisotropy");
+  options.hide_push_descriptors = featureHiddenByEnvironment("pushDescriptors");
   return options;
 }
 

@@ -22,6 +22,7 @@
 #include "view/swapchain.h"
 #include "view/window.h"
 #include "view_types.h"
+#include "vk/descriptor_arena.h"
 #include "vk/image_readback.h"
 #include "vk/shader_library.h"
 #include "vk/vk_check.h"
@@ -430,6 +431,8 @@ bool Viewer::drawFrame() {
   bool draw = dirty_;
   if (draw) drawn_error_ = controller_->errorState();
   frame_start_ = std::chrono::steady_clock::now();
+  // cmd_ is not pending (reset requires it), so the descriptor sets it used last frame may go.
+  device_->descriptorArena().releaseSets(cmd_);
   VK_CHECK(vkResetCommandBuffer(cmd_, 0));
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;

@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/temporary_files.h"
+#include "vk/descriptor_arena.h"
 #include "vk/pipeline_cache.h"
 #include "vk/vk_check.h"
 
@@ -75,6 +76,47 @@ std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
   return devices;
 }
 
+bool hasExtension(VkPhysicalDevice physical, const char* name) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, nullptr));
+  std::vector<VkExtensionProperties> available(count);
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, available.data()));
+  return std::any_of(available.begin(), available.end(),
+                     [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
+DeviceCapabilities probeCapabilities(VkPhysicalDevice physical) {
+  VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features12};
+  vkGetPhysicalDeviceFeatures2(physical, &features);
+  DeviceCapabilities c;
+  c.push_descriptors = hasExtension(physical, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
+  c.float64 = features.features.shaderFloat64;
+  c.int64 = features.features.shaderInt64;
+  c.float16 = features12.shaderFloat16;
+  c.buffer_device_address = features12.bufferDeviceAddress;
+  c.sampler_anisotropy = features.features.samplerAnisotropy;
+  return c;
+}
+
+// One line per optional feature the device lacks, saying what texfilter does instead.
+std::vector<std::string> describeLacks(const DeviceCapabilities& c) {
+  std::vector<std::string> lines;
+  if (!c.push_descriptors)
+    lines.push_back("lacks VK_KHR_push_descriptor: descriptor sets, allocated per command buffer, take their place");
+  std::string tables;
+  if (!c.float64) tables += " shaderFloat64";
+  if (!c.int64) tables += " shaderInt64";
+  if (!c.buffer_device_address) tables += " bufferDeviceAddress";
+  if (!tables.empty())
+    lines.push_back("lacks" + tables +
+                    ": no summed-area tables here (mode sat, texfilter sat and sat-accuracy), and bench draws its "
+                    "ground truth on a device that has them; every other mode and command runs");
+  if (!c.float16) lines.push_back("lacks shaderFloat16: not needed (no shader uses it)");
+  if (!c.sampler_anisotropy) lines.push_back("lacks samplerAnisotropy: the hw-aniso-* modes do not run here");
+  return lines;
+}
+
 }  // namespace
 
 Device::Device(const DeviceOptions& options) {
@@ -82,6 +124,7 @@ Device::Device(const DeviceOptions& options) {
   choosePhysicalDevice(options.device_selector);
   if (options.hide_sampler_anisotropy) features_.samplerAnisotropy = VK_FALSE;
   createDevice(options);
+  descriptor_arena_ = std::make_unique<DescriptorArena>(device_);
   if (options.verbose) {
     std::cerr << "device: " << properties_.deviceName << " (" << deviceTypeName(properties_.deviceType) << ", Vulkan "
               << VK_API_VERSION_MAJOR(properties_.apiVersion) << "." << VK_API_VERSION_MINOR(properties_.apiVersion)
@@ -89,6 +132,8 @@ Device::Device(const DeviceOptions& options) {
               << (validationEnabled() ? ", validation on" : "") << "\n";
   }
 }
+
+DescriptorArena& Device::descriptorArena() const { return *descriptor_arena_; }
 
 PipelineCache& Device::pipelines() const {
   if (!pipelines_) pipelines_ = std::make_unique<PipelineCache>(*this);
@@ -99,6 +144,7 @@ Device::~Device() {
   if (device_) {
     vkDeviceWaitIdle(device_);
     pipelines_.reset();
+    descriptor_arena_.reset();
     vkDestroyFence(device_, fence_, nullptr);
     vkDestroyCommandPool(device_, command_pool_, nullptr);
     vkDestroyDevice(device_, nullptr);
@@ -265,22 +311,19 @@ void Device::createDevice(const DeviceOptions& options) {
   enable.features.fragmentStoresAndAtomics = features_.fragmentStoresAndAtomics;
   enable.features.shaderStorageImageWriteWithoutFormat = features_.shaderStorageImageWriteWithoutFormat;
 
+  capabilities_ = probeCapabilities(physical_);
+  if (options.hide_push_descriptors) capabilities_.push_descriptors = false;
+  capabilities_.sampler_anisotropy = features_.samplerAnisotropy;
   std::vector<const char*> extensions;
-  extensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
-  if (options.swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  // Each extension named before vkCreateDevice would fail with a bare VK_ERROR_EXTENSION_NOT_PRESENT.
-  uint32_t available_count = 0;
-  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &available_count, nullptr));
-  std::vector<VkExtensionProperties> available(available_count);
-  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &available_count, available.data()));
-  for (const char* extension : extensions) {
-    bool found = std::any_of(available.begin(), available.end(), [&](const VkExtensionProperties& e) {
-      return std::strcmp(e.extensionName, extension) == 0;
-    });
-    if (!found)
-      throw DeviceError(name() + " lacks " + extension + ", which texfilter's pipelines use" +
-                        (std::strcmp(extension, VK_KHR_SWAPCHAIN_EXTENSION_NAME) == 0 ? " (for the window)" : "") +
-                        "; " + kInstallHint);
+  if (capabilities_.push_descriptors) extensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
+  // The window's one required extension, named before vkCreateDevice would fail with a bare
+  // VK_ERROR_EXTENSION_NOT_PRESENT.
+  if (options.swapchain) {
+    if (!hasExtension(physical_, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+      throw DeviceError(name() + " lacks " VK_KHR_SWAPCHAIN_EXTENSION_NAME
+                                 ", which the window needs; pick another "
+                                 "device with --device ('texfilter devices' lists them)");
+    extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   }
 
   float priority = 1.0f;
@@ -315,12 +358,18 @@ double Device::submitAndWaitLimited(const std::function<void(VkCommandBuffer)>& 
   alloc.commandBufferCount = 1;
   VkCommandBuffer cmd = VK_NULL_HANDLE;
   VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+  // Runs once the command buffer has completed, or when recording or submitting threw (then it
+  // was never pending): the descriptor sets it used go back with it.
   struct Free {
     VkDevice d;
     VkCommandPool p;
     VkCommandBuffer c;
-    ~Free() { vkFreeCommandBuffers(d, p, 1, &c); }
-  } free_guard{device_, command_pool_, cmd};
+    DescriptorArena& sets;
+    ~Free() {
+      sets.releaseSets(c);
+      vkFreeCommandBuffers(d, p, 1, &c);
+    }
+  } free_guard{device_, command_pool_, cmd, *descriptor_arena_};
 
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -376,6 +425,41 @@ bool Device::formatSupports(VkFormat format, VkFormatFeatureFlags2 features, boo
   vkGetPhysicalDeviceFormatProperties2(physical_, format, &props);
   VkFormatFeatureFlags2 have = optimal_tiling ? props3.optimalTilingFeatures : props3.linearTilingFeatures;
   return (have & features) == features;
+}
+
+std::optional<uint32_t> Device::firstWithFp64Tables() {
+  VkInstance instance = createBareInstance({}, {}, nullptr);
+  std::optional<uint32_t> found;
+  auto devices = physicalDevices(instance);
+  for (uint32_t i = 0; i < devices.size() && !found; ++i) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(devices[i], &p);
+    if (p.apiVersion >= VK_API_VERSION_1_3 && probeCapabilities(devices[i]).fp64Tables()) found = i;
+  }
+  vkDestroyInstance(instance, nullptr);
+  return found;
+}
+
+std::vector<std::string> Device::describeDevices() {
+  VkInstance instance = createBareInstance({}, {}, nullptr);
+  std::vector<std::string> lines;
+  auto devices = physicalDevices(instance);
+  for (size_t i = 0; i < devices.size(); ++i) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(devices[i], &p);
+    lines.push_back(std::to_string(i) + ": " + p.deviceName + " (" + deviceTypeName(p.deviceType) + ", Vulkan " +
+                    std::to_string(VK_API_VERSION_MAJOR(p.apiVersion)) + "." +
+                    std::to_string(VK_API_VERSION_MINOR(p.apiVersion)) + ")");
+    if (p.apiVersion < VK_API_VERSION_1_3) {
+      lines.push_back("   below Vulkan 1.3: texfilter cannot use it");
+      continue;
+    }
+    std::vector<std::string> lacks = describeLacks(probeCapabilities(devices[i]));
+    if (lacks.empty()) lines.push_back("   has every optional feature texfilter uses");
+    for (const auto& lack : lacks) lines.push_back("   " + lack);
+  }
+  vkDestroyInstance(instance, nullptr);
+  return lines;
 }
 
 std::vector<std::string> Device::listDevices() {

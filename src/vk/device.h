@@ -8,11 +8,13 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace tf {
 
+class DescriptorArena;
 class PipelineCache;
 
 struct DeviceOptions {
@@ -28,6 +30,24 @@ struct DeviceOptions {
   // device is at hand in CI): the tests of the fallback set it through the command line's
   // TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy (cli/global_options.cpp).
   bool hide_sampler_anisotropy = false;
+  // The same for VK_KHR_push_descriptor (TEXFILTER_TEST_HIDE_FEATURES=pushDescriptors): the
+  // descriptor-set path of devices without it, tested on lavapipe too.
+  bool hide_push_descriptors = false;
+};
+
+// What an optional device feature texfilter uses is there for, and whether this device has it.
+// Core Vulkan 1.3 is all that is required; each of these has another path or belongs to a few
+// modes (`texfilter devices` prints the table).
+struct DeviceCapabilities {
+  bool push_descriptors = false;  // VK_KHR_push_descriptor; else descriptor sets (vk/descriptor_arena.h)
+  bool float64 = false;           // shaderFloat64
+  bool int64 = false;             // shaderInt64
+  bool float16 = false;           // shaderFloat16
+  bool buffer_device_address = false;
+  bool sampler_anisotropy = false;
+  // fp64, int64 and buffer device addresses: the summed-area tables (the `sat` mode,
+  // `texfilter sat`, sat-accuracy) and the ground truth's pixel integrals.
+  bool fp64Tables() const { return float64 && int64 && buffer_device_address; }
 };
 
 class Device {
@@ -48,6 +68,10 @@ class Device {
   // single allocation the device promises.
   uint64_t maxAllocationSize() const { return max_allocation_size_; }
   bool isLavapipe() const { return is_lavapipe_; }
+  const DeviceCapabilities& capabilities() const { return capabilities_; }
+  // Where the device has no push descriptors, Pipeline::pushDescriptors allocates its sets here;
+  // whoever waits for a command buffer releases its sets (submitAndWait does).
+  DescriptorArena& descriptorArena() const;
   std::string name() const { return properties_.deviceName; }
 
   // Records commands with `record`, submits them and waits for completion. Returns the wall-clock
@@ -89,6 +113,10 @@ class Device {
 
   // Lists the devices the loader sees, one "index: name (type)" line each.
   static std::vector<std::string> listDevices();
+  // The index of the first device with DeviceCapabilities::fp64Tables(), if any.
+  static std::optional<uint32_t> firstWithFp64Tables();
+  // The same, each followed by the optional features it lacks and the path texfilter takes there.
+  static std::vector<std::string> describeDevices();
 
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -110,6 +138,8 @@ class Device {
   uint64_t max_allocation_size_ = 0;
   VkPhysicalDeviceFeatures features_{};
   bool is_lavapipe_ = false;
+  DeviceCapabilities capabilities_;
+  std::unique_ptr<DescriptorArena> descriptor_arena_;
   bool robust_access_ = false;
   double untrusted_draw_limit_s_ = 60;
   std::atomic<uint64_t> validation_messages_{0};

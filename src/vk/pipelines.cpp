@@ -1,9 +1,11 @@
-// Pipeline creation with push descriptors and specialization constants.
+// Pipeline creation with reflected layouts and specialization constants; descriptors pushed or
+// written into per-command-buffer sets.
 #include "vk/pipelines.h"
 
 #include <utility>
 
 #include "core/errors.h"
+#include "vk/descriptor_arena.h"
 #include "vk/device.h"
 #include "vk/vk_check.h"
 
@@ -39,11 +41,12 @@ struct SpecInfo {
   }
 };
 
-std::pair<VkDescriptorSetLayout, VkPipelineLayout> createLayouts(VkDevice device, const PipelineLayoutDesc& desc) {
+std::pair<VkDescriptorSetLayout, VkPipelineLayout> createLayouts(const Device& owner, const PipelineLayoutDesc& desc) {
+  VkDevice device = owner.device();
   std::vector<VkDescriptorSetLayoutBinding> bindings;
   for (const auto& b : desc.bindings) bindings.push_back({b.binding, b.type, b.count, b.stages, nullptr});
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+  if (owner.capabilities().push_descriptors) set_info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   set_info.bindingCount = static_cast<uint32_t>(bindings.size());
   set_info.pBindings = bindings.data();
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
@@ -102,6 +105,7 @@ Pipeline::Pipeline(Pipeline&& other) noexcept { *this = std::move(other); }
 Pipeline& Pipeline::operator=(Pipeline&& other) noexcept {
   if (this != &other) {
     release();
+    owner_ = std::exchange(other.owner_, nullptr);
     device_ = std::exchange(other.device_, VK_NULL_HANDLE);
     pipeline_ = std::exchange(other.pipeline_, VK_NULL_HANDLE);
     layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
@@ -118,6 +122,14 @@ void Pipeline::pushConstants(VkCommandBuffer cmd, const void* data, uint32_t siz
 }
 
 void Pipeline::pushDescriptors(VkCommandBuffer cmd, const std::vector<VkWriteDescriptorSet>& writes) const {
+  if (!owner_->capabilities().push_descriptors) {
+    VkDescriptorSet set = owner_->descriptorArena().allocate(cmd, set_layout_);
+    std::vector<VkWriteDescriptorSet> to_set = writes;
+    for (auto& write : to_set) write.dstSet = set;
+    vkUpdateDescriptorSets(device_, static_cast<uint32_t>(to_set.size()), to_set.data(), 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, bind_point_, layout_, 0, 1, &set, 0, nullptr);
+    return;
+  }
   if (!push_descriptor_) {
     push_descriptor_ =
         reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
@@ -130,7 +142,7 @@ Pipeline createComputePipeline(const Device& device, const std::vector<uint32_t>
                                const std::vector<SpecConstant>& spec) {
   VkDevice vk = device.device();
   PipelineLayoutDesc layout_desc = reflectLayout(spirv, name);
-  auto [set_layout, layout] = createLayouts(vk, layout_desc);
+  auto [set_layout, layout] = createLayouts(device, layout_desc);
   LayoutGuard guard{vk, set_layout, layout};
   ShaderModule module(vk, spirv);
   SpecInfo spec_info(spec);
@@ -145,7 +157,7 @@ Pipeline createComputePipeline(const Device& device, const std::vector<uint32_t>
   VK_CHECK(vkCreateComputePipelines(vk, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
   guard.dismissed = true;
   nameObjects(device, pipeline, layout, name);
-  return Pipeline(vk, pipeline, layout, set_layout, VK_PIPELINE_BIND_POINT_COMPUTE, std::move(layout_desc));
+  return Pipeline(device, vk, pipeline, layout, set_layout, VK_PIPELINE_BIND_POINT_COMPUTE, std::move(layout_desc));
 }
 
 Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc) {
@@ -153,7 +165,7 @@ Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc
   PipelineLayoutDesc layout_desc = mergeLayouts(reflectLayout(*desc.vertex_spirv, desc.vertex_name),
                                                 reflectLayout(*desc.fragment_spirv, desc.fragment_name),
                                                 desc.vertex_name + " + " + desc.fragment_name);
-  auto [set_layout, layout] = createLayouts(vk, layout_desc);
+  auto [set_layout, layout] = createLayouts(device, layout_desc);
   LayoutGuard guard{vk, set_layout, layout};
   ShaderModule vert(vk, *desc.vertex_spirv);
   ShaderModule frag(vk, *desc.fragment_spirv);
@@ -229,7 +241,7 @@ Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc
   VK_CHECK(vkCreateGraphicsPipelines(vk, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
   guard.dismissed = true;
   nameObjects(device, pipeline, layout, desc.vertex_name + " + " + desc.fragment_name);
-  return Pipeline(vk, pipeline, layout, set_layout, VK_PIPELINE_BIND_POINT_GRAPHICS, std::move(layout_desc));
+  return Pipeline(device, vk, pipeline, layout, set_layout, VK_PIPELINE_BIND_POINT_GRAPHICS, std::move(layout_desc));
 }
 
 VkWriteDescriptorSet writeImage(uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo* info) {

@@ -1,6 +1,8 @@
-// Shader modules, push-descriptor set layouts, and compute/graphics pipeline creation. Each
+// Shader modules, descriptor set layouts, and compute/graphics pipeline creation. Each
 // pipeline's layout is reflected from its shaders' SPIR-V (vk/spirv_reflect.h). Variants of one
-// shader are selected with specialization constants.
+// shader are selected with specialization constants. Descriptors are pushed
+// (VK_KHR_push_descriptor) where the device has push descriptors, else written into a set of the
+// device's DescriptorArena and bound: one call, pushDescriptors, for every caller.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -39,13 +41,14 @@ struct GraphicsPipelineDesc {
   VkCullModeFlags cull_mode = VK_CULL_MODE_NONE;
 };
 
-// A pipeline with its layout and push-descriptor set layout; destroys all three.
+// A pipeline with its layout and set layout; destroys all three.
 class Pipeline {
  public:
   Pipeline() = default;
-  Pipeline(VkDevice device, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSetLayout set_layout,
-           VkPipelineBindPoint bind_point, PipelineLayoutDesc layout_desc)
-      : device_(device),
+  Pipeline(const Device& owner, VkDevice device, VkPipeline pipeline, VkPipelineLayout layout,
+           VkDescriptorSetLayout set_layout, VkPipelineBindPoint bind_point, PipelineLayoutDesc layout_desc)
+      : owner_(&owner),
+        device_(device),
         pipeline_(pipeline),
         layout_(layout),
         set_layout_(set_layout),
@@ -66,10 +69,15 @@ class Pipeline {
 
   void bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, bind_point_, pipeline_); }
   void pushConstants(VkCommandBuffer cmd, const void* data, uint32_t size) const;
+  // Binds `writes` (dstSet left 0) as set 0 for the draws and dispatches that follow. Without push
+  // descriptors the set lives until the command buffer's sets are released (Device::submitAndWait
+  // does it; a caller with its own command buffer calls DescriptorArena::releaseSets after its
+  // fence).
   void pushDescriptors(VkCommandBuffer cmd, const std::vector<VkWriteDescriptorSet>& writes) const;
 
  private:
   void release();
+  const Device* owner_ = nullptr;
   VkDevice device_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
@@ -84,8 +92,8 @@ Pipeline createComputePipeline(const Device& device, const std::vector<uint32_t>
                                const std::vector<SpecConstant>& spec = {});
 Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc);
 
-// Helpers to fill VkWriteDescriptorSet for push descriptors. The info structs must outlive the
-// push call.
+// Helpers to fill VkWriteDescriptorSet for pushDescriptors. The info structs must outlive the
+// call.
 VkWriteDescriptorSet writeImage(uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo* info);
 VkWriteDescriptorSet writeBuffer(uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* info);
 
