@@ -399,22 +399,29 @@ TEST_F(HardeningTest, AMillionObjectsIsAClearLimitErrorNotAnOutOfMemoryKill) {
   EXPECT_TRUE(files(dir_ / "out").empty());
 }
 
-// No device without samplerAnisotropy is at hand (lavapipe has it), so a test-only environment
-// switch hides the feature: TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy.
-TEST_F(HardeningTest, DeviceWithoutSamplerAnisotropyExitsThreeForHardwareAnisoOnly) {
+// No device without samplerAnisotropy is at hand (lavapipe and SwiftShader have it), so a test-only
+// environment switch hides the feature: TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy.
+TEST_F(HardeningTest, DeviceWithoutSamplerAnisotropySkipsHardwareAnisoAndRunsTheRest) {
   auto scene = dir_.write("s.json", R"({"image": {"width": 32, "height": 32},
     "textures": {"c": {"pattern": "checkerboard", "size": [16, 16]}},
     "objects": [{"shape": "plane", "texture": "c"}], "filters": ["hw-trilinear", "hw-aniso-8"]})");
   const std::string hide = "env TEXFILTER_TEST_HIDE_FEATURES=samplerAnisotropy";
   auto r = render(scene, "", hide);
-  EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("does not support samplerAnisotropy, needed by hw-aniso-8"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("apt-get install mesa-vulkan-drivers"), std::string::npos) << r.output;
-  EXPECT_EQ(lines(r.output), 1u) << r.output;
-  EXPECT_TRUE(files(dir_ / "out").empty()) << "fails before the first image";
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("lacks samplerAnisotropy, which filter mode 'hw-aniso-8' needs; it is skipped"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "s-hw-trilinear.png")) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "s-hw-aniso-8.png")) << r.output;
+  // Nothing left to run: one line, exit 3, no image.
+  auto none = render(scene, "--filter hw-aniso-8", hide);
+  EXPECT_EQ(none.exit_code, 3) << none.output;
+  EXPECT_NE(none.output.find("can run none of the scene's filter modes (hw-aniso-8)"), std::string::npos)
+      << none.output;
   // Our own aniso-8 shader needs no sampler feature.
   auto custom = render(scene, "--filter hw-trilinear,aniso-8", hide);
   EXPECT_EQ(custom.exit_code, 0) << custom.output;
+  EXPECT_EQ(custom.output.find("warning"), std::string::npos) << custom.output;
   // Without the switch the hardware mode works.
   EXPECT_EQ(render(scene).exit_code, 0);
 }

@@ -19,6 +19,7 @@
 #include "eval/golden_check.h"
 #include "eval/image_writer.h"
 #include "eval/run_info.h"
+#include "render/device_fit.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
 
@@ -89,6 +90,9 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
   if (args.update) ensureWritableDirectory(golden_root);
 
   CommandContext context(global);
+  // A mode this device cannot run is skipped (one warning line), and its golden is not stale.
+  std::vector<std::vector<std::string>> skipped;
+  for (auto& scene : scenes) skipped.push_back(dropModesDeviceLacks(scene, context.device()));
   const RunInfo run_info = collectRunInfo(&context.device());
   bool all_pass = true;
   size_t approved = 0, removed = 0;
@@ -105,7 +109,7 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
     const GoldenSet& set = goldens[s];
     std::vector<FilterMode> modes = scene.filters;
     SceneRenderer renderer(context.device(), context.shaders(), scene, modes);
-    std::set<std::string> rendered;
+    std::set<std::string> rendered(skipped[s].begin(), skipped[s].end());
     for (const auto& mode : modes) {
       rendered.insert(mode.name);
       RenderedImage image = renderer.render(mode);

@@ -16,6 +16,7 @@
 #include "eval/heat_map.h"
 #include "eval/image_writer.h"
 #include "eval/run_info.h"
+#include "render/device_fit.h"
 #include "scene/scene_parser.h"
 
 namespace tf {
@@ -55,6 +56,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
   std::vector<SceneDesc> scenes = loadScenesForOutput(args.scenes, args.overrides);
   ensureWritableDirectory(args.output_dir);
   CommandContext context(global);
+  for (auto& scene : scenes) dropModesDeviceLacks(scene, context.device());
   const RunInfo run_info = collectRunInfo(&context.device());
   nlohmann::ordered_json report_results = nlohmann::ordered_json::array();
   bool all_pass = true;

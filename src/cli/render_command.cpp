@@ -12,6 +12,7 @@
 #include "core/errors.h"
 #include "eval/contact_sheet.h"
 #include "eval/image_writer.h"
+#include "render/device_fit.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
 
@@ -77,6 +78,7 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
   ContactSheet sheet;
   CommandContext context(global);
   if (global.verbose) context.shaders().setLog(&std::cerr);
+  for (auto& scene : scenes) dropModesDeviceLacks(scene, context.device());
   for (const auto& scene : scenes) {
     std::vector<FilterMode> modes = scene.filters;
     SceneRenderer renderer(context.device(), context.shaders(), scene, modes, args.rebuild_mips);

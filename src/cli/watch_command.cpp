@@ -20,6 +20,7 @@
 #include "core/output_error.h"
 #include "eval/image_writer.h"
 #include "reload/reload_controller.h"
+#include "render/device_fit.h"
 #include "scene/scene_parser.h"
 
 namespace tf {
@@ -65,8 +66,10 @@ int run(const WatchArgs& args, const GlobalOptions& global) {
   ReloadOptions options;
   options.scene_file = args.scene;
   SceneOverrides overrides = args.overrides;
-  options.load_scene = [overrides](const std::filesystem::path& file) {
-    return applyOverrides(loadSceneFile(file), overrides);
+  options.load_scene = [overrides, &device = context.device()](const std::filesystem::path& file) {
+    SceneDesc scene = applyOverrides(loadSceneFile(file), overrides);
+    dropModesDeviceLacks(scene, device);
+    return scene;
   };
   options.rebuild_mips = args.rebuild_mips;
   auto start = clock::now();

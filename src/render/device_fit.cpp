@@ -6,8 +6,10 @@
 #include <vulkan/vulkan.h>
 #include <algorithm>
 #include <array>
+#include <iostream>
 #include <optional>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "core/errors.h"
@@ -186,6 +188,40 @@ DeviceCapacity deviceCapacity(const Device& device) {
     if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
       capacity.largest_device_heap = std::max<uint64_t>(capacity.largest_device_heap, memory.memoryHeaps[i].size);
   return capacity;
+}
+
+std::string featureModeLacks(const FilterMode& mode, const DeviceCapabilities& device) {
+  if (mode.traits().sampler.anisotropic && !device.sampler_anisotropy) return "samplerAnisotropy";
+  if (mode.needsSat() && !device.fp64Tables()) {
+    std::string lacks;
+    for (auto [has, name] : {std::pair{device.float64, "shaderFloat64"}, std::pair{device.int64, "shaderInt64"},
+                             std::pair{device.buffer_device_address, "bufferDeviceAddress"}})
+      if (!has) lacks += (lacks.empty() ? "" : ", ") + std::string(name);
+    return lacks + " (for its summed-area table)";
+  }
+  return "";
+}
+
+std::vector<std::string> dropModesDeviceLacks(SceneDesc& scene, const Device& device) {
+  std::vector<FilterMode> kept;
+  std::vector<std::string> names;
+  std::string dropped;
+  for (const auto& mode : scene.filters) {
+    std::string lacks = featureModeLacks(mode, device.capabilities());
+    if (lacks.empty()) {
+      kept.push_back(mode);
+      continue;
+    }
+    std::cerr << "texfilter: warning: " << scene.file.string() << ": " << device.name() << " lacks " << lacks
+              << ", which filter mode '" << mode.name << "' needs; it is skipped, the other modes run\n";
+    dropped += (dropped.empty() ? "" : ", ") + mode.name;
+    names.push_back(mode.name);
+  }
+  if (kept.empty())
+    throw DeviceError(scene.file.string() + ": " + device.name() + " can run none of the scene's filter modes (" +
+                      dropped + "); pick another device with --device ('texfilter devices' lists them)");
+  scene.filters = std::move(kept);
+  return names;
 }
 
 }  // namespace tf

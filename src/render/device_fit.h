@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
 
@@ -15,6 +16,7 @@ namespace tf {
 
 class Device;
 class OpenImageFiles;
+struct DeviceCapabilities;
 
 // The limits checkSceneFitsDevice compares against (a struct, so that tests can state them).
 struct DeviceCapacity {
@@ -37,5 +39,15 @@ DeviceCapacity deviceCapacity(const Device& device);
 // texture's build (one decoder start per file); without it, by one that ends after the header.
 void checkSceneFitsDevice(const SceneDesc& scene, const DeviceCapacity& device, bool mip_chain, bool sat,
                           OpenImageFiles* files = nullptr);
+
+// The optional device feature `mode` needs and `device` lacks, or "" when it has them:
+// samplerAnisotropy for the hardware anisotropic modes; shaderFloat64, shaderInt64 and
+// bufferDeviceAddress for the modes that read a summed-area table (built-in or `needs: ["sat"]`).
+std::string featureModeLacks(const FilterMode& mode, const DeviceCapabilities& device);
+
+// Removes from scene.filters the modes the device cannot run, each with one warning line on stderr
+// naming the scene, the mode and the missing feature; the other modes run as usual. Returns the
+// names of the removed modes. Throws DeviceError when no mode is left.
+std::vector<std::string> dropModesDeviceLacks(SceneDesc& scene, const Device& device);
 
 }  // namespace tf

@@ -16,6 +16,7 @@
 #include "core/stop_request.h"
 #include "eval/image_writer.h"
 #include "reload/reload_controller.h"
+#include "render/device_fit.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_parser.h"
 #include "view/compositor.h"
@@ -132,7 +133,13 @@ std::vector<FilterMode> Viewer::modesFor(const SceneDesc& scene) const {
   std::vector<FilterMode> modes;
   auto offer = [&](const FilterMode& mode, bool from_scene) {
     if (!from_scene && !all_2d && mode.twoDimensionalOnly()) return;
-    if (!from_scene && mode.traits().sampler.anisotropic && !device_->features().samplerAnisotropy) return;
+    // A mode the device cannot run is not offered; the scene's own ones say so.
+    if (std::string lacks = featureModeLacks(mode, device_->capabilities()); !lacks.empty()) {
+      if (from_scene)
+        std::cerr << "texfilter: warning: " << scene.file.string() << ": " << device_->name() << " lacks " << lacks
+                  << ", which filter mode '" << mode.name << "' needs; it is not offered\n";
+      return;
+    }
     if (std::find(modes.begin(), modes.end(), mode) == modes.end()) modes.push_back(mode);
   };
   // The scene's own modes first, then the registry's in its viewer order (each custom mode next
