@@ -23,6 +23,7 @@
 #include "eval/filter_bench.h"
 #include "eval/image_writer.h"
 #include "eval/oiio_peer.h"
+#include "render/device_fit.h"
 #include "scene/filter_registry.h"
 #include "scene/scene_parser.h"
 
@@ -44,8 +45,41 @@ struct BenchArgs {
   bool reference_rows_at_any_scale = false;
   bool images = false;
   double error_budget = kDefaultErrorBudget;
+  std::string truth_device;  // "": the bench's device if it can draw the truth, else the first that can
   SceneOverrides overrides;
 };
+
+// The ground truth's pixel integrals need shaderFloat64, shaderInt64 and bufferDeviceAddress
+// (DeviceCapabilities::fp64Tables). Returns the device to draw it on when that is not the
+// bench's own (null when it is), with its shader library.
+struct TruthDevice {
+  std::unique_ptr<Device> device;
+  std::unique_ptr<ShaderLibrary> shaders;
+};
+TruthDevice truthDeviceFor(const BenchArgs& args, const GlobalOptions& global, const Device& bench_device) {
+  TruthDevice truth;
+  DeviceOptions options = global.deviceOptions();
+  if (!args.truth_device.empty()) {
+    options.device_selector = args.truth_device;
+  } else if (bench_device.capabilities().fp64Tables()) {
+    return truth;
+  } else if (auto index = Device::firstWithFp64Tables()) {
+    options.device_selector = std::to_string(*index);
+  } else {
+    throw DeviceError(bench_device.name() +
+                      " lacks shaderFloat64, shaderInt64 or bufferDeviceAddress, which the ground truth needs, and "
+                      "no other device here has them ('texfilter devices'); install lavapipe: apt-get install "
+                      "mesa-vulkan-drivers");
+  }
+  truth.device = std::make_unique<Device>(options);
+  if (!truth.device->capabilities().fp64Tables())
+    throw DeviceError("--truth-device: " + truth.device->name() +
+                      " lacks shaderFloat64, shaderInt64 or bufferDeviceAddress, which the ground truth needs");
+  truth.shaders = std::make_unique<ShaderLibrary>(shaderDirOf(global));
+  std::cerr << "texfilter: bench: the ground truth is drawn on " << truth.device->name() << ", the modes on "
+            << bench_device.name() << "\n";
+  return truth;
+}
 
 // Removes a folder (with what is in it) when the command ends, however it ends; nothing for an empty path.
 struct RemoveOnExit {
@@ -111,6 +145,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
       std::filesystem::remove(dir / "pictures" / (scene.name + suffix), ec);
     }
   CommandContext context(global);
+  for (auto& scene : scenes) dropModesDeviceLacks(scene, context.device());
 
   BenchOptions options;
   options.runs = args.runs;
@@ -122,6 +157,9 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   options.reference_area_only = args.reference_area_only;
   options.reference_rows_always = args.reference_rows_always;
   options.reference_rows_at_any_scale = args.reference_rows_at_any_scale;
+  const TruthDevice truth = truthDeviceFor(args, global, context.device());
+  options.truth_device = truth.device.get();
+  options.truth_shaders = truth.shaders.get();
   options.work_dir = dir;
   options.progress = progressStreamOrNull();
   if (global.verbose) options.log = &std::cerr;
@@ -186,6 +224,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   if (!plot_skipped.empty()) std::cout << "plot skipped: " << plot_skipped << "\n";
   if (!maps_skipped.empty()) std::cout << "error pictures skipped: " << maps_skipped << "\n";
   context.checkValidationClean();
+  if (truth.device) checkValidationClean(*truth.device);
   return all_pass ? kExitOk : kExitToleranceFailed;
 }
 
@@ -233,6 +272,9 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
                 "of the covered pixels) whose area samples cost less than the rows' table and pipeline (by default "
                 "those take the area samples)")
       ->excludes("--reference-area-only");
+  cmd->add_option("--truth-device", args->truth_device,
+                  "Vulkan device the ground truth is drawn on, an index or part of its name (default: the bench's "
+                  "--device when it has shaderFloat64 and shaderInt64, else the first device that has them)");
   cmd->add_flag("--images", args->images,
                 "Also write every image to DIR/images: each mode's and the reference's as PNG (sRGB) and EXR (linear), "
                 "and the coverage mask");

@@ -186,7 +186,8 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
                          {"max_major_texels", number(s.max_major_texels)},
                          {"max_anisotropy", number(s.max_anisotropy)},
                          {"degenerate_footprints", s.degenerate_footprints}};
-    scene["reference"] = {{"k_min", ref.min_axis * ref.min_axis},
+    scene["reference"] = {{"device", s.truth_device.empty() ? s.device : s.truth_device},
+                          {"k_min", ref.min_axis * ref.min_axis},
                           {"min_strata_per_axis", ref.min_axis},
                           {"covered_pixels", ref.covered_pixels},
                           {"mean_samples_k", ref.mean_samples},

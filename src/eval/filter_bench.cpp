@@ -254,10 +254,21 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
   const BuiltMemory memory = builtMemory(renderer);
   result.base_bytes = memory.base;
   GBuffer g = renderGBuffer(renderer);
-  const std::vector<bool> mask = coverageMask(g);
   footprintStats(g, result);
 
-  result.reference = referenceStage(renderer, g, mask, scene, options);
+  std::vector<bool> mask;
+  if (options.truth_device && options.truth_device != &device) {
+    // The scene again on the truth's device (its textures only: the truth reads level 0), drawn
+    // there; the modes below are scored over its coverage.
+    SceneRenderer truth_renderer(*options.truth_device, *options.truth_shaders, scene, {});
+    GBuffer truth_g = renderGBuffer(truth_renderer);
+    mask = coverageMask(truth_g);
+    result.reference = referenceStage(truth_renderer, truth_g, mask, scene, options);
+    result.truth_device = options.truth_device->name();
+  } else {
+    mask = coverageMask(g);
+    result.reference = referenceStage(renderer, g, mask, scene, options);
+  }
   const ReferenceImage& ref = result.reference;
 
   std::unique_ptr<OiioPeer> oiio;

@@ -38,6 +38,11 @@ struct BenchOptions {
   bool reference_area_only = false;            // the ground truth by area samples only (no row integrals)
   bool reference_rows_always = false;          // the rows wherever they apply (no per-pixel choice)
   bool reference_rows_at_any_scale = false;    // the rows even where they cannot pay their fixed costs
+  // The device the ground truth is drawn on, when it is not the bench's own (a device without
+  // shaderFloat64 cannot draw it; cli/bench_command.cpp picks one that can): the same scene is
+  // built there too, and its G-buffer gives the coverage mask the errors are taken over.
+  const Device* truth_device = nullptr;
+  ShaderLibrary* truth_shaders = nullptr;
   std::filesystem::path work_dir = std::filesystem::temp_directory_path();  // the peer's texture files
   std::ostream* progress = nullptr;                                         // progress bar (a terminal)
   std::ostream* log = nullptr;                                              // one line per step
@@ -79,6 +84,7 @@ struct SceneBench {
   uint32_t height = 0;
   uint64_t base_bytes = 0;  // level 0 of the scene's textures
   std::string device;
+  std::string truth_device;       // where the ground truth was drawn, when not on `device`
   ReferenceImage reference;       // images dropped after scoring; the numbers stay
   std::vector<ModeResult> modes;  // sorted by time_ms()
   std::string peer_note;          // how the CPU peer was fed, or why it was left out
