@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
   auto bench = addBenchCommand(app, global);
   auto sat = addSatCommands(app, global);
   auto schema = addSchemaCommand(app);
-  CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices the loader sees");
+  CLI::App* devices = app.add_subcommand("devices",
+                                         "List the Vulkan devices the loader sees, each with the optional features it "
+                                         "lacks and what texfilter does there");
   app.add_subcommand("help", "Print this usage, or with a command its options (texfilter help render)");
 
   // Usage before parsing: no command, `help [COMMAND]`, and a mistyped command get the usage or the
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (devices->parsed()) {
-      for (const auto& line : Device::listDevices()) std::cout << line << "\n";
+      for (const auto& line : Device::describeDevices()) std::cout << line << "\n";
       return kExitOk;
     }
     if (app.got_subcommand("check")) return check();
