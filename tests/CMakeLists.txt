@@ -50,11 +50,46 @@ target_compile_definitions(texfilter_tests PRIVATE
 add_dependencies(texfilter_tests texfilter)
 file(GENERATE OUTPUT $<TARGET_FILE_DIR:texfilter_tests>/texfilter-paths.txt CONTENT "${TEXFILTER_PATHS_MARKER}")
 include(GoogleTest)
-gtest_discover_tests(texfilter_tests
-  PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
-  DISCOVERY_TIMEOUT 60)
-# Labels by suite (vulkan, input, slow), set when CTest reads the discovered tests.
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_labels.cmake)
+# Their environment (validation on, the driver) is set by test_labels.cmake: a list passed through
+# gtest_discover_tests' PROPERTIES keeps only its first element.
+gtest_discover_tests(texfilter_tests DISCOVERY_TIMEOUT 60)
+# The device suites again on SwiftShader, the second conformant Vulkan 1.3 driver (Debian's
+# chromium-common ships it; tools/deps.sh installs it): the loader sees only its manifest, so every
+# device and every texfilter process a test starts is SwiftShader's. Its tests are named
+# swiftshader:<test> and labelled swiftshader (the lavapipe ones lavapipe; test_labels.cmake).
+find_file(TEXFILTER_SWIFTSHADER_ICD vk_swiftshader_icd.json PATHS /usr/lib/chromium /usr/lib64/chromium
+          NO_DEFAULT_PATH DOC "SwiftShader's Vulkan ICD manifest (the swiftshader test label)")
+# (Not in the sanitizer build: its device tests run once, on lavapipe.)
+if(TEXFILTER_SANITIZE)
+elseif(TEXFILTER_SWIFTSHADER_ICD)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/test_labels.cmake)
+  # Suite.* and Prefix/Suite.*/N (parameterized), less the excluded tests.
+  set(swiftshader_filter)
+  foreach(suite ${TEXFILTER_SWIFTSHADER_SUITES})
+    list(APPEND swiftshader_filter "${suite}.*" "*/${suite}.*")
+  endforeach()
+  list(JOIN swiftshader_filter ":" swiftshader_filter)
+  if(TEXFILTER_SWIFTSHADER_EXCLUDED)
+    list(JOIN TEXFILTER_SWIFTSHADER_EXCLUDED ":" swiftshader_excluded)
+    string(APPEND swiftshader_filter "-${swiftshader_excluded}")
+  endif()
+  gtest_discover_tests(texfilter_tests
+    TEST_PREFIX "swiftshader:"
+    TEST_LIST texfilter_swiftshader_TESTS
+    TEST_FILTER "${swiftshader_filter}"
+    DISCOVERY_TIMEOUT 60)
+else()
+  message(STATUS "texfilter: SwiftShader's vk_swiftshader_icd.json not found (package chromium-common): "
+                 "the swiftshader test label is skipped, the device suites run on lavapipe only")
+  add_test(NAME swiftshader_skipped COMMAND /bin/sh -c
+           "echo 'swiftshader suites skipped: no vk_swiftshader_icd.json (apt-get install chromium)'; exit 77")
+  set_tests_properties(swiftshader_skipped PROPERTIES SKIP_RETURN_CODE 77 LABELS swiftshader)
+endif()
+# Labels by suite (vulkan, input, slow; lavapipe, swiftshader) and the environment, set when CTest
+# reads the discovered tests; the SwiftShader manifest's path reaches it through test_drivers.cmake.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_drivers.cmake "set(TEXFILTER_SWIFTSHADER_ICD [==[${TEXFILTER_SWIFTSHADER_ICD}]==])\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/test_drivers.cmake
+                                                          ${CMAKE_CURRENT_SOURCE_DIR}/test_labels.cmake)
 
 # The layer rule on #include lines (tests/layer_order_test.sh; src/CMakeLists.txt enforces it at link time).
 add_test(NAME layer_order COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/layer_order_test.sh ${CMAKE_SOURCE_DIR})
@@ -74,7 +109,7 @@ foreach(scene_file ${GOLDEN_SCENES})
            COMMAND texfilter check ${scene_file} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden -o ${GOLDEN_OUT}
                    --write-actual --json ${GOLDEN_OUT}/${scene}.json)
   set_tests_properties(golden.${scene} PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
-                       FIXTURES_SETUP golden_actual.${scene} TIMEOUT 300 LABELS "vulkan;slow;golden")
+                       FIXTURES_SETUP golden_actual.${scene} TIMEOUT 300 LABELS "vulkan;lavapipe;slow;golden")
   add_test(NAME golden_idiff.${scene}
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/golden_idiff.py ${GOLDEN_OUT}/${scene}.json ${GOLDEN_OUT})
   # slow with its fixture: `ctest -LE slow` would run the golden.<scene> it needs.
@@ -85,5 +120,5 @@ endforeach()
 if(NOT TEXFILTER_SANITIZE)
   add_test(NAME install_relocated COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(install_relocated PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2" TIMEOUT 300
-                       LABELS "vulkan;slow")
+                       LABELS "vulkan;lavapipe;slow")
 endif()

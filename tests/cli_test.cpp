@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "test_util.h"
+#include "vk/device.h"
 
 namespace tf::test {
 namespace {
@@ -87,7 +88,7 @@ TEST_F(CliTest, FilterOptionReplacesTheScenesList) {
 TEST_F(CliTest, VerboseNamesTheDeviceAndWhatWasBuilt) {
   auto r = renderScene(kCliScene, "--verbose --filter hw-bilinear");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("llvmpipe"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("device: " + Device(DeviceOptions{}).name() + " ("), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("texture (procedural"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("mip chain"), std::string::npos) << "hw-bilinear needs no mip chain:\n" << r.output;
   auto t = renderScene(kCliScene, "--verbose --filter hw-trilinear");

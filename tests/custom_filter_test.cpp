@@ -41,6 +41,7 @@ TEST_P(CustomFilterTwinTest, ShaderMatchesCpuTwin) {
   SceneDesc scene = loadSceneFile(dir.write(std::string(c.name) + ".json", c.scene));
   for (const auto& mode : c.modes) {
     SCOPED_TRACE(mode);
+    if (!runsHere(mode)) continue;
     // fp32 on the device against fp64 here, from the same G-buffer inputs. A texel boundary or a
     // level boundary within float rounding of the coordinate flips a few pixels: allow 0.2%.
     TwinComparison r = compareWithTwin(device(), shaders(), scene, mode, 2e-3);

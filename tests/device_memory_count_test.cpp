@@ -39,7 +39,7 @@ class DeviceMemoryCountTest : public VulkanTest {
       "filters": ["hw-bilinear", "hw-trilinear", "trilinear", "sat"]})"));
     std::vector<FilterMode> modes;
     for (const char* name : {"hw-bilinear", "hw-trilinear", "trilinear", "sat"})
-      modes.push_back(*parseFilterMode(name));
+      if (runsHere(name)) modes.push_back(*parseFilterMode(name));
     const uint64_t before = deviceMemoryAllocationCount();
     {
       SceneRenderer renderer(device(), shaders(), scene, modes);

@@ -122,6 +122,10 @@ TEST_F(FilterRegistryTest, EveryRowRendersWithWhatItNeedsAndItsTwinRuns) {
     SCOPED_TRACE(mode.name);
     const FilterModeRow& row = mode.traits();
     EXPECT_NO_THROW(shaders().get(row.fragment_shader.generic_string()));
+    if (!runsHere(mode)) {
+      EXPECT_TRUE(row.needs_sat || row.sampler.anisotropic) << "only SATs and hardware anisotropy are optional";
+      continue;
+    }
     SceneRenderer renderer(device(), shaders(), scene, {mode});
     EXPECT_EQ(renderer.objectTexture(0).levels > 1, row.needs_mip_chain);
     EXPECT_EQ(renderer.satFor("t") != nullptr, row.needs_sat);

@@ -12,11 +12,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "child_process.h"
 #include "test_util.h"
+#include "vk/device.h"
 #include "vk/shader_compiler.h"
 
 namespace tf::test {
@@ -278,25 +280,30 @@ std::string withBias(const std::string& bias) {
   return text;
 }
 
-// lavapipe's maxSamplerLodBias is 16: a bias of 100 is used as 16, with a warning that names the
-// scene and the field, and reaches vkCreateSampler within the limit (no validation message).
+// A bias of 100 is used as the device's maxSamplerLodBias (16 on lavapipe, 15 on SwiftShader),
+// with a warning that names the scene and the field, and reaches vkCreateSampler within the limit
+// (no validation message).
 TEST_F(HostileInputTest, ALodBiasBeyondTheDeviceLimitIsClampedWithAWarning) {
+  const float device_limit = Device(DeviceOptions{}).properties().limits.maxSamplerLodBias;
+  ASSERT_EQ(device_limit, std::floor(device_limit)) << "the scene below writes the limit as an integer";
+  const std::string limit = std::to_string(int(device_limit));
   fs::path beyond = dir_.write("beyond.json", withBias("100"));
-  fs::path at_limit = dir_.write("limit.json", withBias("16"));
+  fs::path at_limit = dir_.write("limit.json", withBias(limit));
   auto r = bounded("render " + quoted(beyond) + " " + quoted(at_limit) + " -o " + quoted(dir_ / "out") +
                    " --no-contact-sheet");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("warning: " + beyond.string() +
                           ": sampler.lod_bias 100 is beyond this device's "
-                          "maxSamplerLodBias (16); using 16"),
+                          "maxSamplerLodBias (" +
+                          limit + "); using " + limit),
             std::string::npos)
       << r.output;
-  EXPECT_EQ(r.output.find("limit.json: sampler.lod_bias"), std::string::npos) << "16 is within the limit";
+  EXPECT_EQ(r.output.find("limit.json: sampler.lod_bias"), std::string::npos) << limit << " is within the limit";
   for (const std::string mode : {"hw-trilinear", "trilinear"}) {
     std::vector<uint8_t> clamped = readPixels(dir_ / ("out/beyond-" + mode + ".png"));
     EXPECT_FALSE(clamped.empty()) << mode;
-    EXPECT_EQ(clamped, readPixels(dir_ / ("out/limit-" + mode + ".png"))) << mode << ": 100 renders as 16";
+    EXPECT_EQ(clamped, readPixels(dir_ / ("out/limit-" + mode + ".png"))) << mode << ": 100 renders as " << limit;
   }
 }
 

@@ -116,7 +116,9 @@ void expectFormula(const char* mode, const auto& r, bool differs_from_trilinear)
   EXPECT_GT(r.pixels, 4000);
   EXPECT_LE(r.wrong, r.pixels / 1000) << "worst |lambda - formula| " << r.worst;
   EXPECT_LT(r.min_level, 0.5) << "the scene reaches magnification";
-  EXPECT_GT(r.max_level, 4.0) << "and strong minification";
+  // (The line's shorter-edge level peaks at 4.3 with lavapipe's derivatives, 3.76 with
+  // SwiftShader's: 13x minification either way.)
+  EXPECT_GT(r.max_level, 3.5) << "and strong minification";
   // A mode picking another mode's level would fail above: the formulas differ on this scene.
   if (differs_from_trilinear) EXPECT_GT(r.far_from_trilinear, r.pixels / 20);
 }

@@ -2,7 +2,7 @@
 # Every GoogleTest suite of tests/*.cpp is named in tests/test_labels.cmake's Vulkan list or its
 # host list, and not in both: a new suite without a label would otherwise run in the sanitizer
 # pass's leak-checked half (which must not touch the device) or be missed by `ctest -L vulkan`.
-# Every suite its other lists (input, slow, sanitize) name exists: a misspelt one would silently
+# Every suite its other lists (input, slow, sanitize, swiftshader) name exists: a misspelt one would silently
 # drop a suite from `ctest -L input` or from the sanitizer build.
 # Usage: test_labels_test.sh SOURCE_DIR
 set -euo pipefail
@@ -24,12 +24,19 @@ for suite in $(grep -ho '^TEST\(_F\|_P\)\?([A-Za-z0-9_]*' "$src"/tests/*.cpp | s
   fi
 done
 suites=$(grep -ho '^TEST\(_F\|_P\)\?([A-Za-z0-9_]*' "$src"/tests/*.cpp | sed 's/.*(//' | sort -u)
-for list_name in INPUT SLOW SANITIZE; do
+for list_name in INPUT SLOW SANITIZE SWIFTSHADER; do
   for suite in $(list $list_name); do
     if ! grep -qx "$suite" <<<"$suites"; then
       echo "tests/test_labels.cmake: TEXFILTER_${list_name}_SUITES names $suite, which no tests/*.cpp defines"
       status=1
     fi
   done
+done
+# The SwiftShader runs are device tests: a host suite there would run twice for nothing.
+for suite in $(list SWIFTSHADER); do
+  if ! grep -qx "$suite" <<<"$vulkan"; then
+    echo "tests/test_labels.cmake: TEXFILTER_SWIFTSHADER_SUITES names $suite, which is not in TEXFILTER_VULKAN_SUITES"
+    status=1
+  fi
 done
 exit $status

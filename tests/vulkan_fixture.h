@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <memory>
+#include <string_view>
 
+#include "render/device_fit.h"
+#include "scene/filter_registry.h"
 #include "vk/device.h"
 #include "vk/shader_library.h"
 
@@ -16,6 +20,10 @@ class VulkanTest : public ::testing::Test {
   static void SetUpTestSuite() {
     DeviceOptions options;
     options.validation = true;
+    // TEXFILTER_TEST_HIDE_FEATURES=pushDescriptors runs the suites on the descriptor-set path of
+    // devices without push descriptors, on a device that has them.
+    const char* hide = std::getenv("TEXFILTER_TEST_HIDE_FEATURES");
+    options.hide_push_descriptors = hide && std::string_view(hide).find("pushDescriptors") != std::string_view::npos;
     device_ = std::make_unique<Device>(options);
     shaders_ = std::make_unique<ShaderLibrary>(defaultShaderDir());
   }
@@ -31,6 +39,13 @@ class VulkanTest : public ::testing::Test {
 
   static Device& device() { return *device_; }
   static ShaderLibrary& shaders() { return *shaders_; }
+  // Whether the device has the optional features `mode` needs (SwiftShader has no fp64 for the
+  // summed-area tables): a test of every mode checks the others there.
+  static bool runsHere(const FilterMode& mode) { return featureModeLacks(mode, device().capabilities()).empty(); }
+  static bool runsHere(const std::string& mode_name) {
+    std::optional<FilterMode> mode = parseFilterMode(mode_name);
+    return !mode || runsHere(*mode);
+  }
 
  private:
   static inline std::unique_ptr<Device> device_;
