@@ -114,6 +114,17 @@ foreach(scene_file ${GOLDEN_SCENES})
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/golden_idiff.py ${GOLDEN_OUT}/${scene}.json ${GOLDEN_OUT})
   # slow with its fixture: `ctest -LE slow` would run the golden.<scene> it needs.
   set_tests_properties(golden_idiff.${scene} PROPERTIES FIXTURES_REQUIRED golden_actual.${scene} LABELS "slow;golden")
+  # SwiftShader's own goldens (tests/golden-swiftshader, the same size and tolerances): its images
+  # differ from lavapipe's beyond any tolerance that would still catch a visible bug
+  # (docs/measurements.md, "A second driver"); the sat mode is skipped there.
+  if(TEXFILTER_SWIFTSHADER_ICD AND NOT TEXFILTER_SANITIZE)
+    add_test(NAME golden.swiftshader.${scene}
+             COMMAND texfilter check ${scene_file} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden-swiftshader
+                     -o ${GOLDEN_OUT}-swiftshader --json ${GOLDEN_OUT}-swiftshader/${scene}.json)
+    set_tests_properties(golden.swiftshader.${scene} PROPERTIES
+                         ENVIRONMENT "TEXFILTER_VALIDATE=1;VK_ICD_FILENAMES=${TEXFILTER_SWIFTSHADER_ICD}"
+                         TIMEOUT 300 LABELS "vulkan;swiftshader;slow;golden")
+  endif()
 endforeach()
 
 # The installed program, moved to another prefix, run from an unrelated folder (tests/install_test.sh).
