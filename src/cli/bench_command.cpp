@@ -66,15 +66,14 @@ TruthDevice truthDeviceFor(const BenchArgs& args, const GlobalOptions& global, c
   } else if (auto index = Device::firstWithFp64Tables()) {
     options.device_selector = std::to_string(*index);
   } else {
-    throw DeviceError(bench_device.name() +
-                      " lacks shaderFloat64, shaderInt64 or bufferDeviceAddress, which the ground truth needs, and "
-                      "no other device here has them ('texfilter devices'); install lavapipe: apt-get install "
-                      "mesa-vulkan-drivers");
+    throw DeviceError(bench_device.name() + " lacks " + bench_device.capabilities().fp64TablesLack() +
+                      ", which the ground truth needs, and no other device here has them ('texfilter devices'; "
+                      "lavapipe, in Debian's mesa-vulkan-drivers, has them)");
   }
   truth.device = std::make_unique<Device>(options);
   if (!truth.device->capabilities().fp64Tables())
-    throw DeviceError("--truth-device: " + truth.device->name() +
-                      " lacks shaderFloat64, shaderInt64 or bufferDeviceAddress, which the ground truth needs");
+    throw DeviceError("--truth-device: " + truth.device->name() + " lacks " +
+                      truth.device->capabilities().fp64TablesLack() + ", which the ground truth needs");
   truth.shaders = std::make_unique<ShaderLibrary>(shaderDirOf(global));
   std::cerr << "texfilter: bench: the ground truth is drawn on " << truth.device->name() << ", the modes on "
             << bench_device.name() << "\n";

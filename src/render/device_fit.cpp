@@ -192,13 +192,7 @@ DeviceCapacity deviceCapacity(const Device& device) {
 
 std::string featureModeLacks(const FilterMode& mode, const DeviceCapabilities& device) {
   if (mode.traits().sampler.anisotropic && !device.sampler_anisotropy) return "samplerAnisotropy";
-  if (mode.needsSat() && !device.fp64Tables()) {
-    std::string lacks;
-    for (auto [has, name] : {std::pair{device.float64, "shaderFloat64"}, std::pair{device.int64, "shaderInt64"},
-                             std::pair{device.buffer_device_address, "bufferDeviceAddress"}})
-      if (!has) lacks += (lacks.empty() ? "" : ", ") + std::string(name);
-    return lacks + " (for its summed-area table)";
-  }
+  if (mode.needsSat() && !device.fp64Tables()) return device.fp64TablesLack() + " (for its summed-area table)";
   return "";
 }
 

@@ -56,8 +56,8 @@ SceneDesc SceneRenderer::checkedScene(const Device& device, const SceneDesc& sce
                            std::to_string(scene.textures.at(object.texture).dimension) + "D");
   for (const auto& mode : modes)
     if (mode.traits().sampler.anisotropic && !device.features().samplerAnisotropy)
-      throw DeviceError(device.name() + " does not support samplerAnisotropy, needed by " + mode.name +
-                        "; lavapipe (apt-get install mesa-vulkan-drivers) supports it");
+      throw DeviceError(device.name() + " lacks samplerAnisotropy, which filter mode '" + mode.name +
+                        "' needs; pick another device with --device ('texfilter devices' lists them)");
   return checked;
 }
 

@@ -106,13 +106,10 @@ uint64_t satTableBytes(uint32_t width, uint32_t height, SatEncoding encoding) {
 }
 
 SatPipelines::SatPipelines(const Device& device, ShaderLibrary& shaders) : device_(device), shaders_(shaders) {
-  VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
-  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features12};
-  vkGetPhysicalDeviceFeatures2(device.physical(), &features);
-  if (!device.features().shaderInt64 || !device.features().shaderFloat64 || !features12.bufferDeviceAddress)
-    throw DeviceError(device.name() +
-                      " lacks shaderInt64, shaderFloat64 or bufferDeviceAddress, which the "
-                      "summed-area tables need; lavapipe (apt-get install mesa-vulkan-drivers) has all three");
+  if (!device.capabilities().fp64Tables())
+    throw DeviceError(device.name() + " lacks " + device.capabilities().fp64TablesLack() +
+                      ", which summed-area tables need; pick a device that has them with --device ('texfilter "
+                      "devices' lists them)");
   srgb_table_ = Buffer(device, 256 * sizeof(uint32_t), kAddressable, true, "summed-area table sRGB to linear16 table");
   std::memcpy(srgb_table_.mapped(), srgbLinear16Table().data(), 256 * sizeof(uint32_t));
 }

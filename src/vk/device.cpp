@@ -8,6 +8,7 @@
 #include <cstring>
 #include <iostream>
 #include <string_view>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/temporary_files.h"
@@ -104,12 +105,8 @@ std::vector<std::string> describeLacks(const DeviceCapabilities& c) {
   std::vector<std::string> lines;
   if (!c.push_descriptors)
     lines.push_back("lacks VK_KHR_push_descriptor: descriptor sets, allocated per command buffer, take their place");
-  std::string tables;
-  if (!c.float64) tables += " shaderFloat64";
-  if (!c.int64) tables += " shaderInt64";
-  if (!c.buffer_device_address) tables += " bufferDeviceAddress";
-  if (!tables.empty())
-    lines.push_back("lacks" + tables +
+  if (!c.fp64Tables())
+    lines.push_back("lacks " + c.fp64TablesLack() +
                     ": no summed-area tables here (mode sat, texfilter sat and sat-accuracy), and bench draws its "
                     "ground truth on a device that has them; every other mode and command runs");
   if (!c.float16) lines.push_back("lacks shaderFloat16: not needed (no shader uses it)");
@@ -131,6 +128,14 @@ Device::Device(const DeviceOptions& options) {
               << "." << VK_API_VERSION_PATCH(properties_.apiVersion) << ")"
               << (validationEnabled() ? ", validation on" : "") << "\n";
   }
+}
+
+std::string DeviceCapabilities::fp64TablesLack() const {
+  std::string lacks;
+  for (auto [has, name] : {std::pair{float64, "shaderFloat64"}, std::pair{int64, "shaderInt64"},
+                           std::pair{buffer_device_address, "bufferDeviceAddress"}})
+    if (!has) lacks += (lacks.empty() ? "" : ", ") + std::string(name);
+  return lacks;
 }
 
 DescriptorArena& Device::descriptorArena() const { return *descriptor_arena_; }

@@ -48,6 +48,8 @@ struct DeviceCapabilities {
   // fp64, int64 and buffer device addresses: the summed-area tables (the `sat` mode,
   // `texfilter sat`, sat-accuracy) and the ground truth's pixel integrals.
   bool fp64Tables() const { return float64 && int64 && buffer_device_address; }
+  // Those of the three the device lacks, comma-separated ("" when it has them all).
+  std::string fp64TablesLack() const;
 };
 
 class Device {
