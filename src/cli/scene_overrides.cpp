@@ -25,9 +25,11 @@ void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides) {
   // One value per --filter (comma-separated, the option may repeat), so that in
   // `render --filter hw-bilinear scene.json` the scene is not taken for a filter mode.
   cmd.add_option("--filter", overrides.filters,
-                 "Filter modes to render instead of the scene's list: " + describeFilterModes())
+                 "Filter modes to render instead of the scene's list, comma-separated (the option may repeat): " +
+                     describeFilterModes())
       ->delimiter(',')
-      ->allow_extra_args(false);
+      ->allow_extra_args(false)
+      ->type_name("MODE[,MODE...]");
   cmd.add_option("--size", overrides.size, "Image size WxH instead of the scene's image size");
   cmd.add_option("--interp", overrides.interpolation, "Texture-coordinate interpolation instead of the scene's")
       ->check(CLI::IsMember({"perspective", "affine"}));
