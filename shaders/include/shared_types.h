@@ -88,9 +88,11 @@ struct ObjectData {
 
 struct DrawPush {
   uint object_index;
-  uint param0;  // per-draw values of eval shaders (reference.frag); 0 for the filter modes
+  // A mode that reads a summed-area table (`sat`, a scene's mode with needs: ["sat"]): the
+  // object's table's device address, low and high 32 bits. 0 for the other modes.
+  uint param0;
   uint param1;
-  uint param2;
+  uint param2;  // reserved, 0
 };
 
 // Procedural texture generation (shaders/texture/procedural.comp).
