@@ -83,12 +83,6 @@ void ContactSheet::add(const std::string& scene, const std::string& description,
   row->thumbnails.push_back(std::move(t));
 }
 
-size_t ContactSheet::thumbnailCount() const {
-  size_t n = 0;
-  for (const Row& row : rows_) n += row.thumbnails.size();
-  return n;
-}
-
 bool ContactSheet::write(const std::filesystem::path& path, std::string* warning) const {
   const bool fonts = OIIO::ImageBufAlgo::text_size("Ag", kTextSize, kFont).defined();
   const int title_h = fonts ? kTitleSize + 6 : 0, line_h = fonts ? kTextSize + 4 : 0;

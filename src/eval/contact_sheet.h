@@ -22,8 +22,6 @@ class ContactSheet {
   void add(const std::string& scene, const std::string& description, const std::string& mode,
            const RenderedImage& image);
 
-  size_t thumbnailCount() const;
-
   // Writes the sheet as an 8-bit sRGB PNG (temporary name, then rename). Throws InputError when
   // the file cannot be written; returns false when no font was found, after writing the sheet
   // without labels (the reason is in `warning`).

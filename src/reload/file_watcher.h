@@ -36,7 +36,6 @@ class FileWatcher {
 
   // The inotify descriptor (to wait on it together with other descriptors).
   int fd() const { return fd_; }
-  size_t watchCount() const { return dirs_.size(); }
 
  private:
   struct WatchedDir {

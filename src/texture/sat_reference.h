@@ -33,7 +33,6 @@ class SatReference {
 
   uint32_t width() const { return width_; }
   uint32_t height() const { return height_; }
-  bool hasNegativeValues() const { return !abs_fixed_.empty(); }
 
   // Box [lo, hi) in texel corners, clamped like sat_lookup.glsl. Stored units.
   glm::dvec4 boxSum(glm::uvec2 lo, glm::uvec2 hi) const;

@@ -264,7 +264,6 @@ void Device::choosePhysicalDevice(const std::string& selector) {
   vkGetPhysicalDeviceProperties2(physical_, &properties2);
   max_allocation_size_ = m3.maxMemoryAllocationSize;
   vkGetPhysicalDeviceFeatures(physical_, &features_);
-  is_lavapipe_ = driverId(physical_) == VK_DRIVER_ID_MESA_LLVMPIPE;
   if (properties_.apiVersion < VK_API_VERSION_1_3)
     throw DeviceError(std::string(properties_.deviceName) + " supports only Vulkan " +
                       std::to_string(VK_API_VERSION_MAJOR(properties_.apiVersion)) + "." +
@@ -309,7 +308,6 @@ void Device::createDevice(const DeviceOptions& options) {
   VkPhysicalDeviceFeatures2 enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enable12};
   enable.features.samplerAnisotropy = features_.samplerAnisotropy;
   enable.features.robustBufferAccess = features_.robustBufferAccess;
-  robust_access_ = features_.robustBufferAccess && features13.robustImageAccess;
   untrusted_draw_limit_s_ = options.untrusted_draw_limit_s;
   enable.features.shaderFloat64 = features_.shaderFloat64;
   enable.features.shaderInt64 = features_.shaderInt64;

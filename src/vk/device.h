@@ -69,7 +69,6 @@ class Device {
   // maxMemoryAllocationSize (VkPhysicalDeviceMaintenance3Properties, Vulkan 1.1): the largest
   // single allocation the device promises.
   uint64_t maxAllocationSize() const { return max_allocation_size_; }
-  bool isLavapipe() const { return is_lavapipe_; }
   const DeviceCapabilities& capabilities() const { return capabilities_; }
   // Where the device has no push descriptors, Pipeline::pushDescriptors allocates its sets here;
   // whoever waits for a command buffer releases its sets (submitAndWait does).
@@ -80,13 +79,10 @@ class Device {
   // seconds from submit to fence signal.
   double submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
   // The same for work that may not end (a scene-declared filter's draw): past
-  // untrustedDrawLimit() seconds the process prints one line naming `what` and exits with 3 at
+  // DeviceOptions::untrusted_draw_limit_s seconds the process prints one line naming `what` and exits with 3 at
   // once (the device cannot be waited for or destroyed while the draw runs; temporary files are
   // removed first).
   double submitAndWaitLimited(const std::function<void(VkCommandBuffer)>& record, const std::string& what) const;
-  double untrustedDrawLimit() const { return untrusted_draw_limit_s_; }
-  // robustBufferAccess / robustImageAccess are on (where the device offers them).
-  bool robustAccess() const { return robust_access_; }
 
   uint32_t findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
   // A type with `preferred` if there is one, else one with `required`.
@@ -139,10 +135,8 @@ class Device {
   VkPhysicalDeviceProperties properties_{};
   uint64_t max_allocation_size_ = 0;
   VkPhysicalDeviceFeatures features_{};
-  bool is_lavapipe_ = false;
   DeviceCapabilities capabilities_;
   std::unique_ptr<DescriptorArena> descriptor_arena_;
-  bool robust_access_ = false;
   double untrusted_draw_limit_s_ = 60;
   std::atomic<uint64_t> validation_messages_{0};
   mutable std::mutex last_message_mutex_;

@@ -62,9 +62,6 @@ class Pipeline {
 
   VkPipeline handle() const { return pipeline_; }
   VkPipelineLayout layout() const { return layout_; }
-  VkPipelineBindPoint bindPoint() const { return bind_point_; }
-  // The layout reflected from the pipeline's shaders.
-  const PipelineLayoutDesc& layoutDesc() const { return layout_desc_; }
   explicit operator bool() const { return pipeline_ != VK_NULL_HANDLE; }
 
   void bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, bind_point_, pipeline_); }

@@ -123,7 +123,6 @@ Image::Image(const Device& device, const ImageDesc& desc) : device_(device.devic
   VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
   ++g_allocations;
   VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
-  memory_size_ = req.size;
   view_ = createView(desc.format, 0, desc.mip_levels);
   device.setObjectName(VK_OBJECT_TYPE_IMAGE_VIEW, view_, desc.name.empty() ? "" : desc.name + " view");
 }
@@ -160,7 +159,6 @@ Image& Image::operator=(Image&& other) noexcept {
     image_ = std::exchange(other.image_, VK_NULL_HANDLE);
     memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
     view_ = std::exchange(other.view_, VK_NULL_HANDLE);
-    memory_size_ = std::exchange(other.memory_size_, 0);
     desc_ = other.desc_;
   }
   return *this;

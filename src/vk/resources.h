@@ -75,7 +75,6 @@ class Image {
   VkImage handle() const { return image_; }
   VkImageView view() const { return view_; }  // all levels, the image's own format
   const ImageDesc& desc() const { return desc_; }
-  VkDeviceSize memorySize() const { return memory_size_; }
 
   // An extra view (caller destroys it): e.g. one mip level, or a UNORM view of an sRGB image.
   VkImageView createView(VkFormat format, uint32_t base_level, uint32_t level_count) const;
@@ -86,7 +85,6 @@ class Image {
   VkImage image_ = VK_NULL_HANDLE;
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   VkImageView view_ = VK_NULL_HANDLE;
-  VkDeviceSize memory_size_ = 0;
   ImageDesc desc_;
 };
 
