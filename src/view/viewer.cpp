@@ -92,6 +92,8 @@ Viewer::Viewer(ViewerOptions options, DeviceOptions device_options, const fs::pa
   swapchain_ = std::make_unique<Swapchain>(*device_, window_->createSurface(device_->instance()));
   shaders_ = std::make_unique<ShaderLibrary>(shader_dir);
   compositor_ = std::make_unique<Compositor>(*device_, *shaders_);
+  if (!compositor_->textMissing().empty())
+    std::cerr << "texfilter: warning: view: " << compositor_->textMissing() << "\n";
 
   ReloadOptions reload;
   reload.scene_file = options_.scene_file;
