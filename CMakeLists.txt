@@ -131,8 +131,9 @@ install(DIRECTORY shaders/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/shaders
         PATTERN ".*" EXCLUDE PATTERN "*~" EXCLUDE)
 install(DIRECTORY ${TEXFILTER_SPIRV_DIR}/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/spirv
         PATTERN "*.partial" EXCLUDE)
-file(GLOB TEXFILTER_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.py)
-install(PROGRAMS ${TEXFILTER_SCRIPTS} DESTINATION ${TEXFILTER_INSTALL_DATADIR}/tools)
+# The scripts the program runs (bench's pictures, src/eval/bench_report.cpp); tools/ also holds
+# the maintainers' scripts (tests, format, the reference's studies), which are not installed.
+install(PROGRAMS tools/plot_error_vs_time.py tools/plot_error_maps.py DESTINATION ${TEXFILTER_INSTALL_DATADIR}/tools)
 # Example scenes with the gallery's photographs when tools/gallery_textures.sh has copied them.
 install(DIRECTORY scenes/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/scenes
         PATTERN "README.md" EXCLUDE PATTERN ".*" EXCLUDE)

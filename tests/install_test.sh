@@ -20,9 +20,12 @@ data=$prefix/share/texfilter
 [[ -x $prefix/libexec/texfilter/texfilter-decode ]] || fail "no texture decoder at $prefix/libexec/texfilter/texfilter-decode"
 [[ ! -e $prefix/bin/texfilter-paths.txt ]] || fail "the build tree's path marker was installed"
 for f in shaders/filters/trilinear.frag shaders/include/footprint.glsl spirv/filters/trilinear.frag.spv \
-         spirv/shader-files.txt scene.schema.json tools/plot_error_vs_time.py \
+         spirv/shader-files.txt scene.schema.json tools/plot_error_vs_time.py tools/plot_error_maps.py \
          scenes/default.json scenes/gallery/01_texture_1d.json; do
   [[ -f $data/$f ]] || fail "missing $data/$f"
+done
+for f in golden_idiff.py reference_choice_check.py reference_row_cost.py; do
+  [[ ! -e $data/tools/$f ]] || fail "a maintainer's script was installed: $data/tools/$f"
 done
 [[ -f $prefix/share/doc/texfilter/README.md && -f $prefix/share/doc/texfilter/scenes/README.md ]] ||
   fail "docs missing under $prefix/share/doc/texfilter"
