@@ -1,6 +1,7 @@
 // The scene files' JSON Schema (`texfilter schema`) against the parser: the same keys at every
-// object, every scene of scenes/ valid under both, an unknown key at any object rejected by both
-// (the schema checked by python3-jsonschema, a real validator), and "$schema" accepted.
+// object, every scene of scenes/ valid under both, an unknown key at any object rejected by both,
+// the same verdict at the edges of every number's range (the schema checked by
+// python3-jsonschema, a real validator), and "$schema" accepted.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -145,6 +146,61 @@ TEST_F(SceneSchemaTest, AnUnknownKeyAtAnyObjectFailsBoth) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("bogus_key: unknown key"), std::string::npos) << e.what();
     }
+  }
+}
+
+// At the edges of each number's range the parser and the schema give the same verdict: a value
+// one accepts and the other refuses would let a scene pass an editor's check and fail to load.
+TEST_F(SceneSchemaTest, TheParserAndTheSchemaAgreeAtTheEdgesOfEveryRange) {
+  json base = json::parse(kEveryObject);
+  base["filter_modes"] = {{"mine", {{"shader", "mine.frag"}, {"compare_with", "hw-trilinear"}, {"min_psnr_db", 20}}}};
+  dir_.write("mine.frag", "#version 460\n");
+  const std::vector<std::pair<std::string, std::vector<double>>> edges = {
+      {"/image/width", {0, 1}},
+      {"/camera/fov_y", {0, 0.001, 179.999, 180}},
+      {"/camera/near", {0, 0.001}},
+      {"/shading/ambient", {-0.001, 0, 1, 1.001}},
+      {"/sampler/max_anisotropy", {0.999, 1, 16, 16.001}},
+      {"/sampler/min_lod", {-0.001, 0}},
+      {"/sampler/max_lod", {-0.001, 0}},
+      {"/textures/ramp/stops/0/position", {-0.001, 0, 1, 1.001}},
+      {"/textures/rd/reaction_diffusion/feed", {-0.001, 0, 1, 1.001}},
+      {"/textures/rd/reaction_diffusion/kill", {-0.001, 0, 1, 1.001}},
+      {"/textures/rd/reaction_diffusion/diffusion/0", {-0.001, 0, 1, 1.001}},
+      {"/textures/rd/reaction_diffusion/time_step", {0, 0.001, 1, 1.001}},
+      {"/textures/rd/reaction_diffusion/spot_radius", {0, 0.001, 0.5, 0.501}},
+      {"/textures/rd/reaction_diffusion/steps", {-1, 0, 100000, 100001}},
+      {"/textures/rd/reaction_diffusion/spots", {0, 1, 256, 257}},
+      {"/objects/0/segments", {2, 3}},
+      {"/objects/0/rings", {1, 2}},
+      {"/objects/0/transform/scale/0", {-0.001, 0}},
+      {"/bench/max_rmse/default", {0, 0.001}},
+      {"/bench/reference_samples", {0, 1, 65025, 65026}},
+      {"/bench/reference_density", {0.0624, 0.0625, 64, 64.001}},
+      {"/bench/reference_max_axis", {0, 1, 4095, 4096}},
+      {"/filter_modes/mine/min_psnr_db", {0, 0.001, 200, 200.001}},
+  };
+  std::vector<fs::path> files;
+  std::vector<std::string> what;
+  for (const auto& [pointer, values] : edges)
+    for (double value : values) {
+      json variant = base;
+      variant[json::json_pointer(pointer)] = value;
+      what.push_back(pointer + " = " + std::to_string(value));
+      files.push_back(dir_.write("edge" + std::to_string(files.size()) + ".json", variant.dump()));
+    }
+  auto verdicts = validate(schema_, files, dir_);
+  for (size_t i = 0; i < files.size(); ++i) {
+    bool parser_accepts = true;
+    std::string why;
+    try {
+      loadSceneFile(files[i]);
+    } catch (const InputError& e) {
+      parser_accepts = false;
+      why = e.what();
+    }
+    const std::string& schema = verdicts[files[i].string()];
+    EXPECT_EQ(parser_accepts, schema == "ok") << what[i] << ": schema " << schema << "; parser " << why;
   }
 }
 

@@ -144,7 +144,8 @@ std::map<std::string, json> propertiesOf(SceneObject object) {
           {"needs", withText(arrayOf({{"enum", {"mip_chain", "sat"}}}, 0, 2), "what the filter reads besides level 0")},
           {"two_dimensional_only", {{"type", "boolean"}}},
           {"compare_with", withText({{"type", "string"}}, "a hardware mode (hw-*) for `texfilter compare`")},
-          {"min_psnr_db", withText(numberIn(0, 200), "judge the comparison by PSNR instead of the conformance bound")},
+          {"min_psnr_db", withText({{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", 200}},
+                                   "judge the comparison by PSNR instead of the conformance bound")},
           {"max_rmse", positive()},
           {"description", {{"type", "string"}, {"maxLength", 200}}}};
   }
