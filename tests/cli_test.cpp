@@ -111,7 +111,8 @@ TEST_F(CliTest, NoCommandHelpAndAMistypedCommandPrintTheUsageAndTheNearestComman
   for (const auto& [typed, meant] : std::vector<std::pair<std::string, std::string>>{{"rendr scene.json", "render"},
                                                                                      {"--device 0 chekc", "check"},
                                                                                      {"compar", "compare"},
-                                                                                     {"help bnech", "bench"}}) {
+                                                                                     {"help bnech", "bench"},
+                                                                                     {"benchmark s.json", "bench"}}) {
     SCOPED_TRACE(typed);
     auto r = runCli(typed);
     EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -122,6 +123,27 @@ TEST_F(CliTest, NoCommandHelpAndAMistypedCommandPrintTheUsageAndTheNearestComman
   auto far = runCli("xyzzy");
   EXPECT_EQ(far.exit_code, 2);
   EXPECT_EQ(far.output.find("did you mean"), std::string::npos) << "nothing is near: " << far.output;
+}
+
+TEST_F(CliTest, MistypedOptionsGetTheNearestOption) {
+  for (const auto& [typed, meant] : std::vector<std::pair<std::string, std::string>>{
+           {"render x.json --sise 64x48",
+            "render: The following argument was not expected: --sise; did you mean "
+            "'--size'?"},
+           {"bench x.json --runz=3",
+            "bench: The following argument was not expected: --runz=3; did you mean "
+            "'--runs'?"},
+           {"render x.json --verbos", "did you mean '--verbose'?"},  // a global option after the command
+           {"--devce 0 render x.json", "texfilter: unknown option --devce; did you mean '--device'?"}}) {
+    SCOPED_TRACE(typed);
+    auto r = runCli(typed);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(meant), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  }
+  auto far = runCli("render x.json --xyzzyq");
+  EXPECT_EQ(far.exit_code, 2) << far.output;
+  EXPECT_EQ(far.output.find("did you mean"), std::string::npos) << far.output;
 }
 
 TEST_F(CliTest, UsageErrorsAreOneLineNamingTheCommand) {

@@ -1,5 +1,6 @@
 // Finding the command a user meant: the first word of a command line that is not an option (nor an
-// option's value), and the known command nearest to a mistyped one, for "did you mean 'render'?".
+// option's value), and the options of a command line that its command does not have (the nearest
+// known name of each: core/nearest_name.h).
 #pragma once
 
 #include <optional>
@@ -14,8 +15,8 @@ namespace tf {
 std::optional<std::string> firstCommandWord(int argc, const char* const* argv,
                                             const std::set<std::string>& options_with_values);
 
-// The known command closest to `word` (edit distance, ties to the earlier one; a command that
-// `word` is a prefix of counts as close), or nothing when none is near enough to be a typo.
-std::optional<std::string> nearestCommand(const std::string& word, const std::vector<std::string>& commands);
+// The arguments after argv[0] that look like long options (--name or --name=value) and are not in
+// `known` (spelled with their dashes), without their values.
+std::vector<std::string> unknownLongOptions(int argc, const char* const* argv, const std::vector<std::string>& known);
 
 }  // namespace tf

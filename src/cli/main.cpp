@@ -20,6 +20,7 @@
 #include "cli/view_command.h"
 #include "cli/watch_command.h"
 #include "core/errors.h"
+#include "core/nearest_name.h"
 #include "core/output_error.h"
 #include "core/stop_request.h"
 #include "core/temporary_files.h"
@@ -41,6 +42,14 @@ bool asksForHelpOrVersion(int argc, char** argv) {
     if (arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "--version") return true;
   }
   return false;
+}
+
+// The long options of `scope` (a command, or the program's global options), with their dashes.
+std::vector<std::string> longOptionsOf(const CLI::App* scope) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : scope->get_options())
+    for (const auto& name : option->get_lnames()) names.push_back("--" + name);
+  return names;
 }
 
 }  // namespace
@@ -102,10 +111,17 @@ int main(int argc, char** argv) {
     word.emplace(topic);  // judged below as a command word
   }
   if (word && std::find(commands.begin(), commands.end(), *word) == commands.end()) {
-    auto nearest = nearestCommand(*word, commands);
-    std::cerr << "texfilter: '" << *word << "' is not a command"
-              << (nearest ? "; did you mean '" + *nearest + "'?" : std::string()) << " (commands: " << command_list
-              << "; texfilter help COMMAND shows its options)\n";
+    // `--devce 0 render`: the unknown option before the word, not the word, is the mistake.
+    int at = 1;
+    while (at < argc && argv[at] != *word) ++at;
+    const std::vector<std::string> global_options = longOptionsOf(&app);
+    if (auto unknown = unknownLongOptions(at, argv, global_options); !unknown.empty()) {
+      std::cerr << "texfilter: unknown option " << unknown.front() << didYouMean(unknown.front(), global_options)
+                << " (texfilter help)\n";
+      return kExitBadInput;
+    }
+    std::cerr << "texfilter: '" << *word << "' is not a command" << didYouMean(*word, commands)
+              << " (commands: " << command_list << "; texfilter help COMMAND shows its options)\n";
     return kExitBadInput;
   }
   try {
@@ -117,9 +133,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // One line, naming the command, as every other bad input is reported.
-    std::cerr << "texfilter: " << (word ? *word + ": " : std::string()) << oneLine(e.what()) << " (texfilter help"
-              << (word ? " " + *word : std::string()) << ")\n";
+    // One line, naming the command, as every other bad input is reported; a mistyped option gets
+    // the nearest of the command's and the global options.
+    std::vector<std::string> options = longOptionsOf(&app);
+    if (word)
+      for (auto& name : longOptionsOf(app.get_subcommand(*word))) options.push_back(name);
+    std::string suggestion;
+    for (const auto& unknown : unknownLongOptions(argc, argv, options))
+      if (suggestion.empty()) suggestion = didYouMean(unknown, options);
+    std::cerr << "texfilter: " << (word ? *word + ": " : std::string()) << oneLine(e.what()) << suggestion
+              << " (texfilter help" << (word ? " " + *word : std::string()) << ")\n";
     return kExitBadInput;
   }
   try {
