@@ -387,11 +387,38 @@ TEST(SceneParser, DeepNesting) {
   expectContains(expectError(deep, path), "nested more than 64 levels");
 }
 
+TEST(SceneParser, MistypedModeNamesGetTheNearestName) {
+  expectContains(errorWith("/filters/0", "trilinaer", "filters[0]"), "\"trilinaer\" (did you mean \"trilinear\"?)");
+  expectContains(errorWith("/filters/0", "hw-anis-8", "filters[0]"), "(did you mean \"hw-aniso-8\"?)");
+  EXPECT_EQ(errorWith("/filters/0", "qqqqqq", "filters[0]").find("did you mean"), std::string::npos);
+  // A scene's own mode is a candidate too, in filters and in bench.max_rmse.
+  ScenePaths paths;
+  paths.write("lanczos2.frag", "#version 460\n");
+  auto error = [&](const json& scene) {
+    try {
+      loadSceneFile(paths.write("own_mode.json", scene.dump()));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  };
+  json scene = minimalScene();
+  scene["filter_modes"] = {{"lanczos2", {{"shader", "lanczos2.frag"}}}};
+  scene["filters"] = {"lanczos"};
+  expectContains(error(scene), "filters[0]: unknown filter mode \"lanczos\" (did you mean \"lanczos2\"?)");
+  scene["filters"] = {"lanczos2"};
+  scene["bench"] = {{"max_rmse", {{"lancsoz2", 0.1}}}};
+  expectContains(error(scene),
+                 "bench.max_rmse.lancsoz2: unknown filter mode \"lancsoz2\" (did you mean \"lanczos2\"?)");
+}
+
 TEST(SceneParser, UnknownKeys) {
   json scene = minimalScene();
   scene["colour"] = 1;
   expectContains(expectSceneError(scene, "colour"), "unknown key");
   expectContains(errorWith("/image/widht", 100, "image.widht"), "width, height");
+  expectContains(errorWith("/image/widht", 100, "image.widht"), "unknown key (did you mean \"width\"?)");
+  EXPECT_EQ(errorWith("/image/xyzzy", 100, "image.xyzzy").find("did you mean"), std::string::npos);
   expectSceneError(
       [] {
         json s = minimalScene();

@@ -19,6 +19,11 @@ uint32_t parseDimension(const std::string& text, const std::string& whole) {
   return value;
 }
 
+std::string didYouMeanMode(const std::string& name, const std::vector<std::shared_ptr<const FilterModeRow>>& declared) {
+  auto nearest = nearestFilterMode(name, declared);
+  return nearest ? " (did you mean '" + *nearest + "'?)" : std::string();
+}
+
 }  // namespace
 
 void addOverrideOptions(CLI::App& cmd, SceneOverrides& overrides) {
@@ -49,7 +54,9 @@ SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides) {
     for (const auto& name : overrides.filters) {
       auto mode = parseFilterMode(name, scene.declared_filter_modes);
       if (!mode)
-        throw InputError("--filter: unknown filter mode '" + name + "'; expected one of " + describeFilterModes());
+        throw InputError("--filter: unknown filter mode '" + name + "'" +
+                         didYouMeanMode(name, scene.declared_filter_modes) + "; expected one of " +
+                         describeFilterModes());
       if (std::find(scene.filters.begin(), scene.filters.end(), *mode) != scene.filters.end())
         throw InputError("--filter: filter mode '" + name + "'" + (name == mode->name ? "" : " (" + mode->name + ")") +
                          " is listed twice");

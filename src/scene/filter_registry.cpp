@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <charconv>
 
+#include "core/nearest_name.h"
+
 namespace tf {
 
 namespace {
@@ -176,6 +178,21 @@ std::string describeFilterModes() {
     if (row->takes_anisotropy) out += ", " + row->name + "-N";
   }
   return out + " (N in 2..16), and the modes a scene declares in filter_modes";
+}
+
+std::vector<std::string> filterModeNames(const Rows& declared) {
+  std::vector<std::string> names;
+  for (const Rows* rows : {&builtInFilterModeRows(), &declared})
+    for (const auto& row : *rows) {
+      names.push_back(row->name);
+      if (row->takes_anisotropy)
+        for (int n = 2; n <= 16; ++n) names.push_back(row->name + "-" + std::to_string(n));
+    }
+  return names;
+}
+
+std::optional<std::string> nearestFilterMode(const std::string& name, const Rows& declared) {
+  return nearestName(name, filterModeNames(declared));
 }
 
 std::optional<FilterMode> hardwarePartner(const FilterMode& mode, const Rows& declared) {

@@ -25,6 +25,14 @@ FilterMode modeOfRow(const std::shared_ptr<const FilterModeRow>& row);
 // The names parseFilterMode accepts, for --help and error messages.
 std::string describeFilterModes();
 
+// Those names one by one (NAME-N spelled out for N in 2..16), the scene's `declared` rows last:
+// the candidates of "did you mean" (core/nearest_name.h).
+std::vector<std::string> filterModeNames(const std::vector<std::shared_ptr<const FilterModeRow>>& declared = {});
+
+// The known mode nearest to a mistyped `name`, when one is near enough (core/nearest_name.h).
+std::optional<std::string> nearestFilterMode(const std::string& name,
+                                             const std::vector<std::shared_ptr<const FilterModeRow>>& declared = {});
+
 // The hardware mode a custom mode is compared with ("trilinear", "hwtap-trilinear" ->
 // "hw-trilinear", "aniso-8" -> "hw-aniso-8"); none for sat, line, ewa and scene modes that name
 // none.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/nearest_name.h"
 #include "core/regular_file.h"
 #include "scene/filter_registry.h"
 #include "scene/scene_keys.h"
@@ -138,6 +139,19 @@ class Node {
   const fs::path* file_;
 };
 
+// " (did you mean \"KEY\"?)" for the allowed key nearest to a mistyped one, or "".
+std::string nearestKeyHint(const std::string& key, const KeyList& allowed) {
+  auto nearest = nearestName(key, std::vector<std::string>(allowed.begin(), allowed.end()));
+  return nearest ? " (did you mean " + quote(*nearest) + "?)" : std::string();
+}
+
+// The same for a filter mode's name.
+std::string nearestModeHint(const std::string& name,
+                            const std::vector<std::shared_ptr<const FilterModeRow>>& declared) {
+  auto nearest = nearestFilterMode(name, declared);
+  return nearest ? " (did you mean " + quote(*nearest) + "?)" : std::string();
+}
+
 class ObjectNode {
  public:
   // Fails unless `node` is an object whose keys are all in `allowed` (typo protection).
@@ -149,7 +163,8 @@ class ObjectNode {
     for (const auto& item : node.value().items()) {
       if (!ignored.empty() && item.key() == ignored) continue;
       if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
-        node.child(item.key(), item.value()).fail(unknownWhat + "; allowed here: " + join(allowed));
+        node.child(item.key(), item.value())
+            .fail(unknownWhat + nearestKeyHint(item.key(), allowed) + "; allowed here: " + join(allowed));
     }
   }
 
@@ -762,7 +777,9 @@ void parseFilters(const Node& n, SceneDesc& scene) {
     Node e = n.element(i);
     const std::string& name = readString(e);
     auto mode = parseFilterMode(name, scene.declared_filter_modes);
-    if (!mode) e.fail("unknown filter mode " + quote(name) + "; available: " + describeFilterModes());
+    if (!mode)
+      e.fail("unknown filter mode " + quote(name) + nearestModeHint(name, scene.declared_filter_modes) +
+             "; available: " + describeFilterModes());
     if (std::find(scene.filters.begin(), scene.filters.end(), *mode) != scene.filters.end())
       e.fail("filter mode " + quote(name) + (name == mode->name ? "" : " (" + mode->name + ")") + " is listed twice");
     scene.filters.push_back(*mode);
@@ -794,8 +811,9 @@ void parseMaxRmse(const Node& n, BenchDesc& bench, const std::vector<std::shared
       e.fail("the bound of " + quote(item.key()) + " is also given by its filter_modes entry; keep one");
     bool peer = std::find(kCpuPeerModes.begin(), kCpuPeerModes.end(), item.key()) != kCpuPeerModes.end();
     if (!peer && (!mode || mode->name != item.key()))
-      e.fail("unknown filter mode " + quote(item.key()) + "; expected \"default\", a filter mode (" +
-             describeFilterModes() + ") or a CPU peer (" + join(kCpuPeerModes) + ")");
+      e.fail("unknown filter mode " + quote(item.key()) + nearestModeHint(item.key(), declared) +
+             "; expected \"default\", a filter mode (" + describeFilterModes() + ") or a CPU peer (" +
+             join(kCpuPeerModes) + ")");
     bench.max_rmse_by_mode[item.key()] = bound;
   }
 }
