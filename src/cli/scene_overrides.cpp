@@ -5,6 +5,7 @@
 #include <charconv>
 
 #include "core/errors.h"
+#include "core/nearest_name.h"
 
 namespace tf {
 
@@ -17,11 +18,6 @@ uint32_t parseDimension(const std::string& text, const std::string& whole) {
     throw InputError("--size: expected WxH with W and H in 1.." + std::to_string(kMaxImageSize) + ", got '" + whole +
                      "'");
   return value;
-}
-
-std::string didYouMeanMode(const std::string& name, const std::vector<std::shared_ptr<const FilterModeRow>>& declared) {
-  auto nearest = nearestFilterMode(name, declared);
-  return nearest ? " (did you mean '" + *nearest + "'?)" : std::string();
 }
 
 }  // namespace
@@ -53,10 +49,12 @@ SceneDesc applyOverrides(SceneDesc scene, const SceneOverrides& overrides) {
     scene.filters.clear();
     for (const auto& name : overrides.filters) {
       auto mode = parseFilterMode(name, scene.declared_filter_modes);
-      if (!mode)
+      if (!mode) {
+        auto nearest = nearestName(name, filterModeNames(scene.declared_filter_modes));
         throw InputError("--filter: unknown filter mode '" + name + "'" +
-                         didYouMeanMode(name, scene.declared_filter_modes) + "; expected one of " +
+                         (nearest ? " (did you mean '" + *nearest + "'?)" : std::string()) + "; expected one of " +
                          describeFilterModes());
+      }
       if (std::find(scene.filters.begin(), scene.filters.end(), *mode) != scene.filters.end())
         throw InputError("--filter: filter mode '" + name + "'" + (name == mode->name ? "" : " (" + mode->name + ")") +
                          " is listed twice");

@@ -7,8 +7,6 @@
 #include <algorithm>
 #include <charconv>
 
-#include "core/nearest_name.h"
-
 namespace tf {
 
 namespace {
@@ -189,10 +187,6 @@ std::vector<std::string> filterModeNames(const Rows& declared) {
         for (int n = 2; n <= 16; ++n) names.push_back(row->name + "-" + std::to_string(n));
     }
   return names;
-}
-
-std::optional<std::string> nearestFilterMode(const std::string& name, const Rows& declared) {
-  return nearestName(name, filterModeNames(declared));
 }
 
 std::optional<FilterMode> hardwarePartner(const FilterMode& mode, const Rows& declared) {

@@ -29,10 +29,6 @@ std::string describeFilterModes();
 // the candidates of "did you mean" (core/nearest_name.h).
 std::vector<std::string> filterModeNames(const std::vector<std::shared_ptr<const FilterModeRow>>& declared = {});
 
-// The known mode nearest to a mistyped `name`, when one is near enough (core/nearest_name.h).
-std::optional<std::string> nearestFilterMode(const std::string& name,
-                                             const std::vector<std::shared_ptr<const FilterModeRow>>& declared = {});
-
 // The hardware mode a custom mode is compared with ("trilinear", "hwtap-trilinear" ->
 // "hw-trilinear", "aniso-8" -> "hw-aniso-8"); none for sat, line, ewa and scene modes that name
 // none.

@@ -139,16 +139,9 @@ class Node {
   const fs::path* file_;
 };
 
-// " (did you mean \"KEY\"?)" for the allowed key nearest to a mistyped one, or "".
-std::string nearestKeyHint(const std::string& key, const KeyList& allowed) {
-  auto nearest = nearestName(key, std::vector<std::string>(allowed.begin(), allowed.end()));
-  return nearest ? " (did you mean " + quote(*nearest) + "?)" : std::string();
-}
-
-// The same for a filter mode's name.
-std::string nearestModeHint(const std::string& name,
-                            const std::vector<std::shared_ptr<const FilterModeRow>>& declared) {
-  auto nearest = nearestFilterMode(name, declared);
+// " (did you mean \"NAME\"?)" for the name of `names` nearest to a mistyped `word`, or "".
+std::string nearestHint(const std::string& word, const std::vector<std::string>& names) {
+  auto nearest = nearestName(word, names);
   return nearest ? " (did you mean " + quote(*nearest) + "?)" : std::string();
 }
 
@@ -164,7 +157,8 @@ class ObjectNode {
       if (!ignored.empty() && item.key() == ignored) continue;
       if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
         node.child(item.key(), item.value())
-            .fail(unknownWhat + nearestKeyHint(item.key(), allowed) + "; allowed here: " + join(allowed));
+            .fail(unknownWhat + nearestHint(item.key(), {allowed.begin(), allowed.end()}) +
+                  "; allowed here: " + join(allowed));
     }
   }
 
@@ -778,7 +772,7 @@ void parseFilters(const Node& n, SceneDesc& scene) {
     const std::string& name = readString(e);
     auto mode = parseFilterMode(name, scene.declared_filter_modes);
     if (!mode)
-      e.fail("unknown filter mode " + quote(name) + nearestModeHint(name, scene.declared_filter_modes) +
+      e.fail("unknown filter mode " + quote(name) + nearestHint(name, filterModeNames(scene.declared_filter_modes)) +
              "; available: " + describeFilterModes());
     if (std::find(scene.filters.begin(), scene.filters.end(), *mode) != scene.filters.end())
       e.fail("filter mode " + quote(name) + (name == mode->name ? "" : " (" + mode->name + ")") + " is listed twice");
@@ -811,7 +805,7 @@ void parseMaxRmse(const Node& n, BenchDesc& bench, const std::vector<std::shared
       e.fail("the bound of " + quote(item.key()) + " is also given by its filter_modes entry; keep one");
     bool peer = std::find(kCpuPeerModes.begin(), kCpuPeerModes.end(), item.key()) != kCpuPeerModes.end();
     if (!peer && (!mode || mode->name != item.key()))
-      e.fail("unknown filter mode " + quote(item.key()) + nearestModeHint(item.key(), declared) +
+      e.fail("unknown filter mode " + quote(item.key()) + nearestHint(item.key(), filterModeNames(declared)) +
              "; expected \"default\", a filter mode (" + describeFilterModes() + ") or a CPU peer (" +
              join(kCpuPeerModes) + ")");
     bench.max_rmse_by_mode[item.key()] = bound;

@@ -79,9 +79,9 @@ class Device {
   // seconds from submit to fence signal.
   double submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
   // The same for work that may not end (a scene-declared filter's draw): past
-  // DeviceOptions::untrusted_draw_limit_s seconds the process prints one line naming `what` and exits with 3 at
-  // once (the device cannot be waited for or destroyed while the draw runs; temporary files are
-  // removed first).
+  // DeviceOptions::untrusted_draw_limit_s seconds the process prints one line naming `what` and
+  // exits with 3 at once (the device cannot be waited for or destroyed while the draw runs;
+  // temporary files are removed first).
   double submitAndWaitLimited(const std::function<void(VkCommandBuffer)>& record, const std::string& what) const;
 
   uint32_t findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
