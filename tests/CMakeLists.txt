@@ -101,19 +101,21 @@ add_test(NAME doc_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc
 # Golden images of the scene gallery and the stress scenes (texfilter check against tests/golden/<scene>/<mode>.png
 # within tests/golden/<scene>/tolerance.json; `texfilter check ... --update` approves changes), one test per scene
 # (golden.<scene>) so that a failure names its scene, and the same comparisons by OpenImageIO's idiff
-# (golden_idiff.<scene>), which must agree with ours. All write into one folder, whose index.html lists every failure.
+# (golden_idiff.<scene>), which must agree with ours. Each writes its own folder build/golden-check/<scene> (check
+# owns its output folder: a run clears what the last one wrote there), with its index.html, and a JUnit file beside it.
 file(GLOB GOLDEN_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/gallery/*.json ${CMAKE_SOURCE_DIR}/scenes/examples/*.json
      ${CMAKE_SOURCE_DIR}/scenes/stress/*.json)
 set(GOLDEN_OUT ${CMAKE_BINARY_DIR}/golden-check)
 foreach(scene_file ${GOLDEN_SCENES})
   get_filename_component(scene ${scene_file} NAME_WLE)
   add_test(NAME golden.${scene}
-           COMMAND texfilter check ${scene_file} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden -o ${GOLDEN_OUT}
-                   --write-actual --json ${GOLDEN_OUT}/${scene}.json)
+           COMMAND texfilter check ${scene_file} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden -o ${GOLDEN_OUT}/${scene}
+                   --write-actual --json ${GOLDEN_OUT}/${scene}.json --junit ${GOLDEN_OUT}/${scene}.xml)
   set_tests_properties(golden.${scene} PROPERTIES ENVIRONMENT "TEXFILTER_VALIDATE=1;LP_NUM_THREADS=2"
                        FIXTURES_SETUP golden_actual.${scene} TIMEOUT 300 LABELS "vulkan;lavapipe;slow;golden")
   add_test(NAME golden_idiff.${scene}
-           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/golden_idiff.py ${GOLDEN_OUT}/${scene}.json ${GOLDEN_OUT})
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/golden_idiff.py ${GOLDEN_OUT}/${scene}.json
+                   ${GOLDEN_OUT}/${scene})
   # slow with its fixture: `ctest -LE slow` would run the golden.<scene> it needs.
   set_tests_properties(golden_idiff.${scene} PROPERTIES FIXTURES_REQUIRED golden_actual.${scene} LABELS "slow;golden")
   # SwiftShader's own goldens (tests/golden-swiftshader, the same size and tolerances): its images
@@ -122,7 +124,8 @@ foreach(scene_file ${GOLDEN_SCENES})
   if(TEXFILTER_SWIFTSHADER_ICD AND NOT TEXFILTER_SANITIZE)
     add_test(NAME golden.swiftshader.${scene}
              COMMAND texfilter check ${scene_file} --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden-swiftshader
-                     -o ${GOLDEN_OUT}-swiftshader --json ${GOLDEN_OUT}-swiftshader/${scene}.json)
+                     -o ${GOLDEN_OUT}-swiftshader/${scene} --json ${GOLDEN_OUT}-swiftshader/${scene}.json
+                     --junit ${GOLDEN_OUT}-swiftshader/${scene}.xml)
     set_tests_properties(golden.swiftshader.${scene} PROPERTIES
                          ENVIRONMENT "TEXFILTER_VALIDATE=1;VK_ICD_FILENAMES=${TEXFILTER_SWIFTSHADER_ICD}"
                          TIMEOUT 300 LABELS "vulkan;swiftshader;slow;golden")

@@ -7,14 +7,17 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <regex>
 
 #include "eval/failure_index.h"
 #include "eval/golden.h"
+#include "eval/golden_check.h"
 #include "eval/golden_failure.h"
 #include "eval/heat_map.h"
 #include "eval/image_writer.h"
 #include "eval/run_info.h"
+#include "junit_reader.h"
 #include "test_util.h"
 
 namespace tf::test {
@@ -58,7 +61,7 @@ TEST_F(CheckTest, UpdateWritesGoldensAndADefaultTolerance) {
     EXPECT_EQ(png.width, 64u);
     EXPECT_EQ(png.height, 48u);
   }
-  GoldenTolerance t = loadTolerance(dir_ / "golden" / "board" / "tolerance.json");
+  GoldenTolerance t = loadTolerance(dir_ / "golden" / "board" / "tolerance.json").scene;
   EXPECT_EQ(t.max_channel_difference, 5);
   EXPECT_DOUBLE_EQ(t.max_fraction_beyond, 0.001);
 }
@@ -94,7 +97,8 @@ TEST_F(CheckTest, AChangedImageFailsWithTheActualImageTheDifferenceAndTheNumbers
   perturb("hw-trilinear", 4, 6);  // 4 of 3072 = 0.13% beyond 5/255
   auto r = check();
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("4 of 3072 pixels (0.1302%) differ by more than 5/255 (max 6/255)"), std::string::npos)
+  EXPECT_NE(r.output.find("4 of 3072 pixels (0.1302%) differ by more than 5/255, at most 0.1000% may (max 6/255)"),
+            std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("board.json"), std::string::npos) << "names the scene file: " << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "out" / "board-hw-trilinear-actual.png"));
@@ -277,22 +281,38 @@ TEST_F(CheckTest, TheIndexPageListsEveryFailureAndLinksOnlyFilesBesideIt) {
     EXPECT_NE(html.find(std::string("board-") + mode + "-expected.png"), std::string::npos) << mode;
   }
   EXPECT_NE(html.find("Max error"), std::string::npos);
-  // Every link and picture is a file in the same folder: the folder can be reviewed on its own.
+  // Every link and picture is a file in the same folder or a section of the page: the folder can be
+  // reviewed on its own.
   std::regex link(R"re((?:href|src)="([^"]*)")re");
   size_t links = 0;
   for (auto it = std::sregex_iterator(html.begin(), html.end(), link); it != std::sregex_iterator(); ++it, ++links) {
     std::string target = (*it)[1];
+    if (target[0] == '#') {
+      EXPECT_NE(html.find("id=\"" + target.substr(1) + "\""), std::string::npos) << target;
+      continue;
+    }
     EXPECT_EQ(target.find('/'), std::string::npos) << target;
     EXPECT_TRUE(fs::is_regular_file(out / target)) << target;
   }
+  EXPECT_NE(html.find("left: <b>expected</b>"), std::string::npos) << "which side is which";
+  EXPECT_NE(html.find(" --update</code>"), std::string::npos) << "the command that approves the images";
   EXPECT_GE(links, 2u * 5) << html;
   EXPECT_EQ(html.find("http"), std::string::npos) << "nothing from the network";
-  // Fixed: the next run removes the failure's files and the index says there are none.
+  // Fixed: the next run removes the failure's files, and its index and count are its own.
   ASSERT_EQ(check("--update").exit_code, 0);
-  ASSERT_EQ(check().exit_code, 0);
+  perturb("hw-trilinear", 10, 30);
+  auto one = check();
+  ASSERT_EQ(one.exit_code, 1);
+  EXPECT_NE(one.output.find("1 failure(s) and 0 warning(s) in this run"), std::string::npos) << one.output;
   EXPECT_FALSE(fs::exists(out / "board-hw-nearest-side-by-side.png"));
   EXPECT_FALSE(fs::exists(out / ("board-hw-nearest" + std::string(kFailureRecordSuffix))));
-  EXPECT_NE(readFile(out / "index.html").find("No failures"), std::string::npos);
+  EXPECT_EQ(readFile(out / "index.html").find("id=\"board-hw-nearest\""), std::string::npos);
+  ASSERT_EQ(check("--update").exit_code, 0);
+  auto none = check();
+  ASSERT_EQ(none.exit_code, 0);
+  EXPECT_EQ(none.output.find("failure(s)"), std::string::npos) << none.output;
+  EXPECT_NE(readFile(out / "index.html").find("2 result(s), 0 failure(s), 0 warning(s)"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "board-hw-trilinear-side-by-side.png"));
 }
 
 TEST_F(CheckTest, AMistypedGoldenFolderIsBadInputInOneLine) {
@@ -361,7 +381,78 @@ TEST_F(CheckTest, TheJsonReportAndTheImagesRecordHowTheyWereMade) {
   nlohmann::json record = nlohmann::json::parse(readFile(dir_ / "out" / "board-hw-trilinear-failure.json"));
   EXPECT_EQ(record.at("format_version"), 1);
   EXPECT_EQ(record.at("run").at("command"), command);
-  EXPECT_EQ(record.at("kind"), "beyond_tolerance");
+  EXPECT_EQ(record.at("kind"), "fail");
+}
+
+TEST_F(CheckTest, JsonAndJunitListEveryResultPassWarnFailMissingAndStale) {
+  // The scene lists hw-nearest and hw-trilinear: one golden off by a little everywhere (warn), one
+  // with a 3x3 patch (fail), and a stale golden; then hw-nearest's golden goes missing.
+  perturb("hw-nearest", 64 * 48, 2);
+  Png8 png = readPng8(golden("hw-trilinear"));
+  for (uint32_t y = 20; y < 23; ++y)
+    for (uint32_t x = 30; x < 33; ++x) png.rgba[(y * 64 + x) * 4 + 2] ^= 0x80;
+  writePngRgba8(golden("hw-trilinear"), png.width, png.height, png.rgba);
+  fs::copy_file(golden("hw-trilinear"), golden("hw-bilinear"));
+  dir_.write("golden/board/tolerance.json", R"({"max_fraction_beyond": 0.01})");  // 9 of 3072 pixels are within
+  const fs::path json = dir_ / "report.json", junit = dir_ / "report.xml";
+  auto r = check("--json " + quoted(json) + " --junit " + quoted(junit));
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(hw-nearest +2 +0 +0\.0000% +0 +0  WARN)"))) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(hw-bilinear +- +- +- +- +-  STALE)")))
+      << "no zeros where nothing was compared: " << r.output;
+  EXPECT_NE(r.output.find("3 result(s): 0 pass, 1 warn, 2 fail"), std::string::npos) << r.output;
+  nlohmann::json report = nlohmann::json::parse(readFile(json));
+  EXPECT_EQ(report.at("summary").at("failures"), 2);
+  EXPECT_EQ(report.at("summary").at("warnings"), 1);
+  std::map<std::string, nlohmann::json> rows;
+  for (const auto& row : report.at("results")) rows[row.at("mode")] = row;
+  ASSERT_EQ(rows.size(), 3u) << report.dump(2);
+  EXPECT_EQ(rows["hw-nearest"].at("verdict"), "warn");
+  EXPECT_EQ(rows["hw-nearest"].at("pass"), true);
+  EXPECT_EQ(rows["hw-trilinear"].at("verdict"), "fail");
+  EXPECT_EQ(rows["hw-trilinear"].at("fails").at("block"), true);
+  EXPECT_EQ(rows["hw-trilinear"].at("fails").at("fraction"), false);
+  EXPECT_EQ(rows["hw-trilinear"].at("first_block").at("x"), 30);
+  EXPECT_EQ(rows["hw-bilinear"].at("verdict"), "stale_golden");
+  EXPECT_TRUE(rows["hw-bilinear"].at("max_difference").is_null());
+  EXPECT_TRUE(rows["hw-bilinear"].at("non_finite_pixels").is_null());
+  EXPECT_EQ(rows["hw-nearest"].at("out_of_range_pixels"), 0);
+  EXPECT_EQ(nlohmann::json::parse(readFile(dir_ / "out" / kCheckRunFile)).at("results"), report.at("results"))
+      << "the output folder's report is --json's";
+
+  nlohmann::json x = readJunit(junit);
+  ASSERT_FALSE(x.contains("error")) << x.dump();
+  EXPECT_EQ(x.at("tests"), 3);
+  EXPECT_EQ(x.at("failures"), 2);
+  ASSERT_EQ(x.at("suites").size(), 1u);
+  const auto& suite = x.at("suites")[0];
+  EXPECT_EQ(suite.at("name"), "board");
+  std::map<std::string, nlohmann::json> cases;
+  for (const auto& c : suite.at("cases")) cases[c.at("name")] = c;
+  EXPECT_TRUE(cases.at("hw-nearest").at("results").empty());
+  EXPECT_NE(cases.at("hw-nearest").at("out").get<std::string>().find("warning: "), std::string::npos);
+  const auto& fail = cases.at("hw-trilinear").at("results");
+  ASSERT_EQ(fail.size(), 1u);
+  EXPECT_EQ(fail[0].at("kind"), "Failure");
+  EXPECT_EQ(fail[0].at("type"), "fail");
+  const std::string message = fail[0].at("message");
+  EXPECT_NE(message.find("a 3x3 patch at (30, 20)"), std::string::npos) << message;
+  EXPECT_NE(message.find("; Max error "), std::string::npos) << "the worst pixel: " << message;
+  EXPECT_NE(message.find("; see " + (dir_ / "out" / "board-hw-trilinear-side-by-side.png").string()), std::string::npos)
+      << message;
+  const std::string text = fail[0].at("text");
+  EXPECT_NE(text.find("Max error"), std::string::npos) << text;
+  EXPECT_NE(text.find((dir_ / "out" / "board-hw-trilinear-side-by-side.png").string()), std::string::npos) << text;
+  EXPECT_EQ(cases.at("hw-bilinear").at("results")[0].at("type"), "stale_golden");
+
+  fs::remove(golden("hw-nearest"));
+  r = check("--junit " + quoted(junit));
+  x = readJunit(junit);
+  ASSERT_FALSE(x.contains("error")) << x.dump();
+  cases.clear();
+  for (const auto& c : x.at("suites")[0].at("cases")) cases[c.at("name")] = c;
+  EXPECT_EQ(cases.at("hw-nearest").at("results")[0].at("type"), "no_golden");
+  EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(hw-nearest +- +- +- +0 +0  NO GOLDEN)"))) << r.output;
 }
 
 // idiff's own numbers for the same pair: its exit code (0 pass, 1 warn, 2 fail) and the count

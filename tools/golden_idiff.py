@@ -4,10 +4,12 @@
     golden_idiff.py REPORT.json ACTUAL_DIR
 
 REPORT.json is what `texfilter check --json` wrote and ACTUAL_DIR the folder it wrote every image
-to (`--write-actual`). For each image, idiff compares the golden with the actual image using the
-scene's tolerance (a channel difference above max_channel_difference / 255, i.e. idiff's -fail at
-half a step more, and -failpercent 100 * max_fraction_beyond); its verdict and its count of pixels
-over the threshold must equal ours. Exit 0 when they all agree (and pass), 1 otherwise.
+to (`--write-actual`). For each image compared with its golden, idiff compares the golden with the
+actual image using the mode's tolerance (a channel difference above max_channel_difference / 255,
+i.e. idiff's -fail at half a step more, -failpercent 100 * max_fraction_beyond, and -hardfail at
+half a step above hard_max_channel_difference); its count of pixels over the threshold must equal
+ours, and its verdict our verdict on those two rules (idiff has no rule like fail_block, which
+texfilter adds). Exit 0 when they all agree and every result passes, 1 otherwise.
 """
 import json
 import os
@@ -16,11 +18,12 @@ import subprocess
 import sys
 
 
-def idiff(golden, actual, max_channel_difference, max_fraction_beyond):
-    fail = f"{(max_channel_difference + 0.5) / 255.0:.6f}"
-    percent = f"{100.0 * max_fraction_beyond:.6f}"
-    run = subprocess.run(["idiff", "-v", "-fail", fail, "-failpercent", percent, "-warn", fail, "-warnpercent",
-                          percent, golden, actual], capture_output=True, text=True)
+def idiff(golden, actual, tolerance):
+    fail = f"{(tolerance['max_channel_difference'] + 0.5) / 255.0:.6f}"
+    percent = f"{100.0 * tolerance['max_fraction_beyond']:.6f}"
+    hard = f"{(tolerance['hard_max_channel_difference'] + 0.5) / 255.0:.6f}"
+    run = subprocess.run(["idiff", "-v", "-fail", fail, "-failpercent", percent, "-hardfail", hard, "-warn", fail,
+                          "-warnpercent", percent, golden, actual], capture_output=True, text=True)
     over = [int(m.group(1)) for m in re.finditer(r"^\s*(\d+) pixels \([^)]*\) over " + re.escape(fail),
                                                   run.stdout, re.M)]
     return run.returncode, (over[-1] if over else 0), run.stdout
@@ -33,20 +36,22 @@ def main():
     loaded = json.load(open(report))
     entries = loaded["results"] if isinstance(loaded, dict) else loaded  # format_version 1, or the old list
     agreed = disagreed = 0
-    for e in entries:
+    compared = [e for e in entries if e["verdict"] in ("pass", "warn", "fail")]
+    for e in compared:
         actual = os.path.join(actual_dir, f"{e['scene']}-{e['mode']}.png")
-        code, over, output = idiff(e["golden"], actual, e["max_channel_difference"], e["max_fraction_beyond"])
+        code, over, output = idiff(e["golden"], actual, e["tolerance"])
         idiff_pass = code == 0
-        same = idiff_pass == e["pass"] and over == e["beyond"] and code != 1
+        ours_pass = not (e["fails"]["fraction"] or e["fails"]["hard"])
+        same = idiff_pass == ours_pass and over == e["beyond"] and code != 1
         verdict = "pass" if idiff_pass else ("warn" if code == 1 else "FAIL")
-        print(f"{e['scene']:32} {e['mode']:22} texfilter {'pass' if e['pass'] else 'FAIL'} ({e['beyond']} beyond), "
+        print(f"{e['scene']:32} {e['mode']:22} texfilter {e['verdict']} ({e['beyond']} beyond), "
               f"idiff {verdict} ({over} over)  {'agree' if same else 'DISAGREE'}")
         if not same:
             print(output, file=sys.stderr)
         agreed += same
         disagreed += not same
-    if not entries:
-        print("golden_idiff: the report lists no images", file=sys.stderr)
+    if not compared:
+        print("golden_idiff: the report lists no image compared with a golden", file=sys.stderr)
         return 1
     print(f"{agreed} passed, {disagreed} failed")
     failed = [e for e in entries if not e["pass"]]

@@ -1,12 +1,10 @@
-// index.html over a check output folder's failure records.
+// index.html of a check output folder: this run's results.
 #include "eval/failure_index.h"
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <fstream>
+#include <cstdio>
 #include <sstream>
-#include <vector>
 
 #include "eval/image_writer.h"
 #include "eval/run_info.h"
@@ -17,29 +15,35 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool endsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::string text(const nlohmann::json& record, const char* key) {
+std::string text(const nlohmann::ordered_json& record, const char* key) {
   auto it = record.find(key);
   return it != record.end() && it->is_string() ? it->get<std::string>() : std::string();
 }
 
-// A link (and, for the side-by-side picture, the picture itself) to a file beside the index, when
-// the record names one that exists.
-std::string imageLinks(const fs::path& folder, const nlohmann::json& record) {
+std::string number(const nlohmann::ordered_json& record, const char* key, const char* format) {
+  auto it = record.find(key);
+  if (it == record.end() || !it->is_number()) return "&ndash;";
+  char line[64];
+  std::snprintf(line, sizeof(line), format, it->get<double>());
+  return line;
+}
+
+// Links (and, for the side-by-side picture, the picture itself) to the files beside the index that
+// the result names and that exist.
+std::string imageLinks(const std::filesystem::path& folder, const nlohmann::ordered_json& result) {
   std::ostringstream html;
-  auto images = record.find("images");
-  if (images == record.end() || !images->is_object()) return "";
+  auto images = result.find("images");
+  if (images == result.end() || !images->is_object()) return "";
   std::string side = images->value("side_by_side", std::string());
-  if (!side.empty() && fs::exists(folder / side))
-    html << "<p><a href=\"" << htmlEscaped(side) << "\"><img src=\"" << htmlEscaped(side)
-         << "\" alt=\"expected | actual | difference\"></a></p>\n";
+  if (!side.empty() && std::filesystem::exists(folder / side))
+    html << "<figure><a href=\"" << htmlEscaped(side) << "\"><img src=\"" << htmlEscaped(side)
+         << "\" alt=\"expected | actual | difference\"></a><figcaption>left: <b>expected</b> (the approved "
+         << "golden) &middot; middle: <b>actual</b> (this run) &middot; right: the largest channel difference per "
+         << "pixel</figcaption></figure>\n";
   html << "<p>";
   bool first = true;
   for (const auto& [label, file] : images->items()) {
-    if (!file.is_string() || !fs::exists(folder / file.get<std::string>())) continue;
+    if (!file.is_string() || !std::filesystem::exists(folder / file.get<std::string>())) continue;
     html << (first ? "" : " &middot; ") << htmlEscaped(label) << ": <a href=\"" << htmlEscaped(file.get<std::string>())
          << "\">" << htmlEscaped(file.get<std::string>()) << "</a>";
     first = false;
@@ -64,52 +68,59 @@ std::string htmlEscaped(const std::string& text) {
   return out;
 }
 
-size_t writeFailureIndex(const fs::path& folder) {
-  std::vector<fs::path> records;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(folder, ec))
-    if (entry.is_regular_file() && endsWith(entry.path().filename().string(), kFailureRecordSuffix))
-      records.push_back(entry.path());
-  std::sort(records.begin(), records.end());
-  const fs::path index = folder / kFailureIndexName;
-  if (records.empty() && !fs::exists(index, ec)) return 0;
-
+size_t writeCheckIndex(const std::filesystem::path& folder, const nlohmann::ordered_json& report,
+                       const std::string& approve) {
+  const nlohmann::ordered_json results = report.value("results", nlohmann::ordered_json::array());
+  size_t failures = 0, warnings = 0;
+  for (const auto& r : results) {
+    failures += !r.value("pass", false);
+    warnings += text(r, "verdict") == "warn";
+  }
   std::ostringstream html;
   html
-      << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>texfilter check: "
-      << records.size() << " failure(s)</title>\n<style>\nbody { font-family: sans-serif; background: #161618; "
+      << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>texfilter check: " << failures
+      << " failure(s)</title>\n<style>\nbody { font-family: sans-serif; background: #161618; "
       << "color: #ddd; margin: 1.5em; }\nimg { max-width: 100%; image-rendering: pixelated; border: 1px solid #444; }\n"
-      << "a { color: #8cf; }\ncode { color: #fc8; }\nsection { margin-bottom: 2.5em; }\n</style>\n</head>\n<body>\n"
-      << "<h1>texfilter check: " << records.size() << " failure(s)</h1>\n"
-      << "<p>Each failing image: expected (the golden) | actual | the largest channel difference per pixel "
-      << "(viridis over 0 to the largest difference; the colour bar's white mark is the tolerance); magenta "
-      << "outlines the pixels beyond the tolerance. Written by " << htmlEscaped(softwareName()) << " on "
-      << htmlEscaped(utcDateNow()) << ".</p>\n";
-  if (records.empty()) html << "<p>No failures are recorded in this folder.</p>\n";
-  for (const fs::path& file : records) {
-    nlohmann::json record;
-    try {
-      std::ifstream in(file);
-      record = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception&) {
-      html << "<section><h2>" << htmlEscaped(file.filename().string()) << "</h2><p>unreadable record</p></section>\n";
-      continue;
-    }
-    html << "<section id=\"" << htmlEscaped(text(record, "scene") + "-" + text(record, "mode")) << "\">\n<h2>"
-         << htmlEscaped(text(record, "scene")) << " &mdash; " << htmlEscaped(text(record, "mode")) << "</h2>\n<p>"
-         << htmlEscaped(text(record, "message")) << "</p>\n";
-    if (std::string worst = text(record, "worst_pixel_line"); !worst.empty())
-      html << "<p><code>" << htmlEscaped(worst) << "</code></p>\n";
-    html << imageLinks(folder, record);
-    auto run = record.find("run");
-    if (run != record.end() && run->is_object() && run->value("command", nlohmann::json()).is_string())
-      html << "<p>Rerun: <code>" << htmlEscaped(run->value("command", std::string())) << "</code></p>\n";
-    html << "<p>Record: <a href=\"" << htmlEscaped(file.filename().string()) << "\">"
-         << htmlEscaped(file.filename().string()) << "</a></p>\n</section>\n";
+      << "a { color: #8cf; }\ncode { color: #fc8; }\nsection { margin-bottom: 2.5em; }\n"
+      << "table { border-collapse: collapse; }\ntd, th { padding: 0.2em 0.8em; text-align: right; }\n"
+      << "td:nth-child(-n+2), th:nth-child(-n+2) { text-align: left; }\n.pass { color: #8c8; }\n"
+      << ".warn { color: #fc6; }\n.fail { color: #f77; font-weight: bold; }\n</style>\n</head>\n<body>\n"
+      << "<h1>texfilter check: " << results.size() << " result(s), " << failures << " failure(s), " << warnings
+      << " warning(s)</h1>\n<p>This run only: ";
+  const nlohmann::ordered_json run = report.value("run", nlohmann::ordered_json::object());
+  html << "<code>" << htmlEscaped(text(run, "command")) << "</code> on " << htmlEscaped(text(run, "device")) << ", "
+       << htmlEscaped(text(run, "date")) << ". A difference is the largest channel difference of a pixel in 8-bit "
+       << "steps.</p>\n<table>\n<tr><th>scene</th><th>mode</th><th>result</th><th>max</th><th>beyond</th>"
+       << "<th>beyond %</th><th>outside [0, 1]</th><th>NaN/Inf</th></tr>\n";
+  for (nlohmann::ordered_json r : results) {
+    if (r.value("fraction", nlohmann::ordered_json()).is_number()) r["percent"] = 100.0 * r["fraction"].get<double>();
+    const std::string verdict = text(r, "verdict");
+    const std::string css = verdict == "pass" ? "pass" : verdict == "warn" ? "warn" : "fail";
+    const std::string id = text(r, "scene") + "-" + text(r, "mode");
+    html << "<tr><td>" << htmlEscaped(text(r, "scene")) << "</td><td>" << htmlEscaped(text(r, "mode"))
+         << "</td><td class=\"" << css << "\">"
+         << (verdict == "pass" ? "pass" : "<a href=\"#" + htmlEscaped(id) + "\">" + htmlEscaped(verdict) + "</a>")
+         << "</td><td>" << number(r, "max_difference", "%.0f") << "</td><td>" << number(r, "beyond", "%.0f")
+         << "</td><td>" << number(r, "percent", "%.4f") << "</td><td>" << number(r, "out_of_range_pixels", "%.0f")
+         << "</td><td>" << number(r, "non_finite_pixels", "%.0f") << "</td></tr>\n";
   }
-  html << "</body>\n</html>\n";
-  writeTextAtomically(index, html.str());
-  return records.size();
+  html << "</table>\n";
+  if (failures)
+    html << "<p>If the new images are right, approve them (this rewrites the goldens):<br><code>"
+         << htmlEscaped(approve) << "</code></p>\n";
+  for (const auto& r : results) {
+    const std::string verdict = text(r, "verdict");
+    if (verdict == "pass") continue;
+    html << "<section id=\"" << htmlEscaped(text(r, "scene") + "-" + text(r, "mode")) << "\">\n<h2>"
+         << htmlEscaped(text(r, "scene")) << " &mdash; " << htmlEscaped(text(r, "mode")) << ": " << htmlEscaped(verdict)
+         << "</h2>\n<p>" << htmlEscaped(text(r, "message")) << "</p>\n";
+    if (std::string worst = text(r, "worst_pixel"); !worst.empty())
+      html << "<p><code>" << htmlEscaped(worst) << "</code> (expected first, as idiff is given the golden first)</p>\n";
+    html << imageLinks(folder, r) << "</section>\n";
+  }
+  html << "<p>Written by " << htmlEscaped(softwareName()) << ".</p>\n</body>\n</html>\n";
+  writeTextAtomically(folder / kFailureIndexName, html.str());
+  return failures;
 }
 
 }  // namespace tf

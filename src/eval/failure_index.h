@@ -1,22 +1,26 @@
-// The index page of a `check` output folder: each failure check recorded there
-// (<scene>-<mode>-failure.json, one per failing image) as a section with its message, the worst
-// pixel and the pictures beside it. Self-contained: relative links to files in the same folder, no
-// scripts, nothing from the network, so a CI artefact folder can be reviewed on its own. Because it
-// is rebuilt from the records, runs of check for different scenes into one folder (one CTest test
-// per scene) share one index.
+// The index page of a `check` output folder: this run's results (the report check writes as
+// OUTPUT/check-run.json) as one table of every scene and mode with its verdict, then a section per
+// warning and failure with its message, the worst pixel, the pictures beside it (expected on the
+// left, actual in the middle) and the command that approves the new images. Self-contained:
+// relative links to files in the same folder, no scripts, nothing from the network, so a CI
+// artefact folder can be reviewed on its own.
 #pragma once
 
 #include <filesystem>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace tf {
 
 inline constexpr const char* kFailureRecordSuffix = "-failure.json";
 inline constexpr const char* kFailureIndexName = "index.html";
 
-// Writes FOLDER/index.html over every failure record in `folder`; when there are none, only
-// rewrites an index.html that is already there (to say so). Returns the number of failures listed.
-size_t writeFailureIndex(const std::filesystem::path& folder);
+// Writes FOLDER/index.html for `report` ({"run": ..., "results": [checkResultJson, ...]});
+// `approve` is the command line that approves this run's images. Returns the number of results
+// that fail.
+size_t writeCheckIndex(const std::filesystem::path& folder, const nlohmann::ordered_json& report,
+                       const std::string& approve);
 
 // `text` with &, <, >, " escaped for HTML.
 std::string htmlEscaped(const std::string& text);

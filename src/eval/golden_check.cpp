@@ -2,7 +2,10 @@
 // failure, a stale golden or an approval writes.
 #include "eval/golden_check.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 
 #include "core/errors.h"
 #include "eval/failure_index.h"
@@ -26,26 +29,34 @@ void writeFailureRecord(const fs::path& base, nlohmann::ordered_json record, con
 
 }  // namespace
 
-const char* goldenVerdictLabel(GoldenVerdict verdict) {
+const char* goldenVerdictName(GoldenVerdict verdict) {
   switch (verdict) {
     case GoldenVerdict::Pass: return "pass";
-    case GoldenVerdict::BeyondTolerance: return "FAIL";
-    case GoldenVerdict::SizeMismatch: return "FAIL";
-    case GoldenVerdict::NoGolden: return "NO GOLDEN";
-    case GoldenVerdict::Stale: return "STALE";
-  }
-  return "FAIL";
-}
-
-const char* goldenFailureKind(GoldenVerdict verdict) {
-  switch (verdict) {
-    case GoldenVerdict::Pass: return "pass";
-    case GoldenVerdict::BeyondTolerance: return "beyond_tolerance";
+    case GoldenVerdict::Warn: return "warn";
+    case GoldenVerdict::Fail: return "fail";
     case GoldenVerdict::SizeMismatch: return "size_mismatch";
     case GoldenVerdict::NoGolden: return "no_golden";
     case GoldenVerdict::Stale: return "stale_golden";
+    case GoldenVerdict::Error: return "error";
   }
-  return "beyond_tolerance";
+  return "error";
+}
+
+const char* goldenVerdictLabel(GoldenVerdict verdict) {
+  switch (verdict) {
+    case GoldenVerdict::Pass: return "pass";
+    case GoldenVerdict::Warn: return "WARN";
+    case GoldenVerdict::Fail: return "FAIL";
+    case GoldenVerdict::SizeMismatch: return "SIZE MISMATCH";
+    case GoldenVerdict::NoGolden: return "NO GOLDEN";
+    case GoldenVerdict::Stale: return "STALE";
+    case GoldenVerdict::Error: return "ERROR";
+  }
+  return "ERROR";
+}
+
+bool goldenVerdictFails(GoldenVerdict verdict) {
+  return verdict != GoldenVerdict::Pass && verdict != GoldenVerdict::Warn;
 }
 
 bool isGoldenName(const fs::path& file, const SceneDesc& scene) {
@@ -84,8 +95,13 @@ GoldenSet loadGoldenSet(const fs::path& root, const SceneDesc& scene) {
         set.files[entry.path().stem().string()] = entry.path();
     if (ec) throw InputError(set.folder.string() + ": cannot list the golden images: " + ec.message());
   }
+  std::vector<std::string> known;
+  for (const auto& mode : scene.filters) known.push_back(mode.name);
+  for (const auto& [mode, file] : set.files)
+    if (std::find(known.begin(), known.end(), mode) == known.end()) known.push_back(mode);
   std::error_code tolerance_ec;
-  if (fs::exists(set.folder / kToleranceFile, tolerance_ec)) set.tolerance = loadTolerance(set.folder / kToleranceFile);
+  if (fs::exists(set.folder / kToleranceFile, tolerance_ec))
+    set.tolerance = loadTolerance(set.folder / kToleranceFile, &known);
   return set;
 }
 
@@ -105,8 +121,10 @@ std::optional<std::pair<uint32_t, uint32_t>> goldenSize(const GoldenSet& set) {
   return size;
 }
 
-GoldenJudgement judgeAgainstGolden(const GoldenSet& set, const std::string& mode, const ActualImage& actual) {
+GoldenJudgement judgeAgainstGolden(const GoldenSet& set, const std::string& mode, const ActualImage& actual,
+                                   const RangeCounts& range) {
   GoldenJudgement judgement;
+  judgement.tolerance = set.tolerance.forMode(mode);
   auto file = set.files.find(mode);
   if (file == set.files.end()) {
     judgement.verdict = GoldenVerdict::NoGolden;
@@ -115,99 +133,125 @@ GoldenJudgement judgeAgainstGolden(const GoldenSet& set, const std::string& mode
   }
   judgement.golden = file->second;
   judgement.golden_image = readPng8(file->second);
-  judgement.comparison =
-      compareWithGolden(actual.rgba, actual.width, actual.height, judgement.golden_image, set.tolerance);
-  judgement.verdict = judgement.comparison.pass            ? GoldenVerdict::Pass
-                      : !judgement.comparison.size_matches ? GoldenVerdict::SizeMismatch
-                                                           : GoldenVerdict::BeyondTolerance;
+  const GoldenComparison& c = judgement.comparison =
+      compareWithGolden(actual.rgba, actual.width, actual.height, judgement.golden_image, judgement.tolerance);
+  judgement.verdict = !c.size_matches                  ? GoldenVerdict::SizeMismatch
+                      : !c.pass                        ? GoldenVerdict::Fail
+                      : c.warn || range.non_finite > 0 ? GoldenVerdict::Warn
+                                                       : GoldenVerdict::Pass;
   return judgement;
 }
 
-nlohmann::ordered_json goldenResultJson(const std::string& scene, const std::string& mode,
-                                        const GoldenJudgement& judgement, const GoldenTolerance& tolerance) {
+std::string goldenWarning(const GoldenJudgement& judgement, const RangeCounts& range) {
+  std::string text;
   const GoldenComparison& c = judgement.comparison;
-  return {{"scene", scene},
-          {"mode", mode},
-          {"golden", judgement.golden.string()},
-          {"max_difference", c.max_difference},
-          {"beyond", c.beyond},
-          {"pixels", c.pixels},
-          {"fraction", c.fraction},
-          {"max_channel_difference", tolerance.max_channel_difference},
-          {"max_fraction_beyond", tolerance.max_fraction_beyond},
-          {"pass", c.pass}};
-}
-
-void removeEarlierFailure(const fs::path& base) {
-  for (const char* suffix : {kActualSuffix, kExpectedSuffix, kSideBySideSuffix, kFailureRecordSuffix}) {
-    std::error_code ec;
-    fs::remove(base.string() + suffix, ec);
+  char line[256];
+  if (c.warn) {
+    std::snprintf(
+        line, sizeof(line),
+        "%llu of %llu pixels (%.4f%%) differ by more than %d/255 (max %d/255), at most %.4f%% without a warning",
+        static_cast<unsigned long long>(c.warn_beyond), static_cast<unsigned long long>(c.pixels),
+        c.pixels ? 100.0 * double(c.warn_beyond) / double(c.pixels) : 0.0, judgement.tolerance.warn_channel_difference,
+        c.max_difference, 100.0 * judgement.tolerance.warn_fraction_beyond);
+    text = line;
   }
+  if (range.non_finite) {
+    std::snprintf(line, sizeof(line), "%s%llu pixel(s) of the render are NaN or Inf (the PNG shows them as 0)",
+                  text.empty() ? "" : "; ", static_cast<unsigned long long>(range.non_finite));
+    text += line;
+  }
+  return text;
 }
 
-GoldenFailureNote writeGoldenFailure(const GoldenJudgement& judgement, const SceneDesc& scene, const std::string& mode,
-                                     const fs::path& base, const ActualImage& actual, const GoldenTolerance& tolerance,
-                                     const ImageTags& tags, const RunInfo& run) {
-  GoldenFailureNote note;
+namespace {
+
+nlohmann::ordered_json orNull(bool present, nlohmann::ordered_json value) {
+  return present ? value : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::ordered_json checkResultJson(const CheckResult& r) {
+  const bool compared = r.comparison && r.comparison->size_matches;
+  const GoldenComparison c = r.comparison.value_or(GoldenComparison{});
+  nlohmann::ordered_json images = nlohmann::ordered_json::object();
+  for (const auto& [label, file] : r.images) images[label] = file;
+  nlohmann::ordered_json fails = nullptr;
+  if (compared) fails = {{"fraction", c.fraction_fails}, {"block", c.block_fails}, {"hard", c.hard_fails}};
+  nlohmann::ordered_json block = nullptr;
+  if (compared && c.block_fails) block = {{"x", c.block_x}, {"y", c.block_y}, {"size", r.tolerance->fail_block}};
+  return {{"scene", r.scene},
+          {"mode", r.mode},
+          {"verdict", goldenVerdictName(r.verdict)},
+          {"pass", !goldenVerdictFails(r.verdict)},
+          {"message", orNull(!r.message.empty(), r.message)},
+          {"golden", orNull(!r.golden.empty(), r.golden.string())},
+          {"max_difference", orNull(compared, c.max_difference)},
+          {"beyond", orNull(compared, c.beyond)},
+          {"pixels", orNull(compared, c.pixels)},
+          {"fraction", orNull(compared, c.fraction)},
+          {"hard_beyond", orNull(compared, c.hard_beyond)},
+          {"blocks", orNull(compared, c.blocks)},
+          {"first_block", block},
+          {"warn_beyond", orNull(compared, c.warn_beyond)},
+          {"fails", fails},
+          {"worst_pixel", orNull(!r.worst_pixel.empty(), r.worst_pixel)},
+          {"out_of_range_pixels", orNull(bool(r.range), r.range ? r.range->out_of_range : 0)},
+          {"non_finite_pixels", orNull(bool(r.range), r.range ? r.range->non_finite : 0)},
+          {"tolerance", r.tolerance ? toleranceObject(*r.tolerance) : nlohmann::ordered_json(nullptr)},
+          {"images", images},
+          {"seconds", r.seconds}};
+}
+
+void writeGoldenFailure(const GoldenJudgement& judgement, const SceneDesc& scene, const fs::path& base,
+                        const ActualImage& actual, const ImageTags& tags, const RunInfo& run, CheckResult& result) {
   writePngRgba8(base.string() + kActualSuffix, actual.width, actual.height, actual.rgba, tags);
-  if (judgement.verdict == GoldenVerdict::NoGolden) {
-    note.message = "no golden image " + judgement.golden.string() + "; the image is " + base.string() + kActualSuffix +
-                   " (run with --update to approve it)";
-    writeFailureRecord(base,
-                       {{"scene", scene.name},
-                        {"scene_file", scene.file.string()},
-                        {"mode", mode},
-                        {"kind", goldenFailureKind(judgement.verdict)},
-                        {"message", note.message},
-                        {"images", {{"actual", fileName(base, kActualSuffix)}}}},
-                       run);
-    return note;
-  }
-  const Png8& golden = judgement.golden_image;
-  const GoldenComparison& c = judgement.comparison;
-  writePngRgba8(base.string() + kExpectedSuffix, golden.width, golden.height, golden.rgba,
-                {scene.name, mode, "golden " + judgement.golden.string()});
   nlohmann::ordered_json record{{"scene", scene.name},
                                 {"scene_file", scene.file.string()},
-                                {"mode", mode},
-                                {"golden", judgement.golden.string()}};
-  record["kind"] = goldenFailureKind(judgement.verdict);
-  if (judgement.verdict == GoldenVerdict::SizeMismatch) {
-    note.message = "rendered " + std::to_string(actual.width) + "x" + std::to_string(actual.height) +
-                   " but the golden " + judgement.golden.string() + " is " + std::to_string(golden.width) + "x" +
-                   std::to_string(golden.height) + "; the image is " + base.string() + kActualSuffix;
-    record["message"] = note.message;
-    record["images"] = {{"expected", fileName(base, kExpectedSuffix)}, {"actual", fileName(base, kActualSuffix)}};
-    writeFailureRecord(base, record, run);
-    return note;
+                                {"mode", result.mode},
+                                {"golden", judgement.golden.string()},
+                                {"kind", goldenVerdictName(judgement.verdict)}};
+  if (judgement.verdict == GoldenVerdict::NoGolden) {
+    result.message = "no golden image " + judgement.golden.string() + "; the image is " + base.string() +
+                     kActualSuffix + " (run with --update to approve it)";
+    result.images = {{"actual", fileName(base, kActualSuffix)}};
+  } else if (judgement.verdict == GoldenVerdict::SizeMismatch) {
+    const Png8& golden = judgement.golden_image;
+    writePngRgba8(base.string() + kExpectedSuffix, golden.width, golden.height, golden.rgba,
+                  {scene.name, result.mode, "golden " + judgement.golden.string()});
+    result.message = "rendered " + std::to_string(actual.width) + "x" + std::to_string(actual.height) +
+                     " but the golden " + judgement.golden.string() + " is " + std::to_string(golden.width) + "x" +
+                     std::to_string(golden.height) + "; the image is " + base.string() + kActualSuffix;
+    result.images = {{"expected", fileName(base, kExpectedSuffix)}, {"actual", fileName(base, kActualSuffix)}};
+  } else {
+    const Png8& golden = judgement.golden_image;
+    const GoldenComparison& c = judgement.comparison;
+    writePngRgba8(base.string() + kExpectedSuffix, golden.width, golden.height, golden.rgba,
+                  {scene.name, result.mode, "golden " + judgement.golden.string()});
+    const GoldenFailureDetail detail = analyseGoldenFailure(actual.rgba, golden, judgement.tolerance);
+    writeSideBySide(base.string() + kSideBySideSuffix, actual.rgba, golden, detail, judgement.tolerance, tags);
+    result.message = goldenFailureReasons(c, judgement.tolerance);
+    result.worst_pixel = worstPixelLine(detail.worst);
+    record["worst_pixel_line"] = result.worst_pixel;
+    record["max_difference"] = c.max_difference;
+    record["beyond"] = c.beyond;
+    record["pixels"] = c.pixels;
+    record["fraction"] = c.fraction;
+    record["tolerance"] = toleranceObject(judgement.tolerance);
+    record["bounding_box"] =
+        detail.any_beyond
+            ? nlohmann::ordered_json{{"x0", detail.x0}, {"y0", detail.y0}, {"x1", detail.x1}, {"y1", detail.y1}}
+            : nlohmann::ordered_json(nullptr);
+    result.images = {{"side_by_side", fileName(base, kSideBySideSuffix)},
+                     {"expected", fileName(base, kExpectedSuffix)},
+                     {"actual", fileName(base, kActualSuffix)}};
   }
-  const GoldenFailureDetail detail = analyseGoldenFailure(actual.rgba, golden, tolerance);
-  writeSideBySide(base.string() + kSideBySideSuffix, actual.rgba, golden, detail, tolerance, tags);
-  char numbers[256];
-  std::snprintf(numbers, sizeof(numbers),
-                "%llu of %llu pixels (%.4f%%) differ by more than %d/255 (max %d/255); at most %.4f%% may",
-                static_cast<unsigned long long>(c.beyond), static_cast<unsigned long long>(c.pixels),
-                100.0 * c.fraction, tolerance.max_channel_difference, c.max_difference,
-                100.0 * tolerance.max_fraction_beyond);
-  note.message = numbers;
-  note.worst_pixel = worstPixelLine(detail.worst);
-  record["message"] = note.message;
-  record["worst_pixel_line"] = note.worst_pixel;
-  record["max_difference"] = c.max_difference;
-  record["beyond"] = c.beyond;
-  record["pixels"] = c.pixels;
-  record["fraction"] = c.fraction;
-  record["max_channel_difference"] = tolerance.max_channel_difference;
-  record["max_fraction_beyond"] = tolerance.max_fraction_beyond;
-  record["bounding_box"] =
-      detail.any_beyond
-          ? nlohmann::ordered_json{{"x0", detail.x0}, {"y0", detail.y0}, {"x1", detail.x1}, {"y1", detail.y1}}
-          : nlohmann::ordered_json(nullptr);
-  record["images"] = {{"side_by_side", fileName(base, kSideBySideSuffix)},
-                      {"expected", fileName(base, kExpectedSuffix)},
-                      {"actual", fileName(base, kActualSuffix)}};
+  record["message"] = result.message;
+  nlohmann::ordered_json images = nlohmann::ordered_json::object();
+  for (const auto& [label, file] : result.images) images[label] = file;
+  record["images"] = images;
   writeFailureRecord(base, record, run);
-  return note;
+  result.images.emplace_back("record", fileName(base, kFailureRecordSuffix));
 }
 
 std::map<std::string, fs::path> staleGoldens(const GoldenSet& set, const std::set<std::string>& rendered) {
@@ -217,18 +261,46 @@ std::map<std::string, fs::path> staleGoldens(const GoldenSet& set, const std::se
   return stale;
 }
 
-std::string writeStaleGoldenRecord(const SceneDesc& scene, const std::string& mode, const fs::path& file,
-                                   const fs::path& base, const RunInfo& run) {
-  const std::string message =
-      file.string() + " is the golden of a mode the scene does not list (run with --update to remove it)";
+void writeStaleGoldenRecord(const SceneDesc& scene, const fs::path& file, const fs::path& base, const RunInfo& run,
+                            CheckResult& result) {
+  result.message = file.string() + " is the golden of a mode the scene does not list (run with --update to remove it)";
   writeFailureRecord(base,
                      {{"scene", scene.name},
                       {"scene_file", scene.file.string()},
-                      {"mode", mode},
-                      {"kind", goldenFailureKind(GoldenVerdict::Stale)},
-                      {"message", message}},
+                      {"mode", result.mode},
+                      {"golden", file.string()},
+                      {"kind", goldenVerdictName(GoldenVerdict::Stale)},
+                      {"message", result.message}},
                      run);
-  return message;
+  result.images = {{"record", fileName(base, kFailureRecordSuffix)}};
+}
+
+void clearPreviousCheckRun(const fs::path& output) {
+  std::error_code ec;
+  std::vector<fs::path> doomed;
+  // Only plain names inside the folder: a hand-edited list cannot reach outside it.
+  try {
+    std::ifstream in(output / kCheckRunFile);
+    if (in) {
+      const nlohmann::json previous = nlohmann::json::parse(in);
+      for (const auto& name : previous.value("files", nlohmann::json::array()))
+        if (name.is_string()) {
+          const fs::path file(name.get<std::string>());
+          if (file == file.filename() && file != "." && file != "..") doomed.push_back(output / file);
+        }
+    }
+  } catch (const nlohmann::json::exception&) {
+    // An unreadable list names nothing; the records below are still found by name.
+  }
+  for (const auto& entry : fs::directory_iterator(output, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.size() > std::strlen(kFailureRecordSuffix) &&
+        name.compare(name.size() - std::strlen(kFailureRecordSuffix), std::string::npos, kFailureRecordSuffix) == 0)
+      doomed.push_back(entry.path());
+  }
+  doomed.push_back(output / kCheckRunFile);
+  for (const auto& file : doomed)
+    if (fs::is_regular_file(fs::symlink_status(file, ec))) fs::remove(file, ec);
 }
 
 void approveGolden(const GoldenSet& set, const std::string& scene, const std::string& mode, const ActualImage& actual) {
@@ -245,7 +317,7 @@ void removeStaleGolden(const fs::path& file) {
 
 void writeToleranceIfMissing(const GoldenSet& set) {
   if (!fs::exists(set.folder / kToleranceFile))
-    writeTextAtomically(set.folder / kToleranceFile, toleranceJson(set.tolerance));
+    writeTextAtomically(set.folder / kToleranceFile, toleranceJson(set.tolerance.scene));
 }
 
 }  // namespace tf

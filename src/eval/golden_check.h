@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/golden.h"
+#include "eval/image_metrics.h"
 #include "eval/image_writer.h"
 #include "eval/run_info.h"
 #include "scene/scene.h"
@@ -31,24 +32,28 @@ inline constexpr const char* kExpectedSuffix = "-expected.png";
 inline constexpr const char* kSideBySideSuffix = "-side-by-side.png";
 
 enum class GoldenVerdict {
-  Pass,             // within the scene's tolerance
-  BeyondTolerance,  // too many pixels differ by more than it allows
-  SizeMismatch,     // the rendered image and the golden differ in size
-  NoGolden,         // the scene lists the mode, no golden is approved for it
-  Stale,            // a golden of a mode the scene no longer lists
+  Pass,          // within the mode's tolerance, nothing to warn about
+  Warn,          // within its fail bounds, beyond its warn bounds (or NaN/Inf in the render)
+  Fail,          // beyond its fail bounds
+  SizeMismatch,  // the rendered image and the golden differ in size
+  NoGolden,      // the scene lists the mode, no golden is approved for it
+  Stale,         // a golden of a mode the scene no longer lists
+  Error,         // the mode could not be rendered
 };
 
-// The table's result column: "pass", "FAIL", "FAIL", "NO GOLDEN", "STALE".
+// --json's, the failure record's and JUnit's word: "pass", "warn", "fail", "size_mismatch",
+// "no_golden", "stale_golden", "error".
+const char* goldenVerdictName(GoldenVerdict verdict);
+// The table's result column: "pass", "WARN", "FAIL", "SIZE MISMATCH", "NO GOLDEN", "STALE", "ERROR".
 const char* goldenVerdictLabel(GoldenVerdict verdict);
-// The failure record's "kind": "beyond_tolerance", "size_mismatch", "no_golden", "stale_golden"
-// ("pass" for Pass, which writes no record).
-const char* goldenFailureKind(GoldenVerdict verdict);
+// Every verdict but Pass and Warn fails the run (exit 1).
+bool goldenVerdictFails(GoldenVerdict verdict);
 
 // One scene's approved images.
 struct GoldenSet {
   std::filesystem::path folder;                        // GOLDEN/<scene name>
   std::map<std::string, std::filesystem::path> files;  // mode name -> folder/<mode>.png
-  GoldenTolerance tolerance;                           // folder/tolerance.json, or the defaults
+  ToleranceFile tolerance;                             // folder/tolerance.json, or the defaults
 };
 
 // A golden is <mode>.png for a mode's canonical name (a built-in mode or one the scene declares):
@@ -63,8 +68,8 @@ void checkGoldenRootNotAFile(const std::filesystem::path& root, const std::strin
 void checkGoldenRootHoldsScenes(const std::filesystem::path& root, const std::string& given,
                                 const std::vector<SceneDesc>& scenes);
 
-// Lists root/<scene name> and reads its tolerance; throws InputError on an unreadable folder or a
-// bad tolerance.json.
+// Lists root/<scene name> and reads its tolerance (whose "modes" must name the scene's modes or
+// goldens); throws InputError on an unreadable folder or a bad tolerance.json.
 GoldenSet loadGoldenSet(const std::filesystem::path& root, const SceneDesc& scene);
 
 // The size every golden of a scene has (they must agree, else InputError); none when there are none.
@@ -80,38 +85,53 @@ struct ActualImage {
 struct GoldenJudgement {
   GoldenVerdict verdict = GoldenVerdict::NoGolden;
   GoldenComparison comparison;   // zeros for NoGolden
+  GoldenTolerance tolerance;     // the mode's bounds
   std::filesystem::path golden;  // the golden compared with; NoGolden: where it would be
   Png8 golden_image;             // empty for NoGolden
 };
 
-GoldenJudgement judgeAgainstGolden(const GoldenSet& set, const std::string& mode, const ActualImage& actual);
+// Pass, Warn, Fail or SizeMismatch from the comparison (NaN/Inf in the render warns), NoGolden.
+GoldenJudgement judgeAgainstGolden(const GoldenSet& set, const std::string& mode, const ActualImage& actual,
+                                   const RangeCounts& range = {});
 
-// --json's row for a judged image (NoGolden has none).
-nlohmann::ordered_json goldenResultJson(const std::string& scene, const std::string& mode,
-                                        const GoldenJudgement& judgement, const GoldenTolerance& tolerance);
+// Why a Warn warns (its numbers, and NaN/Inf in the render); empty otherwise.
+std::string goldenWarning(const GoldenJudgement& judgement, const RangeCounts& range);
 
-// A failure's files from an earlier run describe a failure that is gone once the image passes.
-void removeEarlierFailure(const std::filesystem::path& base);
-
-// What a failure says: its record's message, and for BeyondTolerance the worst pixel as idiff
-// reports it.
-struct GoldenFailureNote {
-  std::string message;
-  std::string worst_pixel;
+// One row of a check run: what the table, --json, --junit and the index page show.
+struct CheckResult {
+  std::string scene, scene_file, mode;
+  GoldenVerdict verdict = GoldenVerdict::Error;
+  std::optional<GoldenComparison> comparison;               // where an image was compared with a golden
+  std::optional<GoldenTolerance> tolerance;                 // the mode's bounds, where it has a golden
+  std::optional<RangeCounts> range;                         // where the mode was rendered
+  std::filesystem::path golden;                             // where the golden is or would be
+  std::string message;                                      // why it warns or fails
+  std::string worst_pixel;                                  // idiff's line, for a Fail
+  std::vector<std::pair<std::string, std::string>> images;  // label -> file name in the output folder
+  double seconds = 0;                                       // rendering and judging it
 };
 
-// For a judgement other than Pass: writes base-actual.png, and with a golden base-expected.png,
-// for BeyondTolerance base-side-by-side.png, then base-failure.json; `base` is OUTPUT/<scene>-<mode>.
-GoldenFailureNote writeGoldenFailure(const GoldenJudgement& judgement, const SceneDesc& scene, const std::string& mode,
-                                     const std::filesystem::path& base, const ActualImage& actual,
-                                     const GoldenTolerance& tolerance, const ImageTags& tags, const RunInfo& run);
+// --json's row: every key always present, null where a number does not exist.
+nlohmann::ordered_json checkResultJson(const CheckResult& result);
+
+// For a judgement other than Pass and Warn: writes base-actual.png, and with a golden
+// base-expected.png, for Fail base-side-by-side.png, then base-failure.json; `base` is
+// OUTPUT/<scene>-<mode>. Fills the result's message, worst pixel and images.
+void writeGoldenFailure(const GoldenJudgement& judgement, const SceneDesc& scene, const std::filesystem::path& base,
+                        const ActualImage& actual, const ImageTags& tags, const RunInfo& run, CheckResult& result);
 
 // The goldens of `set` whose modes are not in `rendered`: mode name -> file.
 std::map<std::string, std::filesystem::path> staleGoldens(const GoldenSet& set, const std::set<std::string>& rendered);
 
-// Writes base-failure.json for a stale golden; returns its message.
-std::string writeStaleGoldenRecord(const SceneDesc& scene, const std::string& mode, const std::filesystem::path& file,
-                                   const std::filesystem::path& base, const RunInfo& run);
+// Writes base-failure.json for a stale golden; fills the result's message.
+void writeStaleGoldenRecord(const SceneDesc& scene, const std::filesystem::path& file,
+                            const std::filesystem::path& base, const RunInfo& run, CheckResult& result);
+
+// The output folder describes one run: OUTPUT/check-run.json is that run's report (--json's
+// content, plus "files", every file the run wrote there). A new run first removes the files the
+// last one listed, and failure records any run left, and nothing else.
+inline constexpr const char* kCheckRunFile = "check-run.json";
+void clearPreviousCheckRun(const std::filesystem::path& output);
 
 // --update: the image becomes set.folder/<mode>.png (reproducible tags); a stale golden is removed
 // (InputError when it cannot be); a folder without tolerance.json gets the defaults.

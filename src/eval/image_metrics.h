@@ -11,9 +11,9 @@ namespace tf {
 struct ImageMetrics {
   double max_abs = 0;
   double rmse = 0;
-  double psnr = 0;          // dB, peak 1.0; +inf when identical
-  uint64_t pixels = 0;      // compared
-  uint64_t non_finite = 0;  // pixels of `a` with a NaN or Inf channel
+  double psnr = 0;            // dB, peak 1.0; +inf when identical
+  uint64_t pixels = 0;        // compared
+  uint64_t non_finite = 0;    // pixels of `a` with a NaN or Inf channel
   uint64_t out_of_range = 0;  // pixels of `a`, all finite, with a channel below 0 or above 1
 };
 
