@@ -8,11 +8,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "eval/compare.h"
 #include "eval/heat_map.h"
 #include "eval/sampler_tolerance.h"
+#include "junit_reader.h"
 #include "scene/scene_parser.h"
 #include "test_util.h"
 #include "vulkan_fixture.h"
@@ -224,6 +226,47 @@ TEST(CompareCommandTest, ExitsOneWhenAShaderLeavesTheBound) {
   EXPECT_NE(bad.output.find("trilinear vs hw-trilinear"), std::string::npos) << bad.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "bad/plane-trilinear-vs-hw-diff.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "r.json"));
+}
+
+// --junit: one testcase per pair, read back by junitparser; a fuzzy pair's failure names the PSNR
+// it measured beside its bound.
+TEST(CompareCommandTest, JunitHasATestcasePerPairAndAFailingPsnrPairSaysWhatItMeasured) {
+  TempDir dir;
+  dir.write("mine.frag", R"(#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "texfilter/filter_v1.glsl"
+vec4 filterTexture(Footprint f) { return 0.9 * mipLinear(f.coord, clampLod(lodFromLongerEdge(f))); }
+)");
+  const std::string declared = R"("filter_modes": {"mine": {"shader": "mine.frag", "needs": ["mip_chain"],
+      "compare_with": "hw-trilinear", "min_psnr_db": 60}}, )";
+  auto scene_file = dir.write("plane.json", pairScene(R"({"pattern": "checkerboard", "size": [64, 64], "cells": 8})",
+                                                      kPlane, kHorizon, declared));
+  auto r = runCli("compare '" + scene_file.string() + "' --filter mine,trilinear -o '" + (dir / "out").string() +
+                  "' --junit '" + (dir / "r.xml").string() + "'");
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(r.output, m, std::regex(R"(PSNR >= 60 dB \(the scene's bound\)\): measured ([0-9.]+) dB)")))
+      << r.output;
+  EXPECT_LT(std::stod(m[1]), 60.0);
+  nlohmann::json x = readJunit(dir / "r.xml");
+  ASSERT_FALSE(x.contains("error")) << x.dump();
+  EXPECT_EQ(x.at("tests"), 2);
+  EXPECT_EQ(x.at("failures"), 1);
+  const auto& cases = x.at("suites").at(0).at("cases");
+  ASSERT_EQ(cases.size(), 2u);
+  for (const auto& c : cases) {
+    if (c.at("name") == "trilinear vs hw-trilinear") {
+      EXPECT_TRUE(c.at("results").empty()) << c.dump();
+      continue;
+    }
+    EXPECT_EQ(c.at("name"), "mine vs hw-trilinear");
+    ASSERT_EQ(c.at("results").size(), 1u);
+    EXPECT_EQ(c.at("results")[0].at("type"), "psnr");
+    EXPECT_NE(c.at("results")[0].at("message").get<std::string>().find("measured " + std::string(m[1]) + " dB"),
+              std::string::npos);
+    EXPECT_NE(c.at("results")[0].at("text").get<std::string>().find("plane-mine-vs-hw-diff.png"), std::string::npos);
+  }
 }
 
 // A fact about lavapipe the README states: its level of detail is 0.5 * log2~(rho^2), log2~ the

@@ -1,9 +1,10 @@
-// The compare command: images, an amplified difference, a table, and JSON.
+// The compare command: images, an amplified difference, a table, JSON and JUnit.
 #include "cli/compare_command.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,9 +13,11 @@
 #include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "eval/compare.h"
 #include "eval/heat_map.h"
 #include "eval/image_writer.h"
+#include "eval/junit_report.h"
 #include "eval/run_info.h"
 #include "render/device_fit.h"
 #include "scene/scene_parser.h"
@@ -27,8 +30,18 @@ struct CompareArgs {
   std::vector<std::string> scenes;
   std::string output_dir = "out/compare";
   std::string json;
+  std::string junit;
   SceneOverrides overrides;
 };
+
+// The failure line: the criterion, and for a fuzzy pair the PSNR measured beside the bound.
+std::string failureText(const PairResult& r) {
+  std::string text = r.custom + " vs " + r.hardware + " is outside its tolerance (" + r.criterion + ")";
+  if (r.fuzzy)
+    text += ": measured " + (std::isfinite(r.metrics.psnr) ? formatNumber("%.2f", r.metrics.psnr) + " dB" : "inf dB");
+  if (r.metrics.non_finite) text += "; " + std::to_string(r.metrics.non_finite) + " NaN/Inf pixel(s)";
+  return text;
+}
 
 // The table's name columns, as wide as the longest name in them.
 struct CompareColumns {
@@ -60,6 +73,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
   const RunInfo run_info = collectRunInfo(&context.device());
   nlohmann::ordered_json report_results = nlohmann::ordered_json::array();
   bool all_pass = true;
+  std::vector<JunitCase> cases;
   CompareColumns columns;
   for (const auto& scene : scenes) {
     columns.scene = std::max(columns.scene, int(scene.name.size()));
@@ -92,11 +106,22 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
     });
     for (const auto& r : results) {
       std::cout << compareRow(columns, scene.name, r) << "\n";
+      JunitCase c;
+      c.suite = scene.name;
+      c.name = r.custom + " vs " + r.hardware;
+      c.seconds = 0;
       if (!r.pass) {
         all_pass = false;
-        std::cerr << "texfilter: " << scene.name << ": " << r.custom << " vs " << r.hardware
-                  << " is outside its tolerance (" << r.criterion << ")\n";
+        std::cerr << "texfilter: " << scene.name << ": " << failureText(r) << "\n";
+        c.outcome = JunitCase::Outcome::Failure;
+        c.type = r.fuzzy ? "psnr" : "conformance";
+        c.message = failureText(r);
+        const auto base = std::filesystem::path(args.output_dir) / (scene.name + "-" + r.custom);
+        c.details = c.message + "\nmax |difference| " + formatNumber("%.6g", r.metrics.max_abs) + ", RMSE " +
+                    formatNumber("%.6g", r.metrics.rmse) + ", " + std::to_string(r.outside) +
+                    " pixel(s) outside the bound\ndifference: " + base.string() + "-vs-hw-diff.png\n";
       }
+      cases.push_back(c);
       report_results.push_back(
           {{"scene", scene.name},
            {"custom", r.custom},
@@ -108,6 +133,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
            {"pixels_outside", r.outside},
            {"fraction_outside", r.outside_fraction},
            {"non_finite_pixels", r.metrics.non_finite},
+           {"out_of_range_pixels", r.metrics.out_of_range},
            {"criterion", r.criterion},
            {"fuzzy", r.fuzzy},
            {"pass", r.pass}});
@@ -120,6 +146,7 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
         {"format_version", kReportFormatVersion}, {"run", runInfoJson(run_info)}, {"results", report_results}};
     writeTextAtomically(args.json, report.dump(2) + "\n");
   }
+  if (!args.junit.empty()) writeJunit(args.junit, "texfilter compare", cases, run_info);
   context.checkValidationClean();
   return all_pass ? kExitOk : kExitToleranceFailed;
 }
@@ -137,6 +164,9 @@ std::function<int()> addCompareCommand(CLI::App& app, const GlobalOptions& globa
   cmd->add_option("-o,--output", args->output_dir, "Folder for the images and difference images")
       ->capture_default_str();
   cmd->add_option("--json", args->json, "Also write every number as JSON to this file");
+  cmd->add_option("--junit", args->junit,
+                  "Also write JUnit XML to this file: one testsuite per scene, one testcase per pair, a failure with "
+                  "its criterion, numbers and difference picture");
   addOverrideOptions(*cmd, args->overrides);
   return [args, &global]() { return run(*args, global); };
 }
