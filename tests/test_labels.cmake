@@ -55,7 +55,8 @@ set(TEXFILTER_SWIFTSHADER_EXCLUDED
   DescriptorSetsTest.EveryModeDrawsTheSameImageAsWithPushDescriptors
   # bench draws its ground truth on a device with shaderFloat64 and shaderInt64, and the loader
   # sees SwiftShader only (bench --truth-device on a machine with both is in docs/measurements.md)
-  UserFilterCli.CompareBenchAndCheckTakeTheExamples DataSafety.BenchStoppedBySigintOrSigtermLeavesNoScratchFile
+  UserFilterCli.CompareBenchAndCheckTakeTheExamples UserFilterCli.PixelsOutsideZeroOneAndNanAreCountedByBench
+  DataSafety.BenchStoppedBySigintOrSigtermLeavesNoScratchFile
   # texfilter sat, and the sat mode's image, need shaderFloat64 and shaderInt64
   CliTest.SatWithoutAnOutputSaysItWroteNothing
   HostileInputTest.UvScaleAndOffsetBeyondTheirBoundsAreRejectedAndTheBoundsStayFinite

@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -198,6 +200,66 @@ TEST(UserFilterCli, CompareBenchAndCheckTakeTheExamples) {
   r = runCli("check " + scene + " --golden " + TEXFILTER_SOURCE_DIR "/tests/golden -o " + (dir / "check").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("bicubic-bspline"), std::string::npos) << r.output;
+}
+
+// A filter that overshoots (as a ringing kernel does) writes values a PNG clamps away, and here
+// one NaN besides; the hardware mode beside it has none.
+const char* kOvershootingFilter = R"(#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "texfilter/filter_v1.glsl"
+vec4 filterTexture(Footprint f) {
+  if (gl_FragCoord.x < 1.0 && gl_FragCoord.y > 47.0) return vec4(uintBitsToFloat(0x7fc00000u));
+  return vec4(1.5 * mipLinear(f.coord, clampLod(lodFromLongerEdge(f))).rgb - 0.25, 1.0);
+}
+)";
+
+TEST(UserFilterCli, PixelsOutsideZeroOneAndNanAreCountedByRenderAndCheck) {
+  TempDir dir;
+  dir.write("mine.frag", kOvershootingFilter);
+  const fs::path scene = dir.write("scene.json", userFilterScene(R"({"shader": "mine.frag", "needs": ["mip_chain"]})"));
+  CommandResult r = runCli("render " + quoted(scene) + " -o " + quoted(dir / "render"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(scene: mine: (\d+) of 3072 pixels are outside \[0, 1\])")))
+      << r.output;
+  const long outside = std::stol(m[1]);
+  EXPECT_GT(outside, 100);
+  EXPECT_NE(r.output.find("scene: mine: 1 of 3072 pixels are NaN or Inf"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("hw-trilinear: "), std::string::npos) << "the hardware mode stays in range: " << r.output;
+
+  ASSERT_EQ(runCli("check " + quoted(scene) + " --golden " + quoted(dir / "golden") + " --update").exit_code, 0);
+  r = runCli("check " + quoted(scene) + " --golden " + quoted(dir / "golden") + " -o " + quoted(dir / "check") +
+             " --json " + quoted(dir / "check.json"));
+  EXPECT_EQ(r.exit_code, 0) << "a NaN warns: " << r.output;
+  auto check = nlohmann::json::parse(readFile(dir / "check.json"));
+  std::map<std::string, nlohmann::json> rows;
+  for (const auto& row : check["results"]) rows[row["mode"]] = row;
+  EXPECT_EQ(rows["mine"]["out_of_range_pixels"], outside);
+  EXPECT_EQ(rows["mine"]["non_finite_pixels"], 1);
+  EXPECT_EQ(rows["mine"]["verdict"], "warn");
+  EXPECT_EQ(rows["hw-trilinear"]["out_of_range_pixels"], 0);
+  EXPECT_EQ(rows["hw-trilinear"]["verdict"], "pass");
+}
+
+TEST(UserFilterCli, PixelsOutsideZeroOneAndNanAreCountedByBench) {
+  TempDir dir;
+  dir.write("mine.frag", kOvershootingFilter);
+  const fs::path scene = dir.write("scene.json", userFilterScene(R"({"shader": "mine.frag", "needs": ["mip_chain"]})"));
+  CommandResult r =
+      runCli("bench " + quoted(scene) + " --runs 1 --no-peer --reference-samples 16 -o " + quoted(dir / "bench"));
+  ASSERT_TRUE(fs::exists(dir / "bench/report.json")) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << "a mode with a NaN fails: " << r.output;
+  auto report = nlohmann::json::parse(readFile(dir / "bench/report.json"));
+  for (const auto& mode : report["scenes"][0]["modes"]) {
+    SCOPED_TRACE(mode["mode"].get<std::string>());
+    if (mode["mode"] == "mine") {
+      EXPECT_GT(mode["out_of_range"].get<long>(), 100);  // over the covered pixels the truth scores
+      EXPECT_EQ(mode["non_finite"], 1);
+    } else {
+      EXPECT_EQ(mode["out_of_range"], 0);
+    }
+  }
+  EXPECT_NE(readFile(dir / "bench/report.md").find("| outside [0, 1] |"), std::string::npos);
 }
 
 // watch: an edit of the user's shader (outside the shader folder) and of a file it includes is a

@@ -107,17 +107,18 @@ Columns columnsFor(const std::vector<SceneDesc>& scenes, bool peer) {
 
 std::string header(const Columns& w) {
   char line[1024];
-  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10s %10s %9s %7s %8s %7s  %s", w.scene, "scene", w.mode, "mode",
-                "kind", "time ms", "wall ms", "rmse", "psnr", "max", "NaN/Inf", "result");
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10s %10s %9s %7s %8s %7s %7s  %s", w.scene, "scene", w.mode,
+                "mode", "kind", "time ms", "wall ms", "rmse", "psnr", "max", "NaN/Inf", "outside", "result");
   return line;
 }
 
 std::string row(const Columns& w, const SceneBench& s, const ModeResult& r) {
   char line[1024];
-  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10.3f %10.3f %9.5f %7.2f %8.4f %7llu  %s", w.scene,
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10.3f %10.3f %9.5f %7.2f %8.4f %7llu %7llu  %s", w.scene,
                 s.scene.c_str(), w.mode, r.name.c_str(), modeFamilyName(r.family), r.time_ms(), r.wall_ms,
                 r.metrics.rmse, r.metrics.psnr, r.metrics.max_abs,
-                static_cast<unsigned long long>(r.metrics.non_finite), r.pass ? "pass" : "FAIL");
+                static_cast<unsigned long long>(r.metrics.non_finite),
+                static_cast<unsigned long long>(r.metrics.out_of_range), r.pass ? "pass" : "FAIL");
   return line;
 }
 

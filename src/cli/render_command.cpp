@@ -11,6 +11,7 @@
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
 #include "eval/contact_sheet.h"
+#include "eval/image_metrics.h"
 #include "eval/image_writer.h"
 #include "render/device_fit.h"
 #include "render/scene_renderer.h"
@@ -61,14 +62,6 @@ void reportNonFiniteTexels(const std::vector<BuildRecord>& records, const SceneD
   }
 }
 
-uint64_t nonFinitePixels(const std::vector<float>& rgba) {
-  uint64_t count = 0;
-  for (size_t p = 0; p + 4 <= rgba.size(); p += 4)
-    count += !(std::isfinite(rgba[p]) && std::isfinite(rgba[p + 1]) && std::isfinite(rgba[p + 2]) &&
-               std::isfinite(rgba[p + 3]));
-  return count;
-}
-
 int run(const RenderArgs& args, const GlobalOptions& global) {
   // Images are DIR/<scene name>-<mode>: one set per scene.
   std::vector<SceneDesc> scenes = loadScenesForOutput(args.scenes, args.overrides);
@@ -91,10 +84,16 @@ int run(const RenderArgs& args, const GlobalOptions& global) {
       writePngSrgb(base.string() + ".png", image.width, image.height, image.rgba, tags);
       std::cout << base.string() << ".png\n";
       if (!sheet_path.empty()) sheet.add(scene.name, scene.description, mode.name, image);
-      if (uint64_t bad = nonFinitePixels(image.rgba))
-        std::cerr << "texfilter: " << scene.name << ": " << mode.name << ": " << bad << " of "
-                  << uint64_t(image.width) * image.height << " pixels are NaN or Inf (0 in the PNG"
-                  << (args.exr ? ", kept in the EXR)" : ")") << "\n";
+      // What the PNG cannot show: NaN/Inf (written as 0) and values outside [0, 1] (clamped).
+      const RangeCounts range = countOutOfRange(image.rgba);
+      const uint64_t pixels = uint64_t(image.width) * image.height;
+      if (range.non_finite)
+        std::cerr << "texfilter: " << scene.name << ": " << mode.name << ": " << range.non_finite << " of " << pixels
+                  << " pixels are NaN or Inf (0 in the PNG" << (args.exr ? ", kept in the EXR)" : ")") << "\n";
+      if (range.out_of_range)
+        std::cerr << "texfilter: " << scene.name << ": " << mode.name << ": " << range.out_of_range << " of " << pixels
+                  << " pixels are outside [0, 1] (clamped in the PNG"
+                  << (args.exr ? ", kept in the EXR)" : "; --exr keeps them)") << "\n";
       if (args.exr) {
         writeExrLinear(base.string() + ".exr", image.width, image.height, image.rgba, tags);
         std::cout << base.string() << ".exr\n";

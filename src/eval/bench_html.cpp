@@ -43,13 +43,14 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
        << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (" << (s.converged ? "converged" : "NOT converged")
        << "). " << htmlEscape(s.description) << "</p>\n";
   html << "<table><tr><th>mode</th><th>kind</th><th>time ms</th><th>wall ms</th><th>RMSE</th><th>PSNR dB</th>"
-          "<th>max error</th><th>NaN/Inf</th><th>max RMSE</th><th>result</th></tr>\n";
+          "<th>max error</th><th>NaN/Inf</th><th>outside [0, 1]</th><th>max RMSE</th><th>result</th></tr>\n";
   for (const auto& r : s.modes)
     html << "<tr>" << cell(r.name) << cell(modeFamilyName(r.family)) << cell(formatNumber("%.3f", r.time_ms()))
          << cell(formatNumber("%.3f", r.wall_ms)) << cell(formatNumber("%.5f", r.metrics.rmse))
          << cell(formatNumber("%.2f", r.metrics.psnr)) << cell(formatNumber("%.4f", r.metrics.max_abs))
-         << cell(std::to_string(r.metrics.non_finite)) << cell(r.bound ? formatNumber("%.4g", *r.bound) : "-")
-         << cell(r.pass ? "pass" : "FAIL", !r.pass) << "</tr>\n";
+         << cell(std::to_string(r.metrics.non_finite)) << cell(std::to_string(r.metrics.out_of_range))
+         << cell(r.bound ? formatNumber("%.4g", *r.bound) : "-") << cell(r.pass ? "pass" : "FAIL", !r.pass)
+         << "</tr>\n";
   html << "</table>\n";
   auto found = info.pictures.find(s.scene);
   if (found == info.pictures.end()) {

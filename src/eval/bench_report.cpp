@@ -136,9 +136,10 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
        << "x the reference's RMS value " << formatNumber("%.4g", s.reference_rms)
        << " where that is larger). NaN/Inf pixels in the reference: " << s.reference.non_finite << ".\n\n";
     if (!s.peer_note.empty()) md << "CPU peer: " << s.peer_note << ".\n\n";
-    md << "| mode | kind | time ms | GPU ms | wall ms | ns/pixel | RMSE | PSNR dB | max error | NaN/Inf | extra bytes "
-          "| extra/base | max RMSE | result |\n";
-    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "| mode | kind | time ms | GPU ms | wall ms | ns/pixel | RMSE | PSNR dB | max error | NaN/Inf | outside [0, "
+          "1] "
+          "| extra bytes | extra/base | max RMSE | result |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : s.modes) {
       const double ns_per_pixel =
           s.reference.covered_pixels ? 1e6 * r.time_ms() / double(s.reference.covered_pixels) : 0;
@@ -146,10 +147,11 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
          << (r.family == ModeFamily::Cpu ? std::string("-") : formatNumber("%.3f", r.gpu_ms)) << " | "
          << formatNumber("%.3f", r.wall_ms) << " | " << formatNumber("%.1f", ns_per_pixel) << " | "
          << formatNumber("%.5f", r.metrics.rmse) << " | " << formatNumber("%.2f", r.metrics.psnr) << " | "
-         << formatNumber("%.4f", r.metrics.max_abs) << " | " << r.metrics.non_finite << " | " << r.extra_bytes
-         << (r.extra_what.empty() ? "" : " (" + r.extra_what + ")") << " | " << formatNumber("%.3f", r.extra_ratio)
-         << " | " << (r.bound ? formatNumber("%.4g", *r.bound) : std::string("-")) << " | "
-         << (r.pass ? "pass" : "**FAIL**") << " |\n";
+         << formatNumber("%.4f", r.metrics.max_abs) << " | " << r.metrics.non_finite << " | " << r.metrics.out_of_range
+         << " | " << r.extra_bytes << (r.extra_what.empty() ? "" : " (" + r.extra_what + ")") << " | "
+         << formatNumber("%.3f", r.extra_ratio) << " | "
+         << (r.bound ? formatNumber("%.4g", *r.bound) : std::string("-")) << " | " << (r.pass ? "pass" : "**FAIL**")
+         << " |\n";
     }
     md << "\n";
   }
@@ -223,6 +225,7 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
            {"max_abs", number(r.metrics.max_abs)},
            {"pixels", r.metrics.pixels},
            {"non_finite", r.metrics.non_finite},
+           {"out_of_range", r.metrics.out_of_range},
            {"extra_bytes", r.extra_bytes},
            {"extra_ratio", number(r.extra_ratio)},
            {"extra_what", r.extra_what},
