@@ -126,6 +126,18 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json
   DEPENDS texfilter VERBATIM)
 add_custom_target(scene_schema ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json DESTINATION ${TEXFILTER_INSTALL_DATADIR})
+# The manual page and the bash completion, made by the program from its option definitions.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/texfilter.1 ${CMAKE_CURRENT_BINARY_DIR}/texfilter.bash-completion
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:texfilter> man-page
+          -o ${CMAKE_CURRENT_BINARY_DIR}/texfilter.1
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:texfilter> completion
+          -o ${CMAKE_CURRENT_BINARY_DIR}/texfilter.bash-completion
+  DEPENDS texfilter VERBATIM)
+add_custom_target(manual_page ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/texfilter.1
+                                          ${CMAKE_CURRENT_BINARY_DIR}/texfilter.bash-completion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/texfilter.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/texfilter.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME texfilter)
 # The shaders without hidden and editor files, as spirv/shader-files.txt lists them.
 install(DIRECTORY shaders/ DESTINATION ${TEXFILTER_INSTALL_DATADIR}/shaders
         PATTERN ".*" EXCLUDE PATTERN "*~" EXCLUDE)

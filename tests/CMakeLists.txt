@@ -95,6 +95,8 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 add_test(NAME layer_order COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/layer_order_test.sh ${CMAKE_SOURCE_DIR})
 # Every GoogleTest suite has its device label (tests/test_labels.cmake, tests/test_labels_test.sh).
 add_test(NAME test_labels_complete COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test_labels_test.sh ${CMAKE_SOURCE_DIR})
+# The generated manual page and bash completion (tests/completion_test.sh).
+add_test(NAME manual_and_completion COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh ${CMAKE_BINARY_DIR})
 # Every relative link and section anchor in the Markdown files resolves (tests/doc_links_test.py).
 add_test(NAME doc_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_links_test.py ${CMAKE_SOURCE_DIR})
 

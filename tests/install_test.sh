@@ -3,7 +3,8 @@
 # path the install step knew is valid), then runs the installed texfilter from an unrelated
 # folder: it renders the default scene, benches a small scene and plots, all from the installed
 # shaders, SPIR-V and scripts; and a broken installed shader is reported under the installed path
-# (so that is what the program read, not the source tree).
+# (so that is what the program read, not the source tree); the manual page and the bash completion
+# are where man(1) and bash-completion look.
 #   tests/install_test.sh BUILD_DIR
 set -euo pipefail
 build=$(cd "$1" && pwd)
@@ -29,6 +30,12 @@ for f in golden_idiff.py reference_choice_check.py reference_row_cost.py; do
 done
 [[ -f $prefix/share/doc/texfilter/README.md && -f $prefix/share/doc/texfilter/scenes/README.md ]] ||
   fail "docs missing under $prefix/share/doc/texfilter"
+# The manual page and the bash completion, where man(1) and bash-completion look for them.
+man -l "$prefix/share/man/man1/texfilter.1" 2>/dev/null | grep -q "COMMAND: check" ||
+  fail "no manual page at $prefix/share/man/man1/texfilter.1"
+MANPATH=$prefix/share/man man -w texfilter >/dev/null 2>&1 || fail "man does not find texfilter under MANPATH"
+bash -c "source '$prefix/share/bash-completion/completions/texfilter' && complete -p texfilter" >/dev/null ||
+  fail "no bash completion at $prefix/share/bash-completion/completions/texfilter"
 
 mkdir "$tmp/work"
 cd "$tmp/work"

@@ -9,7 +9,7 @@ PACKAGES=(
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools
   libgtest-dev nlohmann-json3-dev libcli11-dev
   xvfb python3 python3-numpy python3-matplotlib
-  python3-skimage python3-openimageio python3-jsonschema python3-junitparser fonts-dejavu-core chromium
+  python3-skimage python3-openimageio python3-jsonschema python3-junitparser fonts-dejavu-core chromium man-db
   clang libclang-rt-14-dev clang-format
 )
 

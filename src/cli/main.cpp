@@ -13,6 +13,7 @@
 #include "cli/command_suggestion.h"
 #include "cli/compare_command.h"
 #include "cli/global_options.h"
+#include "cli/manual_page.h"
 #include "cli/mips_command.h"
 #include "cli/render_command.h"
 #include "cli/sat_command.h"
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
   auto bench = addBenchCommand(app, global);
   auto sat = addSatCommands(app, global);
   auto schema = addSchemaCommand(app);
+  auto generated_docs = addGeneratedDocsCommands(app);
   CLI::App* devices = app.add_subcommand("devices",
                                          "List the Vulkan devices the loader sees, each with the optional features it "
                                          "lacks and what texfilter does there");
@@ -159,6 +161,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("watch")) return watch();
     if (app.got_subcommand("view")) return view();
     if (app.got_subcommand("schema")) return schema();
+    if (app.got_subcommand("man-page") || app.got_subcommand("completion")) return generated_docs();
     return render();
   } catch (const StopRequested&) {  // SIGINT/SIGTERM under watch or view: long work abandoned
     return kExitOk;
