@@ -2,6 +2,7 @@
 // criterion on scenes covering magnification, minification, the horizon, the repeat seam,
 // mirrored and clamped wrap, odd-sized and 1x1 textures, 1D and 3D textures and affine
 // interpolation; the bound itself; and the command's exit codes.
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -142,15 +143,19 @@ TEST(DifferencePictureTest, TheScaleIsChosenFromTheDataSoNothingClips) {
     b[1 * 4 + 2] = float(peak / 2);  // pixel (1, 0): half of it
     b[2 * 4 + 0] = std::nanf("");    // pixel (2, 0): not a number
     double scale = 0;
-    OIIO::ImageBuf picture = linearDifferencePicture(a, b, 4, 4, "test", &scale);
+    int zoom = 0;
+    OIIO::ImageBuf picture = linearDifferencePicture(a, b, 4, 4, "test", &scale, &zoom);
     EXPECT_GE(scale, peak);
     EXPECT_LE(scale, 2.5 * peak) << "the scale fits the data";
-    EXPECT_EQ(picture.spec().width, 4);
-    EXPECT_EQ(picture.spec().height, 4 + kColourBarHeight) << "the colour bar is drawn under the picture";
-    EXPECT_EQ(colour(picture, 0, 0), expected(peak / scale));
-    EXPECT_EQ(colour(picture, 1, 0), expected(peak / 2 / scale));
-    EXPECT_EQ(colour(picture, 3, 3), expected(0.0));
-    EXPECT_EQ(colour(picture, 2, 0), (std::array<int, 3>{255, 0, 255})) << "NaN is shown, not hidden";
+    ASSERT_GT(zoom, 1) << "a 4-pixel-wide picture is enlarged so that its caption fits";
+    EXPECT_EQ(picture.spec().width, 4 * zoom);
+    EXPECT_EQ(picture.spec().height, 4 * zoom + kColourBarHeight) << "the colour bar is drawn under the picture";
+    auto at = [&](int x, int y) { return colour(picture, x * zoom + zoom / 2, y * zoom + zoom / 2); };
+    EXPECT_EQ(at(0, 0), expected(peak / scale));
+    EXPECT_EQ(colour(picture, zoom - 1, zoom - 1), expected(peak / scale)) << "a pixel is a zoom x zoom block";
+    EXPECT_EQ(at(1, 0), expected(peak / 2 / scale));
+    EXPECT_EQ(at(3, 3), expected(0.0));
+    EXPECT_EQ(at(2, 0), (std::array<int, 3>{255, 0, 255})) << "NaN is shown, not hidden";
   }
   EXPECT_DOUBLE_EQ(niceScale(0.3), 0.5);
   EXPECT_DOUBLE_EQ(niceScale(0.02), 0.02);
@@ -196,11 +201,22 @@ TEST(CompareCommandTest, DifferenceImagesCarryTheirScaleAndFuzzyPairsAreMarked) 
     }
   }
   EXPECT_EQ(rows, 2 + 1) << r.output;
+  // The caption names both modes and is never cut: at 80x60 the picture is enlarged by a whole
+  // factor until "max |aniso-4 - hw-aniso-4| of RGB, linear, max ..." fits.
   for (const char* name : {"plane-trilinear-vs-hw-diff.png", "plane-aniso-4-vs-hw-diff.png"}) {
     auto in = OIIO::ImageInput::open((dir / "out" / name).string());
     ASSERT_TRUE(in) << name;
-    EXPECT_EQ(in->spec().width, 80);
-    EXPECT_EQ(in->spec().height, 60 + kColourBarHeight) << name << ": the picture and its colour bar";
+    const int zoom = in->spec().width / 80;
+    EXPECT_GE(zoom, 2) << name;
+    EXPECT_EQ(in->spec().width, 80 * zoom) << name;
+    EXPECT_EQ(in->spec().height, 60 * zoom + kColourBarHeight) << name << ": the picture and its colour bar";
+    const std::string caption =
+        std::string("max |") +
+        (std::string(name).find("aniso") != std::string::npos ? "aniso-4 - hw-aniso-4" : "trilinear - hw-trilinear") +
+        "| of RGB, linear, max 0.000";
+    const OIIO::ROI box = OIIO::ImageBufAlgo::text_size(caption, 13, "DejaVuSans");
+    ASSERT_TRUE(box.defined()) << "the font is installed (fonts-dejavu-core)";
+    EXPECT_LE(box.width() + 8, in->spec().width) << name << ": the caption fits";
   }
 }
 

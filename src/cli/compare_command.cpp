@@ -98,8 +98,9 @@ int run(const CompareArgs& args, const GlobalOptions& global) {
       writePngSrgb(hw.string() + ".png", images.hardware.width, images.hardware.height, images.hardware.rgba,
                    {scene.name, images.result.hardware, run_info.device});
       // The scale comes from the data (nothing clips) and is drawn under the picture.
-      OIIO::ImageBuf diff = linearDifferencePicture(images.custom.rgba, images.hardware.rgba, int(images.custom.width),
-                                                    int(images.custom.height), "max |custom - hw| of RGB, linear");
+      OIIO::ImageBuf diff = linearDifferencePicture(
+          images.custom.rgba, images.hardware.rgba, int(images.custom.width), int(images.custom.height),
+          "max |" + images.result.custom + " - " + images.result.hardware + "| of RGB, linear");
       writePngRgba8(base.string() + "-vs-hw-diff.png", uint32_t(diff.spec().width), uint32_t(diff.spec().height),
                     rgba8Bytes(diff),
                     {scene.name, images.result.custom + " - " + images.result.hardware, run_info.device});

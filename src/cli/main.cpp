@@ -91,8 +91,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> commands;
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
     commands.push_back(sub->get_name());
-  std::string command_list;
-  for (const auto& name : commands) command_list += (command_list.empty() ? "" : ", ") + name;
+  std::string command_list;  // the ones a user sees: man-page and completion are for the build
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (!sub->get_group().empty()) command_list += (command_list.empty() ? "" : ", ") + sub->get_name();
   std::optional<std::string> word = firstCommandWord(argc, argv, {"--device", "--shader-dir"});
   if (!word && !asksForHelpOrVersion(argc, argv)) {
     std::cerr << app.help() << "texfilter: no command given (texfilter help COMMAND shows a command's options)\n";

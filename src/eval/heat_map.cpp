@@ -93,7 +93,7 @@ OIIO::ImageBuf colourBarStrip(int width, const std::string& caption, const std::
 }
 
 OIIO::ImageBuf linearDifferencePicture(const std::vector<float>& a, const std::vector<float>& b, int width, int height,
-                                       const std::string& what, double* scale_out) {
+                                       const std::string& what, double* scale_out, int* zoom_out) {
   std::vector<double> values(size_t(width) * height);
   double max_value = 0;
   uint64_t non_finite = 0;
@@ -115,9 +115,28 @@ OIIO::ImageBuf linearDifferencePicture(const std::vector<float>& a, const std::v
   std::snprintf(high, sizeof(high), "%.3g", scale);
   std::snprintf(caption, sizeof(caption), "%s, max %.3g%s", what.c_str(), max_value,
                 non_finite ? ", magenta: NaN/Inf" : "");
-  OIIO::ImageBuf picture(OIIO::ImageSpec(width, height + kColourBarHeight, 4, OIIO::TypeDesc::UINT8));
-  OIIO::ImageBufAlgo::paste(picture, 0, 0, 0, 0, heatMapImage(values, width, height, scale));
-  OIIO::ImageBufAlgo::paste(picture, 0, height, 0, 0, colourBarStrip(width, caption, "0", high));
+  // The caption stays whole: a picture narrower than its caption is enlarged by a whole factor
+  // (nearest neighbour, each pixel a square block), as far as a 4096-pixel height allows, and the
+  // canvas is widened beyond that.
+  const int margin = 4;
+  const OIIO::ROI caption_box = OIIO::ImageBufAlgo::text_size(caption, kHeatMapTextSize, kHeatMapFont);
+  const int needed = caption_box.defined() ? caption_box.width() + 2 * margin + 2 : width;
+  int zoom = std::max(1, (needed + width - 1) / width);
+  zoom = std::max(1, std::min(zoom, 4096 / std::max(1, height)));
+  if (zoom_out) *zoom_out = zoom;
+  const OIIO::ImageBuf map = heatMapImage(values, width, height, scale);
+  OIIO::ImageBuf zoomed = zoom == 1 ? map : blank(width * zoom, height * zoom);
+  if (zoom > 1)
+    for (int y = 0; y < height * zoom; ++y)
+      for (int x = 0; x < width * zoom; ++x) {
+        float pixel[4];
+        map.getpixel(x / zoom, y / zoom, pixel, 4);
+        zoomed.setpixel(x, y, pixel, 4);
+      }
+  const int canvas = std::max(width * zoom, needed);
+  OIIO::ImageBuf picture = blank(canvas, height * zoom + kColourBarHeight);
+  OIIO::ImageBufAlgo::paste(picture, 0, 0, 0, 0, zoomed);
+  OIIO::ImageBufAlgo::paste(picture, 0, height * zoom, 0, 0, colourBarStrip(canvas, caption, "0", high));
   return picture;
 }
 

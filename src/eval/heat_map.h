@@ -39,9 +39,11 @@ bool drawLabel(OIIO::ImageBuf& image, int x, int y, const std::string& text);
 
 // The difference of two linear RGBA images as a picture that states its scale: per pixel the
 // largest |a - b| over R, G, B (NaN or Inf in either: magenta), viridis over 0..niceScale(max),
-// and under it a colour bar whose caption starts with `what`. `scale` receives the scale.
+// and under it a colour bar whose caption starts with `what`. `scale` receives the scale. The
+// caption is never cut: a picture narrower than it is enlarged by a whole factor, `zoom` (each
+// pixel a zoom x zoom block), and the canvas widened where even that is not enough.
 OIIO::ImageBuf linearDifferencePicture(const std::vector<float>& a, const std::vector<float>& b, int width, int height,
-                                       const std::string& what, double* scale = nullptr);
+                                       const std::string& what, double* scale = nullptr, int* zoom = nullptr);
 
 // The 8-bit RGBA bytes of `image` (for writePngRgba8).
 std::vector<uint8_t> rgba8Bytes(const OIIO::ImageBuf& image);
