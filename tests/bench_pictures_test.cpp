@@ -376,6 +376,36 @@ ModeResult mode(const std::string& name, double time_ms, double rmse, uint64_t n
   return r;
 }
 
+// Two modes are ordered by a run only when their runs do not overlap; the table's order (by the
+// median) stands, and the warning names the neighbours it does not settle.
+TEST(BenchSummary, ModesWhoseRunsOverlapAreNamedAsUncertainlyOrdered) {
+  auto mode = [](const char* name, std::vector<double> gpu) {
+    ModeResult r;
+    r.name = name;
+    r.gpu_ms_runs = gpu;
+    std::vector<double> sorted = gpu;
+    std::sort(sorted.begin(), sorted.end());
+    r.gpu_ms = sorted[sorted.size() / 2];
+    return r;
+  };
+  SceneBench s;
+  s.modes = {mode("a", {1.0, 1.1, 1.2}), mode("b", {1.15, 1.3, 1.4}), mode("c", {2.0, 2.1, 2.2}),
+             mode("d", {2.25, 3.0, 2.3})};
+  EXPECT_EQ(s.modes[1].timeRange(), std::make_pair(1.15, 1.4));
+  EXPECT_EQ(s.modes[3].timeRange(), std::make_pair(2.25, 3.0));
+  auto uncertain = uncertainOrderings(s);
+  ASSERT_EQ(uncertain.size(), 1u);  // a and b overlap (1.15 <= 1.2); b-c and c-d do not
+  EXPECT_EQ(uncertain[0].first->name, "a");
+  EXPECT_EQ(uncertain[0].second->name, "b");
+  s.modes[2].gpu_ms_runs = {2.0, 2.1, 2.3};  // now c's slowest run reaches d's fastest
+  EXPECT_EQ(uncertainOrderings(s).size(), 2u);
+  ModeResult cpu;
+  cpu.family = ModeFamily::Cpu;
+  cpu.wall_ms_runs = {5.0, 4.0};
+  cpu.wall_ms = 4.5;
+  EXPECT_EQ(cpu.timeRange(), std::make_pair(4.0, 5.0)) << "the peer's time is its wall clock";
+}
+
 TEST(BenchSummary, FrontierCountsAndTheFastestModeWithinTheBudget) {
   SceneBench a;
   a.scene = "a";

@@ -63,6 +63,12 @@ TEST(BenchCli, ReportHasEveryModeWithFiniteNumbers) {
     EXPECT_EQ(m["pass"], true);
     bool cpu = m["family"] == "cpu";
     EXPECT_EQ(m["gpu_ms_runs"].size(), cpu ? 0u : 2u);
+    // The spread beside the median: the runs' fastest and slowest, as the runs listed.
+    const auto& runs = cpu ? m["wall_ms_runs"] : m["gpu_ms_runs"];
+    EXPECT_DOUBLE_EQ(m["time_ms_min"].get<double>(), std::min(runs[0].get<double>(), runs[1].get<double>()));
+    EXPECT_DOUBLE_EQ(m["time_ms_max"].get<double>(), std::max(runs[0].get<double>(), runs[1].get<double>()));
+    EXPECT_LE(m["time_ms_min"].get<double>(), m["time_ms"].get<double>());
+    EXPECT_GE(m["time_ms_max"].get<double>(), m["time_ms"].get<double>());
     if (name != "hw-nearest") {
       // Everything else needs the mip chain: a third of level 0 in 2D.
       EXPECT_GT(m["extra_bytes"].get<uint64_t>(), 0u);
@@ -76,6 +82,7 @@ TEST(BenchCli, ReportHasEveryModeWithFiniteNumbers) {
     EXPECT_GE(m["time_ms"].get<double>(), previous_time);
     previous_time = m["time_ms"].get<double>();
   }
+  EXPECT_TRUE(s["uncertain_orderings"].is_array());
   const auto& ref = s["reference"];
   EXPECT_EQ(ref["non_finite"], 0);
   EXPECT_TRUE(finiteNumber(ref["k_vs_4k_rmse"]));

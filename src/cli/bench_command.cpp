@@ -15,6 +15,7 @@
 #include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "core/progress_bar.h"
 #include "core/temporary_files.h"
 #include "eval/bench_html.h"
@@ -107,15 +108,18 @@ Columns columnsFor(const std::vector<SceneDesc>& scenes, bool peer) {
 
 std::string header(const Columns& w) {
   char line[1024];
-  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10s %10s %9s %7s %8s %7s %7s  %s", w.scene, "scene", w.mode,
-                "mode", "kind", "time ms", "wall ms", "rmse", "psnr", "max", "NaN/Inf", "outside", "result");
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10s %17s %10s %9s %7s %8s %7s %7s  %s", w.scene, "scene", w.mode,
+                "mode", "kind", "time ms", "runs min-max", "wall ms", "rmse", "psnr", "max", "NaN/Inf", "outside",
+                "result");
   return line;
 }
 
 std::string row(const Columns& w, const SceneBench& s, const ModeResult& r) {
   char line[1024];
-  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10.3f %10.3f %9.5f %7.2f %8.4f %7llu %7llu  %s", w.scene,
-                s.scene.c_str(), w.mode, r.name.c_str(), modeFamilyName(r.family), r.time_ms(), r.wall_ms,
+  char range[64];
+  std::snprintf(range, sizeof(range), "%.3f-%.3f", r.timeRange().first, r.timeRange().second);
+  std::snprintf(line, sizeof(line), "%-*s %-*s %-8s %10.3f %17s %10.3f %9.5f %7.2f %8.4f %7llu %7llu  %s", w.scene,
+                s.scene.c_str(), w.mode, r.name.c_str(), modeFamilyName(r.family), r.time_ms(), range, r.wall_ms,
                 r.metrics.rmse, r.metrics.psnr, r.metrics.max_abs,
                 static_cast<unsigned long long>(r.metrics.non_finite),
                 static_cast<unsigned long long>(r.metrics.out_of_range), r.pass ? "pass" : "FAIL");
@@ -176,6 +180,12 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
     };
     SceneBench s = benchScene(context.device(), context.shaders(), scene, options);
     for (const auto& r : s.modes) std::cout << row(columns, s, r) << "\n";
+    for (const auto& [a, b] : uncertainOrderings(s))
+      std::cout << s.scene << ": warning: " << a->name << " and " << b->name
+                << " are not ordered by this run: their runs overlap (" << formatNumber("%.3f", a->timeRange().first)
+                << "-" << formatNumber("%.3f", a->timeRange().second) << " and "
+                << formatNumber("%.3f", b->timeRange().first) << "-" << formatNumber("%.3f", b->timeRange().second)
+                << " ms; more --runs may settle it)\n";
     std::printf("%-*s reference: K >= %u (mean %.0f, max %.0f), K vs 4K RMSE %.6f, best RMSE %.5f: %s\n", columns.scene,
                 s.scene.c_str(), s.reference.min_axis * s.reference.min_axis, s.reference.mean_samples,
                 s.reference.max_samples, s.reference.k_vs_4k.rmse, s.best_rmse,

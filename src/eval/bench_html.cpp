@@ -42,16 +42,23 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
        << s.reference.covered_pixels << " covered pixels; reference K vs 4K RMSE "
        << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (" << (s.converged ? "converged" : "NOT converged")
        << "). " << htmlEscape(s.description) << "</p>\n";
-  html << "<table><tr><th>mode</th><th>kind</th><th>time ms</th><th>wall ms</th><th>RMSE</th><th>PSNR dB</th>"
+  html << "<table><tr><th>mode</th><th>kind</th><th>time ms</th><th>runs min-max</th><th>wall "
+          "ms</th><th>RMSE</th><th>PSNR dB</th>"
           "<th>max error</th><th>NaN/Inf</th><th>outside [0, 1]</th><th>max RMSE</th><th>result</th></tr>\n";
   for (const auto& r : s.modes)
     html << "<tr>" << cell(r.name) << cell(modeFamilyName(r.family)) << cell(formatNumber("%.3f", r.time_ms()))
+         << cell(formatNumber("%.3f", r.timeRange().first) + "-" + formatNumber("%.3f", r.timeRange().second))
          << cell(formatNumber("%.3f", r.wall_ms)) << cell(formatNumber("%.5f", r.metrics.rmse))
          << cell(formatNumber("%.2f", r.metrics.psnr)) << cell(formatNumber("%.4f", r.metrics.max_abs))
          << cell(std::to_string(r.metrics.non_finite)) << cell(std::to_string(r.metrics.out_of_range))
          << cell(r.bound ? formatNumber("%.4g", *r.bound) : "-") << cell(r.pass ? "pass" : "FAIL", !r.pass)
          << "</tr>\n";
   html << "</table>\n";
+  if (const auto uncertain = uncertainOrderings(s); !uncertain.empty()) {
+    html << "<p class=\"meta\">Order uncertain (their runs overlap, so this run does not say which is faster):";
+    for (const auto& [a, b] : uncertain) html << " " << htmlEscape(a->name) << " and " << htmlEscape(b->name) << ";";
+    html << "</p>\n";
+  }
   auto found = info.pictures.find(s.scene);
   if (found == info.pictures.end()) {
     html << "<p>No error pictures for this scene (the plotting script did not run; see the bench output).</p>\n";

@@ -136,14 +136,14 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
        << "x the reference's RMS value " << formatNumber("%.4g", s.reference_rms)
        << " where that is larger). NaN/Inf pixels in the reference: " << s.reference.non_finite << ".\n\n";
     if (!s.peer_note.empty()) md << "CPU peer: " << s.peer_note << ".\n\n";
-    md << "| mode | kind | time ms | GPU ms | wall ms | ns/pixel | RMSE | PSNR dB | max error | NaN/Inf | outside [0, "
-          "1] "
-          "| extra bytes | extra/base | max RMSE | result |\n";
-    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "| mode | kind | time ms | runs min-max | GPU ms | wall ms | ns/pixel | RMSE | PSNR dB | max error | NaN/Inf "
+          "| outside [0, 1] | extra bytes | extra/base | max RMSE | result |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : s.modes) {
       const double ns_per_pixel =
           s.reference.covered_pixels ? 1e6 * r.time_ms() / double(s.reference.covered_pixels) : 0;
       md << "| " << r.name << " | " << modeFamilyName(r.family) << " | " << formatNumber("%.3f", r.time_ms()) << " | "
+         << formatNumber("%.3f", r.timeRange().first) << "-" << formatNumber("%.3f", r.timeRange().second) << " | "
          << (r.family == ModeFamily::Cpu ? std::string("-") : formatNumber("%.3f", r.gpu_ms)) << " | "
          << formatNumber("%.3f", r.wall_ms) << " | " << formatNumber("%.1f", ns_per_pixel) << " | "
          << formatNumber("%.5f", r.metrics.rmse) << " | " << formatNumber("%.2f", r.metrics.psnr) << " | "
@@ -154,6 +154,11 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
          << " |\n";
     }
     md << "\n";
+    if (const auto uncertain = uncertainOrderings(s); !uncertain.empty()) {
+      md << "Order uncertain (their runs' ranges overlap, so this run does not say which is faster):";
+      for (const auto& [a, b] : uncertain) md << " " << a->name << " and " << b->name << ";";
+      md << "\n\n";
+    }
   }
   return md.str();
 }
@@ -215,6 +220,8 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
           {{"mode", r.name},
            {"family", modeFamilyName(r.family)},
            {"time_ms", number(r.time_ms())},
+           {"time_ms_min", number(r.timeRange().first)},
+           {"time_ms_max", number(r.timeRange().second)},
            {"gpu_ms", r.family == ModeFamily::Cpu ? nlohmann::json(nullptr) : number(r.gpu_ms)},
            {"wall_ms", number(r.wall_ms)},
            {"ns_per_covered_pixel", number(ref.covered_pixels ? 1e6 * r.time_ms() / double(ref.covered_pixels) : 0.0)},
@@ -233,6 +240,9 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
            {"pass", r.pass}});
     }
     scene["modes"] = modes;
+    nlohmann::json uncertain = nlohmann::json::array();
+    for (const auto& [a, b] : uncertainOrderings(s)) uncertain.push_back({a->name, b->name});
+    scene["uncertain_orderings"] = uncertain;
     auto pictures = info.pictures.find(s.scene);
     scene["pictures"] = pictures == info.pictures.end() ? nlohmann::json(nullptr)
                                                         : nlohmann::json{{"error_map", pictures->second.error_map},

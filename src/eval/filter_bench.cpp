@@ -286,4 +286,22 @@ SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc sc
   return result;
 }
 
+std::pair<double, double> ModeResult::timeRange() const {
+  const std::vector<double>& runs = family == ModeFamily::Cpu || gpu_ms_runs.empty() ? wall_ms_runs : gpu_ms_runs;
+  if (runs.empty()) return {time_ms(), time_ms()};
+  const auto [lo, hi] = std::minmax_element(runs.begin(), runs.end());
+  return {*lo, *hi};
+}
+
+std::vector<std::pair<const ModeResult*, const ModeResult*>> uncertainOrderings(const SceneBench& scene) {
+  std::vector<const ModeResult*> order;
+  for (const auto& mode : scene.modes) order.push_back(&mode);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const ModeResult* a, const ModeResult* b) { return a->time_ms() < b->time_ms(); });
+  std::vector<std::pair<const ModeResult*, const ModeResult*>> uncertain;
+  for (size_t i = 1; i < order.size(); ++i)
+    if (order[i]->timeRange().first <= order[i - 1]->timeRange().second) uncertain.emplace_back(order[i - 1], order[i]);
+  return uncertain;
+}
+
 }  // namespace tf

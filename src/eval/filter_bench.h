@@ -11,6 +11,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "eval/image_metrics.h"
@@ -74,6 +75,8 @@ struct ModeResult {
   bool pass = false;            // no NaN/Inf and within the bound
   // The time the table is sorted by: GPU timestamps for device modes, wall clock for the peer.
   double time_ms() const { return family == ModeFamily::Cpu ? wall_ms : gpu_ms; }
+  // The fastest and slowest of the runs time_ms() is the median of.
+  std::pair<double, double> timeRange() const;
 };
 
 struct SceneBench {
@@ -100,6 +103,10 @@ struct SceneBench {
   bool pass = false;         // every mode within its bound and finite, the reference finite (convergence is
                              // reported beside it: a scene's bound cannot make the reference converge)
 };
+
+// Modes next to each other in a scene's time order (fastest first) whose runs' ranges overlap:
+// with that spread, which of the two is faster is not settled by the run.
+std::vector<std::pair<const ModeResult*, const ModeResult*>> uncertainOrderings(const SceneBench& scene);
 
 // Runs the scene (rendered unlit, so a pixel is the filtered texel value the error is about).
 SceneBench benchScene(const Device& device, ShaderLibrary& shaders, SceneDesc scene, const BenchOptions& options);
