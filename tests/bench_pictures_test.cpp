@@ -304,6 +304,66 @@ TEST(BenchPicturesCli, WithoutImagesThePicturesAreDrawnAndNoLinearImagesAreLeft)
   EXPECT_NE(html.find("No error pictures for this scene"), std::string::npos);
 }
 
+// --focus: the summary says where the mode wins and loses against its baseline, the crops follow
+// it, and the focus picture's shares of pixels agree with the linear images (--images).
+TEST(BenchPicturesCli, FocusFollowsOneModeAgainstItsBaseline) {
+  TempDir dir;
+  fs::path scene = dir.write("checker.json", kScene);
+  CommandResult r = runCli("bench " + scene.string() + " -o " + (dir / "out").string() +
+                           " --runs 1 --no-peer --reference-samples 16 --images --focus aniso-16");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m,
+                                std::regex(R"(checker: (wins|loses|more accurate, slower|faster, less )"
+                                           R"(accurate|ties) against hw-trilinear: RMSE)")))
+      << r.output;
+  const nlohmann::json report = readJson(dir / "out" / "report.json");
+  EXPECT_EQ(report["focus"]["mode"], "aniso-16");
+  EXPECT_EQ(report["scenes"][0]["focus_baseline"], "hw-trilinear");
+  ASSERT_EQ(report["summary"]["focus"].size(), 1u);
+  EXPECT_EQ(report["summary"]["focus"][0]["verdict"], m[1].str());
+  EXPECT_NE(readFile(dir / "out" / "report.md").find("### aniso-16 against its baseline"), std::string::npos);
+  EXPECT_NE(readFile(dir / "out" / "report.html").find("checker-focus.png"), std::string::npos);
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "no matplotlib: the pictures are not drawn";
+  const nlohmann::json layout = readJson(dir / "out" / "pictures" / "checker-pictures.json");
+  EXPECT_EQ(layout["crops"]["focus"], "aniso-16");
+  ASSERT_TRUE(layout["focus"].is_object()) << layout.dump();
+  EXPECT_EQ(layout["focus"]["baseline"], "hw-trilinear");
+  // The shares from the images: per pixel, the RMS over R, G, B of each mode's error.
+  const Exr truth = readExr(dir / "out" / "images" / "checker-reference.exr");
+  const Exr coverage = readExr(dir / "out" / "images" / "checker-coverage.exr");
+  const Exr focus = readExr(dir / "out" / "images" / "checker-aniso-16.exr");
+  const Exr base = readExr(dir / "out" / "images" / "checker-hw-trilinear.exr");
+  ASSERT_FALSE(truth.pixels.empty() || focus.pixels.empty() || base.pixels.empty() || coverage.pixels.empty());
+  auto error = [&](const Exr& image, size_t p) {
+    double sum = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = double(image.pixels[p * image.channels + c]) - truth.pixels[p * truth.channels + c];
+      sum += d * d;
+    }
+    return std::sqrt(sum / 3);
+  };
+  size_t covered = 0, closer = 0, farther = 0;
+  for (size_t p = 0; p < size_t(truth.width) * truth.height; ++p) {
+    if (coverage.pixels[p * coverage.channels] <= 0.5f) continue;
+    ++covered;
+    const double d = error(focus, p) - error(base, p);
+    closer += d < 0;
+    farther += d > 0;
+  }
+  ASSERT_GT(covered, 0u);
+  EXPECT_NEAR(layout["focus"]["closer_fraction"].get<double>(), double(closer) / covered, 1e-9);
+  EXPECT_NEAR(layout["focus"]["farther_fraction"].get<double>(), double(farther) / covered, 1e-9);
+  EXPECT_GT(closer, 0u);
+
+  r = runCli("bench " + scene.string() + " -o " + (dir / "bad").string() + " --focus anis-16");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--focus: anis-16: no scene lists it; did you mean 'aniso-16'?"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "bad" / "report.json"));
+}
+
 TEST(BenchPicturesCli, ErrorBudgetMustBePositive) {
   TempDir dir;
   fs::path scene = dir.write("checker.json", kScene);

@@ -13,6 +13,11 @@ coverage mask and every mode's image), one set per scene of report.json:
                     side, 12 to 64 pixels) where the modes differ most (the largest spread, over
                     the modes, of the mean error in the window),
                     then that window of the truth and of each mode, enlarged with nearest neighbour.
+  SCENE-focus.png   with `bench --focus MODE` (report.json's "focus", the scene's
+                    "focus_baseline"): MODE's error minus its baseline's per pixel on a diverging
+                    map (blue: MODE closer to the truth, red: farther), with the share of covered
+                    pixels where each is closer; the crops are then the window where MODE differs
+                    most from the other modes (its mean error against theirs).
   SCENE-pictures.json  where each panel lies in those PNGs (pixels), the RMSE computed here,
                     the colour scale and the crop window, for the HTML report and the tests.
 
@@ -113,9 +118,10 @@ def error_figure(plt, np, scene, modes, errors, covered, finite, value_map, norm
     return fig, {"width": fig_w, "height": fig_h, "panel_scale": scale, "panels": panels}
 
 
-def crop_window(np, errors, covered, size):
+def crop_window(np, errors, covered, size, focus=None):
     """Top-left corner of the size x size window with the largest spread over the modes of the
-    mean error in it (integral images, every position)."""
+    mean error in it (integral images, every position); with `focus` (an index into `errors`), the
+    window where that mode's mean error is farthest from the mean of the others'."""
     height, width = covered.shape
     means = []
     for error in errors:
@@ -124,17 +130,23 @@ def crop_window(np, errors, covered, size):
         s[1:, 1:] = e.cumsum(0).cumsum(1)
         means.append(s[size:, size:] - s[:-size, size:] - s[size:, :-size] + s[:-size, :-size])
     stack = np.stack(means)
-    spread = stack.max(0) - stack.min(0)
+    if focus is not None and len(errors) > 1:
+        others = np.delete(stack, focus, axis=0).mean(0)
+        spread = np.abs(stack[focus] - others)
+    else:
+        spread = stack.max(0) - stack.min(0)
     y, x = np.unravel_index(int(np.argmax(spread)), spread.shape)
     return int(x), int(y)
 
 
-def crops_figure(plt, np, scene, modes, images, reference, covered, errors):
+def crops_figure(plt, np, scene, modes, images, reference, covered, errors, focus=None):
     from matplotlib.patches import Rectangle
 
     height, width = covered.shape
     size = max(4, min(min(width, height), max(12, min(64, min(width, height) // 8))))
-    x0, y0 = crop_window(np, [errors[m["mode"]] for m in modes], covered, size)
+    names = [m["mode"] for m in modes]
+    x0, y0 = crop_window(np, [errors[m] for m in names], covered, size,
+                         names.index(focus) if focus in names else None)
     k = max(1, CROP_TARGET // size)
     cw = size * k
     thumb_scale = panel_scale(width, height, cw)
@@ -145,7 +157,8 @@ def crops_figure(plt, np, scene, modes, images, reference, covered, errors):
     fig_w = MARGIN + cols * (cell_w + MARGIN)
     fig_h = HEADER_H + rows * (TITLE_H + cell_h + MARGIN)
     fig = plt.figure(figsize=(fig_w / DPI, fig_h / DPI), dpi=DPI)
-    title = (f"{scene['scene']}: the {size}x{size} window at ({x0}, {y0}) where the modes differ most, "
+    where = f"where {focus} differs most from the other modes" if focus in names else "where the modes differ most"
+    title = (f"{scene['scene']}: the {size}x{size} window at ({x0}, {y0}) {where}, "
              f"enlarged {k}x (nearest neighbour); sRGB display of linear light")
     fig.text(MARGIN / fig_w, 1 - 8 / fig_h, "\n".join(textwrap.wrap(title, max(40, (fig_w - 2 * MARGIN) // 8))),
              fontsize=10, va="top")
@@ -176,7 +189,47 @@ def crops_figure(plt, np, scene, modes, images, reference, covered, errors):
                 caption = f"{label}\nRMSE here {local:.4f}"
         fig.text((x + w / 2) / fig_w, 1 - (y - 4) / fig_h, caption, fontsize=9, ha="center", va="bottom")
         panels.append({"label": label, "x": x, "y": y, "w": w, "h": h})
-    return fig, {"width": fig_w, "height": fig_h, "window": [x0, y0, size, size], "scale": k, "panels": panels}
+    return fig, {"width": fig_w, "height": fig_h, "window": [x0, y0, size, size], "scale": k, "panels": panels,
+                 "focus": focus if focus in names else None}
+
+
+def focus_figure(plt, np, colors, scene, focus, baseline, errors, covered, finite):
+    """One panel: errors[focus] - errors[baseline] per pixel, diverging and symmetric; the shares
+    of covered pixels where each mode is the closer to the truth."""
+    height, width = covered.shape
+    both = covered & finite[focus] & finite[baseline]
+    d = np.where(both, np.nan_to_num(errors[focus]) - np.nan_to_num(errors[baseline]), np.nan)
+    values = d[both]
+    dmax = float(np.percentile(np.abs(values), 99.5)) if values.size else 0.0
+    dmax = dmax if dmax > 0 else 1e-6
+    pixels = max(1, int(both.sum()))
+    closer = float((values < 0).sum()) / pixels
+    farther = float((values > 0).sum()) / pixels
+    scale = panel_scale(width, height, 2 * PANEL_TARGET)
+    pw, ph = round(width * scale), round(height * scale)
+    fig_w = MARGIN + pw + MARGIN + COLORBAR_W
+    fig_h = HEADER_H + TITLE_H + ph + MARGIN
+    fig = plt.figure(figsize=(fig_w / DPI, fig_h / DPI), dpi=DPI)
+    fig.text(MARGIN / fig_w, 1 - 14 / fig_h, f"{scene['scene']}: {focus} against {baseline}, per pixel",
+             fontsize=11, va="top", ha="left")
+    x, y = MARGIN, HEADER_H + TITLE_H
+    ax = add_panel(fig, fig_w, fig_h, x, y, pw, ph)
+    cmap = plt.get_cmap("RdBu_r").copy()
+    cmap.set_bad(MISSING_COLOR)
+    image = ax.imshow(np.ma.masked_array(d, mask=~both), cmap=cmap, norm=colors.Normalize(-dmax, dmax),
+                      interpolation="nearest", aspect="auto")
+    fig.text((x + pw / 2) / fig_w, 1 - (y - 4) / fig_h,
+             f"blue: {focus} closer to the truth ({100 * closer:.1f}% of the pixels), "
+             f"red: {baseline} closer ({100 * farther:.1f}%)", fontsize=9, ha="center", va="bottom")
+    bar = fig.add_axes([(fig_w - COLORBAR_W + 10) / fig_w, MARGIN / fig_h, 18 / fig_w,
+                        (fig_h - HEADER_H - 2 * MARGIN) / fig_h])
+    colorbar = fig.colorbar(image, cax=bar, extend="both")
+    colorbar.set_label(f"error of {focus} - error of {baseline}\n(RMS over RGB, linear; +-{dmax:.3g}: the "
+                       "99.5th percentile)", fontsize=8)
+    colorbar.ax.tick_params(labelsize=8)
+    return fig, {"width": fig_w, "height": fig_h, "mode": focus, "baseline": baseline, "vmax": dmax,
+                 "closer_fraction": closer, "farther_fraction": farther,
+                 "panel": {"x": x, "y": y, "w": pw, "h": ph}}
 
 
 def save(fig, path):
@@ -185,7 +238,7 @@ def save(fig, path):
     os.replace(temp, path)
 
 
-def scene_pictures(plt, np, oiio, colors, scene, exr_dir, out_dir):
+def scene_pictures(plt, np, oiio, colors, scene, exr_dir, out_dir, focus=None):
     name = scene["scene"]
     reference = read_exr(oiio, np, os.path.join(exr_dir, f"{name}-reference.exr"))
     covered = read_exr(oiio, np, os.path.join(exr_dir, f"{name}-coverage.exr"))[..., 0] > 0.5
@@ -237,14 +290,22 @@ def scene_pictures(plt, np, oiio, colors, scene, exr_dir, out_dir):
     save(fig, os.path.join(out_dir, signed_file))
     plt.close(fig)
 
-    fig, crop_layout = crops_figure(plt, np, scene, modes, images, reference, covered, errors)
+    fig, crop_layout = crops_figure(plt, np, scene, modes, images, reference, covered, errors, focus)
     crops_file = f"{name}-crops.png"
     save(fig, os.path.join(out_dir, crops_file))
     plt.close(fig)
-    return {"scene": name, "image_width": int(covered.shape[1]), "image_height": int(covered.shape[0]),
-            "error_map": dict(file=error_file, vmax=vmax, **error_layout),
-            "signed_map": dict(file=signed_file, vmax=smax, **signed_layout),
-            "crops": dict(file=crops_file, **crop_layout)}
+    layout = {"scene": name, "image_width": int(covered.shape[1]), "image_height": int(covered.shape[0]),
+              "error_map": dict(file=error_file, vmax=vmax, **error_layout),
+              "signed_map": dict(file=signed_file, vmax=smax, **signed_layout),
+              "crops": dict(file=crops_file, **crop_layout), "focus": None}
+    baseline = scene.get("focus_baseline")
+    if focus in errors and baseline in errors:
+        fig, focus_layout = focus_figure(plt, np, colors, scene, focus, baseline, errors, covered, finite)
+        focus_file = f"{name}-focus.png"
+        save(fig, os.path.join(out_dir, focus_file))
+        plt.close(fig)
+        layout["focus"] = dict(file=focus_file, **focus_layout)
+    return layout
 
 
 def main(argv):
@@ -272,7 +333,8 @@ def main(argv):
     os.makedirs(argv[3], exist_ok=True)
     for scene in report.get("scenes", []):
         try:
-            layout = scene_pictures(plt, np, oiio, colors, scene, argv[2], argv[3])
+            focus = (report.get("focus") or {}).get("mode")
+            layout = scene_pictures(plt, np, oiio, colors, scene, argv[2], argv[3], focus)
         except (OSError, ValueError) as e:
             print(f"{scene.get('scene', '?')}: {e}", file=sys.stderr)
             return 2

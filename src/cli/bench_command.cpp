@@ -15,6 +15,7 @@
 #include "cli/scene_names.h"
 #include "cli/scene_overrides.h"
 #include "core/errors.h"
+#include "core/nearest_name.h"
 #include "core/number_text.h"
 #include "core/progress_bar.h"
 #include "core/temporary_files.h"
@@ -47,8 +48,28 @@ struct BenchArgs {
   bool images = false;
   double error_budget = kDefaultErrorBudget;
   std::string truth_device;  // "": the bench's device if it can draw the truth, else the first that can
+  std::string focus;         // --focus: the mode the crops, the focus picture and the summary follow
+  std::string baseline;      // --baseline: what the focus is compared with ("": each scene's default)
   SceneOverrides overrides;
 };
+
+// --focus and --baseline name a mode some scene lists (did you mean, otherwise).
+void checkFocusModes(const BenchArgs& args, const std::vector<SceneDesc>& scenes) {
+  std::vector<std::string> listed;
+  for (const auto& scene : scenes)
+    for (const auto& mode : scene.filters)
+      if (std::find(listed.begin(), listed.end(), mode.name) == listed.end()) listed.push_back(mode.name);
+  if (!args.no_peer)
+    for (const char* peer : {"oiio-trilinear", "oiio-aniso-16"}) listed.push_back(peer);
+  std::string all;
+  for (const auto& name : listed) all += (all.empty() ? "" : ", ") + name;
+  if (!args.baseline.empty() && args.focus.empty()) throw InputError("--baseline: only with --focus MODE");
+  for (const auto& [option, mode] : {std::pair<const char*, std::string>{"--focus", args.focus},
+                                     std::pair<const char*, std::string>{"--baseline", args.baseline}})
+    if (!mode.empty() && std::find(listed.begin(), listed.end(), mode) == listed.end())
+      throw InputError(std::string(option) + ": " + mode + ": no scene lists it" + didYouMean(mode, listed) +
+                       "; the scenes' modes: " + all);
+}
 
 // The ground truth's pixel integrals need shaderFloat64, shaderInt64 and bufferDeviceAddress
 // (DeviceCapabilities::fp64Tables). Returns the device to draw it on when that is not the
@@ -131,6 +152,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   if (!(args.error_budget > 0)) throw InputError("--error-budget: expected an RMSE above 0");
   // Images are DIR/<scene name>-<mode>: one set per scene.
   std::vector<SceneDesc> scenes = loadScenesForOutput(args.scenes, args.overrides);
+  checkFocusModes(args, scenes);
   const std::filesystem::path dir(args.output_dir);
   ensureWritableDirectory(dir);
   if (args.images) ensureWritableDirectory(dir / "images");
@@ -144,7 +166,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   ensureWritableDirectory(dir / "pictures");
   // A previous run's pictures of these scenes must not stand in for this run's if drawing fails.
   for (const auto& scene : scenes)
-    for (const char* suffix : {"-error.png", "-signed.png", "-crops.png", "-pictures.json"}) {
+    for (const char* suffix : {"-error.png", "-signed.png", "-crops.png", "-focus.png", "-pictures.json"}) {
       std::error_code ec;
       std::filesystem::remove(dir / "pictures" / (scene.name + suffix), ec);
     }
@@ -215,7 +237,9 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
   info.peer_threads = options.peer_threads;
   info.error_budget = args.error_budget;
   if (args.images) info.images_dir = "images";
-  std::cout << benchSummaryText(summarizeBench(results, args.error_budget));
+  info.focus = args.focus;
+  info.baseline = args.baseline;
+  std::cout << benchSummaryText(summarizeBench(results, args.error_budget, args.focus, args.baseline));
   // The scripts read report.json; it is written again below with the pictures they made.
   writeTextAtomically(dir / "report.json", benchJson(results, info).dump(2) + "\n");
   std::string plot_skipped = plotErrorVsTime(dir / "report.json", dir / "error_vs_time.png");
@@ -288,6 +312,12 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_flag("--images", args->images,
                 "Also write every image to DIR/images: each mode's and the reference's as PNG (sRGB) and EXR (linear), "
                 "and the coverage mask");
+  cmd->add_option("--focus", args->focus,
+                  "Follow one mode (your own, say): the crops are where it differs most from the other modes, "
+                  "pictures/SCENE-focus.png maps where its error is below or above the baseline's, and the summary "
+                  "says per scene where it wins and loses");
+  cmd->add_option("--baseline", args->baseline,
+                  "What --focus is compared with (default: hw-trilinear, else the scene's fastest hardware mode)");
   cmd->add_option("--error-budget", args->error_budget,
                   "RMSE (linear light) a mode may have to count as good enough: the summary names the fastest mode "
                   "within it per scene")

@@ -80,10 +80,22 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
     window = std::to_string(w[2].get<int>()) + "x" + std::to_string(w[3].get<int>()) + " window at (" +
              std::to_string(w[0].get<int>()) + ", " + std::to_string(w[1].get<int>()) + ")";
   }
+  const bool focused = p.layout.contains("crops") && p.layout["crops"].value("focus", nlohmann::json()).is_string();
   figure(html, p.crops, s.scene + ": crops",
          "The " + window +
-             " where the modes' errors differ most (boxed on the thumbnail), truth and each mode "
-             "enlarged with nearest neighbour: blur and aliasing show here.");
+             (focused ? " where " + p.layout["crops"]["focus"].get<std::string>() + " differs most from the other modes"
+                      : std::string(" where the modes' errors differ most")) +
+             " (boxed on the thumbnail), truth and each mode enlarged with nearest neighbour: blur and aliasing show "
+             "here.");
+  if (!p.focus.empty()) {
+    const auto& f = p.layout["focus"];
+    figure(html, p.focus, s.scene + ": " + f.value("mode", "") + " against " + f.value("baseline", ""),
+           "Per pixel, the error of " + f.value("mode", "") + " minus that of " + f.value("baseline", "") +
+               " (blue: " + f.value("mode", "") + " closer to the truth, on " +
+               formatNumber("%.1f", 100 * f.value("closer_fraction", 0.0)) +
+               "% of the pixels; red: " + f.value("baseline", "") + " closer, on " +
+               formatNumber("%.1f", 100 * f.value("farther_fraction", 0.0)) + "%).");
+  }
   figure(html, p.signed_map, s.scene + ": signed error",
          "Signed error (mean over R, G, B of mode - truth): red brighter than the truth, blue darker.");
 }
@@ -144,7 +156,7 @@ std::string benchHtml(const std::vector<SceneBench>& scenes, const BenchRunInfo&
   }
   html << "</table>\n";
 
-  const BenchSummary summary = summarizeBench(scenes, info.error_budget);
+  const BenchSummary summary = summarizeBench(scenes, info.error_budget, info.focus, info.baseline);
   html << "<h2>Which filter should I use?</h2>\n<p>The fastest mode per scene whose RMSE is within "
        << formatNumber("%.4g", summary.error_budget) << " (<code>--error-budget</code>):</p>\n";
   html << "<table><tr><th>scene</th><th>fastest within the budget</th><th>time ms</th><th>RMSE</th></tr>\n";
@@ -160,6 +172,17 @@ std::string benchHtml(const std::vector<SceneBench>& scenes, const BenchRunInfo&
     html << "<tr>" << cell(c.mode) << cell(modeFamilyName(c.family))
          << cell(std::to_string(c.frontier_scenes) + " of " + std::to_string(c.scenes) + " scenes") << "</tr>\n";
   html << "</table>\n";
+  if (!summary.focus.empty()) {
+    html << "<h2>" << htmlEscape(summary.focus) << " against its baseline</h2>\n<table><tr><th>scene</th>"
+         << "<th>baseline</th><th>result</th><th>RMSE</th><th>baseline RMSE</th><th>time ms</th><th>baseline ms</th>"
+         << "</tr>\n";
+    for (const auto& f : summary.focus_results)
+      html << "<tr>" << cell(f.scene) << cell(f.baseline.empty() ? "-" : f.baseline)
+           << cell(f.verdict.empty() ? "-" : f.verdict, f.verdict == "loses") << cell(formatNumber("%.5f", f.rmse))
+           << cell(formatNumber("%.5f", f.baseline_rmse)) << cell(formatNumber("%.3f", f.time_ms))
+           << cell(formatNumber("%.3f", f.baseline_time_ms)) << "</tr>\n";
+    html << "</table>\n";
+  }
   if (!info.plot.empty())
     figure(html, info.plot, "error against time",
            "RMSE against the ground truth over time per frame, both on log axes, one panel per scene; the dashed "

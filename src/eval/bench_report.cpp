@@ -3,6 +3,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -58,6 +59,17 @@ std::string summaryMarkdown(const BenchSummary& summary, size_t scene_count) {
     md << "| " << c.mode << " | " << modeFamilyName(c.family) << " | " << c.frontier_scenes << " of " << c.scenes
        << " scenes |\n";
   md << "\n";
+  if (!summary.focus.empty()) {
+    md << "### " << summary.focus << " against its baseline (`--focus`)\n\n"
+       << "| scene | baseline | result | RMSE | baseline RMSE | time ms | baseline ms "
+          "|\n|---|---|---|---|---|---|---|\n";
+    for (const auto& f : summary.focus_results)
+      md << "| " << f.scene << " | " << (f.baseline.empty() ? "-" : f.baseline) << " | "
+         << (f.verdict.empty() ? "-" : f.verdict) << " | " << formatNumber("%.5f", f.rmse) << " | "
+         << formatNumber("%.5f", f.baseline_rmse) << " | " << formatNumber("%.3f", f.time_ms) << " | "
+         << formatNumber("%.3f", f.baseline_time_ms) << " |\n";
+    md << "\n";
+  }
   return md.str();
 }
 
@@ -76,7 +88,20 @@ nlohmann::json summaryJson(const BenchSummary& summary) {
                        {"rmse", c.mode ? number(c.rmse) : nlohmann::json(nullptr)},
                        {"most_accurate", c.most_accurate},
                        {"best_rmse", number(c.best_rmse)}});
-  return {{"error_budget", summary.error_budget}, {"pareto_frontier", frontier}, {"fastest_within_budget", choices}};
+  nlohmann::json focus = nlohmann::json::array();
+  for (const auto& f : summary.focus_results)
+    focus.push_back({{"scene", f.scene},
+                     {"mode", summary.focus},
+                     {"baseline", f.baseline.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.baseline)},
+                     {"verdict", f.verdict.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.verdict)},
+                     {"rmse", number(f.rmse)},
+                     {"baseline_rmse", number(f.baseline_rmse)},
+                     {"time_ms", number(f.time_ms)},
+                     {"baseline_time_ms", number(f.baseline_time_ms)}});
+  return {{"error_budget", summary.error_budget},
+          {"pareto_frontier", frontier},
+          {"fastest_within_budget", choices},
+          {"focus", focus}};
 }
 
 }  // namespace
@@ -113,7 +138,7 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
        << (s.converged ? "yes" : "**no**") << " | " << (failing.empty() ? "-" : failing) << " |\n";
   }
   md << "\n";
-  md << summaryMarkdown(summarizeBench(scenes, info.error_budget), scenes.size());
+  md << summaryMarkdown(summarizeBench(scenes, info.error_budget, info.focus, info.baseline), scenes.size());
 
   for (const auto& s : scenes) {
     md << "## " << s.scene << "\n\n";
@@ -173,7 +198,7 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
   root["command"] = info.run.command_line;
   root["plot"] = info.plot.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.plot);
   root["images_dir"] = info.images_dir.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.images_dir);
-  root["summary"] = summaryJson(summarizeBench(scenes, info.error_budget));
+  root["summary"] = summaryJson(summarizeBench(scenes, info.error_budget, info.focus, info.baseline));
   root["convergence_fraction"] = kConvergenceFraction;
   root["convergence_floor"] = kConvergenceFloor;
   nlohmann::json list = nlohmann::json::array();
@@ -243,6 +268,11 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
     nlohmann::json uncertain = nlohmann::json::array();
     for (const auto& [a, b] : uncertainOrderings(s)) uncertain.push_back({a->name, b->name});
     scene["uncertain_orderings"] = uncertain;
+    const bool has_focus = !info.focus.empty() && std::any_of(s.modes.begin(), s.modes.end(), [&](const ModeResult& r) {
+      return r.name == info.focus;
+    });
+    scene["focus_baseline"] =
+        has_focus ? nlohmann::json(focusBaseline(s, info.focus, info.baseline)) : nlohmann::json(nullptr);
     auto pictures = info.pictures.find(s.scene);
     scene["pictures"] = pictures == info.pictures.end() ? nlohmann::json(nullptr)
                                                         : nlohmann::json{{"error_map", pictures->second.error_map},
@@ -252,6 +282,8 @@ nlohmann::json benchJson(const std::vector<SceneBench>& scenes, const BenchRunIn
     list.push_back(scene);
   }
   root["scenes"] = list;
+  root["focus"] =
+      info.focus.empty() ? nlohmann::json(nullptr) : nlohmann::json{{"mode", info.focus}, {"baseline", info.baseline}};
   return root;
 }
 
@@ -309,11 +341,13 @@ std::optional<ScenePictures> readScenePictures(const std::filesystem::path& repo
     pictures.error_map = file("error_map");
     pictures.signed_map = file("signed_map");
     pictures.crops = file("crops");
+    if (pictures.layout.contains("focus") && pictures.layout.at("focus").is_object()) pictures.focus = file("focus");
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
   for (const auto& f : {pictures.error_map, pictures.signed_map, pictures.crops})
     if (!std::filesystem::exists(report_dir / f)) return std::nullopt;
+  if (!pictures.focus.empty() && !std::filesystem::exists(report_dir / pictures.focus)) pictures.focus.clear();
   return pictures;
 }
 
@@ -335,6 +369,22 @@ std::string benchSummaryText(const BenchSummary& summary) {
     else
       out << "none; the most accurate is " << c.most_accurate << " (RMSE " << formatNumber("%.5f", c.best_rmse)
           << ")\n";
+  }
+  if (!summary.focus.empty()) {
+    out << "focus " << summary.focus << ", where it wins and loses against its baseline (RMSE, time):\n";
+    if (summary.focus_results.empty()) out << "  no scene lists it\n";
+    for (const auto& f : summary.focus_results) {
+      out << "  " << f.scene << ": ";
+      if (f.baseline.empty()) {
+        out << "no other mode to compare with\n";
+        continue;
+      }
+      out << f.verdict << " against " << f.baseline << ": RMSE " << formatNumber("%.5f", f.rmse) << " vs "
+          << formatNumber("%.5f", f.baseline_rmse) << " ("
+          << formatNumber("%.3g", f.baseline_rmse > 0 ? f.rmse / f.baseline_rmse : 1.0) << "x), "
+          << formatNumber("%.3f", f.time_ms) << " vs " << formatNumber("%.3f", f.baseline_time_ms) << " ms ("
+          << formatNumber("%.3g", f.baseline_time_ms > 0 ? f.time_ms / f.baseline_time_ms : 1.0) << "x)\n";
+    }
   }
   return out.str();
 }

@@ -23,6 +23,7 @@ struct ScenePictures {
   std::string error_map;
   std::string signed_map;
   std::string crops;
+  std::string focus;  // the --focus mode against its baseline, "" without
   nlohmann::json layout;
 };
 
@@ -34,6 +35,8 @@ struct BenchRunInfo {
   std::string plot;                               // error_vs_time.png relative to the report, "" if none
   std::map<std::string, ScenePictures> pictures;  // by scene name; a scene without is left out
   std::string images_dir;                         // relative folder of --images, "" without
+  std::string focus;                              // --focus: the mode the pictures and summary follow
+  std::string baseline;                           // --baseline, "" for each scene's default
 };
 
 std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunInfo& info);

@@ -31,9 +31,54 @@ std::vector<const ModeResult*> paretoFrontier(const SceneBench& scene) {
   return frontier;
 }
 
-BenchSummary summarizeBench(const std::vector<SceneBench>& scenes, double error_budget) {
+std::string focusBaseline(const SceneBench& scene, const std::string& focus, const std::string& wanted) {
+  auto has = [&](const std::string& name) {
+    return name != focus &&
+           std::any_of(scene.modes.begin(), scene.modes.end(), [&](const ModeResult& r) { return r.name == name; });
+  };
+  if (!wanted.empty() && has(wanted)) return wanted;
+  if (has("hw-trilinear")) return "hw-trilinear";
+  const ModeResult* fastest_hw = nullptr;
+  const ModeResult* fastest = nullptr;
+  for (const auto& r : scene.modes) {
+    if (r.name == focus) continue;
+    if (r.family == ModeFamily::Hardware && (!fastest_hw || r.time_ms() < fastest_hw->time_ms())) fastest_hw = &r;
+    if (!fastest || r.time_ms() < fastest->time_ms()) fastest = &r;
+  }
+  return fastest_hw ? fastest_hw->name : fastest ? fastest->name : "";
+}
+
+BenchSummary summarizeBench(const std::vector<SceneBench>& scenes, double error_budget, const std::string& focus,
+                            const std::string& baseline) {
   BenchSummary summary;
   summary.error_budget = error_budget;
+  summary.focus = focus;
+  for (const auto& s : scenes) {
+    auto mode = [&](const std::string& name) -> const ModeResult* {
+      for (const auto& r : s.modes)
+        if (r.name == name) return &r;
+      return nullptr;
+    };
+    const ModeResult* f = focus.empty() ? nullptr : mode(focus);
+    if (!f) continue;
+    FocusResult result;
+    result.scene = s.scene;
+    result.rmse = f->metrics.rmse;
+    result.time_ms = f->time_ms();
+    result.baseline = focusBaseline(s, focus, baseline);
+    if (const ModeResult* b = mode(result.baseline)) {
+      result.baseline_rmse = b->metrics.rmse;
+      result.baseline_time_ms = b->time_ms();
+      const bool better = f->metrics.rmse<b->metrics.rmse, worse = f->metrics.rmse> b->metrics.rmse;
+      const bool faster = f->time_ms()<b->time_ms(), slower = f->time_ms()> b->time_ms();
+      result.verdict = better && !slower  ? "wins"
+                       : worse && !faster ? "loses"
+                       : better           ? "more accurate, slower"
+                       : worse            ? "faster, less accurate"
+                                          : "ties";
+    }
+    summary.focus_results.push_back(result);
+  }
   std::map<std::string, FrontierCount> counts;
   for (const auto& s : scenes) {
     for (const auto& r : s.modes) {

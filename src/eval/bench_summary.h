@@ -29,14 +29,33 @@ struct BudgetChoice {
   double best_rmse = 0;
 };
 
+// `bench --focus MODE`: the mode against its baseline in one scene.
+struct FocusResult {
+  std::string scene;
+  std::string baseline;  // "" when the scene lists no baseline to compare with
+  double rmse = 0, baseline_rmse = 0;
+  double time_ms = 0, baseline_time_ms = 0;
+  // "wins" (more accurate and not slower), "loses" (less accurate and not faster), "more
+  // accurate, slower", "faster, less accurate", or "ties".
+  std::string verdict;
+};
+
 struct BenchSummary {
   double error_budget = kDefaultErrorBudget;
-  std::vector<FrontierCount> frontier;  // most frontier scenes first, then by name
-  std::vector<BudgetChoice> choices;    // in scene order
+  std::vector<FrontierCount> frontier;     // most frontier scenes first, then by name
+  std::vector<BudgetChoice> choices;       // in scene order
+  std::string focus;                       // the --focus mode, "" without
+  std::vector<FocusResult> focus_results;  // the scenes that list it, in scene order
 };
 
 // A mode takes part when its RMSE and time are finite and it has no NaN/Inf pixels.
-BenchSummary summarizeBench(const std::vector<SceneBench>& scenes, double error_budget);
+BenchSummary summarizeBench(const std::vector<SceneBench>& scenes, double error_budget, const std::string& focus = "",
+                            const std::string& baseline = "");
+
+// The baseline `focus` is compared with in `scene`: `wanted` when the scene has it, else
+// hw-trilinear, else the scene's fastest hardware mode, else its fastest other mode ("" when the
+// scene has no other mode).
+std::string focusBaseline(const SceneBench& scene, const std::string& focus, const std::string& wanted);
 
 // The modes of `scene` on its Pareto frontier, fastest first.
 std::vector<const ModeResult*> paretoFrontier(const SceneBench& scene);
