@@ -119,13 +119,19 @@ file(GENERATE OUTPUT $<TARGET_FILE_DIR:texfilter>/texfilter-paths.txt CONTENT "$
 # P/share/doc/texfilter.
 install(TARGETS texfilter RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS texfilter-decode RUNTIME DESTINATION ${TEXFILTER_INSTALL_DECODERDIR})
-# The scene files' JSON Schema, made by the program from its parser's tables.
+# The JSON Schemas of scene files and of check's tolerance.json, made by the program from its parser's tables.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:texfilter> schema
           -o ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json
   DEPENDS texfilter VERBATIM)
-add_custom_target(scene_schema ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json DESTINATION ${TEXFILTER_INSTALL_DATADIR})
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/tolerance.schema.json
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:texfilter> schema --tolerance
+          -o ${CMAKE_CURRENT_BINARY_DIR}/tolerance.schema.json
+  DEPENDS texfilter VERBATIM)
+add_custom_target(scene_schema ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json
+                                           ${CMAKE_CURRENT_BINARY_DIR}/tolerance.schema.json)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json ${CMAKE_CURRENT_BINARY_DIR}/tolerance.schema.json
+        DESTINATION ${TEXFILTER_INSTALL_DATADIR})
 # The manual page and the bash completion, made by the program from its option definitions.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/texfilter.1 ${CMAKE_CURRENT_BINARY_DIR}/texfilter.bash-completion
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:texfilter> man-page

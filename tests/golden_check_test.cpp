@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include "core/errors.h"
 
 #include "eval/golden_check.h"
@@ -250,6 +251,61 @@ TEST_F(ToleranceFileTest, UnknownKeysModesNoModeMatchesAndBadValuesAreErrorsNami
   EXPECT_EQ(error(R"({"modes": {"hw-*": {}, "hw-*": {}}})"), file + ": hw-*: duplicate key");
   // the same key in two objects is no duplicate
   EXPECT_EQ(error(R"({"fail_block": 1, "modes": {"hw-*": {"fail_block": 2}}})"), "");
+}
+
+// tolerance.json's JSON Schema, checked by python3-jsonschema (a validator nobody here wrote), and
+// the parser give the same verdict on every shipped tolerance.json and on files at the edges.
+TEST_F(ToleranceFileTest, TheSchemaAndTheParserAgree) {
+  const fs::path schema = dir_.write("tolerance.schema.json", toleranceSchema().dump(2));
+  std::vector<std::pair<std::string, bool>> cases = {
+      {"{}", true},
+      {R"({"max_channel_difference": 255, "max_fraction_beyond": 1, "fail_block": 0})", true},
+      {R"({"modes": {"hw-*": {"warn_channel_difference": 3, "warn_fraction_beyond": 0.5}}})", true},
+      {R"({"max_channel_difference": 256})", false},
+      {R"({"max_channel_difference": 2.5})", false},
+      {R"({"max_fraction_beyond": 1.01})", false},
+      {R"({"hard_max_channel_difference": -1})", false},
+      {R"({"fail_blok": 3})", false},
+      {R"({"modes": {"hw-*": {"modes": {}}}})", false},
+      {R"({"modes": {"hw-*": {"fail_block": 300}}})", false},
+      {R"({"modes": {"": {}}})", false},
+      {R"({"modes": []})", false},
+      {"[]", false},
+  };
+  std::vector<fs::path> files;
+  for (size_t i = 0; i < cases.size(); ++i)
+    files.push_back(dir_.write("case" + std::to_string(i) + ".json", cases[i].first));
+  for (const char* folder : {"golden", "golden-swiftshader"})
+    for (const auto& entry : fs::directory_iterator(fs::path(TEXFILTER_SOURCE_DIR) / "tests" / folder))
+      if (fs::exists(entry.path() / "tolerance.json")) {
+        files.push_back(entry.path() / "tolerance.json");
+        cases.emplace_back("", true);
+      }
+  const fs::path script = dir_.write("validate.py", R"(import json, sys
+import jsonschema
+schema = json.load(open(sys.argv[1]))
+jsonschema.Draft7Validator.check_schema(schema)
+validator = jsonschema.Draft7Validator(schema)
+for name in sys.argv[2:]:
+    print("ok" if not list(validator.iter_errors(json.load(open(name)))) else "invalid")
+)");
+  std::string command = "/usr/bin/python3 '" + script.string() + "' '" + schema.string() + "'";
+  for (const auto& file : files) command += " '" + file.string() + "'";
+  const CommandResult r = runShell(command);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(r.output);
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::string verdict;
+    ASSERT_TRUE(std::getline(lines, verdict)) << r.output;
+    bool parsed = true;
+    try {
+      loadTolerance(files[i]);
+    } catch (const InputError&) {
+      parsed = false;
+    }
+    EXPECT_EQ(verdict == "ok", cases[i].second) << files[i] << ": " << cases[i].first;
+    EXPECT_EQ(parsed, cases[i].second) << files[i] << ": " << cases[i].first;
+  }
 }
 
 TEST(CheckOutputFolder, ANewRunRemovesWhatTheLastListedAndFailureRecordsButNothingElse) {

@@ -21,7 +21,7 @@ data=$prefix/share/texfilter
 [[ -x $prefix/libexec/texfilter/texfilter-decode ]] || fail "no texture decoder at $prefix/libexec/texfilter/texfilter-decode"
 [[ ! -e $prefix/bin/texfilter-paths.txt ]] || fail "the build tree's path marker was installed"
 for f in shaders/filters/trilinear.frag shaders/include/footprint.glsl spirv/filters/trilinear.frag.spv \
-         spirv/shader-files.txt scene.schema.json tools/plot_error_vs_time.py tools/plot_error_maps.py \
+         spirv/shader-files.txt scene.schema.json tolerance.schema.json tools/plot_error_vs_time.py tools/plot_error_maps.py \
          scenes/default.json scenes/gallery/01_texture_1d.json; do
   [[ -f $data/$f ]] || fail "missing $data/$f"
 done

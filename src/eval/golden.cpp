@@ -36,20 +36,29 @@ std::string boundedOneLine(std::string text) {
 
 namespace {
 
+// The keys of a bounds object: the parser, the defaults' JSON and the schema read this one table.
 struct ToleranceKey {
   const char* name;
   bool integer;  // an 8-bit step count 0..255; otherwise a fraction 0..1
   int GoldenTolerance::*steps;
   double GoldenTolerance::*fraction;
+  const char* description;
 };
 
 const ToleranceKey kToleranceKeys[] = {
-    {"max_channel_difference", true, &GoldenTolerance::max_channel_difference, nullptr},
-    {"max_fraction_beyond", false, nullptr, &GoldenTolerance::max_fraction_beyond},
-    {"fail_block", true, &GoldenTolerance::fail_block, nullptr},
-    {"hard_max_channel_difference", true, &GoldenTolerance::hard_max_channel_difference, nullptr},
-    {"warn_channel_difference", true, &GoldenTolerance::warn_channel_difference, nullptr},
-    {"warn_fraction_beyond", false, nullptr, &GoldenTolerance::warn_fraction_beyond},
+    {"max_channel_difference", true, &GoldenTolerance::max_channel_difference, nullptr,
+     "A mode fails when more than max_fraction_beyond of its pixels differ by more than this (8-bit steps)"},
+    {"max_fraction_beyond", false, nullptr, &GoldenTolerance::max_fraction_beyond,
+     "The fraction of all pixels that may differ by more than max_channel_difference"},
+    {"fail_block", true, &GoldenTolerance::fail_block, nullptr,
+     "A mode fails when a fail_block x fail_block square of pixels all differ by more than max_channel_difference, "
+     "whatever the fraction (0: off)"},
+    {"hard_max_channel_difference", true, &GoldenTolerance::hard_max_channel_difference, nullptr,
+     "A mode fails when any pixel differs by more than this, whatever the fraction (255: off)"},
+    {"warn_channel_difference", true, &GoldenTolerance::warn_channel_difference, nullptr,
+     "A mode warns (and passes) when more than warn_fraction_beyond of its pixels differ by more than this"},
+    {"warn_fraction_beyond", false, nullptr, &GoldenTolerance::warn_fraction_beyond,
+     "The fraction of all pixels that may differ by more than warn_channel_difference without a warning"},
 };
 
 std::vector<std::string> toleranceKeyNames(bool with_modes) {
@@ -168,6 +177,30 @@ nlohmann::ordered_json toleranceObject(const GoldenTolerance& tolerance) {
       json[key.name] = tolerance.*(key.fraction);
   }
   return json;
+}
+
+nlohmann::ordered_json toleranceSchema() {
+  const GoldenTolerance defaults;
+  nlohmann::ordered_json bounds{{"type", "object"}, {"additionalProperties", false}};
+  for (const auto& key : kToleranceKeys) {
+    nlohmann::ordered_json property{{"description", key.description}};
+    if (key.integer)
+      property.update({{"type", "integer"}, {"minimum", 0}, {"maximum", 255}, {"default", defaults.*(key.steps)}});
+    else
+      property.update({{"type", "number"}, {"minimum", 0}, {"maximum", 1}, {"default", defaults.*(key.fraction)}});
+    bounds["properties"][key.name] = property;
+  }
+  nlohmann::ordered_json schema{{"$schema", "http://json-schema.org/draft-07/schema#"},
+                                {"title", "texfilter check: a scene's tolerance.json"},
+                                {"description", "Bounds of a scene's goldens (scenes/README.md, Golden tolerances)"}};
+  schema.update(bounds);
+  schema["properties"]["modes"] = {
+      {"description", "Bounds of a mode, or of the modes a glob (fnmatch, \"hw-*\") matches, over the scene's"},
+      {"type", "object"},
+      {"propertyNames", {{"minLength", 1}}},
+      {"additionalProperties", {{"$ref", "#/definitions/bounds"}}}};
+  schema["definitions"]["bounds"] = bounds;
+  return schema;
 }
 
 std::string toleranceJson(const GoldenTolerance& tolerance) { return toleranceObject(tolerance).dump(2) + "\n"; }

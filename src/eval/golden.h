@@ -50,6 +50,9 @@ struct ToleranceFile {
 // none of `known_modes` (the scene's modes and goldens; null: not checked).
 ToleranceFile loadTolerance(const std::filesystem::path& file, const std::vector<std::string>* known_modes = nullptr);
 std::string toleranceJson(const GoldenTolerance& tolerance);
+// The JSON Schema (draft 7) of tolerance.json, from the table the parser reads (`texfilter schema
+// --tolerance`; installed as share/texfilter/tolerance.schema.json).
+nlohmann::ordered_json toleranceSchema();
 nlohmann::ordered_json toleranceObject(const GoldenTolerance& tolerance);
 
 struct Png8 {
