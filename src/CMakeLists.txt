@@ -51,7 +51,7 @@ texfilter_layer(scene SOURCES ${SCENE_SOURCES} DEPENDS texfilter_core nlohmann_j
 # decoder program (texfilter-decode) and the image fuzzer link; texture_files adds the parent's
 # side, which runs that program as a child process (texture/decoder_process.h).
 set(TEXTURE_DECODE_SOURCES texture/image_decode.cpp texture/image_formats.cpp texture/header_size_guard.cpp
-  texture/texel_format.cpp)
+  texture/jpeg_structure.cpp texture/texel_format.cpp)
 texfilter_layer(texture_decode SOURCES ${TEXTURE_DECODE_SOURCES} DEPENDS texfilter_core Vulkan::Headers PkgConfig::OIIO)
 set(TEXTURE_FILE_SOURCES texture/image_file.cpp texture/decoder_process.cpp)
 texfilter_layer(texture_files SOURCES ${TEXTURE_FILE_SOURCES} DEPENDS texfilter_texture_decode texfilter_scene)

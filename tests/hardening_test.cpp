@@ -136,13 +136,6 @@ uint64_t nonFiniteInExr(const fs::path& file) {
   return bad;
 }
 
-// A file the fuzzer found (tests/data/fuzz/image/NAME), without the first byte, which picked the
-// extension.
-std::string fuzzedImage(const std::string& name) {
-  std::string data = readFile(fs::path(TEXFILTER_TEST_DATA) / "fuzz/image" / name);
-  return data.empty() ? data : data.substr(1);
-}
-
 // `spec`'s image written by OpenImageIO to `path` (the format from its extension) from `pixels`
 // of `type`; the file's bytes, empty where writing failed.
 std::string writtenImage(const fs::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type, const void* pixels) {

@@ -26,17 +26,18 @@ set(TEXFILTER_VULKAN_SUITES
   UserFilterScene ViewerTest ViewerWithoutDisplay WatchTest)
 set(TEXFILTER_HOST_SUITES
   SharedHelpers DeviceFeaturesTest FragmentContract NearestName TexelFormatTable SpirvReflectTest PassPushTest SpirvReflectCompiledTest BenchSummary DifferencePictureTest FileWatcher FilterRegistry FuzzRegression Gallery GoldenCheckTest GoldenGate ToleranceFileTest CheckOutputFolder
-  HardwareTapModes HardwareTapProbes ImageDecoderTest Mesh MipReference OrbitCamera PrebuiltSpirv PrintableText
+  HardwareTapModes HardwareTapProbes ImageDecoderTest JpegStructureTest Mesh MipReference OrbitCamera PrebuiltSpirv PrintableText
   ReactionDiffusionScene ReactionDiffusionTwin SamplerToleranceTest SanitizeTexels SatEncodingChoice SatFilterTest
   SceneParser SceneSchema SceneSchemaTest SchemaCommand ShaderLibraryReload)
 set(TEXFILTER_INPUT_SUITES
-  CliBadInputTest DataSafety FuzzRegression HardeningTest HostileInputTest ImageDecoderTest MessagesAndValuesTest
+  CliBadInputTest DataSafety FuzzRegression HardeningTest HostileInputTest ImageDecoderTest JpegStructureTest
+  MessagesAndValuesTest
   PrintableText SanitizeTexels SceneParser SceneSchema SceneSchemaTest UserFilterScene)
 set(TEXFILTER_SLOW_SUITES
   BenchCli BenchPictures BenchPicturesCli BenchPlot BenchTest ReferenceTest WatchTest)
 set(TEXFILTER_SANITIZE_SUITES
   CheckTest CliBadInputTest CliTest ContactSheetTest FuzzRegression Gallery HardeningTest ImageDecoderTest
-  InterpolationTest Mesh ProceduralTextureTest ReactionDiffusionScene ReactionDiffusionTest ReactionDiffusionTwin
+  InterpolationTest JpegStructureTest Mesh ProceduralTextureTest ReactionDiffusionScene ReactionDiffusionTest ReactionDiffusionTwin
   RenderTest SanitizeTexels SceneParser)
 # The device suites that run on SwiftShader too: every Vulkan suite but the slow ones (they stay
 # on lavapipe to keep a CI run short) and those that build summed-area tables (their encodings and

@@ -64,6 +64,13 @@ inline std::string readFile(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// A file the fuzzer found (tests/data/fuzz/image/NAME), without the first byte, which picked the
+// extension.
+inline std::string fuzzedImage(const std::string& name) {
+  std::string data = readFile(std::filesystem::path(TEXFILTER_TEST_DATA) / "fuzz/image" / name);
+  return data.empty() ? data : data.substr(1);
+}
+
 // Runs `body` as the unprivileged user nobody (uid/gid 65534) in a child process when this one is
 // root, since root passes every permission check; directly otherwise. Returns what `body` returns
 // ("" for success, else what went wrong), or why the child could not run it.

@@ -1,6 +1,9 @@
 // The stat-first check for files texfilter reads (see regular_file.h).
 #include "core/regular_file.h"
 
+#include <fstream>
+#include <iterator>
+
 namespace tf {
 
 std::string notRegularFileReason(const std::filesystem::path& path) {
@@ -17,6 +20,19 @@ std::string notRegularFileReason(const std::filesystem::path& path) {
     case fs::file_type::block: return "is a block device, not a regular file";
     default: return ec ? "cannot be accessed: " + ec.message() : "is not a regular file";
   }
+}
+
+bool readFileBytes(const std::filesystem::path& path, std::vector<uint8_t>& bytes) {
+  bytes.clear();
+  if (!notRegularFileReason(path).empty()) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (in.bad()) {
+    bytes.clear();
+    return false;
+  }
+  return true;
 }
 
 }  // namespace tf

@@ -11,6 +11,9 @@
 #include <map>
 #include <vector>
 
+#include "core/regular_file.h"
+#include "texture/jpeg_structure.h"
+
 namespace tf {
 
 namespace {
@@ -129,85 +132,11 @@ std::optional<std::string> pngProblem(std::ifstream& in, uint64_t file_size) {
   }
 }
 
-// A JPEG file's markers after the start-of-image (ITU T.81, annex B): segments with a length, the
-// entropy-coded data after each start-of-scan (where a 0xFF is followed by 0x00 or a restart
-// marker), up to the end-of-image marker. libjpeg only warns where the data stops early, fills
-// the rest with grey, and OpenImageIO reports success: a file cut short is caught here.
-std::optional<std::string> jpegProblem(std::ifstream& in, uint64_t file_size) {
-  const std::string truncated =
-      "not a valid JPEG file: the file ends before its end-of-image marker (truncated or corrupt)";
-  std::streambuf& buf = *in.rdbuf();
-  constexpr int kEof = std::char_traits<char>::eof();
-  uint32_t width = 0, height = 0;
-  bool huffman = false;      // arithmetic coding can spend less than a bit on a block
-  uint64_t coded_bytes = 0;  // entropy-coded data, all scans
-  // Each scan is a pass over the whole image: libjpeg decoded a progressive file of thousands
-  // of repeated scans for 56 s. libjpeg's own progressive script has 10 scans for three
-  // components (jpeg_simple_progression); a file needs far fewer than this bound.
-  constexpr uint32_t kMaxScans = 256;
-  uint32_t scans = 0;
-  int c = buf.sbumpc();
-  for (;;) {
-    if (c == kEof) return truncated;
-    if (c != 0xFF) return std::nullopt;  // not a marker where one belongs: libjpeg will say so
-    while (c == 0xFF) c = buf.sbumpc();  // fill bytes
-    if (c == kEof) return truncated;
-    const int code = c;
-    if (code == 0xD9) {  // end of image
-      // Huffman coding spends at least one bit on each 8x8 block's DC coefficient, whatever the
-      // mode: data shorter than that (a header stating more pixels than were coded) is corrupt.
-      const uint64_t blocks = ((uint64_t(width) + 7) / 8) * ((uint64_t(height) + 7) / 8);
-      if (huffman && coded_bytes * 8 < blocks)
-        return "not a valid JPEG file: " + std::to_string(width) + "x" + std::to_string(height) + " needs at least " +
-               std::to_string((blocks + 7) / 8) + " bytes of image data (a bit per 8x8 block), the file has " +
-               std::to_string(coded_bytes) + " (truncated or corrupt)";
-      return std::nullopt;
-    }
-    if ((code >= 0xD0 && code <= 0xD7) || code == 0x01 || code == 0x00) {  // no length
-      c = buf.sbumpc();
-      continue;
-    }
-    const int hi = buf.sbumpc(), lo = buf.sbumpc();
-    if (lo == kEof) return truncated;
-    const uint32_t length = uint32_t(hi) << 8 | uint32_t(lo);  // counts its own two bytes
-    const uint64_t at = uint64_t(in.tellg()) - 2;
-    if (length < 2 || at + length > file_size) {
-      char name[8];
-      std::snprintf(name, sizeof(name), "0xFF%02X", code);
-      return pastTheEnd("JPEG", "segment " + std::string(name), length, file_size - at);
-    }
-    const bool frame = code >= 0xC0 && code <= 0xCF && code != 0xC4 && code != 0xC8 && code != 0xCC;
-    if (frame && length >= 7) {  // start of frame: precision, height, width
-      buf.sbumpc();
-      const int h1 = buf.sbumpc(), h0 = buf.sbumpc(), w1 = buf.sbumpc(), w0 = buf.sbumpc();
-      height = uint32_t(h1) << 8 | uint32_t(h0);
-      width = uint32_t(w1) << 8 | uint32_t(w0);
-      huffman = code < 0xC8;
-    }
-    in.seekg(std::streamoff(at + length));
-    c = buf.sbumpc();
-    if (code != 0xDA) continue;
-    if (++scans > kMaxScans)
-      return "not a valid JPEG file: more than " + std::to_string(kMaxScans) +
-             " scans (each one a pass over the whole image; a progressive file needs about 10)";
-    // Entropy-coded data up to the next marker that is not a restart.
-    for (;;) {
-      if (c == kEof) return truncated;
-      if (c != 0xFF) {
-        ++coded_bytes;
-        c = buf.sbumpc();
-        continue;
-      }
-      const int after = buf.sgetc();
-      if (after == 0x00 || (after >= 0xD0 && after <= 0xD7)) {
-        coded_bytes += after == 0x00;  // a stuffed 0xFF is a byte of data
-        buf.sbumpc();
-        c = buf.sbumpc();
-        continue;
-      }
-      break;  // c is the 0xFF of the next marker
-    }
-  }
+// A JPEG file's markers (jpeg_structure.h), read whole: the decoder reads all of it anyway.
+std::optional<std::string> jpegProblem(const std::filesystem::path& path) {
+  std::vector<uint8_t> bytes;
+  if (!readFileBytes(path, bytes)) return std::nullopt;  // unreadable: the decoder will say so
+  return walkJpeg(bytes).problem;
 }
 
 // A TIFF file's image file directories (TIFF 6.0 section 2; BigTIFF's 8-byte offsets), each
@@ -299,8 +228,7 @@ std::optional<std::string> headerSizeProblem(const std::filesystem::path& path) 
     if (version == 42 || version == 43) return tiffProblem(in, file_size, big, version == 43);
   }
   if (uint8_t(start[0]) == 0xFF && uint8_t(start[1]) == 0xD8) {  // JPEG start of image
-    in.seekg(2);
-    return jpegProblem(in, file_size);
+    return jpegProblem(path);
   }
   if (!in.read(start + 4, 4) || std::memcmp(start, kPngSignature, 8) != 0) return std::nullopt;
   return pngProblem(in, file_size);

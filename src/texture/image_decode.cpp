@@ -2,6 +2,7 @@
 // program runs it; texfilter itself goes through image_file.h's child process).
 #include "texture/image_decode.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -10,8 +11,10 @@
 #include <memory>
 
 #include "core/errors.h"
+#include "core/regular_file.h"
 #include "texture/header_size_guard.h"
 #include "texture/image_formats.h"
+#include "texture/jpeg_structure.h"
 #include "texture/texel_format.h"
 
 namespace tf {
@@ -63,20 +66,41 @@ std::string oneLine(std::string s) {
   return s.empty() ? "unknown error" : s;
 }
 
+// An open image: the reader, and for JPEG the metadata-free copy it reads from memory
+// (jpeg_structure.h). The reader is declared last, so it is destroyed before what it reads.
+struct OpenImage {
+  std::vector<uint8_t> bytes;
+  std::unique_ptr<OIIO::Filesystem::IOMemReader> memory;
+  std::unique_ptr<OIIO::ImageInput> input;
+  OIIO::ImageInput* operator->() const { return input.get(); }
+  OIIO::ImageInput& operator*() const { return *input; }
+};
+
 // Opens `path` after checking it is a non-empty file of an accepted format; throws InputError with `where`.
-std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path, const std::string& where) {
+OpenImage openImage(const std::filesystem::path& path, const std::string& where) {
   const ImageFileFormat format = checkImageFileBeforeDecoding(path, where);
   // OpenImageIO's own bound on an image's decoded size, a second line behind the device limits.
   static const bool limited = OIIO::attribute("limits:imagesize_MB", int(kOiioImageSizeLimitMB));
   (void)limited;
-  std::unique_ptr<OIIO::ImageInput> input;
+  OpenImage image;
+  OIIO::ImageSpec config;
+  if (format == ImageFileFormat::Jpeg) {
+    std::vector<uint8_t> file;
+    if (!readFileBytes(path, file)) throw InputError(where + "cannot read image: the file cannot be read");
+    const JpegStructure structure = walkJpeg(file);
+    if (structure.problem) throw InputError(where + *structure.problem);
+    image.bytes = jpegWithoutMetadata(file, structure);
+    image.memory = std::make_unique<OIIO::Filesystem::IOMemReader>(image.bytes.data(), image.bytes.size());
+    OIIO::Filesystem::IOProxy* proxy = image.memory.get();
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  }
   try {
     // The reader of the file's format only: OpenImageIO would try every other reader on a file
     // its named reader refuses.
-    input = OIIO::ImageInput::create(oiioReaderName(format));
+    image.input = OIIO::ImageInput::create(oiioReaderName(format));
     OIIO::ImageSpec spec;
-    if (input && !input->open(path.string(), spec)) {
-      const std::string message = input->geterror();
+    if (image.input && !image.input->open(path.string(), spec, config)) {
+      const std::string message = image.input->geterror();
       throw InputError(where + "cannot read image: " + oneLine(message));
     }
   } catch (const InputError&) {
@@ -86,8 +110,8 @@ std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path, c
     // GIF was refused): one line naming the file, not an "internal error".
     throw InputError(where + "cannot read image: the decoder failed (" + oneLine(e.what()) + ")");
   }
-  if (!input) throw InputError(where + "cannot read image: " + oneLine(OIIO::geterror()));
-  return input;
+  if (!image.input) throw InputError(where + "cannot read image: " + oneLine(OIIO::geterror()));
+  return image;
 }
 
 // Reads the current subimage and MIP level of `input` (seek_subimage chose it), expanded to RGBA.
