@@ -9,6 +9,7 @@
 
 #include "core/install_paths.h"
 #include "test_util.h"
+#include "vk/prebuilt_spirv.h"
 #include "vk/shader_library.h"
 
 namespace tf::test {
@@ -117,6 +118,38 @@ TEST_F(PrebuiltSpirvTest, DamagedOrMissingBuildFilesCompile) {
   ShaderLibrary none(shaders(), std::nullopt);
   none.get("filters/hardware.frag");
   EXPECT_EQ(none.compiles(), 1);
+}
+
+// A scene's shader is named by its absolute path; prebuilt SPIR-V "for" it would be a .spv and a
+// .deps beside it, which whoever can write that folder could plant (here: another shader's
+// SPIR-V, with a manifest that matches the scene's shader byte for byte). It always compiles
+// from its source, by absolute name and by a name that leaves the shader folder.
+TEST_F(PrebuiltSpirvTest, SpirvPlantedBesideAScenesShaderIsNeverLoaded) {
+  const fs::path user = dir_.write("scene/mine.frag",
+                                   "#version 460\nlayout(location = 0) out vec4 color;\n"
+                                   "void main() { color = vec4(1, 0, 0, 1); }\n");
+  const fs::path other = dir_.write("scene/other.frag",
+                                    "#version 460\nlayout(location = 0) out vec4 color;\n"
+                                    "void main() { color = vec4(0, 1, 0, 1); }\n");
+  ShaderLibrary library(shaders(), spirv());
+  CompiledShader planted{library.compiler().compile(other).spirv, {fs::weakly_canonical(user)}};
+  const std::vector<uint32_t> own = library.compiler().compile(user).spirv;
+  ASSERT_NE(planted.spirv, own);
+  const std::string by_path = fs::weakly_canonical(user).string();
+  const std::string leaving = "../scene/mine.frag";
+  for (const std::string& name : {by_path, leaving}) {
+    writePrebuilt(shaders(), spirv(), name, planted);
+    ASSERT_TRUE(fs::exists(spirv() / (name + ".spv"))) << name;
+  }
+  ASSERT_TRUE(fs::exists(user.string() + ".spv"));  // the absolute name's files are beside it
+  for (const std::string& name : {by_path, leaving}) {
+    EXPECT_EQ(library.get(name).spirv, own) << name;
+  }
+  EXPECT_EQ(library.prebuiltLoads(), 0);
+  EXPECT_EQ(library.compiles(), 2);
+  // The shipped shaders still load.
+  library.get("filters/nearest.frag");
+  EXPECT_EQ(library.prebuiltLoads(), 1);
 }
 
 // Hot reload compiles, even when the file it was told about is unchanged.

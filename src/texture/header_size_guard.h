@@ -6,10 +6,10 @@
 // a length of its own from must have the stated size, or OpenEXR would read the next attribute
 // from elsewhere) and a PNG file's chunks (length, type; data skipped) and reports a size that
 // runs past the end of the file or disagrees with its value. It also walks a JPEG file's markers
-// to its end-of-image marker (texture/jpeg_structure.h), and a TIFF file's strips and tiles against its size: libjpeg 6.2
-// fills a JPEG cut short with grey with only a warning, libtiff fails on a strip past the end,
-// and OpenImageIO 2.4 reports success for both. Everything else is left to the libraries (GIF
-// and the other formats are refused before this, texture/image_formats.h).
+// to its end-of-image marker (texture/jpeg_structure.h), and a TIFF file's strips and tiles against its size:
+// libjpeg 6.2 fills a JPEG cut short with grey with only a warning, libtiff fails on a strip past the end, and
+// OpenImageIO 2.4 reports success for both. Everything else is left to the libraries (GIF and the other formats are
+// refused before this, texture/image_formats.h).
 #pragma once
 
 #include <filesystem>

@@ -101,6 +101,11 @@ void writeShaderFileList(const fs::path& shader_dir, const fs::path& spirv_dir) 
   if (readBytes(path) != listing) writeBytes(path, listing);
 }
 
+bool insideShaderFolder(const std::string& relative_path) {
+  const fs::path path = fs::path(relative_path).lexically_normal();
+  return !path.empty() && path.is_relative() && !path.has_root_name() && *path.begin() != "..";
+}
+
 PrebuiltSpirv::PrebuiltSpirv(fs::path spirv_dir, fs::path shader_dir)
     : spirv_dir_(std::move(spirv_dir)), shader_dir_(std::move(shader_dir)) {}
 
@@ -122,6 +127,10 @@ std::optional<CompiledShader> PrebuiltSpirv::load(const std::string& relative_pa
     if (why) *why = reason;
     return std::nullopt;
   };
+  // Only the shipped folder's shaders have prebuilt SPIR-V: a scene's own shader is named by an
+  // absolute path (or one that leaves the folder), and spirv_dir_ / that path would be a file
+  // beside it, which anyone who can write there could plant. A scene's shader always compiles.
+  if (!insideShaderFolder(relative_path)) return fail("not a shader of the shader folder");
   if (!sameFiles(why)) return std::nullopt;
   const fs::path manifest_path = spirv_dir_ / (relative_path + ".deps");
   auto manifest = readBytes(manifest_path);
@@ -138,6 +147,7 @@ std::optional<CompiledShader> PrebuiltSpirv::load(const std::string& relative_pa
     std::string hash, path;
     if (!(fields >> size >> hash) || !std::getline(fields >> std::ws, path) || path.empty())
       return fail(manifest_path.string() + ": a malformed line");
+    if (!insideShaderFolder(path)) return fail(manifest_path.string() + ": a source outside the shader folder");
     const fs::path source = fs::weakly_canonical(root / path, ec);
     auto bytes = readBytes(source);
     if (!bytes) return fail(path + " is missing");

@@ -5,7 +5,8 @@
 // shader and of every file it included), and shader-files.txt (every file of the shader folder).
 // A shader's SPIR-V is used only when the shader folder holds exactly the files the build saw (a
 // new file could take an include's place) and each file the shader was compiled from has the
-// same size and hash; anything else compiles. Hot reload always compiles (vk/shader_library.h).
+// same size and hash; anything else compiles. A scene's own shader (outside the folder) always
+// compiles. Hot reload always compiles (vk/shader_library.h).
 #pragma once
 
 #include <cstdint>
@@ -32,6 +33,10 @@ void writePrebuilt(const std::filesystem::path& shader_dir, const std::filesyste
 
 // Writes spirv_dir/shader-files.txt (listShaderFiles) unless it already holds that text.
 void writeShaderFileList(const std::filesystem::path& shader_dir, const std::filesystem::path& spirv_dir);
+
+// Whether `relative_path` names a file inside the shader folder: relative, and not leaving it
+// through "..". The only names with prebuilt SPIR-V.
+bool insideShaderFolder(const std::string& relative_path);
 
 // The run-time side, for one shader folder.
 class PrebuiltSpirv {
