@@ -22,17 +22,18 @@ set(TEXFILTER_VULKAN_SUITES
   CompareCommandTest CompareTest CompositorTest ContactSheetTest CustomFilterTwinTest DataSafety DeviceLimitsTest
   FilterRegistryTest HardeningTest HardwareTapTest HardwareTapTwinTest HostileInputTest InterpolationTest
   MessagesAndValuesTest MipChainTest MipCommandTest MipFileTest MipLevelSelectionTest ProceduralTextureTest
-  PrebuiltSpirvTest ReactionDiffusionTest ReferenceTest RenderTest ReportJson SatCommand SatTest UserFilterCli
+  PrebuiltSpirvTest ReactionDiffusionTest ReferenceTest RenderTest ReportJson SatCommand SatTest ShaderContainmentCli UserFilterCli
   UserFilterScene ViewerTest ViewerWithoutDisplay WatchTest)
 set(TEXFILTER_HOST_SUITES
   SharedHelpers DeviceFeaturesTest FragmentContract NearestName TexelFormatTable SpirvReflectTest PassPushTest SpirvReflectCompiledTest BenchSummary DifferencePictureTest FileWatcher FilterRegistry FuzzRegression Gallery GoldenCheckTest GoldenGate ToleranceFileTest CheckOutputFolder
   HardwareTapModes HardwareTapProbes ImageDecoderTest JpegStructureTest Mesh MipReference OrbitCamera PrebuiltSpirv PrintableText
   ReactionDiffusionScene ReactionDiffusionTwin SamplerToleranceTest SanitizeTexels SatEncodingChoice SatFilterTest
-  SceneParser SceneSchema SceneSchemaTest SchemaCommand ShaderLibraryReload)
+  SceneParser SceneSchema SceneSchemaTest SchemaCommand ShaderContainment ShaderLibraryReload)
 set(TEXFILTER_INPUT_SUITES
   CliBadInputTest DataSafety FuzzRegression HardeningTest HostileInputTest ImageDecoderTest JpegStructureTest
   MessagesAndValuesTest
-  PrintableText SanitizeTexels SceneParser SceneSchema SceneSchemaTest UserFilterScene)
+  PrintableText SanitizeTexels SceneParser SceneSchema SceneSchemaTest ShaderContainment ShaderContainmentCli
+  UserFilterScene)
 set(TEXFILTER_SLOW_SUITES
   BenchCli BenchPictures BenchPicturesCli BenchPlot BenchTest ReferenceTest WatchTest)
 set(TEXFILTER_SANITIZE_SUITES

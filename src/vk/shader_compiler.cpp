@@ -24,15 +24,41 @@ namespace {
 std::mutex g_glslang_mutex;
 int g_glslang_users = 0;
 
+// A shader or include larger than this is no shader: the largest shipped file is 31 KB.
+constexpr uintmax_t kMaxShaderFileBytes = 1u << 20;
+
 std::string readText(const fs::path& path) {
   // Checked before opening: opening a FIFO for reading would block until a writer came.
   if (std::string reason = notRegularFileReason(path); !reason.empty())
     throw ShaderCompileError(path.string() + ": " + reason + ", expected a shader file");
+  std::error_code ec;
+  const uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxShaderFileBytes)
+    throw ShaderCompileError(path.string() + ": " + std::to_string(size) + " bytes, more than the " +
+                             std::to_string(kMaxShaderFileBytes) + " a shader file may have");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ShaderCompileError(path.string() + ": cannot read shader file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
+    text.append(buffer, size_t(in.gcount()));
+    if (text.size() > kMaxShaderFileBytes)  // a file that grows while it is read, or one stat cannot size
+      throw ShaderCompileError(path.string() + ": more than the " + std::to_string(kMaxShaderFileBytes) +
+                               " bytes a shader file may have");
+  }
+  // A read error (EIO from a file under /proc) is an error, not the end of the source.
+  if (in.bad()) throw ShaderCompileError(path.string() + ": cannot read shader file (a read error)");
+  // glslang takes a source as a C string: a NUL would end it there, silently.
+  if (size_t nul = text.find('\0'); nul != std::string::npos)
+    throw ShaderCompileError(path.string() + ": byte " + std::to_string(nul) +
+                             " is a NUL character; a shader file is text");
+  return text;
+}
+
+// Whether `path` is `root` or inside it; both canonical.
+bool isWithin(const fs::path& path, const fs::path& root) {
+  const fs::path relative = path.lexically_relative(root);
+  return !relative.empty() && *relative.begin() != "..";
 }
 
 // glslang's log as one line per error, without its closing lines, blank lines and trailing newline.
@@ -60,15 +86,23 @@ EShLanguage stageFor(const fs::path& path) {
 
 // Deeper nesting than any real shader needs; a chain this deep is a mistake.
 constexpr size_t kMaxIncludeDepth = 32;
+// Bounds on one compile's includes, counted at every #include glslang expands (a guarded header
+// included again still counts): a fan-out of tiny files that each include the next twice would
+// otherwise expand 2^depth times. The shipped shaders need a few dozen.
+constexpr size_t kMaxIncludes = 1024;
+constexpr size_t kMaxIncludedBytes = 8u << 20;
 
-// Resolves #include "x" against the including file's folder, then the include folder. An
-// include of a file that is still being read (a cycle: a file that includes itself, or two that
-// include each other) and nesting deeper than kMaxIncludeDepth are errors: glslang itself would
-// expand a cycle without end. glslang reports the message at the `#include` line (`file:line`).
+// Resolves #include "x" against the including file's folder, then the include folder, and only
+// to files inside `roots` (canonical paths, symbolic links followed): a scene's shader must not
+// read files it was not given, and glslang would print the first identifier of any file it reads
+// in its error message. An include of a file that is still being read (a cycle: a file that
+// includes itself, or two that include each other), nesting deeper than kMaxIncludeDepth and more
+// than kMaxIncludes includes or kMaxIncludedBytes of them are errors: glslang itself would expand
+// a cycle without end. glslang reports the message at the `#include` line (`file:line`).
 class FileIncluder : public glslang::TShader::Includer {
  public:
-  FileIncluder(fs::path main_file, fs::path include_dir, std::vector<fs::path>* deps)
-      : include_dir_(std::move(include_dir)), deps_(deps), chain_{std::move(main_file)} {}
+  FileIncluder(fs::path main_file, fs::path include_dir, std::vector<fs::path> roots, std::vector<fs::path>* deps)
+      : include_dir_(std::move(include_dir)), roots_(std::move(roots)), deps_(deps), chain_{std::move(main_file)} {}
 
   // glslang asks includeSystem whenever includeLocal fails, and reports only the second
   // answer, so an error that is not "not found" is kept and given again.
@@ -94,6 +128,17 @@ class FileIncluder : public glslang::TShader::Includer {
     return new IncludeResult("", message->data(), message->size(), message);
   }
 
+  bool allowed(const fs::path& canonical) const {
+    return std::any_of(roots_.begin(), roots_.end(), [&](const fs::path& root) { return isWithin(canonical, root); });
+  }
+
+  std::string rootList() const {
+    std::string list;
+    for (size_t i = 0; i < roots_.size(); ++i)
+      list += (i == 0 ? "" : i + 1 == roots_.size() ? " and " : ", ") + roots_[i].string();
+    return list;
+  }
+
   // `depth` is glslang's count of open includes plus one, so chain_[0..depth-1] (the main file
   // and the includes being read) are the files this one would be nested in: glslang reads
   // includes depth first, so every deeper entry left in chain_ is finished.
@@ -102,32 +147,55 @@ class FileIncluder : public glslang::TShader::Includer {
     chain_.resize(std::min(chain_.size(), std::max<size_t>(depth, 1)));
     if (depth > kMaxIncludeDepth)
       return failure("includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " files");
+    if (++includes_ > kMaxIncludes)
+      return failure("more than " + std::to_string(kMaxIncludes) + " includes in one shader");
+    bool outside = false;
     for (const auto& candidate : candidates) {
       std::error_code ec;
-      if (!fs::exists(candidate, ec)) continue;
-      if (std::string reason = notRegularFileReason(candidate); !reason.empty())
+      // Confinement before existence: whether a file outside exists is not the shader's business.
+      fs::path canonical = fs::weakly_canonical(candidate, ec);
+      if (ec || !allowed(canonical)) {
+        outside = true;
+        continue;
+      }
+      if (!fs::exists(canonical, ec)) continue;
+      if (std::string reason = notRegularFileReason(canonical); !reason.empty())
         return failure(candidate.string() + " " + reason);
-      fs::path canonical = fs::weakly_canonical(candidate);
       if (std::find(chain_.begin(), chain_.end(), canonical) != chain_.end()) {
         std::string cycle;
         for (auto it = std::find(chain_.begin(), chain_.end(), canonical); it != chain_.end(); ++it)
           cycle += it->filename().string() + " -> ";
         return failure("include cycle: " + cycle + canonical.filename().string());
       }
-      auto* text = new std::string(readText(canonical));
+      std::unique_ptr<std::string> text;
+      try {
+        text = std::make_unique<std::string>(readText(canonical));
+      } catch (const ShaderCompileError& e) {
+        return failure(e.what());
+      }
+      included_bytes_ += text->size();
+      if (included_bytes_ > kMaxIncludedBytes)
+        return failure("more than " + std::to_string(kMaxIncludedBytes) + " bytes of includes in one shader");
       if (std::find(deps_->begin(), deps_->end(), canonical) == deps_->end()) deps_->push_back(canonical);
       chain_.push_back(canonical);
-      return new IncludeResult(canonical.string(), text->data(), text->size(), text);
+      std::string* data = text.release();
+      return new IncludeResult(canonical.string(), data->data(), data->size(), data);
     }
+    if (outside)
+      return failure(std::string("cannot include '") + header + "' (a shader includes files from " + rootList() +
+                     " only), refused");  // glslang adds " for header name: <header>"
     not_found_ = true;
     return failure(std::string("cannot find include file '") + header + "'");
   }
 
   fs::path include_dir_;
+  std::vector<fs::path> roots_;
   std::vector<fs::path>* deps_;
   std::vector<fs::path> chain_;  // the main file, then the includes open at the last request
   bool not_found_ = false;       // the last resolve found no candidate
   std::string local_error_;      // includeLocal's error for the includeSystem call that follows
+  size_t includes_ = 0;          // includes resolved so far, repeats counted
+  size_t included_bytes_ = 0;
 };
 
 }  // namespace
@@ -160,7 +228,13 @@ CompiledShader ShaderCompiler::compile(const fs::path& relative_path) const {
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
   shader.setEntryPoint("main");
-  FileIncluder includer(path, shader_dir_ / "include", &result.dependencies);
+  // A shader of the shader folder includes from that folder; any other (a scene's) from its own
+  // folder and the interface folder (shader_dir/include).
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(shader_dir_, ec);
+  std::vector<fs::path> roots{root};
+  if (!isWithin(path, root)) roots = {path.parent_path(), fs::weakly_canonical(shader_dir_ / "include", ec)};
+  FileIncluder includer(path, shader_dir_ / "include", std::move(roots), &result.dependencies);
   auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
   if (!shader.parse(GetDefaultResources(), 460, false, messages, includer)) {
     throw ShaderCompileError(errorLines(shader.getInfoLog()));
