@@ -19,6 +19,7 @@
 #include "core/number_text.h"
 #include "core/progress_bar.h"
 #include "core/temporary_files.h"
+#include "core/terminal_text.h"
 #include "eval/bench_html.h"
 #include "eval/bench_report.h"
 #include "eval/bench_summary.h"
@@ -209,7 +210,7 @@ int run(const BenchArgs& args, const GlobalOptions& global) {
                 << formatNumber("%.3f", b->timeRange().first) << "-" << formatNumber("%.3f", b->timeRange().second)
                 << " ms; more --runs may settle it)\n";
     std::printf("%-*s reference: K >= %u (mean %.0f, max %.0f), K vs 4K RMSE %.6f, best RMSE %.5f: %s\n", columns.scene,
-                s.scene.c_str(), s.reference.min_axis * s.reference.min_axis, s.reference.mean_samples,
+                terminalText(s.scene).c_str(), s.reference.min_axis * s.reference.min_axis, s.reference.mean_samples,
                 s.reference.max_samples, s.reference.k_vs_4k.rmse, s.best_rmse,
                 s.converged ? "converged" : "NOT converged");
     std::fflush(stdout);

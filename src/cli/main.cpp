@@ -25,6 +25,7 @@
 #include "core/output_error.h"
 #include "core/stop_request.h"
 #include "core/temporary_files.h"
+#include "core/terminal_text.h"
 #include "eval/run_info.h"
 
 namespace {
@@ -58,7 +59,8 @@ std::vector<std::string> longOptionsOf(const CLI::App* scope) {
 int main(int argc, char** argv) {
   using namespace tf;
   recordCommandLine(argc, argv);
-  installTemporaryFileCleanup();  // SIGINT/SIGTERM leave no hidden partial or scratch file
+  escapeControlCharactersOnStandardStreams();  // names from files and scenes reach the terminal
+  installTemporaryFileCleanup();               // SIGINT/SIGTERM leave no hidden partial or scratch file
   CLI::App app{"texfilter: render, build and compare texture filters on Vulkan (lavapipe by default)", "texfilter"};
   app.set_version_flag("--version", "texfilter " TEXFILTER_VERSION);
   app.require_subcommand(1);

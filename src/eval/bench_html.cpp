@@ -1,6 +1,8 @@
 // The HTML report of the benchmark (see bench_html.h).
 #include "eval/bench_html.h"
 
+#include "core/markup_text.h"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -28,20 +30,20 @@ figcaption { font-size: 0.85em; color: #555; max-width: 1200px; }
 )";
 
 std::string cell(const std::string& text, bool fail = false) {
-  return std::string(fail ? "<td class=\"fail\">" : "<td>") + htmlEscape(text) + "</td>";
+  return std::string(fail ? "<td class=\"fail\">" : "<td>") + htmlText(text) + "</td>";
 }
 
 void figure(std::ostringstream& html, const std::string& src, const std::string& alt, const std::string& caption) {
-  html << "<figure><img src=\"" << htmlEscape(urlPath(src)) << "\" alt=\"" << htmlEscape(alt) << "\"><figcaption>"
-       << htmlEscape(caption) << "</figcaption></figure>\n";
+  html << "<figure><img src=\"" << htmlText(urlPath(src)) << "\" alt=\"" << htmlText(alt) << "\"><figcaption>"
+       << htmlText(caption) << "</figcaption></figure>\n";
 }
 
 void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunInfo& info) {
-  html << "<h2 id=\"" << htmlEscape(urlPath(s.scene)) << "\">" << htmlEscape(s.scene) << "</h2>\n";
-  html << "<p class=\"meta\"><code>" << htmlEscape(s.file) << "</code>, " << s.width << "x" << s.height << ", "
+  html << "<h2 id=\"" << htmlText(urlPath(s.scene)) << "\">" << htmlText(s.scene) << "</h2>\n";
+  html << "<p class=\"meta\"><code>" << htmlText(s.file) << "</code>, " << s.width << "x" << s.height << ", "
        << s.reference.covered_pixels << " covered pixels; reference K vs 4K RMSE "
        << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (" << (s.converged ? "converged" : "NOT converged")
-       << "). " << htmlEscape(s.description) << "</p>\n";
+       << "). " << htmlText(s.description) << "</p>\n";
   html << "<table><tr><th>mode</th><th>kind</th><th>time ms</th><th>runs min-max</th><th>wall "
           "ms</th><th>RMSE</th><th>PSNR dB</th>"
           "<th>max error</th><th>NaN/Inf</th><th>outside [0, 1]</th><th>max RMSE</th><th>result</th></tr>\n";
@@ -56,7 +58,7 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
   html << "</table>\n";
   if (const auto uncertain = uncertainOrderings(s); !uncertain.empty()) {
     html << "<p class=\"meta\">Order uncertain (their runs overlap, so this run does not say which is faster):";
-    for (const auto& [a, b] : uncertain) html << " " << htmlEscape(a->name) << " and " << htmlEscape(b->name) << ";";
+    for (const auto& [a, b] : uncertain) html << " " << htmlText(a->name) << " and " << htmlText(b->name) << ";";
     html << "</p>\n";
   }
   auto found = info.pictures.find(s.scene);
@@ -102,44 +104,16 @@ void sceneSection(std::ostringstream& html, const SceneBench& s, const BenchRunI
 
 }  // namespace
 
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  return out;
-}
-
-std::string urlPath(const std::string& path) {
-  std::string out;
-  for (unsigned char c : path) {
-    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
-        c == '.' || c == '~' || c == '/') {
-      out += char(c);
-    } else {
-      char hex[4];
-      std::snprintf(hex, sizeof(hex), "%%%02X", c);
-      out += hex;
-    }
-  }
-  return out;
-}
-
 std::string benchHtml(const std::vector<SceneBench>& scenes, const BenchRunInfo& info) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>texfilter bench</title><style>"
        << kStyle << "</style></head><body>\n";
   html << "<h1>texfilter bench</h1>\n";
-  html << "<p class=\"meta\">Command: <code>" << htmlEscape(info.run.command_line) << "</code><br>texfilter "
-       << htmlEscape(info.run.version) << " (commit " << htmlEscape(info.run.git_commit) << "), device "
-       << htmlEscape(info.run.device) << " (driver " << htmlEscape(info.run.driver) << "), "
-       << htmlEscape(info.run.date) << ". Times: median of " << info.runs
-       << " runs after a warm-up (GPU timestamps; the CPU peer: wall clock on " << info.peer_threads
+  html << "<p class=\"meta\">Command: <code>" << htmlText(info.run.command_line) << "</code><br>texfilter "
+       << htmlText(info.run.version) << " (commit " << htmlText(info.run.git_commit) << "), device "
+       << htmlText(info.run.device) << " (driver " << htmlText(info.run.driver) << "), " << htmlText(info.run.date)
+       << ". Times: median of " << info.runs << " runs after a warm-up (GPU timestamps; the CPU peer: wall clock on "
+       << info.peer_threads
        << " threads). Errors in linear light against the supersampled ground truth over the covered pixels. "
           "Every number: <a href=\"report.json\">report.json</a>, <a href=\"report.md\">report.md</a>.</p>\n";
 
@@ -149,7 +123,7 @@ std::string benchHtml(const std::vector<SceneBench>& scenes, const BenchRunInfo&
     std::string failing;
     for (const auto& r : s.modes)
       if (!r.pass) failing += (failing.empty() ? "" : ", ") + r.name;
-    html << "<tr><td><a href=\"#" << htmlEscape(urlPath(s.scene)) << "\">" << htmlEscape(s.scene) << "</a></td>"
+    html << "<tr><td><a href=\"#" << htmlText(urlPath(s.scene)) << "\">" << htmlText(s.scene) << "</a></td>"
          << cell(s.pass ? "pass" : "FAIL", !s.pass) << cell(formatNumber("%.5f", s.reference.k_vs_4k.rmse))
          << cell(formatNumber("%.5f", s.best_rmse)) << cell(s.converged ? "yes" : "no", !s.converged)
          << cell(failing.empty() ? "-" : failing) << "</tr>\n";
@@ -173,7 +147,7 @@ std::string benchHtml(const std::vector<SceneBench>& scenes, const BenchRunInfo&
          << cell(std::to_string(c.frontier_scenes) + " of " + std::to_string(c.scenes) + " scenes") << "</tr>\n";
   html << "</table>\n";
   if (!summary.focus.empty()) {
-    html << "<h2>" << htmlEscape(summary.focus) << " against its baseline</h2>\n<table><tr><th>scene</th>"
+    html << "<h2>" << htmlText(summary.focus) << " against its baseline</h2>\n<table><tr><th>scene</th>"
          << "<th>baseline</th><th>result</th><th>RMSE</th><th>baseline RMSE</th><th>time ms</th><th>baseline ms</th>"
          << "</tr>\n";
     for (const auto& f : summary.focus_results)

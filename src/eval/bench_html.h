@@ -12,9 +12,4 @@ namespace tf {
 
 std::string benchHtml(const std::vector<SceneBench>& scenes, const BenchRunInfo& info);
 
-// Text made safe for HTML element content and quoted attribute values.
-std::string htmlEscape(const std::string& text);
-// A relative path as a URL: each byte but unreserved ones and '/' percent-encoded.
-std::string urlPath(const std::string& path);
-
 }  // namespace tf

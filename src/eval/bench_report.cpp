@@ -1,6 +1,8 @@
 // Markdown and JSON of the benchmark, and the plot.
 #include "eval/bench_report.h"
 
+#include "core/markup_text.h"
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -48,23 +50,23 @@ std::string summaryMarkdown(const BenchSummary& summary, size_t scene_count) {
   md << "| scene | fastest within the budget | time ms | RMSE |\n|---|---|---|---|\n";
   for (const auto& c : summary.choices) {
     if (c.mode)
-      md << "| " << c.scene << " | " << *c.mode << " | " << formatNumber("%.3f", c.time_ms) << " | "
-         << formatNumber("%.5f", c.rmse) << " |\n";
+      md << "| " << markdownText(c.scene) << " | " << markdownText(*c.mode) << " | " << formatNumber("%.3f", c.time_ms)
+         << " | " << formatNumber("%.5f", c.rmse) << " |\n";
     else
-      md << "| " << c.scene << " | none (most accurate: " << c.most_accurate << ") | - | "
+      md << "| " << markdownText(c.scene) << " | none (most accurate: " << markdownText(c.most_accurate) << ") | - | "
          << formatNumber("%.5f", c.best_rmse) << " |\n";
   }
   md << "\n| mode | kind | on the frontier in |\n|---|---|---|\n";
   for (const auto& c : summary.frontier)
-    md << "| " << c.mode << " | " << modeFamilyName(c.family) << " | " << c.frontier_scenes << " of " << c.scenes
-       << " scenes |\n";
+    md << "| " << markdownText(c.mode) << " | " << modeFamilyName(c.family) << " | " << c.frontier_scenes << " of "
+       << c.scenes << " scenes |\n";
   md << "\n";
   if (!summary.focus.empty()) {
-    md << "### " << summary.focus << " against its baseline (`--focus`)\n\n"
+    md << "### " << markdownText(summary.focus) << " against its baseline (`--focus`)\n\n"
        << "| scene | baseline | result | RMSE | baseline RMSE | time ms | baseline ms "
           "|\n|---|---|---|---|---|---|---|\n";
     for (const auto& f : summary.focus_results)
-      md << "| " << f.scene << " | " << (f.baseline.empty() ? "-" : f.baseline) << " | "
+      md << "| " << markdownText(f.scene) << " | " << (f.baseline.empty() ? "-" : markdownText(f.baseline)) << " | "
          << (f.verdict.empty() ? "-" : f.verdict) << " | " << formatNumber("%.5f", f.rmse) << " | "
          << formatNumber("%.5f", f.baseline_rmse) << " | " << formatNumber("%.3f", f.time_ms) << " | "
          << formatNumber("%.3f", f.baseline_time_ms) << " |\n";
@@ -131,9 +133,9 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
   for (const auto& s : scenes) {
     std::string failing;
     for (const auto& r : s.modes)
-      if (!r.pass) failing += (failing.empty() ? "" : ", ") + r.name;
+      if (!r.pass) failing += (failing.empty() ? "" : ", ") + markdownText(r.name);
     if (s.reference.non_finite) failing += std::string(failing.empty() ? "" : ", ") + "the reference";
-    md << "| " << s.scene << " | " << (s.pass ? "pass" : "**FAIL**") << " | "
+    md << "| " << markdownText(s.scene) << " | " << (s.pass ? "pass" : "**FAIL**") << " | "
        << formatNumber("%.5f", s.reference.k_vs_4k.rmse) << " | " << formatNumber("%.5f", s.best_rmse) << " | "
        << (s.converged ? "yes" : "**no**") << " | " << (failing.empty() ? "-" : failing) << " |\n";
   }
@@ -141,17 +143,17 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
   md << summaryMarkdown(summarizeBench(scenes, info.error_budget, info.focus, info.baseline), scenes.size());
 
   for (const auto& s : scenes) {
-    md << "## " << s.scene << "\n\n";
+    md << "## " << markdownText(s.scene) << "\n\n";
     auto pictures = info.pictures.find(s.scene);
     if (pictures != info.pictures.end())
-      md << "Pictures: [error per mode](" << pictures->second.error_map << "), [signed error]("
-         << pictures->second.signed_map << "), [crops where the modes differ most](" << pictures->second.crops
-         << ").\n\n";
-    md << "`" << s.file << "`, " << s.width << "x" << s.height << ", " << s.reference.covered_pixels
+      md << "Pictures: [error per mode](" << urlPath(pictures->second.error_map) << "), [signed error]("
+         << urlPath(pictures->second.signed_map) << "), [crops where the modes differ most]("
+         << urlPath(pictures->second.crops) << ").\n\n";
+    md << markdownText(s.file) << ", " << s.width << "x" << s.height << ", " << s.reference.covered_pixels
        << " covered pixels, base texture " << s.base_bytes << " bytes; footprints: longest axis "
        << formatNumber("%.4g", s.max_major_texels) << " texels, anisotropy up to "
        << formatNumber("%.4g", s.max_anisotropy) << ", " << s.degenerate_footprints << " degenerate.";
-    if (!s.description.empty()) md << " " << s.description;
+    if (!s.description.empty()) md << " " << markdownText(s.description);
     md << "\n\n";
     md << "Reference: " << samplesLine(s.reference) << ". Convergence: K vs 4K RMSE "
        << formatNumber("%.6f", s.reference.k_vs_4k.rmse) << " (max "
@@ -167,8 +169,9 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
     for (const auto& r : s.modes) {
       const double ns_per_pixel =
           s.reference.covered_pixels ? 1e6 * r.time_ms() / double(s.reference.covered_pixels) : 0;
-      md << "| " << r.name << " | " << modeFamilyName(r.family) << " | " << formatNumber("%.3f", r.time_ms()) << " | "
-         << formatNumber("%.3f", r.timeRange().first) << "-" << formatNumber("%.3f", r.timeRange().second) << " | "
+      md << "| " << markdownText(r.name) << " | " << modeFamilyName(r.family) << " | "
+         << formatNumber("%.3f", r.time_ms()) << " | " << formatNumber("%.3f", r.timeRange().first) << "-"
+         << formatNumber("%.3f", r.timeRange().second) << " | "
          << (r.family == ModeFamily::Cpu ? std::string("-") : formatNumber("%.3f", r.gpu_ms)) << " | "
          << formatNumber("%.3f", r.wall_ms) << " | " << formatNumber("%.1f", ns_per_pixel) << " | "
          << formatNumber("%.5f", r.metrics.rmse) << " | " << formatNumber("%.2f", r.metrics.psnr) << " | "
@@ -181,7 +184,8 @@ std::string benchMarkdown(const std::vector<SceneBench>& scenes, const BenchRunI
     md << "\n";
     if (const auto uncertain = uncertainOrderings(s); !uncertain.empty()) {
       md << "Order uncertain (their runs' ranges overlap, so this run does not say which is faster):";
-      for (const auto& [a, b] : uncertain) md << " " << a->name << " and " << b->name << ";";
+      for (const auto& [a, b] : uncertain)
+        md << " " << markdownText(a->name) << " and " << markdownText(b->name) << ";";
       md << "\n\n";
     }
   }

@@ -1,6 +1,8 @@
 // index.html of a check output folder: this run's results.
 #include "eval/failure_index.h"
 
+#include "core/markup_text.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -36,7 +38,7 @@ std::string imageLinks(const std::filesystem::path& folder, const nlohmann::orde
   if (images == result.end() || !images->is_object()) return "";
   std::string side = images->value("side_by_side", std::string());
   if (!side.empty() && std::filesystem::exists(folder / side))
-    html << "<figure><a href=\"" << htmlEscaped(side) << "\"><img src=\"" << htmlEscaped(side)
+    html << "<figure><a href=\"" << htmlText(urlPath(side)) << "\"><img src=\"" << htmlText(urlPath(side))
          << "\" alt=\"expected | actual | difference\"></a><figcaption>left: <b>expected</b> (the approved "
          << "golden) &middot; middle: <b>actual</b> (this run) &middot; right: the largest channel difference per "
          << "pixel</figcaption></figure>\n";
@@ -44,8 +46,8 @@ std::string imageLinks(const std::filesystem::path& folder, const nlohmann::orde
   bool first = true;
   for (const auto& [label, file] : images->items()) {
     if (!file.is_string() || !std::filesystem::exists(folder / file.get<std::string>())) continue;
-    html << (first ? "" : " &middot; ") << htmlEscaped(label) << ": <a href=\"" << htmlEscaped(file.get<std::string>())
-         << "\">" << htmlEscaped(file.get<std::string>()) << "</a>";
+    html << (first ? "" : " &middot; ") << htmlText(label) << ": <a href=\""
+         << htmlText(urlPath(file.get<std::string>())) << "\">" << htmlText(file.get<std::string>()) << "</a>";
     first = false;
   }
   html << "</p>\n";
@@ -53,20 +55,6 @@ std::string imageLinks(const std::filesystem::path& folder, const nlohmann::orde
 }
 
 }  // namespace
-
-std::string htmlEscaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 size_t writeCheckIndex(const std::filesystem::path& folder, const nlohmann::ordered_json& report,
                        const std::string& approve) {
@@ -88,8 +76,8 @@ size_t writeCheckIndex(const std::filesystem::path& folder, const nlohmann::orde
       << "<h1>texfilter check: " << results.size() << " result(s), " << failures << " failure(s), " << warnings
       << " warning(s)</h1>\n<p>This run only: ";
   const nlohmann::ordered_json run = report.value("run", nlohmann::ordered_json::object());
-  html << "<code>" << htmlEscaped(text(run, "command")) << "</code> on " << htmlEscaped(text(run, "device")) << ", "
-       << htmlEscaped(text(run, "date")) << ". A difference is the largest channel difference of a pixel in 8-bit "
+  html << "<code>" << htmlText(text(run, "command")) << "</code> on " << htmlText(text(run, "device")) << ", "
+       << htmlText(text(run, "date")) << ". A difference is the largest channel difference of a pixel in 8-bit "
        << "steps.</p>\n<table>\n<tr><th>scene</th><th>mode</th><th>result</th><th>max</th><th>beyond</th>"
        << "<th>beyond %</th><th>outside [0, 1]</th><th>NaN/Inf</th></tr>\n";
   for (nlohmann::ordered_json r : results) {
@@ -97,28 +85,28 @@ size_t writeCheckIndex(const std::filesystem::path& folder, const nlohmann::orde
     const std::string verdict = text(r, "verdict");
     const std::string css = verdict == "pass" ? "pass" : verdict == "warn" ? "warn" : "fail";
     const std::string id = text(r, "scene") + "-" + text(r, "mode");
-    html << "<tr><td>" << htmlEscaped(text(r, "scene")) << "</td><td>" << htmlEscaped(text(r, "mode"))
-         << "</td><td class=\"" << css << "\">"
-         << (verdict == "pass" ? "pass" : "<a href=\"#" + htmlEscaped(id) + "\">" + htmlEscaped(verdict) + "</a>")
+    html << "<tr><td>" << htmlText(text(r, "scene")) << "</td><td>" << htmlText(text(r, "mode")) << "</td><td class=\""
+         << css << "\">"
+         << (verdict == "pass" ? "pass" : "<a href=\"#" + htmlText(urlPath(id)) + "\">" + htmlText(verdict) + "</a>")
          << "</td><td>" << number(r, "max_difference", "%.0f") << "</td><td>" << number(r, "beyond", "%.0f")
          << "</td><td>" << number(r, "percent", "%.4f") << "</td><td>" << number(r, "out_of_range_pixels", "%.0f")
          << "</td><td>" << number(r, "non_finite_pixels", "%.0f") << "</td></tr>\n";
   }
   html << "</table>\n";
   if (failures)
-    html << "<p>If the new images are right, approve them (this rewrites the goldens):<br><code>"
-         << htmlEscaped(approve) << "</code></p>\n";
+    html << "<p>If the new images are right, approve them (this rewrites the goldens):<br><code>" << htmlText(approve)
+         << "</code></p>\n";
   for (const auto& r : results) {
     const std::string verdict = text(r, "verdict");
     if (verdict == "pass") continue;
-    html << "<section id=\"" << htmlEscaped(text(r, "scene") + "-" + text(r, "mode")) << "\">\n<h2>"
-         << htmlEscaped(text(r, "scene")) << " &mdash; " << htmlEscaped(text(r, "mode")) << ": " << htmlEscaped(verdict)
-         << "</h2>\n<p>" << htmlEscaped(text(r, "message")) << "</p>\n";
+    html << "<section id=\"" << htmlText(urlPath(text(r, "scene") + "-" + text(r, "mode"))) << "\">\n<h2>"
+         << htmlText(text(r, "scene")) << " &mdash; " << htmlText(text(r, "mode")) << ": " << htmlText(verdict)
+         << "</h2>\n<p>" << htmlText(text(r, "message")) << "</p>\n";
     if (std::string worst = text(r, "worst_pixel"); !worst.empty())
-      html << "<p><code>" << htmlEscaped(worst) << "</code> (expected first, as idiff is given the golden first)</p>\n";
+      html << "<p><code>" << htmlText(worst) << "</code> (expected first, as idiff is given the golden first)</p>\n";
     html << imageLinks(folder, r) << "</section>\n";
   }
-  html << "<p>Written by " << htmlEscaped(softwareName()) << ".</p>\n</body>\n</html>\n";
+  html << "<p>Written by " << htmlText(softwareName()) << ".</p>\n</body>\n</html>\n";
   writeTextAtomically(folder / kFailureIndexName, html.str());
   return failures;
 }

@@ -22,7 +22,4 @@ inline constexpr const char* kFailureIndexName = "index.html";
 size_t writeCheckIndex(const std::filesystem::path& folder, const nlohmann::ordered_json& report,
                        const std::string& approve);
 
-// `text` with &, <, >, " escaped for HTML.
-std::string htmlEscaped(const std::string& text);
-
 }  // namespace tf

@@ -12,6 +12,7 @@
 
 #include "core/errors.h"
 #include "core/temporary_files.h"
+#include "core/terminal_text.h"
 #include "vk/descriptor_arena.h"
 #include "vk/pipeline_cache.h"
 #include "vk/vk_check.h"
@@ -395,7 +396,7 @@ double Device::submitAndWaitLimited(const std::function<void(VkCommandBuffer)>& 
     VkResult waited = vkWaitForFences(device_, 1, &fence_, VK_TRUE, uint64_t(limit * 1e9));
     if (waited == VK_TIMEOUT) {
       std::fprintf(stderr, "texfilter: %s did not finish within %g s (a shader loop that never ends?); stopping\n",
-                   what.c_str(), limit);
+                   terminalText(what).c_str(), limit);
       std::fflush(stderr);
       removeTemporaryFiles();
       std::_Exit(3);  // no destructor may wait for the device now
