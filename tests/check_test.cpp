@@ -2,7 +2,10 @@
 // tolerance files, missing and stale goldens; and OpenImageIO's idiff agreeing with our verdict
 // and pixel count on the same images and thresholds.
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -335,6 +338,58 @@ TEST_F(CheckTest, AMistypedGoldenFolderIsBadInputInOneLine) {
                   quoted(dir_ / "golden") + " -o " + quoted(dir_ / "out"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("NO GOLDEN"), std::string::npos) << r.output;
+}
+
+// A golden that is a symbolic link to a picture outside --golden (a committed link to a photo
+// elsewhere): --update refuses before it renders or approves anything, and the picture keeps its
+// bytes. A link that stays inside the folder is written through, as before.
+TEST_F(CheckTest, UpdateNeverWritesThroughALinkThatLeavesTheGoldenFolder) {
+  const fs::path outside = dir_ / "photo.png";
+  fs::copy_file(golden("hw-trilinear"), outside);
+  const std::string photo = readFile(outside);
+  fs::remove(golden("hw-trilinear"));
+  fs::create_symlink(outside, golden("hw-trilinear"));
+  perturb("hw-nearest", 10, 40);  // an approval would change it
+  const std::string perturbed = readFile(golden("hw-nearest"));
+  auto r = check("--update");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(lineCount(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find(golden("hw-trilinear").string() + ": leads to " + fs::weakly_canonical(outside).string() +
+                          " (a symbolic link), outside the golden folder"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(readFile(outside), photo);
+  EXPECT_EQ(readFile(golden("hw-nearest")), perturbed) << "a golden was approved before the refusal";
+
+  const fs::path shared = dir_ / "golden" / "shared.png";
+  fs::rename(outside, shared);
+  fs::remove(golden("hw-trilinear"));
+  fs::create_symlink(shared, golden("hw-trilinear"));
+  r = check("--update");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::is_symlink(golden("hw-trilinear")));
+  EXPECT_NE(readFile(golden("hw-nearest")), perturbed);
+}
+
+// Two --update runs at once on one golden folder: the second (here, this process holds the lock
+// the first would) is exit 2 and writes nothing; once the lock is released, --update runs.
+TEST_F(CheckTest, TwoUpdatesAtOnceOnOneGoldenFolderRefuseTheSecond) {
+  perturb("hw-nearest", 10, 40);
+  const std::string perturbed = readFile(golden("hw-nearest"));
+  const int fd = ::open((dir_ / "golden").c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  auto r = check("--update");
+  ::close(fd);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir_ / "golden").string() +
+                          ": another texfilter check --update is approving goldens in this folder; run one at a time"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(readFile(golden("hw-nearest")), perturbed);
+  r = check("--update");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(readFile(golden("hw-nearest")), perturbed);
 }
 
 TEST_F(CheckTest, TheJsonReportAndTheImagesRecordHowTheyWereMade) {

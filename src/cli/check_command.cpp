@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -135,7 +136,18 @@ int run(const CheckArgs& args, const GlobalOptions& global) {
       if (auto size = goldenSize(goldens.back())) std::tie(scene.width, scene.height) = *size;
   }
   ensureWritableDirectory(args.output_dir);
-  if (args.update) ensureWritableDirectory(golden_root);
+  std::optional<GoldenFolderLock> lock;
+  if (args.update) {
+    ensureWritableDirectory(golden_root);
+    lock.emplace(golden_root);
+    // Every file --update will write, checked before anything is rendered or approved.
+    for (size_t s = 0; s < scenes.size(); ++s) {
+      for (const auto& mode : scenes[s].filters)
+        checkApprovalTarget(goldens[s], goldens[s].folder / (mode.name + ".png"));
+      const fs::path tolerance = goldens[s].folder / kToleranceFile;
+      if (!fs::exists(tolerance)) checkApprovalTarget(goldens[s], tolerance);  // one that exists is only read
+    }
+  }
   const fs::path output(args.output_dir);
   clearPreviousCheckRun(output);
 

@@ -2,7 +2,12 @@
 // failure, a stale golden or an approval writes.
 #include "eval/golden_check.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -303,8 +308,38 @@ void clearPreviousCheckRun(const fs::path& output) {
     if (fs::is_regular_file(fs::symlink_status(file, ec))) fs::remove(file, ec);
 }
 
+void checkApprovalTarget(const GoldenSet& set, const fs::path& file) {
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(set.folder.parent_path(), ec);
+  const fs::path real = fs::weakly_canonical(file, ec);
+  const fs::path inside = real.lexically_relative(root);
+  if (ec || inside.empty() || *inside.begin() == "..")
+    throw InputError(file.string() + ": leads to " + real.string() + " (a symbolic link), outside the golden folder " +
+                     set.folder.parent_path().string() + "; --update writes goldens inside it only");
+}
+
+GoldenFolderLock::GoldenFolderLock(const fs::path& root) {
+  fd_ = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) throw InputError(root.string() + ": cannot open the golden folder: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (error == EWOULDBLOCK)
+      throw InputError(root.string() +
+                       ": another texfilter check --update is approving goldens in this folder; "
+                       "run one at a time");
+    throw InputError(root.string() + ": cannot lock the golden folder: " + std::strerror(error));
+  }
+}
+
+GoldenFolderLock::~GoldenFolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+}
+
 void approveGolden(const GoldenSet& set, const std::string& scene, const std::string& mode, const ActualImage& actual) {
   ensureWritableDirectory(set.folder);
+  checkApprovalTarget(set, set.folder / (mode + ".png"));
   writePngRgba8(set.folder / (mode + ".png"), actual.width, actual.height, actual.rgba,
                 {scene, mode, "", /*reproducible=*/true});
 }
@@ -316,8 +351,10 @@ void removeStaleGolden(const fs::path& file) {
 }
 
 void writeToleranceIfMissing(const GoldenSet& set) {
-  if (!fs::exists(set.folder / kToleranceFile))
+  if (!fs::exists(set.folder / kToleranceFile)) {
+    checkApprovalTarget(set, set.folder / kToleranceFile);
     writeTextAtomically(set.folder / kToleranceFile, toleranceJson(set.tolerance.scene));
+  }
 }
 
 }  // namespace tf

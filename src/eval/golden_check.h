@@ -133,6 +133,25 @@ void writeStaleGoldenRecord(const SceneDesc& scene, const std::filesystem::path&
 inline constexpr const char* kCheckRunFile = "check-run.json";
 void clearPreviousCheckRun(const std::filesystem::path& output);
 
+// --update writes only inside the golden folder: `file` (a golden or tolerance.json of `set`),
+// with symbolic links followed, must lie inside set.folder's parent (GOLDEN). A committed link to
+// a picture elsewhere is not replaced by a render: InputError naming the link and its target.
+void checkApprovalTarget(const GoldenSet& set, const std::filesystem::path& file);
+
+// Held by --update while it approves: two at once on one GOLDEN would both say "approved" and
+// leave goldens matching neither. An flock on the folder itself (no lock file among the goldens),
+// released when the process ends, however it ends. InputError when another process holds it.
+class GoldenFolderLock {
+ public:
+  explicit GoldenFolderLock(const std::filesystem::path& root);
+  ~GoldenFolderLock();
+  GoldenFolderLock(const GoldenFolderLock&) = delete;
+  GoldenFolderLock& operator=(const GoldenFolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // --update: the image becomes set.folder/<mode>.png (reproducible tags); a stale golden is removed
 // (InputError when it cannot be); a folder without tolerance.json gets the defaults.
 void approveGolden(const GoldenSet& set, const std::string& scene, const std::string& mode, const ActualImage& actual);
