@@ -146,6 +146,38 @@ TEST_F(CliTest, MistypedOptionsGetTheNearestOption) {
   EXPECT_EQ(far.output.find("did you mean"), std::string::npos) << far.output;
 }
 
+// NaN passed CLI11's PositiveNumber and Range (they compare with < and >), so --draw-timeout nan
+// disabled the draw limit, --error-budget took inf, and a count of 0 printed DBL_MAX in 309
+// digits as the range's top.
+TEST_F(CliTest, NumericOptionsRefuseNanInfAndZeroInAReadableLine) {
+  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"--draw-timeout nan render x.json",
+            "--draw-timeout: expected a finite number from 0.001 to 86400, got 'nan'"},
+           {"render x.json --draw-timeout inf",
+            "--draw-timeout: expected a finite number from 0.001 to 86400, got 'inf'"},
+           {"bench x.json --error-budget inf", "--error-budget: expected a positive finite number, got 'inf'"},
+           {"bench x.json --error-budget nan", "--error-budget: expected a positive finite number, got 'nan'"},
+           {"view x.json --frames 0", "--frames: expected a positive finite number, got '0'"},
+           {"watch x.json --max-reloads 0", "--max-reloads: expected a positive finite number, got '0'"}}) {
+    SCOPED_TRACE(args);
+    auto r = runCli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("1797693"), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  }
+  // A global option's value before the command (space form) is the option's, not the command
+  // word: this was "'5' is not a command".
+  // A flag before it takes no value.
+  for (const char* args : {"--draw-timeout 5 render missing-scene.json", "--verbose render missing-scene.json"}) {
+    SCOPED_TRACE(args);
+    auto r = runCli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("missing-scene.json: no such scene file"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("is not a command"), std::string::npos) << r.output;
+  }
+}
+
 TEST_F(CliTest, UsageErrorsAreOneLineNamingTheCommand) {
   for (const auto& [args, expected] :
        std::vector<std::pair<std::string, std::string>>{{"render", "render: scenes is required"},

@@ -322,7 +322,8 @@ std::function<int()> addBenchCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--error-budget", args->error_budget,
                   "RMSE (linear light) a mode may have to count as good enough: the summary names the fastest mode "
                   "within it per scene")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finitePositive());
   addOverrideOptions(*cmd, args->overrides);
   return [args, &global]() { return run(*args, global); };
 }

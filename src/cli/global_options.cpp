@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "cli/number_checks.h"
 #include "core/errors.h"
 
 namespace tf {
@@ -48,7 +49,7 @@ void addGlobalOptions(CLI::App& app, GlobalOptions& options) {
   app.add_option("--draw-timeout", options.draw_timeout,
                  "Seconds a draw of a scene's own filter (filter_modes) may take before the program stops "
                  "with exit 3 (default 60)")
-      ->check(CLI::Range(0.001, 86400.0));
+      ->check(finiteRange(0.001, 86400.0));
 }
 
 void checkValidationClean(const Device& device) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <iostream>
 #include <optional>
+#include <set>
 
 #include "cli/bench_build_command.h"
 #include "cli/bench_command.h"
@@ -54,6 +55,16 @@ std::vector<std::string> longOptionsOf(const CLI::App* scope) {
   return names;
 }
 
+// The long options of `scope` that take a value (`--draw-timeout 5`), from CLI11's own
+// definitions, so the command word is found after any of them.
+std::set<std::string> valueOptionsOf(const CLI::App* scope) {
+  std::set<std::string> names;
+  for (const CLI::Option* option : scope->get_options())
+    if (option->get_items_expected_min() > 0)
+      for (const auto& name : option->get_lnames()) names.insert("--" + name);
+  return names;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,7 +107,7 @@ int main(int argc, char** argv) {
   std::string command_list;  // the ones a user sees: man-page and completion are for the build
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
     if (!sub->get_group().empty()) command_list += (command_list.empty() ? "" : ", ") + sub->get_name();
-  std::optional<std::string> word = firstCommandWord(argc, argv, {"--device", "--shader-dir"});
+  std::optional<std::string> word = firstCommandWord(argc, argv, valueOptionsOf(&app));
   if (!word && !asksForHelpOrVersion(argc, argv)) {
     std::cerr << app.help() << "texfilter: no command given (texfilter help COMMAND shows a command's options)\n";
     return kExitBadInput;

@@ -64,7 +64,7 @@ std::function<int()> addViewCommand(CLI::App& app, const GlobalOptions& global) 
       ->capture_default_str()
       ->check(finitePositive());
   cmd->add_option("--frames", args->frames, "Exit (0) after N presented frames (tests, timing)")
-      ->check(CLI::PositiveNumber);
+      ->check(finitePositive());
   cmd->add_flag("--resize-test", args->resize_test, "Resize the window every few frames (tests the swapchain)");
   cmd->add_option("--keys", args->keys,
                   "Press these keys one per frame from the start, e.g. right,t,s,d,p,+,-,c "

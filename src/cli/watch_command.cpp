@@ -164,7 +164,7 @@ std::function<int()> addWatchCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_flag("--rebuild-mips", args->rebuild_mips,
                 "Build mip chains on the device even for texture files that store their own MIP levels");
   cmd->add_option("--max-reloads", args->max_reloads, "Exit (0) after N reloads, successful or not (default: no limit)")
-      ->check(CLI::PositiveNumber);
+      ->check(finitePositive());
   cmd->add_option("--timeout", args->timeout_s,
                   "Exit (0) after watching for S seconds (default: until Ctrl-C or SIGTERM)")
       ->check(finitePositive());
