@@ -285,7 +285,7 @@ vec4 filterTexture(Footprint f) { return 0.9 * mipLinear(f.coord, clampLod(lodFr
   }
 }
 
-// A fact about lavapipe the README states: its level of detail is 0.5 * log2~(rho^2), log2~ the
+// A fact about lavapipe that docs/measurements.md states: its level of detail is 0.5 * log2~(rho^2), log2~ the
 // piecewise-linear approximation (exponent + mantissa - 1), up to 0.043 levels below log2(rho).
 // Custom trilinear given that log2 (a modified copy of the shaders) matches hw-trilinear to the
 // last bits; with the exact log2 it does not. Only on lavapipe: other drivers compute it their way.

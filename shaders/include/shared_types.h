@@ -46,7 +46,7 @@ using uint = uint32_t;
 #define WRAP_CLAMP_TO_EDGE 2
 #define WRAP_CLAMP_TO_BORDER 3
 
-// Caps of the custom modes (documented in shaders/filters/*.frag and README).
+// Caps of the custom modes (documented in shaders/filters/*.frag).
 #define LINE_MAX_PROBES 32
 #define EWA_MAX_TEXELS 1024
 #define EWA_MAX_ECCENTRICITY 16  // ewa, hwtap-ewa: the major/minor clamp (SPEC_MAX_ANISO)

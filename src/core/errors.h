@@ -1,4 +1,4 @@
-// Error types and the process exit codes they map to (documented in README.md):
+// Error types and the process exit codes they map to (documented in docs/commands.md):
 // 0 success, 1 a comparison outside its tolerance, 2 bad input or usage, 3 Vulkan/device failure.
 #pragma once
 

@@ -62,7 +62,7 @@ uint32_t satEntryBytes(SatEncoding encoding);  // 16 or 32 (four channels)
 
 // The default encoding. Integer sources: u32 when the whole image's sum fits in 32 bits (then
 // every box sum does: 8-bit up to 16843009 texels, so 4096x4096; 16-bit and sRGB linear16 up to
-// 65537 texels), else u64. Float sources: f64 offset (see README: fp32 entries cannot keep the
+// 65537 texels), else u64. Float sources: f64 offset (fp32 entries cannot keep the
 // small boxes of a large HDR image).
 SatEncoding defaultSatEncoding(SatSource source, uint32_t width, uint32_t height);
 
