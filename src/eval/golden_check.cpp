@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "core/errors.h"
+#include "core/folder_path.h"
 #include "eval/failure_index.h"
 #include "eval/golden_failure.h"
 #include "scene/filter_registry.h"
@@ -312,8 +313,7 @@ void checkApprovalTarget(const GoldenSet& set, const fs::path& file) {
   std::error_code ec;
   const fs::path root = fs::weakly_canonical(set.folder.parent_path(), ec);
   const fs::path real = fs::weakly_canonical(file, ec);
-  const fs::path inside = real.lexically_relative(root);
-  if (ec || inside.empty() || *inside.begin() == "..")
+  if (ec || !isInsideFolder(real, root))
     throw InputError(file.string() + ": leads to " + real.string() + " (a symbolic link), outside the golden folder " +
                      set.folder.parent_path().string() + "; --update writes goldens inside it only");
 }

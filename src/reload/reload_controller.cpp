@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/folder_path.h"
 #include "scene/scene_parser.h"
 #include "vk/device.h"
 #include "vk/shader_library.h"
@@ -21,11 +22,6 @@ bool isShaderSourceName(const fs::path& path) {
   static const char* kExtensions[] = {".vert", ".frag", ".comp", ".glsl", ".h"};
   std::string ext = path.extension().string();
   return std::any_of(std::begin(kExtensions), std::end(kExtensions), [&](const char* e) { return ext == e; });
-}
-
-bool isUnder(const fs::path& path, const fs::path& dir) {
-  auto rel = path.lexically_relative(dir);
-  return !rel.empty() && *rel.begin() != "..";
 }
 
 fs::path canonicalOrAbsolute(const fs::path& path) {
@@ -95,7 +91,7 @@ void ReloadController::watchSceneInputs() {
       for (const auto& dependency : shaders_.get(name).dependencies) inputs.push_back(dependency);
     for (const auto& input : inputs) {
       fs::path path = canonicalOrAbsolute(input);
-      if (isUnder(path, shader_dir_) || !user_shader_inputs_.insert(path).second) continue;
+      if (isInsideFolder(path, shader_dir_) || !user_shader_inputs_.insert(path).second) continue;
       std::error_code ec;
       if (fs::is_directory(path.parent_path(), ec)) watcher_.watchFile(path);
     }
@@ -110,7 +106,7 @@ bool ReloadController::isSceneInput(const fs::path& path) const {
 }
 
 std::string ReloadController::relative(const fs::path& path) const {
-  return isUnder(path, shader_dir_) ? path.lexically_relative(shader_dir_).string() : path.string();
+  return isInsideFolder(path, shader_dir_) ? path.lexically_relative(shader_dir_).string() : path.string();
 }
 
 std::string ReloadController::errorState() const {
@@ -134,7 +130,7 @@ std::optional<ReloadReport> ReloadController::apply(const std::vector<fs::path>&
     if (isSceneInput(path)) {
       scene_changed = true;
       report.changed.push_back(relative(path));
-    } else if ((isUnder(path, shader_dir_) && isShaderSourceName(path)) || isUserShaderInput(path)) {
+    } else if ((isInsideFolder(path, shader_dir_) && isShaderSourceName(path)) || isUserShaderInput(path)) {
       shader_files.push_back(path);
     }
   }

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/folder_path.h"
+
 namespace tf {
 
 namespace fs = std::filesystem;
@@ -102,8 +104,8 @@ void writeShaderFileList(const fs::path& shader_dir, const fs::path& spirv_dir) 
 }
 
 bool insideShaderFolder(const std::string& relative_path) {
-  const fs::path path = fs::path(relative_path).lexically_normal();
-  return !path.empty() && path.is_relative() && !path.has_root_name() && *path.begin() != "..";
+  const fs::path path(relative_path);
+  return !path.empty() && path.is_relative() && !path.has_root_name() && isInsideFolder(path, ".");
 }
 
 PrebuiltSpirv::PrebuiltSpirv(fs::path spirv_dir, fs::path shader_dir)

@@ -1,6 +1,7 @@
 // glslang-based shader compilation with a file-system includer.
 #include "vk/shader_compiler.h"
 
+#include "core/folder_path.h"
 #include "core/install_paths.h"
 #include "core/regular_file.h"
 
@@ -53,12 +54,6 @@ std::string readText(const fs::path& path) {
     throw ShaderCompileError(path.string() + ": byte " + std::to_string(nul) +
                              " is a NUL character; a shader file is text");
   return text;
-}
-
-// Whether `path` is `root` or inside it; both canonical.
-bool isWithin(const fs::path& path, const fs::path& root) {
-  const fs::path relative = path.lexically_relative(root);
-  return !relative.empty() && *relative.begin() != "..";
 }
 
 // glslang's log as one line per error, without its closing lines, blank lines and trailing newline.
@@ -129,7 +124,8 @@ class FileIncluder : public glslang::TShader::Includer {
   }
 
   bool allowed(const fs::path& canonical) const {
-    return std::any_of(roots_.begin(), roots_.end(), [&](const fs::path& root) { return isWithin(canonical, root); });
+    return std::any_of(roots_.begin(), roots_.end(),
+                       [&](const fs::path& root) { return isInsideFolder(canonical, root); });
   }
 
   std::string rootList() const {
@@ -233,7 +229,7 @@ CompiledShader ShaderCompiler::compile(const fs::path& relative_path) const {
   std::error_code ec;
   const fs::path root = fs::weakly_canonical(shader_dir_, ec);
   std::vector<fs::path> roots{root};
-  if (!isWithin(path, root)) roots = {path.parent_path(), fs::weakly_canonical(shader_dir_ / "include", ec)};
+  if (!isInsideFolder(path, root)) roots = {path.parent_path(), fs::weakly_canonical(shader_dir_ / "include", ec)};
   FileIncluder includer(path, shader_dir_ / "include", std::move(roots), &result.dependencies);
   auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
   if (!shader.parse(GetDefaultResources(), 460, false, messages, includer)) {
