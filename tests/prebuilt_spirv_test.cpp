@@ -4,6 +4,7 @@
 // compiles; an edit in a copied --shader-dir shows in the rendered image.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <fstream>
 
@@ -118,6 +119,16 @@ TEST_F(PrebuiltSpirvTest, DamagedOrMissingBuildFilesCompile) {
   ShaderLibrary none(shaders(), std::nullopt);
   none.get("filters/hardware.frag");
   EXPECT_EQ(none.compiles(), 1);
+}
+
+// A build file that is not a regular file (a FIFO: opening one for reading waits for a writer,
+// for ever) is not read: the shader compiles from its source.
+TEST_F(PrebuiltSpirvTest, ABuildFileThatIsAFifoCompilesWithoutWaiting) {
+  fs::remove(spirv() / "filters/nearest.frag.spv");
+  ASSERT_EQ(::mkfifo((spirv() / "filters/nearest.frag.spv").c_str(), 0600), 0);
+  ShaderLibrary library(shaders(), spirv());
+  EXPECT_FALSE(library.get("filters/nearest.frag").spirv.empty());
+  EXPECT_EQ(library.compiles(), 1);
 }
 
 // A scene's shader is named by its absolute path; prebuilt SPIR-V "for" it would be a .spv and a

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/folder_path.h"
+#include "core/regular_file.h"
 
 namespace tf {
 
@@ -21,12 +22,9 @@ constexpr const char* kManifestHeader = "# texfilter prebuilt SPIR-V sources v1:
 constexpr uint32_t kSpirvMagic = 0x07230203;
 
 std::optional<std::string> readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return ss.str();
+  std::vector<uint8_t> bytes;
+  if (!readFileBytes(path, bytes)) return std::nullopt;
+  return std::string(bytes.begin(), bytes.end());
 }
 
 // Written under a temporary name and renamed, so a reader never sees half a file.
