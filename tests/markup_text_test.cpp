@@ -30,6 +30,19 @@ TEST(MarkupText, EachSinkHasItsEncoding) {
             "a\\x1B]0;title\\x07z \\xC2\\x9B31m \xc2\xb0 tab\there\r\n");
 }
 
+// The 0xC2 that starts a C1 control's UTF-8 form is held back until the next byte says what it
+// starts: C2 C2 9B is an ordinary C2 then an escaped C1, a C2 before a C0 control or at the end
+// passes, and the runs of ordinary bytes between escapes come out whole and in order.
+TEST(MarkupText, TerminalTextHoldsOnlyTheC2OfAC1Control) {
+  EXPECT_EQ(terminalText("x\xc2\xc2\x9by"), "x\xc2\\xC2\\x9By");
+  EXPECT_EQ(terminalText("\xc2\x1b["), "\xc2\\x1B[");
+  EXPECT_EQ(terminalText("end \xc2"), "end \xc2");
+  EXPECT_EQ(terminalText("\x7f\x7f ab \x01"
+                         "cd"),
+            "\\x7F\\x7F ab \\x01cd");
+  EXPECT_EQ(terminalText(""), "");
+}
+
 // check's index.html for a failing result of a scene named like a script, its side-by-side
 // picture in the scene's folder.
 TEST(MarkupText, CheckIndexLinksAreRelativeWhateverTheSceneIsCalled) {

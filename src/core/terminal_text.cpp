@@ -19,27 +19,37 @@ std::string escaped(uint8_t c) {
 }
 
 // Escapes `text`, where `*pending_c2` says the byte before it was a 0xC2 not yet written (the
-// first byte of every C1 control's UTF-8 form) and is left saying so for the next piece.
+// first byte of every C1 control's UTF-8 form) and is left saying so for the next piece. `emit`
+// gets the output in pieces: each run of bytes that pass unchanged is one piece.
 template <typename Emit>
 void escapeInto(std::string_view text, bool* pending_c2, Emit&& emit) {
-  for (char ch : text) {
-    const uint8_t c = uint8_t(ch);
+  static constexpr char kC2 = char(0xC2);
+  size_t run = 0;  // where the bytes not yet emitted start
+  auto emitRunUpTo = [&](size_t end) {
+    if (end > run) emit(text.substr(run, end - run));
+    run = end + 1;
+  };
+  for (size_t i = 0; i < text.size(); ++i) {
+    const uint8_t c = uint8_t(text[i]);
     if (*pending_c2) {
       *pending_c2 = false;
       if (c >= 0x80 && c <= 0x9F) {
-        emit(escaped(0xC2) + escaped(c));
+        emit(escaped(0xC2));
+        emit(escaped(c));
+        run = i + 1;
         continue;
       }
-      emit(std::string(1, char(0xC2)));
+      emit(std::string_view(&kC2, 1));  // an ordinary character's first byte; this one starts the run
     }
     if (c == 0xC2) {
+      emitRunUpTo(i);
       *pending_c2 = true;
     } else if (isC0OrDel(c)) {
+      emitRunUpTo(i);
       emit(escaped(c));
-    } else {
-      emit(std::string(1, ch));
     }
   }
+  if (run < text.size()) emit(text.substr(run));
 }
 
 // A streambuf that escapes what is written through it and passes it on to `target`.
@@ -55,7 +65,7 @@ class EscapingBuffer : public std::streambuf {
   }
   std::streamsize xsputn(const char* s, std::streamsize n) override {
     bool ok = true;
-    escapeInto(std::string_view(s, size_t(n)), &pending_c2_, [&](const std::string& piece) {
+    escapeInto(std::string_view(s, size_t(n)), &pending_c2_, [&](std::string_view piece) {
       ok = ok && target_->sputn(piece.data(), std::streamsize(piece.size())) == std::streamsize(piece.size());
     });
     return ok ? n : 0;
@@ -79,7 +89,7 @@ class EscapingBuffer : public std::streambuf {
 std::string terminalText(std::string_view text) {
   std::string out;
   bool pending_c2 = false;
-  escapeInto(text, &pending_c2, [&](const std::string& piece) { out += piece; });
+  escapeInto(text, &pending_c2, [&](std::string_view piece) { out += piece; });
   if (pending_c2) out += char(0xC2);
   return out;
 }
