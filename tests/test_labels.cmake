@@ -23,7 +23,7 @@ set(TEXFILTER_VULKAN_SUITES
   FilterRegistryTest HardeningTest HardwareTapTest HardwareTapTwinTest HostileInputTest InterpolationTest
   MessagesAndValuesTest MipChainTest MipCommandTest MipFileTest MipLevelSelectionTest ProceduralTextureTest
   PrebuiltSpirvTest ReactionDiffusionTest ReferenceTest RenderTest ReportJson MarkupTextCli SatCommand SatTest ShaderContainmentCli UserFilterCli
-  UserFilterScene ViewerTest ViewerWithoutDisplay WatchTest)
+  UserFilterScene ViewerTest ViewerWithoutDisplay WatchTest DeclaredFilterModuleCli)
 set(TEXFILTER_HOST_SUITES
   SharedHelpers FolderPath DeviceFeaturesTest FragmentContract NearestName TexelFormatTable SpirvReflectTest PassPushTest SpirvReflectCompiledTest BenchSummary DifferencePictureTest FileWatcher FilterRegistry FuzzRegression Gallery GoldenCheckTest GoldenGate ToleranceFileTest CheckOutputFolder
   HardwareTapModes HardwareTapProbes ImageDecoderTest JpegStructureTest MarkupText Mesh MipReference OrbitCamera PrebuiltSpirv PrintableText
@@ -33,7 +33,7 @@ set(TEXFILTER_INPUT_SUITES
   CliBadInputTest DataSafety FuzzRegression HardeningTest HostileInputTest ImageDecoderTest JpegStructureTest
   MessagesAndValuesTest
   PrintableText SanitizeTexels SceneParser SceneSchema SceneSchemaTest ShaderContainment ShaderContainmentCli
-  MarkupText MarkupTextCli UserFilterScene)
+  MarkupText MarkupTextCli UserFilterScene DeclaredFilterModuleCli)
 set(TEXFILTER_SLOW_SUITES
   BenchCli BenchPictures BenchPicturesCli BenchPlot BenchTest ReferenceTest WatchTest)
 set(TEXFILTER_SANITIZE_SUITES

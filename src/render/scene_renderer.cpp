@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "core/errors.h"
+#include "render/declared_filter_check.h"
 #include "render/mesh.h"
 #include "render/sampler_factory.h"
 #include "sat_types.h"
@@ -133,6 +134,8 @@ void SceneRenderer::prepare(const FilterMode& mode) {
   if (mode.needsMipChain() && !resources_.plan().mip_chain)
     throw InputError("filter mode '" + mode.name + "' needs a mip chain that this renderer did not build");
   const std::string fragment = fragmentShaderFor(mode);
+  // Checked on every prepare: after a hot reload the same name holds the edited module.
+  if (mode.traits().declared_by_scene) checkDeclaredFilterModule(shaders_.get(fragment).spirv, mode);
   if (mode.needsSat()) sat_fragments_.insert(fragment);
   samplerFor(mode);
   for (const auto& object : resources_.objects())

@@ -210,6 +210,14 @@ Module parse(const std::vector<uint32_t>& words, const std::string& shader) {
 
 }  // namespace
 
+bool declaresBufferReference(const std::vector<uint32_t>& spirv, const std::string& shader) {
+  const Module m = parse(spirv, shader);
+  return std::any_of(m.types.begin(), m.types.end(), [](const auto& type) {
+    const std::vector<uint32_t>& t = type.second;
+    return t[0] == kOpTypePointer && t.size() > 2 && t[2] == kStoragePhysicalStorageBuffer;
+  });
+}
+
 PipelineLayoutDesc reflectLayout(const std::vector<uint32_t>& spirv, const std::string& shader) {
   const Module m = parse(spirv, shader);
   PipelineLayoutDesc layout;

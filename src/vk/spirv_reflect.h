@@ -31,6 +31,11 @@ struct PipelineLayoutDesc {
 // or declares a resource this project cannot push (e.g. an acceleration structure).
 PipelineLayoutDesc reflectLayout(const std::vector<uint32_t>& spirv, const std::string& shader);
 
+// Whether the module declares a pointer into physical storage buffer memory: a buffer reference
+// (GL_EXT_buffer_reference), made from a 64-bit address the shader holds. Throws InputError
+// naming `shader` for a module that is not SPIR-V.
+bool declaresBufferReference(const std::vector<uint32_t>& spirv, const std::string& shader);
+
 // The layout of a pipeline made of both stages: bindings used by both get both stage bits; a
 // binding declared with two different types throws InputError naming `pipeline`.
 PipelineLayoutDesc mergeLayouts(const PipelineLayoutDesc& a, const PipelineLayoutDesc& b, const std::string& pipeline);
