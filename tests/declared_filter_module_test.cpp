@@ -1,7 +1,8 @@
 // A scene's filter module is checked against the filter interface before its pipeline is made
 // (render/declared_filter_check.h): the first things a user tries (a shader with its own main(),
-// descriptors of its own, satMean() without "needs": ["sat"]) are one line and exit 2 naming the
-// file, where they were a driver crash, a null address read or unbound descriptors.
+// descriptors of its own, satMean() without "needs": ["sat"], a huge local array) are one line
+// and exit 2 naming the file, where they were a driver crash, a null address read, unbound
+// descriptors or an allocation failure.
 #include <gtest/gtest.h>
 
 #include "test_util.h"
@@ -76,6 +77,24 @@ TEST(DeclaredFilterModuleCli, APushBlockLargerThanTheInterfacesIsExitTwo) {
                                "#include \"texfilter/filter_v1.glsl\"\n"
                                "vec4 filterTexture(Footprint f) { return draw.more[3]; }\n"),
                 dir, "80 bytes of push constants, more than the interface's 16");
+}
+
+// A 400 MB local array made lavapipe allocate a copy per pixel of a batch (std::bad_alloc after
+// 9.6 GB, exit 134); 16 KiB of locals renders.
+TEST(DeclaredFilterModuleCli, AHugeLocalArrayIsExitTwoAndASmallOneRenders) {
+  TempDir dir;
+  expectRefused(renderDeclared(dir, std::string(kFilterHead) + "vec4 filterTexture(Footprint f) {\n"
+                                                               "  float a[100000000];\n"
+                                                               "  a[int(f.coord.x * 1000.0)] = 1.0;\n"
+                                                               "  return vec4(a[int(f.coord.y * 1000.0)]);\n}\n"),
+                dir, "bytes of local and private variables, more than the 65536");
+  TempDir small;
+  CommandResult r = renderDeclared(small, std::string(kFilterHead) +
+                                              "vec4 weights[1024];\n"
+                                              "vec4 filterTexture(Footprint f) {\n"
+                                              "  for (int i = 0; i < 1024; ++i) weights[i] = vec4(float(i) / 1024.0);\n"
+                                              "  return weights[int(f.coord.x * 1023.0) & 1023];\n}\n");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 }  // namespace

@@ -27,6 +27,11 @@ constexpr InterfaceBinding kInterface[] = {
     {BINDING_TEXTURE_3D, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, "the 3D texture", true},
 };
 
+// Per invocation: a filter's local arrays and private globals. lavapipe gives every pixel of a
+// SIMD batch its own copy (a 400 MB array ended in std::bad_alloc after 9.6 GB); 64 KiB holds a
+// 64x64 table of vec4 weights.
+constexpr uint64_t kMaxPrivateBytes = 64 * 1024;
+
 const char* kUseTheInterface =
     "a filter includes \"texfilter/filter_v1.glsl\" and defines vec4 filterTexture(Footprint f), without main(), "
     "descriptors or push constants of its own (docs/writing-a-filter.md)";
@@ -55,6 +60,11 @@ void checkDeclaredFilterModule(const std::vector<uint32_t>& spirv, const FilterM
     throw InputError(where + "declares " + std::to_string(layout.push_constant_size) +
                      " bytes of push constants, more than the interface's " + std::to_string(sizeof(gpu::DrawPush)) +
                      "; " + kUseTheInterface);
+  if (const uint64_t bytes = privateVariableBytes(spirv, file); bytes > kMaxPrivateBytes)
+    throw InputError(where + "declares " + std::to_string(bytes) +
+                     " bytes of local and private variables, more than the " + std::to_string(kMaxPrivateBytes) +
+                     " a filter may have per pixel; compute the values, or read "
+                     "them from the texture, instead of keeping them in an array");
   if (!mode.needsSat() && declaresBufferReference(spirv, file))
     throw InputError(where +
                      "reads a summed-area table (satMean() or a buffer reference) but its needs lack \"sat\": "

@@ -14,7 +14,8 @@ namespace tf {
 // Throws InputError naming the mode's shader file and what to change when the module declares a
 // descriptor the interface does not (or of another type), lacks the interface's textures (a
 // main() of its own, without the interface), declares a push constant block larger than the
-// interface's, or holds a buffer reference (satMean) while the mode's needs lack "sat".
+// interface's, holds more than 64 KiB of local and private variables per pixel, or holds a
+// buffer reference (satMean) while the mode's needs lack "sat".
 void checkDeclaredFilterModule(const std::vector<uint32_t>& spirv, const FilterMode& mode);
 
 }  // namespace tf

@@ -42,6 +42,8 @@ enum : uint32_t {
   kDecorationOffset = 35,
   kStorageUniformConstant = 0,
   kStorageUniform = 2,
+  kStoragePrivate = 6,
+  kStorageFunction = 7,
   kStoragePushConstant = 9,
   kStorageStorageBuffer = 12,
   kStoragePhysicalStorageBuffer = 5349,
@@ -111,6 +113,28 @@ struct Module {
         return size;
       }
       default: fail("a block member has SPIR-V type opcode " + std::to_string(t[0]) + ", of no known size");
+    }
+  }
+
+  // Bytes a variable of `id` holds as a value of its own (no block layout), saturating.
+  uint64_t naturalSize(uint32_t id) const {
+    constexpr uint64_t kSaturated = uint64_t(1) << 62;
+    auto times = [&](uint64_t a, uint64_t b) { return (b != 0 && a > kSaturated / b) ? kSaturated : a * b; };
+    const auto& t = type(id);
+    switch (t[0]) {
+      case kOpTypeBool: return 4;
+      case kOpTypeInt:
+      case kOpTypeFloat: return t[2] / 8;
+      case kOpTypeVector:
+      case kOpTypeMatrix: return times(t[3], naturalSize(t[2]));
+      case kOpTypeArray: return times(constant(t[3]), naturalSize(t[2]));
+      case kOpTypePointer: return 8;
+      case kOpTypeStruct: {
+        uint64_t size = 0;
+        for (uint32_t i = 2; i < t.size(); ++i) size = std::min(kSaturated, size + naturalSize(t[i]));
+        return size;
+      }
+      default: return 0;  // images, samplers: handles, not storage of the invocation's own
     }
   }
 
@@ -216,6 +240,18 @@ bool declaresBufferReference(const std::vector<uint32_t>& spirv, const std::stri
     const std::vector<uint32_t>& t = type.second;
     return t[0] == kOpTypePointer && t.size() > 2 && t[2] == kStoragePhysicalStorageBuffer;
   });
+}
+
+uint64_t privateVariableBytes(const std::vector<uint32_t>& spirv, const std::string& shader) {
+  const Module m = parse(spirv, shader);
+  uint64_t bytes = 0;
+  for (const auto& var : m.variables) {
+    if (var[3] != kStorageFunction && var[3] != kStoragePrivate) continue;
+    const auto& pointer = m.type(var[1]);
+    if (pointer[0] != kOpTypePointer) m.fail("OpVariable " + std::to_string(var[2]) + " is not of a pointer type");
+    bytes = std::min(uint64_t(1) << 62, bytes + m.naturalSize(pointer[3]));
+  }
+  return bytes;
 }
 
 PipelineLayoutDesc reflectLayout(const std::vector<uint32_t>& spirv, const std::string& shader) {

@@ -36,6 +36,12 @@ PipelineLayoutDesc reflectLayout(const std::vector<uint32_t>& spirv, const std::
 // naming `shader` for a module that is not SPIR-V.
 bool declaresBufferReference(const std::vector<uint32_t>& spirv, const std::string& shader);
 
+// Bytes of the module's Function and Private variables (locals and globals without storage), at
+// their natural sizes (arrays whole, structs as the sum of their members), saturating at 2^62:
+// what every invocation holds for itself. Throws InputError naming `shader` for a module that is
+// not SPIR-V.
+uint64_t privateVariableBytes(const std::vector<uint32_t>& spirv, const std::string& shader);
+
 // The layout of a pipeline made of both stages: bindings used by both get both stage bits; a
 // binding declared with two different types throws InputError naming `pipeline`.
 PipelineLayoutDesc mergeLayouts(const PipelineLayoutDesc& a, const PipelineLayoutDesc& b, const std::string& pipeline);
