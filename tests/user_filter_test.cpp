@@ -89,6 +89,8 @@ TEST(UserFilterScene, BadDeclarationsNameTheField) {
   TempDir dir;
   dir.write("mine.frag", kTrilinearFilter);
   fs::create_directories(dir / "folder.frag");
+  dir.write("mine.vert", kTrilinearFilter);
+  dir.write("mine.comp", kTrilinearFilter);
   struct Case {
     std::string decl, filters, field, words;
   };
@@ -96,6 +98,8 @@ TEST(UserFilterScene, BadDeclarationsNameTheField) {
   const std::vector<Case> cases = {
       {R"({"shader": "missing.frag"})", listed, "filter_modes.mine.shader", "file not found"},
       {R"({"shader": "folder.frag"})", listed, "filter_modes.mine.shader", "directory"},
+      {R"({"shader": "mine.vert"})", listed, "filter_modes.mine.shader", "ends in .frag"},
+      {R"({"shader": "mine.comp"})", listed, "filter_modes.mine.shader", "ends in .frag"},
       {R"({"shader": "mine.frag", "colour": 1})", listed, "filter_modes.mine.colour", "unknown key"},
       {R"({"needs": ["mip_chain"]})", listed, "filter_modes.mine.shader", "required"},
       {R"({"shader": "mine.frag", "needs": ["mips"]})", listed, "filter_modes.mine.needs[0]", "unknown need"},

@@ -690,6 +690,10 @@ std::shared_ptr<const FilterModeRow> parseFilterModeDecl(const Node& n, const st
   if (text.empty()) shaderNode.expected("a non-empty file path");
   if (text.find('\0') != std::string::npos) shaderNode.fail("file path contains a NUL character");
   fs::path path(text);
+  // The compiler takes a shader's stage from its file name: anything else would be compiled as
+  // another stage and fail inside the interface's files.
+  if (path.extension() != ".frag")
+    shaderNode.fail(quote(text) + ": a filter is a fragment shader, and its file name ends in .frag");
   if (path.is_relative()) path = (n.file().parent_path() / path).lexically_normal();
   std::error_code ec;
   fs::file_status status = fs::status(path, ec);

@@ -139,8 +139,8 @@ std::map<std::string, json> propertiesOf(SceneObject object) {
               {"reference_max_axis", integer(1, 4095)}};
     case SceneObject::FilterModeDecl:
       return {
-          {"shader", withText({{"type", "string"}, {"minLength", 1}},
-                              "the filter's fragment shader (GLSL), relative to the scene file")},
+          {"shader", withText({{"type", "string"}, {"pattern", "\\.frag$"}},
+                              "the filter's fragment shader (GLSL, a .frag file), relative to the scene file")},
           {"needs", withText(arrayOf({{"enum", {"mip_chain", "sat"}}}, 0, 2), "what the filter reads besides level 0")},
           {"two_dimensional_only", {{"type", "boolean"}}},
           {"compare_with", withText({{"type", "string"}}, "a hardware mode (hw-*) for `texfilter compare`")},
