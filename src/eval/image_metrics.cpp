@@ -28,6 +28,11 @@ ImageMetrics compareImages(const std::vector<float>& a, const std::vector<float>
       m.max_abs = std::max(m.max_abs, std::abs(d));
     }
   }
+  if (m.pixels == 0 && m.non_finite > 0) {
+    // Not one finite pixel to measure: the error is unknown, not 0 (tables print NaN, JSON null).
+    m.rmse = m.psnr = m.max_abs = std::numeric_limits<double>::quiet_NaN();
+    return m;
+  }
   m.rmse = m.pixels ? std::sqrt(sum_sq / (3.0 * m.pixels)) : 0;
   m.psnr = m.rmse > 0 ? 20.0 * std::log10(1.0 / m.rmse) : std::numeric_limits<double>::infinity();
   return m;

@@ -24,7 +24,9 @@ struct RangeCounts {
 };
 RangeCounts countOutOfRange(const std::vector<float>& rgba);
 
-// Compares the RGB channels (alpha is not part of the picture).
+// Compares the RGB channels (alpha is not part of the picture) over the finite pixels of `a`.
+// Where `a` has no finite pixel among those compared but has NaN/Inf ones, max_abs, rmse and
+// psnr are NaN: the error is unknown, not 0.
 ImageMetrics compareImages(const std::vector<float>& a, const std::vector<float>& b,
                            const std::vector<bool>* mask = nullptr);
 
