@@ -426,6 +426,25 @@ TEST(BenchPlot, LabelsNeverOverlapAndOutliersAreMarkedOffScale) {
   }
 }
 
+// Names are text, not matplotlib's mathtext: a scene called "a$\qq{$" failed the whole plot
+// ("Unknown symbol: \qq") and left the run without its plot and pictures.
+TEST(BenchPlot, DollarSignsInNamesAreText) {
+  TempDir dir;
+  nlohmann::json modes = nlohmann::json::array();
+  for (const char* name : {"$x^2$", "mine$\\frac{"})
+    modes.push_back({{"mode", name}, {"family", "custom"}, {"time_ms", 1.0}, {"rmse", 0.01}, {"pass", true}});
+  nlohmann::json scene = {
+      {"scene", "a$\\qq{$"}, {"width", 64}, {"height", 48}, {"modes", modes}, {"reference", {{"k_vs_4k_rmse", 0.001}}}};
+  fs::path json = dir.write("r.json", nlohmann::json{{"device", "test"}, {"scenes", {scene}}}.dump());
+  const std::string command = std::string(kPlotPython) + " " + TEXFILTER_SOURCE_DIR + "/tools/plot_error_vs_time.py " +
+                              json.string() + " " + (dir / "p.png").string() + " " + (dir / "labels.json").string() +
+                              " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_GE(readPng8(dir / "p.png").width, 100u);
+  const std::string labels = readJson(dir / "labels.json").dump();
+  EXPECT_NE(labels.find("$x^2$"), std::string::npos) << labels;
+}
+
 ModeResult mode(const std::string& name, double time_ms, double rmse, uint64_t non_finite = 0) {
   ModeResult r;
   r.name = name;

@@ -316,6 +316,8 @@ def main(argv):
         import matplotlib
 
         matplotlib.use("Agg")
+        # Scene and mode names are text: "$...$" in one is not mathtext (a bad one failed the plot).
+        matplotlib.rcParams["text.parse_math"] = False
         import matplotlib.colors as colors
         import matplotlib.pyplot as plt
         import numpy as np

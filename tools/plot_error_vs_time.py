@@ -220,6 +220,8 @@ def main(argv):
         import matplotlib
 
         matplotlib.use("Agg")
+        # Scene and mode names are text: "$...$" in one is not mathtext (a bad one failed the plot).
+        matplotlib.rcParams["text.parse_math"] = False
         import matplotlib.pyplot as plt
         from matplotlib.lines import Line2D
         from matplotlib.patches import Patch
