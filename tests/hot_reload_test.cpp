@@ -385,6 +385,24 @@ TEST_F(WatchTest, ABadSceneKeepsTheOldOneAndNamesTheField) {
   expectCleanExit(*child);
 }
 
+// A deleted shader is a reload line of its own (it was silent), the last good version keeps
+// rendering, and the file's return reloads it.
+TEST_F(WatchTest, ADeletedShaderIsReportedAndItsReturnReloads) {
+  auto child = startWatch();
+  const auto original = readPixels(image_);
+  ASSERT_FALSE(original.empty());
+  fs::remove(frag_);
+  const std::string removed = waitReload(*child, 1);
+  EXPECT_NE(removed.find("error"), std::string::npos) << removed;
+  EXPECT_NE(removed.find("filters/hardware.frag: the shader was removed"), std::string::npos) << removed;
+  EXPECT_EQ(readPixels(image_), original);
+  writeInPlace(frag_, tinted("1.0, 0.25, 0.5, 1.0"));
+  const std::string back = waitReload(*child, 2);
+  EXPECT_NE(back.find(": ok in"), std::string::npos) << back;
+  EXPECT_NE(readPixels(image_), original);
+  expectCleanExit(*child);
+}
+
 // `watch` keeps reloading after the shader folder is removed and copied back with an edit.
 TEST_F(WatchTest, KeepsReloadingAfterTheShaderFolderIsRemovedAndMadeAgain) {
   auto child = startWatch();

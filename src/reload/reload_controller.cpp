@@ -151,10 +151,27 @@ void ReloadController::reloadShaders(const std::vector<fs::path>& changed, Reloa
     if (!dependants.empty() || !failed_batch_.empty()) changed_names.push_back(relative(path));
     batch.insert(dependants.begin(), dependants.end());
   }
-  // A deleted entry point keeps its last good SPIR-V (nothing can be compiled from it).
+  // A deleted entry point keeps its last good SPIR-V (nothing can be compiled from it), and the
+  // reload says so: the file's return reloads it.
+  std::vector<std::string> removed;
   for (auto it = batch.begin(); it != batch.end();) {
     std::error_code ec;
-    it = fs::exists(shader_dir_ / *it, ec) ? std::next(it) : batch.erase(it);
+    if (fs::exists(shader_dir_ / *it, ec)) {
+      ++it;
+      continue;
+    }
+    removed.push_back(relative(shader_dir_ / *it));
+    it = batch.erase(it);
+  }
+  if (!removed.empty()) {
+    report.ok = false;
+    std::string names = removed.front();
+    for (size_t i = 1; i < std::min<size_t>(removed.size(), 3); ++i) names += ", " + removed[i];
+    if (removed.size() > 3) names += " and " + std::to_string(removed.size() - 3) + " more";
+    report.error += names +
+                    (removed.size() == 1 ? ": the shader was removed; its last good version renders"
+                                         : ": the shaders were removed; their last good versions render") +
+                    " until the file is back\n";
   }
   if (batch.empty()) return;
   report.changed.insert(report.changed.end(), changed_names.begin(), changed_names.end());
