@@ -118,10 +118,9 @@ class SceneRenderer {
   const Device& device() const { return device_; }
   ShaderLibrary& shaders() const { return shaders_; }
 
-  // Forgets this renderer's pipelines; they are looked up in the device's cache again on next use
-  // (where those whose shaders hot reload changed are rebuilt).
-  void dropPipelines() { pipelines_.clear(); }
-  // The same for the pipelines built from any of `shaders` (ShaderLibrary paths); returns how many.
+  // Forgets this renderer's pipelines built from any of `shaders` (ShaderLibrary paths); they are
+  // looked up in the device's cache again on next use, where hot reload rebuilt them. Returns how
+  // many.
   size_t dropPipelinesUsing(const std::set<std::string>& shaders);
   // The shaders of the pipelines built so far.
   std::set<std::string> pipelineShaders() const;

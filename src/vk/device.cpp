@@ -466,17 +466,4 @@ std::vector<std::string> Device::describeDevices() {
   return lines;
 }
 
-std::vector<std::string> Device::listDevices() {
-  VkInstance instance = createBareInstance({}, {}, nullptr);
-  std::vector<std::string> lines;
-  auto devices = physicalDevices(instance);
-  for (size_t i = 0; i < devices.size(); ++i) {
-    VkPhysicalDeviceProperties p;
-    vkGetPhysicalDeviceProperties(devices[i], &p);
-    lines.push_back(std::to_string(i) + ": " + p.deviceName + " (" + deviceTypeName(p.deviceType) + ")");
-  }
-  vkDestroyInstance(instance, nullptr);
-  return lines;
-}
-
 }  // namespace tf

@@ -109,8 +109,6 @@ class Device {
   // pipelines are destroyed before the device.
   PipelineCache& pipelines() const;
 
-  // Lists the devices the loader sees, one "index: name (type)" line each.
-  static std::vector<std::string> listDevices();
   // The index of the first device with DeviceCapabilities::fp64Tables(), if any.
   static std::optional<uint32_t> firstWithFp64Tables();
   // The same, each followed by the optional features it lacks and the path texfilter takes there.
