@@ -2,7 +2,7 @@
 """Measures what one row of the ground truth's row estimator costs against one area sample on this
 Vulkan device (shaders/include/reference_pixel.glsl). The constants REFERENCE_ROW_COST_* in
 shaders/include/reference_types.h come from this tool's first version on lavapipe (the whole
-reference time, the rows at the budget, no fixed part subtracted); docs/measurements.md ("What a
+reference time, the rows at the budget, no fixed part subtracted); docs/notebook/2026-12-ground-truth-rows.md ("What a
 row costs") has that table and this version's, which agree on the shape. For each minification s
 (texels per pixel along x) it writes a scene, a noise texture of 4096x4096 on a slightly tilted quad that
 fills a 128x96 image, and runs the reference twice: by area samples only (--reference-area-only) and

@@ -80,8 +80,8 @@ SHARED_FUNCTION uint rowMaskBit(uint pixel) { return 1u << (pixel & 31u); }
 #define REFERENCE_ROWS_MIN_VARIATION 1e-7
 
 // What a row (two texel rows' exact integrals, the weight, the residual) costs in area samples,
-// measured on lavapipe by tools/reference_row_cost.py (docs/measurements.md, "What a row costs"):
-// about 16 while the area samples' texels stay in the cache (pre-images of up to
+// measured on lavapipe by tools/reference_row_cost.py (docs/notebook/2026-12-ground-truth-rows.md,
+// "What a row costs"): about 16 while the area samples' texels stay in the cache (pre-images of up to
 // REFERENCE_ROW_COST_CACHED_TEXELS texels), about 9 once they miss it
 // (REFERENCE_ROW_COST_UNCACHED_TEXELS and more), log-linear between. A pixel takes at most as many
 // rows as cost what its area samples would (rowBudget).

@@ -22,7 +22,8 @@ namespace tf::gpu {
 // The index of row j's entry n (0..W) in the table of a texture `height` rows high: entry n of
 // every row side by side. The reference's row integral reads rows j and j + 1 at the same n, which
 // then share a cache line, as do its next rows a few texels away (stored row after row they were
-// W + 1 entries apart; extreme_minification's reference took 0.83x the time, docs/measurements.md).
+// W + 1 entries apart; extreme_minification's reference took 0.83x the time,
+// docs/notebook/2026-12-ground-truth-rows.md).
 SHARED_FUNCTION uint rowPrefixEntry(uint height, uint j, uint n) { return n * height + j; }
 
 // The index of column n's entry k (0..H) in the column sums: a column's entries side by side.

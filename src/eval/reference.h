@@ -57,7 +57,8 @@ struct ReferenceImage {
   ImageMetrics k_vs_4k;                  // first_pass against rgba over the covered pixels
 };
 
-// The rows' fixed costs, in area samples (measured on lavapipe, 2 threads, docs/measurements.md): a
+// The rows' fixed costs, in area samples (measured on lavapipe, 2 threads,
+// docs/notebook/2026-12-ground-truth-rows.md, "The rows' fixed costs"): a
 // texture's row-prefix table and column sums take about 4-8 per texel to build, the rows' pipeline
 // about 3.2e7 to compile (0.44 s). Where the plan gives the rows only a few pixels (at most
 // kRowsFewPixelsShare of the covered ones), it keeps them only if the area samples they replace (the
