@@ -76,9 +76,22 @@ struct OpenImage {
   OIIO::ImageInput& operator*() const { return *input; }
 };
 
-// Opens `path` after checking it is a non-empty file of an accepted format; throws InputError with `where`.
+// The checks of checkImageFileBeforeDecoding that come before the header guard's: a non-empty
+// regular file of an accepted format (recognised by its first bytes).
+ImageFileFormat checkFileAndFormat(const std::filesystem::path& path, const std::string& where) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where + "not a readable file");
+  if (std::filesystem::file_size(path, ec) == 0) throw InputError(where + "the file is empty");
+  return acceptedImageFormat(path, where);
+}
+
+// Opens `path` after checking it is a non-empty file of an accepted format whose header passes the
+// guard (checkImageFileBeforeDecoding); throws InputError with `where`. A JPEG is read and its
+// markers walked once, here: the guard's check of a JPEG is that walk (header_size_guard.h).
 OpenImage openImage(const std::filesystem::path& path, const std::string& where) {
-  const ImageFileFormat format = checkImageFileBeforeDecoding(path, where);
+  const ImageFileFormat format = checkFileAndFormat(path, where);
+  if (format != ImageFileFormat::Jpeg)
+    if (auto problem = headerSizeProblem(path)) throw InputError(where + *problem);
   // OpenImageIO's own bound on an image's decoded size, a second line behind the device limits.
   static const bool limited = OIIO::attribute("limits:imagesize_MB", int(kOiioImageSizeLimitMB));
   (void)limited;
@@ -161,10 +174,7 @@ TexelImage readCurrentLevel(OIIO::ImageInput& input, uint32_t max_dimension, con
 }  // namespace
 
 ImageFileFormat checkImageFileBeforeDecoding(const std::filesystem::path& path, const std::string& where) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where + "not a readable file");
-  if (std::filesystem::file_size(path, ec) == 0) throw InputError(where + "the file is empty");
-  const ImageFileFormat format = acceptedImageFormat(path, where);
+  const ImageFileFormat format = checkFileAndFormat(path, where);
   if (auto problem = headerSizeProblem(path)) throw InputError(where + *problem);
   return format;
 }
