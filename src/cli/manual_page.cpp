@@ -7,8 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include "cli/text_output.h"
 #include "core/errors.h"
-#include "eval/image_writer.h"
 #include "scene/filter_registry.h"
 
 namespace tf {
@@ -202,12 +202,7 @@ std::function<int()> addGeneratedDocsCommands(CLI::App& app) {
   completion->group("");
   completion->add_option("-o,--output", *output, "Write it to FILE");
   return [&app, man, output]() {
-    const std::string text = man->parsed() ? manualPage(app) : bashCompletion(app);
-    if (output->empty())
-      std::cout << text;
-    else
-      writeTextAtomically(*output, text);
-    return int(kExitOk);
+    return printOrWriteText(*output, man->parsed() ? manualPage(app) : bashCompletion(app));
   };
 }
 

@@ -1,12 +1,10 @@
 // The schema command.
 #include "cli/schema_command.h"
 
-#include <iostream>
 #include <memory>
 
-#include "core/errors.h"
+#include "cli/text_output.h"
 #include "eval/golden.h"
-#include "eval/image_writer.h"
 #include "scene/scene_schema.h"
 
 namespace tf {
@@ -19,12 +17,7 @@ std::function<int()> addSchemaCommand(CLI::App& app) {
   cmd->add_option("-o,--output", *output, "Write it to FILE instead of stdout");
   cmd->add_flag("--tolerance", *tolerance, "The schema of check's tolerance.json instead");
   return [output, tolerance]() {
-    const std::string text = (*tolerance ? toleranceSchema().dump(2) : sceneSchema().dump(2)) + "\n";
-    if (output->empty())
-      std::cout << text;
-    else
-      writeTextAtomically(*output, text);
-    return int(kExitOk);
+    return printOrWriteText(*output, (*tolerance ? toleranceSchema().dump(2) : sceneSchema().dump(2)) + "\n");
   };
 }
 
