@@ -300,8 +300,7 @@ void clearPreviousCheckRun(const fs::path& output) {
   }
   for (const auto& entry : fs::directory_iterator(output, ec)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && name.size() > std::strlen(kFailureRecordSuffix) &&
-        name.compare(name.size() - std::strlen(kFailureRecordSuffix), std::string::npos, kFailureRecordSuffix) == 0)
+    if (entry.is_regular_file() && name != kFailureRecordSuffix && name.ends_with(kFailureRecordSuffix))
       doomed.push_back(entry.path());
   }
   doomed.push_back(output / kCheckRunFile);
