@@ -190,6 +190,37 @@ TEST_F(ImageDecoderTest, ADecoderThatHangsIsStoppedAtTheTimeLimit) {
   EXPECT_FALSE(fs::exists("/proc/" + pid.substr(0, pid.find('\n')) + "/cmdline")) << "the decoder is still running";
 }
 
+// The limits' variables take whole numbers in range: 2^31 and 2^32 seconds were accepted and
+// wrapped the decoder's CPU limit (twice the seconds, in 32 bits) or the limit itself to 0.
+TEST(ImageDecoderLimits, TheEnvironmentsLimitsAreWholeNumbersInRange) {
+  auto limitsWith = [](const char* name, const char* value) {
+    ::setenv(name, value, 1);
+    try {
+      DecoderLimits limits = decoderLimitsFromEnvironment();
+      ::unsetenv(name);
+      return limits;
+    } catch (...) {
+      ::unsetenv(name);
+      throw;
+    }
+  };
+  EXPECT_EQ(limitsWith("TEXFILTER_DECODE_TIMEOUT_S", "86400").seconds, 86400u);
+  EXPECT_EQ(limitsWith("TEXFILTER_DECODE_MEMORY_MB", "4096").memory_mb, 4096u);
+  for (const char* bad : {"2147483648", "4294967296", "86401", "0", "-1", " 5", "5s", "99999999999999999999999"}) {
+    try {
+      limitsWith("TEXFILTER_DECODE_TIMEOUT_S", bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("TEXFILTER_DECODE_TIMEOUT_S: expected a whole number of seconds from 1 to "
+                                           "86400, got '" +
+                                           std::string(bad) + "'"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_THROW(limitsWith("TEXFILTER_DECODE_MEMORY_MB", "4294967297"), InputError);
+}
+
 // The real decoder under TEXFILTER_DECODE_MEMORY_MB=720, given a Radiance HDR header stating
 // 8000x8000 (768 MB to read it as float RGB, more than the whole limit): its allocation fails,
 // and that is one line, exit 2. (The program and OpenImageIO's libraries take about 550 MB of

@@ -26,18 +26,18 @@ set(TEXFILTER_VULKAN_SUITES
   UserFilterScene ViewerTest ViewerWithoutDisplay WatchTest DeclaredFilterModuleCli)
 set(TEXFILTER_HOST_SUITES
   SharedHelpers FolderPath ImageMetrics DeviceFeaturesTest FragmentContract NearestName TexelFormatTable SpirvReflectTest PassPushTest SpirvReflectCompiledTest BenchSummary DifferencePictureTest FileWatcher FilterRegistry FuzzRegression Gallery GoldenCheckTest GoldenGate ToleranceFileTest CheckOutputFolder
-  HardwareTapModes HardwareTapProbes ImageDecoderTest JpegStructureTest MarkupText Mesh MipReference OrbitCamera PrebuiltSpirv PrintableText
+  HardwareTapModes HardwareTapProbes ImageDecoderTest ImageDecoderLimits JpegStructureTest MarkupText Mesh MipReference OrbitCamera PrebuiltSpirv PrintableText
   ReactionDiffusionScene ReactionDiffusionTwin SamplerToleranceTest SanitizeTexels SatEncodingChoice SatFilterTest
   SceneParser SceneSchema SceneSchemaTest SchemaCommand ShaderContainment ShaderLibraryReload)
 set(TEXFILTER_INPUT_SUITES
-  CliBadInputTest DataSafety FuzzRegression HardeningTest HostileInputTest ImageDecoderTest JpegStructureTest
+  CliBadInputTest DataSafety FuzzRegression HardeningTest HostileInputTest ImageDecoderTest ImageDecoderLimits JpegStructureTest
   MessagesAndValuesTest
   PrintableText SanitizeTexels SceneParser SceneSchema SceneSchemaTest ShaderContainment ShaderContainmentCli
   MarkupText MarkupTextCli UserFilterScene DeclaredFilterModuleCli)
 set(TEXFILTER_SLOW_SUITES
   BenchCli BenchPictures BenchPicturesCli BenchPlot BenchTest ReferenceTest WatchTest)
 set(TEXFILTER_SANITIZE_SUITES
-  CheckTest CliBadInputTest CliTest ContactSheetTest FuzzRegression Gallery HardeningTest ImageDecoderTest
+  CheckTest CliBadInputTest CliTest ContactSheetTest FuzzRegression Gallery HardeningTest ImageDecoderTest ImageDecoderLimits
   InterpolationTest JpegStructureTest Mesh ProceduralTextureTest ReactionDiffusionScene ReactionDiffusionTest ReactionDiffusionTwin
   RenderTest SanitizeTexels SceneParser)
 # The device suites that run on SwiftShader too: every Vulkan suite but the slow ones (they stay

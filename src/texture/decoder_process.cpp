@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -34,13 +35,16 @@ using Clock = std::chrono::steady_clock;
 
 std::atomic<uint64_t> g_starts{0}, g_decodes{0};
 
-std::optional<uint64_t> positiveEnv(const char* name) {
+// A whole number from 1 to `max` (`what` names its unit in the message).
+std::optional<uint64_t> positiveEnv(const char* name, uint64_t max, const char* what) {
   const char* text = std::getenv(name);
   if (!text || !*text) return std::nullopt;
   char* end = nullptr;
+  errno = 0;
   const unsigned long long value = std::strtoull(text, &end, 10);
-  if (*end != '\0' || value == 0 || value > (1ull << 32))
-    throw InputError(std::string(name) + ": expected a positive whole number, got '" + text + "'");
+  if (*end != '\0' || errno == ERANGE || value == 0 || value > max || !std::isdigit(uint8_t(text[0])))
+    throw InputError(std::string(name) + ": expected a whole number of " + what + " from 1 to " + std::to_string(max) +
+                     ", got '" + text + "'");
   return value;
 }
 
@@ -112,8 +116,10 @@ std::string signalName(int signal_number) {
 
 DecoderLimits decoderLimitsFromEnvironment() {
   DecoderLimits limits;
-  if (auto seconds = positiveEnv("TEXFILTER_DECODE_TIMEOUT_S")) limits.seconds = uint32_t(*seconds);
-  if (auto mb = positiveEnv("TEXFILTER_DECODE_MEMORY_MB")) limits.memory_mb = *mb;
+  // A day, as --draw-timeout's bound: the CPU limit is twice the seconds, and 2^31 or 2^32 of them
+  // wrapped a 32-bit count to a limit of 0.
+  if (auto seconds = positiveEnv("TEXFILTER_DECODE_TIMEOUT_S", 86400, "seconds")) limits.seconds = uint32_t(*seconds);
+  if (auto mb = positiveEnv("TEXFILTER_DECODE_MEMORY_MB", uint64_t(1) << 32, "MB")) limits.memory_mb = *mb;
   return limits;
 }
 
@@ -160,7 +166,7 @@ struct StagedDecoder::Run {
     start_mb = std::min(ceiling_mb, limits.memory_mb ? limits.memory_mb : kDecoderBaseMemoryMB);
     limit_mb = start_mb;
     const rlimit memory{rlim_t(start_mb) << 20, rlim_t(ceiling_mb) << 20};
-    const rlimit cpu{rlim_t(2 * limits.seconds), rlim_t(2 * limits.seconds + 1)};
+    const rlimit cpu{rlim_t(2) * limits.seconds, rlim_t(2) * limits.seconds + 1};
 #if defined(__SANITIZE_ADDRESS__)
     const bool limit_memory = false;  // AddressSanitizer reserves terabytes of address space
 #else

@@ -21,7 +21,7 @@ namespace tf {
 // The limits of one decode. Defaults: kDefaultDecodeSeconds of wall-clock time (CPU time: twice
 // that) and, for memory, decoder_protocol.h's decoderMemoryLimitMB of the size the header states
 // (1024 MB plus 4x the decoded image) under a ceiling of that for the largest image max_dimension
-// allows. TEXFILTER_DECODE_TIMEOUT_S and TEXFILTER_DECODE_MEMORY_MB (positive integers) override
+// allows. TEXFILTER_DECODE_TIMEOUT_S (1 to 86400) and TEXFILTER_DECODE_MEMORY_MB (1 to 2^32) override
 // them (the memory one is then the ceiling and the limit).
 inline constexpr uint32_t kDefaultDecodeSeconds = 120;
 struct DecoderLimits {
