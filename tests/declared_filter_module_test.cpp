@@ -79,8 +79,8 @@ TEST(DeclaredFilterModuleCli, APushBlockLargerThanTheInterfacesIsExitTwo) {
                 dir, "80 bytes of push constants, more than the interface's 16");
 }
 
-// A 400 MB local array made lavapipe allocate a copy per pixel of a batch (std::bad_alloc after
-// 9.6 GB, exit 134); 16 KiB of locals renders.
+// A 400 MB local array made lavapipe allocate a copy per pixel of a batch (std::bad_alloc, exit
+// 134, under ulimit -v 6000000); 16 KiB of locals renders.
 TEST(DeclaredFilterModuleCli, AHugeLocalArrayIsExitTwoAndASmallOneRenders) {
   TempDir dir;
   expectRefused(renderDeclared(dir, std::string(kFilterHead) + "vec4 filterTexture(Footprint f) {\n"

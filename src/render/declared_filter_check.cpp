@@ -28,8 +28,8 @@ constexpr InterfaceBinding kInterface[] = {
 };
 
 // Per invocation: a filter's local arrays and private globals. lavapipe gives every pixel of a
-// SIMD batch its own copy (a 400 MB array ended in std::bad_alloc after 9.6 GB); 64 KiB holds a
-// 64x64 table of vec4 weights.
+// SIMD batch its own copy (a 400 MB array ended in std::bad_alloc). 64 KiB, with the interface's
+// own 276 bytes inside it, holds a 32x32 table of vec4 weights three times over.
 constexpr uint64_t kMaxPrivateBytes = 64 * 1024;
 
 const char* kUseTheInterface =
